@@ -1,0 +1,97 @@
+#include <mend/model/validate.hpp>
+
+#include <cmath>
+#include <unordered_map>
+
+namespace mend::model {
+namespace {
+
+void check_duplicates(const Cell& cell, Diagnostics& out) {
+  std::unordered_map<std::string, NodeId> first_node;
+  for (NodeId id : cell.preorder()) {
+    const Node& n = cell.node(id);
+    auto [it, inserted] = first_node.try_emplace(n.name, id);
+    if (!inserted)
+      out.error("duplicate-id",
+                "node id '" + n.name + "' is used twice (first at " + cell.path(it->second) +
+                    (cell.node(it->second).mark.known() ? ", " + cell.node(it->second).mark.str() : "") + ")",
+                n.mark, cell.path(id), "give every node a unique id");
+  }
+  std::unordered_map<std::string, std::size_t> first_agent;
+  for (std::size_t i = 0; i < cell.agents.size(); ++i) {
+    const Agent& a = cell.agents[i];
+    if (!first_agent.try_emplace(a.name, i).second)
+      out.error("duplicate-agent", "agent id '" + a.name + "' is declared twice", a.mark, {},
+                "remove or rename one of the declarations");
+  }
+  std::unordered_map<std::string, std::size_t> first_part;
+  for (std::size_t i = 0; i < cell.parts.size(); ++i) {
+    const Part& p = cell.parts[i];
+    if (!first_part.try_emplace(p.name, i).second)
+      out.error("duplicate-part", "part id '" + p.name + "' is declared twice", p.mark, {},
+                "remove or rename one of the declarations");
+  }
+}
+
+void check_duration(const Cell& cell, NodeId id, const Capability& c, const ValidationOptions& options,
+                    Diagnostics& out) {
+  const Node& n = cell.node(id);
+  const std::string who = c.agent.valid() && c.agent.index() < cell.agents.size() ? cell.agent(c.agent).name : "?";
+  const SourceMark& mark = c.mark.known() ? c.mark : n.mark;
+  if (!c.duration) {
+    out.error("missing-duration", "task '" + n.name + "': agent '" + who + "' is capable but has no duration", mark,
+              cell.path(id), "give agent '" + who + "' a duration for this task, or remove it from the capable agents");
+    return;
+  }
+  const Duration& d = *c.duration;
+  const double mean = d.mean();
+  if (!std::isfinite(mean) || mean < 0 || (mean == 0 && !options.allow_zero_durations)) {
+    out.error("non-positive-duration",
+              "task '" + n.name + "': duration for agent '" + who + "' is " + std::to_string(mean) + " s", mark,
+              cell.path(id), "durations must be finite and greater than 0 seconds");
+  }
+  if ((d.kind == Duration::Kind::uniform && d.b < d.a) ||
+      ((d.kind == Duration::Kind::normal || d.kind == Duration::Kind::lognormal) && d.b < 0)) {
+    out.error("bad-distribution", "task '" + n.name + "': the duration distribution for agent '" + who +
+                                      "' has a negative spread or low > high",
+              mark, cell.path(id), "uniform needs low <= high; normal/lognormal need stddev >= 0");
+  }
+}
+
+}  // namespace
+
+Diagnostics validate(const Cell& cell, const ValidationOptions& options) {
+  Diagnostics out;
+  if (!cell.root.valid() || cell.root.index() >= cell.nodes.size()) {
+    out.error("no-root", "the cell has no HTN root node", {}, {}, "define the HTN with a root node");
+    return out;
+  }
+  check_duplicates(cell, out);
+  for (NodeId id : cell.preorder()) {
+    const Node& n = cell.node(id);
+    if (n.name.empty())
+      out.error("empty-id", "a node has an empty id", n.mark, cell.path(id), "give the node an id");
+    if (n.kind == NodeKind::atomic) {
+      if (!n.children.empty())
+        out.error("atomic-with-children", "atomic task '" + n.name + "' has children", n.mark, cell.path(id),
+                  "make it a composite node (sequential/parallel/independent) or remove its children");
+      if (n.capabilities.empty())
+        out.error("no-capable-agent", "atomic task '" + n.name + "' has no capable agent", n.mark, cell.path(id),
+                  "list at least one agent with a duration for this task in the task model");
+      for (const Capability& c : n.capabilities) {
+        if (!c.agent.valid() || c.agent.index() >= cell.agents.size()) {
+          out.error("unknown-agent", "task '" + n.name + "' names an agent that is not in the cell", c.mark,
+                    cell.path(id), "declare the agent or remove it from the task");
+          continue;
+        }
+        check_duration(cell, id, c, options, out);
+      }
+    } else if (n.children.empty()) {
+      out.error("empty-composite", std::string(to_string(n.kind)) + " node '" + n.name + "' has no children", n.mark,
+                cell.path(id), "add children or make it an atomic task with a capable agent");
+    }
+  }
+  return out;
+}
+
+}  // namespace mend::model

@@ -1,0 +1,31 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Where tests find the authors' reference data and the project's own examples.
+set(MEND_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the checkout")
+set(MEND_TEST_DEFINITIONS
+  MEND_SHARED_DIR="${MEND_SHARED_DIR}"
+  MEND_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MEND_BINARY="$<TARGET_FILE:mend>")
+
+# One executable per suite folder; the folder name is the CTest label.
+function(mend_test_suite label)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${label}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  set(target mend_${label}_tests)
+  add_executable(${target} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(${target} PRIVATE mendlib GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE ${MEND_TEST_DEFINITIONS})
+  add_dependencies(${target} mend)
+  gtest_discover_tests(${target}
+    PROPERTIES LABELS ${label}
+    DISCOVERY_TIMEOUT 60
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+mend_test_suite(unit)
+mend_test_suite(integration)
+mend_test_suite(slow)

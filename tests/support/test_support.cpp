@@ -1,0 +1,88 @@
+#include "test_support.hpp"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <fstream>
+#include <random>
+#include <stdexcept>
+
+namespace mend::test {
+
+std::filesystem::path lockheed_dir() {
+  std::filesystem::path dir = std::filesystem::path(MEND_SHARED_DIR) / "lockheed";
+  return std::filesystem::is_directory(dir) ? dir : std::filesystem::path{};
+}
+
+std::filesystem::path source_dir() { return MEND_SOURCE_DIR; }
+
+namespace {
+std::string read_all(int fd) {
+  std::string out;
+  std::array<char, 65536> buffer{};
+  for (;;) {
+    ssize_t n = ::read(fd, buffer.data(), buffer.size());
+    if (n <= 0) break;
+    out.append(buffer.data(), static_cast<std::size_t>(n));
+  }
+  return out;
+}
+}  // namespace
+
+RunResult run_mend(const std::vector<std::string>& args, const std::string& stdin_text) {
+  TempDir tmp;
+  auto in_path = tmp.file("stdin", stdin_text);
+  auto out_path = tmp.path / "stdout";
+  auto err_path = tmp.path / "stderr";
+  std::vector<std::string> argv_strings{MEND_BINARY};
+  argv_strings.insert(argv_strings.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& s : argv_strings) argv.push_back(s.data());
+  argv.push_back(nullptr);
+
+  pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    int in = ::open(in_path.c_str(), O_RDONLY);
+    int out = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    int err = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    ::dup2(in, 0);
+    ::dup2(out, 1);
+    ::dup2(err, 2);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  RunResult result;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  int fd = ::open(out_path.c_str(), O_RDONLY);
+  result.out = read_all(fd);
+  ::close(fd);
+  fd = ::open(err_path.c_str(), O_RDONLY);
+  result.err = read_all(fd);
+  ::close(fd);
+  return result;
+}
+
+TempDir::TempDir() {
+  std::random_device rd;
+  path = std::filesystem::temp_directory_path() / ("mend-test-" + std::to_string(::getpid()) + "-" +
+                                                   std::to_string(rd()));
+  std::filesystem::create_directories(path);
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(path, ec);
+}
+
+std::filesystem::path TempDir::file(const std::string& name, const std::string& content) const {
+  auto p = path / name;
+  std::ofstream(p, std::ios::binary) << content;
+  return p;
+}
+
+}  // namespace mend::test
