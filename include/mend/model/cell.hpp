@@ -90,6 +90,14 @@ struct DisassemblyRules {
   std::optional<std::string> scope;  // "subassembly" (default) or a node name bounding the search
 };
 
+// An ordering the HTN alone does not imply: `before` ends before `after` starts (both atomic).
+// Used for the authors' multi-product convention (product k before product k+1 per sub-task).
+struct Precedence {
+  NodeId before;
+  NodeId after;
+  bool operator==(const Precedence&) const = default;
+};
+
 struct Cell {
   std::string name;
   std::vector<Agent> agents;
@@ -98,6 +106,7 @@ struct Cell {
   NodeId root;
   std::vector<Station> stations;
   std::optional<DisassemblyRules> disassembly;
+  std::vector<Precedence> precedences;
 
   [[nodiscard]] const Node& node(NodeId id) const { return nodes.at(id.index()); }
   [[nodiscard]] Node& node(NodeId id) { return nodes.at(id.index()); }
