@@ -43,9 +43,14 @@ struct Diagnostics {
 };
 
 // The error type carried by std::expected across the library: a summary plus the details.
+// `unreadable` = the input could not be read as data at all (missing file, syntax error, wrong types, limits);
+// `invalid` = it was read but its content is wrong. The CLI maps them to exit codes 2 and 1.
+enum class ErrorKind { invalid, unreadable };
+
 struct Error {
   std::string message;
   Diagnostics details;
+  ErrorKind kind = ErrorKind::invalid;
   [[nodiscard]] std::string str() const;
 };
 
