@@ -2,7 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build test test-asan bench clean
+.PHONY: all deps configure build demo test test-asan bench clean
 
 all: build
 
@@ -14,6 +14,10 @@ configure: deps
 
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
+
+# The main job on the embedded defaults: validate, show and schedule the project's ATV example cell.
+demo: build
+	scripts/demo $(BUILD)
 
 # The one test command (README and .ci/run): installs what is missing, builds, runs every test.
 test: build
