@@ -1,0 +1,51 @@
+#pragma once
+// Reading and writing cells: the native single-file format (YAML or JSON, docs/cell-format.md)
+// and the paper authors' three-file format (HTN, task model, problem description).
+#include <mend/model/cell.hpp>
+#include <mend/model/diagnostic.hpp>
+
+#include <expected>
+#include <filesystem>
+#include <string>
+
+namespace mend::io {
+
+// strict refuses the authors' data defects; authors reads them the way the authors' solver did
+// (each deviation reported as a warning).
+enum class Compat { strict, authors };
+
+struct LoadOptions {
+  Compat compat = Compat::strict;
+};
+
+struct LoadedCell {
+  model::Cell cell;
+  model::Diagnostics diagnostics;  // warnings (and in compat mode: each deviation)
+};
+
+// Loads a cell from: a native file (.yaml/.yml/.json whose top level has the key `mend`), an authors'
+// problem description (top level has `htn_model_id`/`task_model_id`; the HTN and task model are found
+// beside it), or an authors' HTN file given alone (then a task model must be passed via load_authors_cell).
+// On success the cell is valid (model::validate passes, with zero durations allowed in compat mode) and
+// diagnostics holds only warnings. On failure, Error.details lists EVERY problem found (not just the first).
+std::expected<LoadedCell, model::Error> load_cell(const std::filesystem::path& path, const LoadOptions& = {});
+std::expected<LoadedCell, model::Error> load_authors_cell(const std::filesystem::path& htn,
+                                                          const std::filesystem::path& task_model,
+                                                          const std::filesystem::path& problem_description,
+                                                          const LoadOptions& = {});
+
+// Loads and lists every problem (errors and warnings) without failing on content problems: what
+// `mend validate` prints. Returns an Error only when the input cannot be read at all (missing file,
+// directory, not YAML/JSON...).
+std::expected<LoadedCell, model::Error> check_cell(const std::filesystem::path& path, const LoadOptions& = {});
+
+enum class NativeSyntax { yaml, json };
+std::string write_native(const model::Cell&, NativeSyntax);
+
+// Writes <dir>/<stem>_htn.yaml, <stem>_task_model.yaml, <stem>_problem_description.yaml; error if the cell
+// holds content the authors' format cannot express; what is lost (non-deterministic durations, parts,
+// stations, agent kinds) is listed as warnings in the returned Diagnostics.
+std::expected<model::Diagnostics, model::Error> write_authors(const model::Cell&, const std::filesystem::path& dir,
+                                                              const std::string& stem);
+
+}  // namespace mend::io
