@@ -1,0 +1,26 @@
+#pragma once
+// Lower bounds on the makespan of the remaining work of a cell from an execution state.
+// Each is valid on its own; `best` is their maximum. See docs/scheduler.md for the arguments.
+#include <mend/model/cell.hpp>
+#include <mend/model/state.hpp>
+
+namespace mend::schedule {
+
+struct Bounds {
+  double critical_path = 0;    // longest precedence chain (HTN order + extra precedences), fastest agents,
+                               // each task no earlier than now / its fixed predecessors
+  double agent_load = 0;       // per agent: when it is free + the work only it can do
+  double fractional_load = 0;  // work spread over capable agents (integer version per class of identical
+                               // tasks: smallest T with sum_a floor((T - free_a) / p_a) >= n)
+  double subtree = 0;          // per-subtree bound: independent children's busy times add up,
+                               // sequential children's add up, with per-subtree agent loads
+  double best = 0;             // max of the above
+};
+
+// Bounds for the remaining work (pending and failed tasks; running tasks up to their end).
+// Tasks that are blocked (only capable agents away with no return) are left out.
+[[nodiscard]] Bounds lower_bounds(const model::Cell& cell, const model::ExecutionState& state);
+// Each task at its fastest agent, precedence-only, from an empty state.
+[[nodiscard]] double critical_path_length(const model::Cell& cell);
+
+}  // namespace mend::schedule

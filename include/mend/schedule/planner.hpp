@@ -1,0 +1,49 @@
+#pragma once
+// The scheduling engine: plans every remaining atomic task of a cell from an execution state
+// (DESIGN §1), minimising the makespan, with a lower bound that proves optimality when met.
+//
+// Time is integral inside the engine: every duration is rounded to PlanOptions::resolution_s
+// (default 1 s; the authors' files use whole seconds), so schedules are exact in that unit.
+#include <mend/model/cell.hpp>
+#include <mend/model/diagnostic.hpp>
+#include <mend/model/state.hpp>
+#include <mend/schedule/schedule.hpp>
+
+#include <atomic>
+#include <cstdint>
+#include <expected>
+#include <functional>
+
+namespace mend::schedule {
+
+struct PlanOptions {
+  double time_limit_s = 10;                     // wall-clock budget; the best schedule so far is returned
+  std::uint64_t seed = 1;                       // same seed + same input => same schedule
+  const std::atomic<bool>* cancel = nullptr;    // set to true from another thread to stop early
+  std::function<void(const Schedule&)> on_improvement;  // anytime callback, called on each better schedule
+  double resolution_s = 1.0;                    // time unit of the engine's integer clock
+  std::uint64_t node_limit = 0;                 // 0 = unlimited; else stop after this many search nodes
+};
+
+struct PlanStats {
+  double time_to_first_s = 0;  // wall time until the first complete schedule
+  double time_to_best_s = 0;   // wall time until the returned schedule was found
+  double total_s = 0;          // wall time of the whole call
+  std::uint64_t nodes = 0;     // schedule constructions + branch-and-bound nodes
+  std::uint64_t improvements = 0;
+  bool proven = false;         // best == bound (or exhaustive search finished)
+};
+
+struct PlanResult {
+  Schedule schedule;
+  PlanStats stats;
+};
+
+// Errors (std::unexpected): a cycle through sequential order and extra precedences (names the
+// tasks), a pending task with no capable agent or no duration (names the node path), an execution
+// state naming tasks that are not atomic. Blocked tasks are not errors: they are listed in
+// Schedule::blocked with the reason, and everything else is scheduled.
+std::expected<PlanResult, model::Error> plan(const model::Cell& cell, const model::ExecutionState& state,
+                                             const PlanOptions& options = {});
+
+}  // namespace mend::schedule
