@@ -1,0 +1,78 @@
+#pragma once
+// Internal to the io module: the pieces the native and authors' formats share, and their entry points.
+#include <mend/io/cell_io.hpp>
+#include <mend/io/document.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <initializer_list>
+#include <set>
+
+namespace mend::io::detail {
+
+using Json = nlohmann::ordered_json;
+
+// A cell as read, with every problem found on the way; `unreadable` when some problem means the data
+// could not be read as a cell at all (wrong types, not a cell file).
+struct Reading {
+  model::Cell cell;
+  model::Diagnostics diagnostics;
+  bool unreadable = false;
+  // Atomic tasks whose missing capable agents were already explained by the reader (model::validate's
+  // generic "no capable agent" is dropped for them).
+  std::set<std::string> explained_paths;
+};
+
+// ---- shared reading helpers (cell_reading.cpp) ----
+// " (at /htn/children/0)" when the value has no line (JSON), else "".
+std::string at_suffix(const Value& v);
+// Reports a value of the wrong type; marks the reading unreadable.
+void wrong_type(Reading& r, const Value& v, const std::string& what, const std::string& expected,
+                const std::string& node_path = {});
+// Warns about keys not in `allowed` and reports repeated keys (an error: which one is meant is a guess).
+void check_keys(Reading& r, const Value& map, const std::vector<std::string_view>& allowed,
+                const std::string& what, const std::string& node_path = {});
+// A scalar as text; reports and returns nullopt otherwise.
+std::optional<std::string> text_of(Reading& r, const Value& v, const std::string& what,
+                                   const std::string& node_path = {});
+// A scalar naming one of an enum's values (parse: the model's parse_* function); `code` and `allowed`
+// make the message, e.g. "unknown-agent-kind", "human, robot or mobile".
+template <class E, class Parse>
+std::optional<E> enum_of(Reading& r, const Value& v, const std::string& what, Parse parse, const char* code,
+                         const char* allowed, const std::string& node_path = {}) {
+  auto t = text_of(r, v, what, node_path);
+  if (!t) return std::nullopt;
+  if (std::optional<E> e = parse(*t)) return e;
+  r.diagnostics.error(code, what + " is '" + *t + "', which is not one of " + allowed + at_suffix(v), v.mark,
+                      node_path, std::string("use ") + allowed);
+  return std::nullopt;
+}
+std::optional<double> number_of(Reading& r, const Value& v, const std::string& what,
+                                const std::string& node_path = {});
+// A duration written as a number of seconds or as a map whose `kind_key` names the distribution
+// (det|deterministic, uniform {low, high}, normal|lognormal {mean, stddev}).
+std::optional<model::Duration> duration_of(Reading& r, const Value& v, std::string_view kind_key,
+                                           const std::string& what, const std::string& node_path);
+
+// Builds the HTN from nested {id, type, children, ...} maps without recursion; `extra_keys` are the
+// format's other node keys, and `on_node` reads them for each node once it exists in the cell.
+void build_htn(Reading& r, const Value& root, std::initializer_list<std::string_view> extra_keys,
+               const std::function<void(const Value&, model::NodeId)>& on_node);
+
+// ---- formats ----
+Reading read_native(const Value& doc);
+Json native_json(const model::Cell& cell);
+// Emits JSON data as YAML (block style, small scalar-only collections in flow style).
+std::string emit_yaml(const Json& data);
+
+// Reads the authors' three files; problem_description may be empty (agents are then taken from the task model).
+std::expected<Reading, model::Error> read_authors(const std::filesystem::path& htn,
+                                                  const std::filesystem::path& task_model,
+                                                  const std::filesystem::path& problem_description,
+                                                  const LoadOptions& options);
+// The kind and station the authors' ids imply (documented in docs/cell-format.md).
+model::AgentKind authors_agent_kind(std::string_view id);
+std::optional<std::string> authors_station(std::string_view id);
+
+}  // namespace mend::io::detail

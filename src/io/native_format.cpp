@@ -1,0 +1,424 @@
+// The native single-file cell format (docs/cell-format.md), in YAML or JSON with the same structure.
+#include "cell_formats.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+
+namespace mend::io::detail {
+namespace {
+
+using model::Agent;
+using model::NodeId;
+using model::NodeKind;
+using model::Part;
+
+constexpr int format_version = 1;
+
+// Iterates a list-valued top-level key; reports anything else.
+template <class F>
+void each_item(Reading& r, const Value& doc, const char* key, const std::string& what, F&& f) {
+  const Value* list = doc.find(key);
+  if (!list || list->is_null()) return;
+  if (!list->is_sequence()) {
+    wrong_type(r, *list, std::string("'") + key + "'", "a list of " + what);
+    return;
+  }
+  for (const Value& item : list->items) {
+    if (!item.is_map()) {
+      wrong_type(r, item, "an entry of '" + std::string(key) + "'", "a map");
+      continue;
+    }
+    f(item);
+  }
+}
+
+// The required `id` of a list entry.
+std::optional<std::string> entry_id(Reading& r, const Value& item, const std::string& what) {
+  const Value* id = item.find("id");
+  if (!id) {
+    r.diagnostics.error("missing-id", what + " has no 'id'" + at_suffix(item), item.mark, {}, "add 'id: <name>'");
+    return std::nullopt;
+  }
+  return text_of(r, *id, what + " id");
+}
+
+void read_agents(Reading& r, const Value& doc) {
+  each_item(r, doc, "agents", "agents", [&](const Value& item) {
+    auto id = entry_id(r, item, "an agent");
+    if (!id) return;
+    const std::string what = "agent '" + *id + "'";
+    check_keys(r, item, {"id", "kind", "station", "state"}, what);
+    Agent a;
+    a.name = *id;
+    a.mark = item.mark;
+    if (const Value* k = item.find("kind")) {
+      if (auto kind = enum_of<model::AgentKind>(r, *k, what + " kind", model::parse_agent_kind, "unknown-agent-kind",
+                                                "human, robot or mobile"))
+        a.kind = *kind;
+    } else {
+      r.diagnostics.error("missing-key", what + " has no 'kind'" + at_suffix(item), item.mark, {},
+                          "add 'kind: human|robot|mobile'");
+    }
+    if (const Value* s = item.find("station"); s && !s->is_null())
+      if (auto t = text_of(r, *s, what + " station")) a.station = *t;
+    if (const Value* s = item.find("state"))
+      if (auto st = enum_of<model::AgentState>(r, *s, what + " state", model::parse_agent_state,
+                                               "unknown-agent-state", "available or unavailable"))
+        a.state = *st;
+    r.cell.add_agent(std::move(a));
+  });
+}
+
+void read_parts(Reading& r, const Value& doc) {
+  each_item(r, doc, "parts", "parts", [&](const Value& item) {
+    auto id = entry_id(r, item, "a part");
+    if (!id) return;
+    const std::string what = "part '" + *id + "'";
+    check_keys(r, item, {"id", "state", "description"}, what);
+    Part p;
+    p.name = *id;
+    p.mark = item.mark;
+    if (const Value* s = item.find("state"))
+      if (auto st = enum_of<model::PartState>(r, *s, what + " state", model::parse_part_state, "unknown-part-state",
+                                              "ok, missing or defective"))
+        p.state = *st;
+    if (const Value* d = item.find("description"); d && !d->is_null())
+      if (auto t = text_of(r, *d, what + " description")) p.description = *t;
+    r.cell.add_part(std::move(p));
+  });
+}
+
+void read_stations(Reading& r, const Value& doc) {
+  each_item(r, doc, "stations", "stations", [&](const Value& item) {
+    auto id = entry_id(r, item, "a station");
+    if (!id) return;
+    const std::string what = "station '" + *id + "'";
+    check_keys(r, item, {"id", "contingency"}, what);
+    model::Station s;
+    s.name = *id;
+    s.mark = item.mark;
+    if (const Value* c = item.find("contingency")) {
+      if (auto b = c->boolean()) s.contingency = *b;
+      else wrong_type(r, *c, what + " contingency", "true or false");
+    }
+    r.cell.stations.push_back(std::move(s));
+  });
+  // Agents may name stations the list does not declare only when there is no list at all.
+  if (r.cell.stations.empty()) return;
+  for (const Agent& a : r.cell.agents) {
+    if (!a.station) continue;
+    bool declared = false;
+    for (const auto& s : r.cell.stations) declared = declared || s.name == *a.station;
+    if (!declared)
+      r.diagnostics.error("unknown-station", "agent '" + a.name + "' is at station '" + *a.station +
+                                                 "', which 'stations' does not declare",
+                          a.mark, {}, "add the station to 'stations' or correct the agent's station");
+  }
+}
+
+void read_node_extras(Reading& r, const Value& v, NodeId id) {
+  model::Node& n = r.cell.node(id);
+  const std::string path = r.cell.path(id);
+  const Value* agents = v.find("agents");
+  const Value* parts = v.find("parts");
+  if (n.kind != NodeKind::atomic) {
+    if (agents || parts)
+      r.diagnostics.error("agents-on-composite", std::string(model::to_string(n.kind)) + " node '" + n.name +
+                                                     "' has 'agents' or 'parts'; only atomic tasks do",
+                          v.mark, path, "move them to the atomic tasks under it, or make it atomic");
+    return;
+  }
+  if (agents && !agents->is_null()) {
+    if (!agents->is_map()) {
+      wrong_type(r, *agents, "the agents of task '" + n.name + "'", "a map agent: duration", path);
+    } else {
+      for (std::size_t i = 0; i < agents->keys.size(); ++i) {
+        const std::string& who = agents->keys[i];
+        const Value& dv = agents->items[i];
+        auto agent = r.cell.find_agent(who);
+        if (!agent) {
+          r.diagnostics.error("unknown-agent", "task '" + n.name + "' names agent '" + who +
+                                                   "', which 'agents' does not declare" + at_suffix(*agents),
+                              agents->key_marks[i], path, "declare agent '" + who + "' or correct the name");
+          continue;
+        }
+        model::Capability c;
+        c.agent = *agent;
+        c.mark = agents->key_marks[i];
+        if (!dv.is_null()) c.duration = duration_of(r, dv, "dist", "the duration of '" + who + "' on '" + n.name + "'", path);
+        if (!dv.is_null() && !c.duration) continue;  // already reported
+        r.cell.node(id).capabilities.push_back(std::move(c));
+      }
+    }
+  }
+  if (parts && !parts->is_null()) {
+    if (!parts->is_sequence()) {
+      wrong_type(r, *parts, "the parts of task '" + n.name + "'", "a list of part ids", path);
+      return;
+    }
+    for (const Value& pv : parts->items) {
+      auto name = text_of(r, pv, "a part of task '" + n.name + "'", path);
+      if (!name) continue;
+      if (auto p = r.cell.find_part(*name)) r.cell.node(id).parts.push_back(*p);
+      else
+        r.diagnostics.error("unknown-part", "task '" + n.name + "' names part '" + *name +
+                                                "', which 'parts' does not declare" + at_suffix(pv),
+                            pv.mark, path, "declare part '" + *name + "' or correct the name");
+    }
+  }
+}
+
+void read_precedences(Reading& r, const Value& doc) {
+  each_item(r, doc, "precedences", "{before, after} maps", [&](const Value& item) {
+    check_keys(r, item, {"before", "after"}, "a precedence");
+    model::Precedence p;
+    bool ok = true;
+    for (auto [key, slot] : {std::pair{"before", &p.before}, std::pair{"after", &p.after}}) {
+      const Value* v = item.find(key);
+      if (!v) {
+        r.diagnostics.error("missing-key", std::string("a precedence has no '") + key + "'" + at_suffix(item),
+                            item.mark, {}, "write {before: <task id>, after: <task id>}");
+        ok = false;
+        continue;
+      }
+      auto name = text_of(r, *v, std::string("a precedence's '") + key + "'");
+      if (!name) {
+        ok = false;
+        continue;
+      }
+      if (auto id = r.cell.find_node(*name)) {
+        *slot = *id;
+      } else {
+        r.diagnostics.error("unknown-node", "a precedence names task '" + *name + "', which the HTN does not have" +
+                                                at_suffix(*v),
+                            v->mark, {}, "use the id of an atomic task of the HTN");
+        ok = false;
+      }
+    }
+    if (ok) r.cell.precedences.push_back(p);
+  });
+}
+
+void read_disassembly(Reading& r, const Value& doc) {
+  const Value* d = doc.find("disassembly");
+  if (!d || d->is_null()) return;
+  if (!d->is_map()) {
+    wrong_type(r, *d, "'disassembly'", "a map");
+    return;
+  }
+  check_keys(r, *d, {"inverse_verbs", "agent", "duration_factor", "scope"}, "'disassembly'");
+  model::DisassemblyRules rules;
+  if (const Value* iv = d->find("inverse_verbs"); iv && !iv->is_null()) {
+    if (!iv->is_map()) {
+      wrong_type(r, *iv, "'disassembly.inverse_verbs'", "a map verb: inverse verb");
+    } else {
+      for (std::size_t i = 0; i < iv->keys.size(); ++i)
+        if (auto t = text_of(r, iv->items[i], "the inverse of '" + iv->keys[i] + "'"))
+          rules.inverse_verbs.emplace_back(iv->keys[i], *t);
+    }
+  }
+  if (const Value* a = d->find("agent"); a && !a->is_null()) {
+    if (auto t = text_of(r, *a, "'disassembly.agent'")) {
+      if (auto id = r.cell.find_agent(*t)) rules.agent = *id;
+      else
+        r.diagnostics.error("unknown-agent", "'disassembly.agent' names agent '" + *t +
+                                                 "', which 'agents' does not declare" + at_suffix(*a),
+                            a->mark, {}, "declare the agent or correct the name");
+    }
+  }
+  if (const Value* f = d->find("duration_factor")) {
+    if (auto x = number_of(r, *f, "'disassembly.duration_factor'")) {
+      if (*x > 0 && std::isfinite(*x)) rules.duration_factor = *x;
+      else
+        r.diagnostics.error("non-positive-factor", "'disassembly.duration_factor' must be a positive number" +
+                                                       at_suffix(*f),
+                            f->mark, {}, "use e.g. 1.0 (disassembly takes as long as assembly)");
+    }
+  }
+  if (const Value* s = d->find("scope"); s && !s->is_null())
+    if (auto t = text_of(r, *s, "'disassembly.scope'")) rules.scope = *t;
+  r.cell.disassembly = std::move(rules);
+}
+
+// ---- writing ----
+
+std::string number_text(double x) {
+  char buffer[64];
+  auto res = std::to_chars(buffer, buffer + sizeof buffer, x);  // shortest text that reads back exactly
+  return std::string(buffer, res.ptr);
+}
+
+Json duration_json(const model::Duration& d) {
+  using K = model::Duration::Kind;
+  switch (d.kind) {
+    case K::deterministic: return d.a;
+    case K::uniform: return Json{{"dist", "uniform"}, {"low", d.a}, {"high", d.b}};
+    case K::normal:
+    case K::lognormal: return Json{{"dist", std::string(model::to_string(d.kind))}, {"mean", d.a}, {"stddev", d.b}};
+  }
+  return d.a;
+}
+
+Json node_json(const model::Cell& cell, NodeId id) {
+  const model::Node& n = cell.node(id);
+  Json j;
+  j["id"] = n.name;
+  j["type"] = std::string(model::to_string(n.kind));
+  if (n.kind == NodeKind::atomic) {
+    Json agents = Json::object();
+    for (const auto& c : n.capabilities) agents[cell.agent(c.agent).name] = c.duration ? duration_json(*c.duration) : Json();
+    j["agents"] = agents;
+    if (!n.parts.empty()) {
+      Json parts = Json::array();
+      for (auto p : n.parts) parts.push_back(cell.part(p).name);
+      j["parts"] = parts;
+    }
+  }
+  if (!n.children.empty() || n.kind != NodeKind::atomic) {
+    Json children = Json::array();
+    for (NodeId c : n.children) children.push_back(node_json(cell, c));
+    j["children"] = children;
+  }
+  return j;
+}
+
+// YAML would read these unquoted texts as something other than the same string.
+bool needs_quotes(const std::string& s) {
+  if (s.empty()) return true;
+  static const std::set<std::string> special{"~", "null", "Null", "NULL", "true", "True", "TRUE", "false",
+                                             "False", "FALSE", "yes", "Yes", "YES", "no", "No", "NO",
+                                             "on", "On", "ON", "off", "Off", "OFF", "y", "n", "Y", "N"};
+  if (special.count(s)) return true;
+  Value probe;
+  probe.kind = Value::Kind::scalar;
+  probe.text = s;
+  return probe.number().has_value() || s.front() == ' ' || s.back() == ' ';
+}
+
+bool all_scalars(const Json& j) {
+  for (const auto& item : j) if (item.is_structured()) return false;
+  return true;
+}
+
+void emit(YAML::Emitter& out, const Json& j) {
+  if (j.is_object()) {
+    out << (all_scalars(j) && !j.empty() ? YAML::Flow : YAML::Block) << YAML::BeginMap;
+    for (const auto& [k, v] : j.items()) {
+      out << YAML::Key;
+      if (needs_quotes(k)) out << YAML::DoubleQuoted;
+      out << k << YAML::Value;
+      emit(out, v);
+    }
+    out << YAML::EndMap;
+  } else if (j.is_array()) {
+    out << (all_scalars(j) ? YAML::Flow : YAML::Block) << YAML::BeginSeq;
+    for (const auto& v : j) emit(out, v);
+    out << YAML::EndSeq;
+  } else if (j.is_string()) {
+    const auto& s = j.get_ref<const std::string&>();
+    if (needs_quotes(s)) out << YAML::DoubleQuoted;
+    out << s;
+  } else if (j.is_number_float()) {
+    out << number_text(j.get<double>());
+  } else if (j.is_null()) {
+    out << YAML::Null;
+  } else {
+    out << j.dump();
+  }
+}
+
+}  // namespace
+
+Reading read_native(const Value& doc) {
+  Reading r;
+  check_keys(r, doc, {"mend", "name", "agents", "parts", "stations", "htn", "precedences", "disassembly"},
+             "the cell");
+  if (const Value* v = doc.find("mend")) {
+    auto version = v->number();
+    if (!version || *version != format_version)
+      r.diagnostics.error("unsupported-version", "format version 'mend: " + v->text + "' is not supported" +
+                                                     at_suffix(*v),
+                          v->mark, {}, "this mend reads 'mend: 1'");
+  }
+  if (const Value* v = doc.find("name"))
+    if (auto t = text_of(r, *v, "'name'")) r.cell.name = *t;
+  read_agents(r, doc);
+  read_parts(r, doc);
+  read_stations(r, doc);
+  if (const Value* htn = doc.find("htn"); htn && !htn->is_null()) {
+    build_htn(r, *htn, {"agents", "parts"}, [&](const Value& v, NodeId id) { read_node_extras(r, v, id); });
+  } else {
+    r.diagnostics.error("missing-key", "the cell has no 'htn'", doc.mark, {},
+                        "add 'htn:' with the root node {id, type, children}");
+  }
+  read_precedences(r, doc);
+  read_disassembly(r, doc);
+  return r;
+}
+
+Json native_json(const model::Cell& cell) {
+  Json j;
+  j["mend"] = format_version;
+  j["name"] = cell.name;
+  Json agents = Json::array();
+  for (const auto& a : cell.agents) {
+    Json e{{"id", a.name}, {"kind", std::string(model::to_string(a.kind))}};
+    if (a.station) e["station"] = *a.station;
+    if (a.state != model::AgentState::available) e["state"] = std::string(model::to_string(a.state));
+    agents.push_back(e);
+  }
+  j["agents"] = agents;
+  if (!cell.parts.empty()) {
+    Json parts = Json::array();
+    for (const auto& p : cell.parts) {
+      Json e{{"id", p.name}, {"state", std::string(model::to_string(p.state))}};
+      if (!p.description.empty()) e["description"] = p.description;
+      parts.push_back(e);
+    }
+    j["parts"] = parts;
+  }
+  if (!cell.stations.empty()) {
+    Json stations = Json::array();
+    for (const auto& s : cell.stations) stations.push_back(Json{{"id", s.name}, {"contingency", s.contingency}});
+    j["stations"] = stations;
+  }
+  if (cell.root.valid()) j["htn"] = node_json(cell, cell.root);
+  if (!cell.precedences.empty()) {
+    Json list = Json::array();
+    for (const auto& p : cell.precedences)
+      list.push_back(Json{{"before", cell.node(p.before).name}, {"after", cell.node(p.after).name}});
+    j["precedences"] = list;
+  }
+  if (cell.disassembly) {
+    const auto& d = *cell.disassembly;
+    Json e = Json::object();
+    Json verbs = Json::object();
+    for (const auto& [verb, inverse] : d.inverse_verbs) verbs[verb] = inverse;
+    e["inverse_verbs"] = verbs;
+    if (d.agent) e["agent"] = cell.agent(*d.agent).name;
+    e["duration_factor"] = d.duration_factor;
+    if (d.scope) e["scope"] = *d.scope;
+    j["disassembly"] = e;
+  }
+  return j;
+}
+
+std::string emit_yaml(const Json& data) {
+  YAML::Emitter out;
+  out.SetIndent(2);
+  emit(out, data);
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace mend::io::detail
+
+namespace mend::io {
+
+std::string write_native(const model::Cell& cell, NativeSyntax syntax) {
+  const detail::Json data = detail::native_json(cell);
+  if (syntax == NativeSyntax::json) return data.dump(2) + "\n";
+  return detail::emit_yaml(data);
+}
+
+}  // namespace mend::io
