@@ -88,6 +88,14 @@ struct DisassemblyRules {
   std::optional<AgentId> agent;      // who disassembles (e.g. the contingency cell's human)
   double duration_factor = 1.0;      // disassembly time = factor * assembly time
   std::optional<std::string> scope;  // "subassembly" (default) or a node name bounding the search
+  // To reach `part`, the parts in `covered_by` must be removed first (e.g. engine covered by the upper cover).
+  struct Access {
+    PartId part;
+    std::vector<PartId> covered_by;
+    bool operator==(const Access&) const = default;
+  };
+  std::vector<Access> access;
+  std::optional<double> transfer_duration;  // mobile platform's trip to or from the contingency cell, seconds
 };
 
 // An ordering the HTN alone does not imply: `before` ends before `after` starts (both atomic).
