@@ -2,8 +2,9 @@
 // The scheduling engine: plans every remaining atomic task of a cell from an execution state
 // (DESIGN §1), minimising the makespan, with a lower bound that proves optimality when met.
 //
-// Time is integral inside the engine: every duration is rounded to PlanOptions::resolution_s
-// (default 1 s; the authors' files use whole seconds), so schedules are exact in that unit.
+// Time is integral inside the engine: durations and times are multiples of PlanOptions::resolution_s
+// (by default the coarsest of 1, 0.1, 0.01, 0.001 s that is exact for the input; the authors' files
+// use whole seconds), so schedules are exact in that unit.
 #include <mend/model/cell.hpp>
 #include <mend/model/diagnostic.hpp>
 #include <mend/model/state.hpp>
@@ -21,7 +22,7 @@ struct PlanOptions {
   std::uint64_t seed = 1;                       // same seed + same input => same schedule
   const std::atomic<bool>* cancel = nullptr;    // set to true from another thread to stop early
   std::function<void(const Schedule&)> on_improvement;  // anytime callback, called on each better schedule
-  double resolution_s = 1.0;                    // time unit of the engine's integer clock
+  double resolution_s = 0;                      // seconds per tick of the integer clock; 0 = coarsest exact one
   std::uint64_t node_limit = 0;                 // 0 = unlimited; else stop after this many search nodes
 };
 

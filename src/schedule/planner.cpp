@@ -1,0 +1,163 @@
+#include <mend/schedule/planner.hpp>
+
+#include "decoder.hpp"
+#include "problem.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+#include <random>
+
+namespace mend::schedule {
+namespace {
+
+using detail::Decoded;
+using detail::JobKind;
+using detail::Time;
+using Clock = std::chrono::steady_clock;
+
+Schedule to_schedule(const detail::Problem& p, const Decoded& d, Time bound) {
+  Schedule s;
+  for (std::uint32_t j = 0; j < p.jobs.size(); ++j) {
+    const auto& job = p.jobs[j];
+    if (job.kind == JobKind::milestone || job.blocked) continue;
+    if (job.kind == JobKind::fixed && !job.emit) continue;
+    Assignment a;
+    a.task = job.node;
+    a.origin = job.origin == model::TaskStatus::failed ? model::TaskStatus::pending : job.origin;
+    if (job.kind == JobKind::fixed) {
+      a.agent = model::AgentId(job.fixed_agent);
+      a.start = p.seconds(job.fixed_start);
+      a.end = p.seconds(job.fixed_end);
+    } else {
+      a.agent = model::AgentId(d.agent[j]);
+      a.start = p.seconds(d.start[j]);
+      Time duration = 0;
+      for (const auto& o : job.options)
+        if (o.agent == d.agent[j]) duration = o.duration;
+      a.end = p.seconds(d.start[j] + duration);
+    }
+    s.makespan = std::max(s.makespan, a.end);
+    s.assignments.push_back(a);
+  }
+  s.blocked = p.blocked;
+  s.lower_bound = p.task_count == 0 ? s.makespan : p.seconds(bound);
+  s.status = d.makespan <= bound || p.task_count == 0 ? Status::optimal : Status::feasible;
+  return s;
+}
+
+class Search {
+ public:
+  Search(const model::Cell& cell, const detail::Problem& p, const PlanOptions& options)
+      : p_(p), options_(options), decoder_(p), rng_(options.seed), tail_(detail::tails(p)),
+        bound_(detail::compute_bounds(cell, p).best), start_(Clock::now()) {}
+
+  PlanResult run() {
+    PlanResult result;
+    // Deterministic rules first: longest tail, then longest tail with most successors.
+    std::vector<double> priority(p_.jobs.size());
+    for (std::size_t j = 0; j < p_.jobs.size(); ++j) priority[j] = static_cast<double>(tail_[j]);
+    try_list(decoder_.list_by_priority(priority), detail::AgentRule::earliest_finish);
+    for (std::size_t j = 0; j < p_.jobs.size(); ++j)
+      priority[j] = static_cast<double>(tail_[j]) + 1e-3 * static_cast<double>(p_.jobs[j].succ.size());
+    try_list(decoder_.list_by_priority(priority), detail::AgentRule::earliest_finish);
+
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    Time mean_duration = 1;
+    {
+      Time sum = 0;
+      for (const auto& job : p_.jobs) sum += job.kind == JobKind::task ? job.min_duration() : 0;
+      if (p_.task_count > 0) mean_duration = std::max<Time>(1, sum / static_cast<Time>(p_.task_count));
+    }
+    for (std::uint64_t iteration = 0; !finished(); ++iteration) {
+      const bool from_best = iteration % 3 != 0;
+      if (!from_best) {
+        // Biased random sampling around the tail rule.
+        const double noise = 0.05 + 0.5 * unit(rng_);
+        for (std::size_t j = 0; j < p_.jobs.size(); ++j)
+          priority[j] = static_cast<double>(tail_[j]) * (1.0 + noise * unit(rng_)) + unit(rng_);
+        try_list(decoder_.list_by_priority(priority),
+                 unit(rng_) < 0.5 ? detail::AgentRule::earliest_finish : detail::AgentRule::random_near);
+      } else {
+        // Perturb the best schedule: its start times, shaken, give the next list.
+        const double width = static_cast<double>(mean_duration) * (0.5 + 3.0 * unit(rng_));
+        for (std::size_t j = 0; j < p_.jobs.size(); ++j)
+          priority[j] = -(static_cast<double>(best_.start[j]) + width * unit(rng_)) +
+                        1e-3 * static_cast<double>(tail_[j]);
+        Decoded trial;
+        trial.agent = best_.agent;
+        // Re-assign a few tasks at random; keep the others' agents.
+        const double change = 0.02 + 0.2 * unit(rng_);
+        for (std::size_t j = 0; j < p_.jobs.size(); ++j)
+          if (p_.jobs[j].kind == JobKind::task && unit(rng_) < change) trial.agent[j] = detail::no_job;
+        const auto rule = unit(rng_) < 0.6 ? detail::AgentRule::keep : detail::AgentRule::earliest_finish;
+        const auto list = decoder_.list_by_priority(priority);
+        ++nodes_;
+        decoder_.run(list, rule, rng_, trial);
+        consider(trial);
+      }
+    }
+    result.schedule = to_schedule(p_, best_, bound_);
+    result.stats.nodes = nodes_;
+    result.stats.improvements = improvements_;
+    result.stats.time_to_first_s = first_s_;
+    result.stats.time_to_best_s = best_s_;
+    result.stats.total_s = elapsed();
+    result.stats.proven = best_.makespan <= bound_;
+    return result;
+  }
+
+ private:
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  bool finished() const {
+    if (p_.task_count == 0 || best_.makespan <= bound_) return true;
+    if (options_.cancel && options_.cancel->load(std::memory_order_relaxed)) return true;
+    if (options_.node_limit > 0 && nodes_ >= options_.node_limit) return true;
+    return elapsed() >= options_.time_limit_s;
+  }
+
+  void try_list(const std::vector<std::uint32_t>& list, detail::AgentRule rule) {
+    Decoded trial;
+    ++nodes_;
+    decoder_.run(list, rule, rng_, trial);
+    consider(trial);
+  }
+
+  void consider(const Decoded& trial) {
+    if (have_ && trial.makespan >= best_.makespan) return;
+    const bool first = !have_;
+    best_ = trial;
+    have_ = true;
+    ++improvements_;
+    best_s_ = elapsed();
+    if (first) first_s_ = best_s_;
+    if (options_.on_improvement) options_.on_improvement(to_schedule(p_, best_, bound_));
+  }
+
+  const detail::Problem& p_;
+  const PlanOptions& options_;
+  detail::Decoder decoder_;
+  std::mt19937_64 rng_;
+  std::vector<Time> tail_;
+  Time bound_;
+  Clock::time_point start_;
+  Decoded best_;
+  bool have_ = false;
+  std::uint64_t nodes_ = 0;
+  std::uint64_t improvements_ = 0;
+  double first_s_ = 0;
+  double best_s_ = 0;
+};
+
+}  // namespace
+
+std::expected<PlanResult, model::Error> plan(const model::Cell& cell, const model::ExecutionState& state,
+                                             const PlanOptions& options) {
+  auto problem = detail::compile(cell, state, options.resolution_s);
+  if (!problem) return std::unexpected(problem.error());
+  Search search(cell, *problem, options);
+  return search.run();
+}
+
+}  // namespace mend::schedule

@@ -1,0 +1,240 @@
+#include "problem.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <set>
+#include <string>
+
+namespace mend::schedule::detail {
+namespace {
+
+bool representable(double value, double resolution) {
+  const double ticks = value / resolution;
+  return std::abs(ticks - std::round(ticks)) < 1e-6 * std::max(1.0, std::abs(ticks));
+}
+
+double pick_resolution(const model::Cell& cell, const model::ExecutionState& state) {
+  std::vector<double> values{state.now};
+  for (const auto& node : cell.nodes)
+    for (const auto& cap : node.capabilities)
+      if (cap.duration) values.push_back(cap.duration->mean());
+  for (const auto& [task, progress] : state.tasks) {
+    if (progress.start) values.push_back(*progress.start);
+    if (progress.end) values.push_back(*progress.end);
+  }
+  for (const auto& window : state.unavailable) {
+    values.push_back(window.from);
+    if (window.until) values.push_back(*window.until);
+  }
+  for (double resolution : {1.0, 0.1, 0.01, 0.001})
+    if (std::all_of(values.begin(), values.end(), [&](double v) { return representable(v, resolution); }))
+      return resolution;
+  return 0.001;
+}
+
+model::Error error_at(const model::Cell& cell, model::NodeId node, std::string code, std::string message,
+                      std::string hint) {
+  model::Error error;
+  error.message = cell.path(node) + ": " + message;
+  error.details.error(std::move(code), std::move(message), cell.node(node).mark, cell.path(node), std::move(hint));
+  return error;
+}
+
+}  // namespace
+
+std::expected<Problem, model::Error> compile(const model::Cell& cell, const model::ExecutionState& state,
+                                             double resolution) {
+  Problem p;
+  p.resolution = resolution > 0 ? resolution : pick_resolution(cell, state);
+  const double res = p.resolution;
+  auto ticks = [res](double seconds) { return static_cast<Time>(std::llround(seconds / res)); };
+  auto ticks_up = [res](double seconds) { return static_cast<Time>(std::ceil(seconds / res - 1e-6)); };
+  p.now = ticks_up(state.now);
+  p.agent_count = cell.agents.size();
+  p.job_of_node.assign(cell.nodes.size(), no_job);
+  if (!cell.root.valid()) {
+    model::Error error;
+    error.message = "the cell has no HTN root: add a root node";
+    error.details.error("no-root", "the cell has no HTN root", {}, {}, "add a root node");
+    return std::unexpected(error);
+  }
+
+  // Agents away for good (no return time) get no new work; known windows are holes in their time.
+  std::vector<bool> gone(cell.agents.size(), false);
+  for (const auto& window : state.unavailable) {
+    if (!window.agent.valid() || window.agent.index() >= cell.agents.size()) continue;
+    if (!window.until) {
+      gone[window.agent.index()] = true;
+    } else if (*window.until > window.from) {
+      p.windows.push_back({window.agent.value, static_cast<Time>(std::floor(window.from / res + 1e-6)),
+                           ticks_up(*window.until)});
+    }
+  }
+
+  const auto tasks = cell.atomic_tasks();
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const model::NodeId id = tasks[i];
+    const model::Node& node = cell.node(id);
+    Job job;
+    job.node = id;
+    const auto it = state.tasks.find(id);
+    const model::TaskStatus status = it == state.tasks.end() ? model::TaskStatus::pending : it->second.status;
+    job.origin = status;
+    if (status == model::TaskStatus::done) {
+      job.kind = JobKind::fixed;
+      const auto& progress = it->second;
+      if (progress.start && progress.end && progress.agent.valid()) {
+        job.fixed_start = ticks(*progress.start);
+        job.fixed_end = ticks(*progress.end);
+        job.fixed_agent = progress.agent.value;
+        job.emit = true;
+      } else {
+        job.fixed_start = job.fixed_end = std::min<Time>(p.now, progress.end ? ticks(*progress.end) : p.now);
+      }
+    } else if (status == model::TaskStatus::running) {
+      const auto& progress = it->second;
+      if (!progress.agent.valid() || progress.agent.index() >= cell.agents.size() || !progress.start)
+        return std::unexpected(error_at(cell, id, "running-incomplete", "a running task needs its agent and start time",
+                                        "give the agent and start of the running task in the execution state"));
+      const auto* cap = cell.capability(id, progress.agent);
+      const double duration = cap && cap->duration ? cap->duration->mean() : 0.0;
+      job.kind = JobKind::fixed;
+      job.fixed_agent = progress.agent.value;
+      job.fixed_start = ticks(*progress.start);
+      job.fixed_end = std::max(job.fixed_start + ticks(duration), p.now);
+      job.occupies = true;
+      job.emit = true;
+    } else {
+      if (node.capabilities.empty())
+        return std::unexpected(error_at(cell, id, "no-capable-agent", "the task has no capable agent",
+                                        "add an agent model (agent and duration) to the task"));
+      bool any_duration = false;
+      for (const auto& cap : node.capabilities) {
+        if (!cap.duration || !cap.agent.valid() || cap.agent.index() >= cell.agents.size()) continue;
+        any_duration = true;
+        if (cap.duration->mean() < 0)
+          return std::unexpected(error_at(cell, id, "negative-duration", "a duration is negative",
+                                          "give every agent of the task a duration >= 0"));
+        if (gone[cap.agent.index()]) continue;
+        job.options.push_back({cap.agent.value, ticks(cap.duration->mean())});
+      }
+      if (!any_duration)
+        return std::unexpected(error_at(cell, id, "no-duration", "no capable agent of the task has a duration",
+                                        "add a duration for at least one agent of the task"));
+      std::stable_sort(job.options.begin(), job.options.end(),
+                       [](const Option& a, const Option& b) { return a.duration < b.duration; });
+      job.release = p.now;
+      job.blocked = job.options.empty();
+      if (!job.blocked) ++p.task_count;
+    }
+    p.job_of_node[id.index()] = static_cast<std::uint32_t>(p.jobs.size());
+    p.jobs.push_back(std::move(job));
+  }
+
+  // Jobs under each node, computed bottom-up over the pre-order (children after parents).
+  const auto order = cell.preorder();
+  std::vector<std::vector<std::uint32_t>> under(cell.nodes.size());
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const model::Node& node = cell.node(*it);
+    auto& list = under[it->index()];
+    if (node.kind == model::NodeKind::atomic) {
+      if (p.job_of_node[it->index()] != no_job) list.push_back(p.job_of_node[it->index()]);
+      continue;
+    }
+    for (auto child : node.children) list.insert(list.end(), under[child.index()].begin(), under[child.index()].end());
+  }
+
+  auto add_edge = [&p](std::uint32_t from, std::uint32_t to) {
+    if (p.jobs[to].kind == JobKind::fixed) return;  // the past is not re-ordered
+    p.jobs[from].succ.push_back(to);
+    p.jobs[to].pred.push_back(from);
+  };
+  for (auto id : order) {
+    const model::Node& node = cell.node(id);
+    if (node.kind == model::NodeKind::independent) {
+      const auto group = static_cast<std::uint32_t>(p.group_count++);
+      for (std::size_t c = 0; c < node.children.size(); ++c)
+        for (auto job : under[node.children[c].index()])
+          p.jobs[job].groups.push_back({group, static_cast<std::uint32_t>(c)});
+    } else if (node.kind == model::NodeKind::sequential) {
+      for (std::size_t c = 0; c + 1 < node.children.size(); ++c) {
+        const auto& before = under[node.children[c].index()];
+        const auto& after = under[node.children[c + 1].index()];
+        if (before.empty() || after.empty()) continue;
+        Job milestone;
+        milestone.kind = JobKind::milestone;
+        const auto m = static_cast<std::uint32_t>(p.jobs.size());
+        p.jobs.push_back(std::move(milestone));
+        for (auto job : before) add_edge(job, m);
+        for (auto job : after) add_edge(m, job);
+      }
+    }
+  }
+  for (const auto& precedence : cell.precedences) {
+    if (!precedence.before.valid() || !precedence.after.valid() || precedence.before.index() >= cell.nodes.size() ||
+        precedence.after.index() >= cell.nodes.size())
+      continue;
+    const auto from = p.job_of_node[precedence.before.index()];
+    const auto to = p.job_of_node[precedence.after.index()];
+    if (from != no_job && to != no_job) add_edge(from, to);
+  }
+
+  // Kahn's topological order; what remains is on a cycle.
+  std::vector<std::uint32_t> indegree(p.jobs.size());
+  for (std::size_t j = 0; j < p.jobs.size(); ++j) indegree[j] = static_cast<std::uint32_t>(p.jobs[j].pred.size());
+  for (std::uint32_t j = 0; j < p.jobs.size(); ++j)
+    if (indegree[j] == 0) p.topo.push_back(j);
+  for (std::size_t head = 0; head < p.topo.size(); ++head)
+    for (auto s : p.jobs[p.topo[head]].succ)
+      if (--indegree[s] == 0) p.topo.push_back(s);
+  if (p.topo.size() != p.jobs.size()) {
+    model::Error error;
+    std::string names;
+    int listed = 0;
+    for (std::size_t j = 0; j < p.jobs.size() && listed < 5; ++j)
+      if (indegree[j] > 0 && p.jobs[j].node.valid()) {
+        names += (listed++ ? ", " : "") + cell.path(p.jobs[j].node);
+      }
+    error.message = "the task order has a cycle (sequential order plus extra precedences) through " + names;
+    error.details.error("precedence-cycle", error.message, {}, names,
+                        "remove one of the extra precedences between these tasks");
+    return std::unexpected(error);
+  }
+
+  // Blocked tasks and everything ordered after them.
+  std::vector<std::uint32_t> cause(p.jobs.size(), no_job);
+  for (auto j : p.topo) {
+    Job& job = p.jobs[j];
+    if (job.kind == JobKind::fixed) continue;
+    if (job.blocked) {
+      cause[j] = j;
+      continue;
+    }
+    for (auto q : job.pred)
+      if (p.jobs[q].blocked) {
+        job.blocked = true;
+        cause[j] = cause[q];
+        break;
+      }
+    if (job.blocked && job.kind == JobKind::task) --p.task_count;
+  }
+  for (auto node : tasks) {
+    const auto j = p.job_of_node[node.index()];
+    if (!p.jobs[j].blocked) continue;
+    std::string reason;
+    if (cause[j] == j) {
+      std::string agents;
+      for (const auto& cap : cell.node(node).capabilities)
+        if (cap.agent.valid() && cap.agent.index() < cell.agents.size())
+          agents += (agents.empty() ? "" : ", ") + cell.agent(cap.agent).name;
+      reason = "every capable agent (" + agents + ") is unavailable with no return time";
+    } else {
+      reason = "must follow blocked task " + cell.path(p.jobs[cause[j]].node);
+    }
+    p.blocked.push_back({node, std::move(reason)});
+  }
+  return p;
+}
+
+}  // namespace mend::schedule::detail

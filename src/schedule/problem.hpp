@@ -1,0 +1,96 @@
+#pragma once
+// The planner's compiled view of a cell and an execution state: the remaining atomic tasks as
+// jobs of a precedence DAG on an integer clock, with agent options and mutual-exclusion groups.
+// Internal to src/schedule (bounds, decoder and search share it).
+#include <mend/model/cell.hpp>
+#include <mend/model/diagnostic.hpp>
+#include <mend/model/state.hpp>
+#include <mend/schedule/schedule.hpp>
+
+#include <cstdint>
+#include <expected>
+#include <limits>
+#include <vector>
+
+namespace mend::schedule::detail {
+
+using Time = std::int64_t;
+constexpr Time time_infinity = std::numeric_limits<Time>::max() / 4;
+constexpr std::uint32_t no_job = std::numeric_limits<std::uint32_t>::max();
+
+struct Option {
+  std::uint32_t agent = 0;
+  Time duration = 0;
+};
+
+// Membership of a job in the group of one independent node: jobs of different children exclude
+// each other in time, jobs of the same child do not.
+struct Membership {
+  std::uint32_t group = 0;
+  std::uint32_t child = 0;
+};
+
+enum class JobKind { task, fixed, milestone };
+
+// A vertex of the DAG. Milestones (zero-length, no agent) stand between consecutive children of a
+// sequential node so the order costs O(tasks x depth) edges instead of a quadratic number.
+struct Job {
+  JobKind kind = JobKind::task;
+  model::NodeId node;  // invalid for milestones
+  std::vector<Option> options;  // task: usable capabilities, fastest first
+  std::vector<Membership> groups;
+  std::vector<std::uint32_t> succ;
+  std::vector<std::uint32_t> pred;
+  Time release = 0;  // earliest start (now for tasks)
+  // fixed (running or done) jobs: their place in time
+  std::uint32_t fixed_agent = 0;
+  Time fixed_start = 0;
+  Time fixed_end = 0;
+  bool occupies = false;      // running: holds its agent and groups
+  bool emit = false;          // reported in the schedule (done with known times, running)
+  bool blocked = false;       // cannot be scheduled now (agents away for good, or follows such a task)
+  model::TaskStatus origin = model::TaskStatus::pending;
+
+  [[nodiscard]] Time min_duration() const { return options.empty() ? 0 : options.front().duration; }
+};
+
+struct AgentWindow {
+  std::uint32_t agent = 0;
+  Time from = 0;
+  Time until = 0;
+};
+
+struct Problem {
+  double resolution = 1;  // seconds per tick
+  Time now = 0;
+  std::size_t agent_count = 0;
+  std::size_t group_count = 0;
+  std::vector<Job> jobs;
+  std::vector<std::uint32_t> topo;          // a topological order of all jobs
+  std::vector<std::uint32_t> job_of_node;   // node index -> job, no_job if none (composite, blocked)
+  std::vector<AgentWindow> windows;         // known unavailability, agents cannot work inside
+  std::vector<BlockedTask> blocked;
+  std::size_t task_count = 0;               // jobs of kind task
+
+  [[nodiscard]] double seconds(Time t) const { return static_cast<double>(t) * resolution; }
+};
+
+// Builds the problem; the resolution 0 picks the coarsest of 1, 0.1, 0.01, 0.001 s that represents
+// every duration and time of the input exactly (else 0.001 s, rounded).
+[[nodiscard]] std::expected<Problem, model::Error> compile(const model::Cell& cell, const model::ExecutionState& state,
+                                                           double resolution);
+
+// Lower bounds in ticks (see bounds.hpp for what each means).
+struct TickBounds {
+  Time critical_path = 0;
+  Time agent_load = 0;
+  Time fractional_load = 0;
+  Time subtree = 0;
+  Time best = 0;
+};
+[[nodiscard]] TickBounds compute_bounds(const model::Cell& cell, const Problem& problem);
+
+// Longest path from each job to the end of the DAG, each task at its fastest agent (own duration included).
+[[nodiscard]] std::vector<Time> tails(const Problem& problem);
+
+}  // namespace mend::schedule::detail
