@@ -1,0 +1,379 @@
+#include <mend/contingency/prepare.hpp>
+
+#include <algorithm>
+#include <set>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace mend::contingency {
+namespace {
+
+using model::Cell;
+using model::NodeId;
+using model::NodeKind;
+using model::TaskStatus;
+
+std::string fresh_name(const Cell& cell, const std::string& base) {
+  if (!cell.find_node(base)) return base;
+  for (int n = 2;; ++n) {
+    std::string candidate = base + "#" + std::to_string(n);
+    if (!cell.find_node(candidate)) return candidate;
+  }
+}
+
+std::vector<NodeId> ancestors_root_first(const Cell& cell, NodeId id) {
+  std::vector<NodeId> chain;
+  for (NodeId at = id; at.valid(); at = cell.node(at).parent) chain.push_back(at);
+  std::reverse(chain.begin(), chain.end());
+  return chain;
+}
+
+bool is_under(const Cell& cell, NodeId node, NodeId ancestor) {
+  for (NodeId at = node; at.valid(); at = cell.node(at).parent)
+    if (at == ancestor) return true;
+  return false;
+}
+
+NodeId lowest_common_ancestor(const Cell& cell, const std::vector<NodeId>& nodes) {
+  std::vector<NodeId> common = ancestors_root_first(cell, nodes.front());
+  for (NodeId n : nodes) {
+    auto chain = ancestors_root_first(cell, n);
+    std::size_t k = 0;
+    while (k < common.size() && k < chain.size() && common[k] == chain[k]) ++k;
+    common.resize(k);
+  }
+  return common.back();
+}
+
+// The bound of the search for work done after an installation step: the rules' named node, or by
+// default the subassembly the step belongs to (the installation task's grandparent).
+NodeId scope_of(const Cell& cell, NodeId installer) {
+  if (cell.disassembly && cell.disassembly->scope && *cell.disassembly->scope != "subassembly")
+    if (auto named = cell.find_node(*cell.disassembly->scope); named && is_under(cell, installer, *named))
+      return *named;
+  NodeId step = cell.node(installer).parent;
+  if (!step.valid()) return installer;
+  NodeId sub = cell.node(step).parent;
+  return sub.valid() ? sub : step;
+}
+
+std::vector<NodeId> installers_of(const Cell& cell, model::PartId part) {
+  std::vector<NodeId> out;
+  for (NodeId t : cell.atomic_tasks())
+    if (std::find(cell.node(t).parts.begin(), cell.node(t).parts.end(), part) != cell.node(t).parts.end())
+      out.push_back(t);
+  return out;
+}
+
+double history_duration(const Cell& cell, const model::ExecutionState& state, NodeId task) {
+  auto it = state.tasks.find(task);
+  if (it != state.tasks.end() && it->second.agent.valid())
+    if (const auto* c = cell.capability(task, it->second.agent); c && c->duration) return c->duration->mean();
+  if (it != state.tasks.end() && it->second.start && it->second.end) return *it->second.end - *it->second.start;
+  double best = 0;
+  for (const auto& c : cell.node(task).capabilities)
+    if (c.duration) best = best == 0 ? c.duration->mean() : std::min(best, c.duration->mean());
+  return best;
+}
+
+// "stationG_fasten_upper_cover1" with {fasten: unfasten} -> "stationG_unfasten_upper_cover1".
+// Returns nullopt when the verb's inverse is empty (the step needs no undo task of its own, e.g. a pick).
+struct Inverse {
+  std::optional<std::string> name;
+  bool verb_found = false;
+};
+Inverse invert_name(const Cell& cell, const std::string& name) {
+  if (!cell.disassembly) return {name, false};
+  std::size_t start = 0;
+  while (start <= name.size()) {
+    std::size_t end = name.find_first_of("_-", start);
+    if (end == std::string::npos) end = name.size();
+    std::string token = name.substr(start, end - start);
+    for (const auto& [verb, inverse] : cell.disassembly->inverse_verbs) {
+      if (token == verb) {
+        if (inverse.empty()) return {std::nullopt, true};
+        return {name.substr(0, start) + inverse + name.substr(end), true};
+      }
+    }
+    start = end + 1;
+  }
+  return {name, false};
+}
+
+// Detaches nodes from their parents; composite parents left empty go too (never `keep`).
+void detach(Cell& cell, const std::vector<NodeId>& nodes, NodeId keep) {
+  for (NodeId n : nodes) {
+    NodeId at = n;
+    while (at.valid() && at != keep) {
+      NodeId parent = cell.node(at).parent;
+      if (!parent.valid()) break;
+      auto& siblings = cell.node(parent).children;
+      siblings.erase(std::remove(siblings.begin(), siblings.end(), at), siblings.end());
+      cell.node(at).parent = NodeId{};
+      if (!siblings.empty() || parent == keep) break;
+      at = parent;
+    }
+  }
+}
+
+// Rebuilds the cell with only the nodes reachable from the root; remaps ids in the state and the result.
+void compact(Prepared& p) {
+  Cell& cell = p.cell;
+  std::vector<NodeId> order = cell.preorder();
+  std::vector<NodeId> remap(cell.nodes.size());
+  for (std::size_t i = 0; i < order.size(); ++i) remap[order[i].index()] = NodeId(i);
+  auto map = [&](NodeId id) { return id.valid() ? remap[id.index()] : id; };
+  std::vector<model::Node> nodes;
+  nodes.reserve(order.size());
+  for (NodeId old : order) {
+    model::Node n = cell.node(old);
+    n.parent = map(n.parent);
+    for (auto& c : n.children) c = map(c);
+    nodes.push_back(std::move(n));
+  }
+  cell.nodes = std::move(nodes);
+  cell.root = map(cell.root);
+  std::vector<model::Precedence> kept;
+  for (auto pr : cell.precedences) {
+    pr.before = map(pr.before);
+    pr.after = map(pr.after);
+    if (pr.before.valid() && pr.after.valid()) kept.push_back(pr);
+  }
+  cell.precedences = std::move(kept);
+  cell.reindex();
+  std::map<NodeId, model::TaskProgress> tasks;
+  for (const auto& [id, progress] : p.state.tasks)
+    if (NodeId m = map(id); m.valid()) tasks.emplace(m, progress);
+  p.state.tasks = std::move(tasks);
+  auto remap_all = [&](std::vector<NodeId>& v) {
+    for (auto& id : v) id = map(id);
+    v.erase(std::remove_if(v.begin(), v.end(), [](NodeId id) { return !id.valid(); }), v.end());
+  };
+  p.contingency_op = map(p.contingency_op);
+  p.planning_node = map(p.planning_node);
+  remap_all(p.parents);
+  remap_all(p.undo);
+  remap_all(p.redo);
+  remap_all(p.undone_originals);
+  remap_all(p.redone_originals);
+}
+
+struct Builder {
+  Prepared& p;
+  Cell& cell() { return p.cell; }
+
+  NodeId composite(const std::string& base, NodeKind kind, NodeId parent) {
+    NodeId id = cell().add_node(fresh_name(cell(), base), kind, parent);
+    p.parents.push_back(id);
+    return id;
+  }
+  NodeId task(const std::string& base, NodeId parent, model::AgentId agent, double duration) {
+    NodeId id = cell().add_node(fresh_name(cell(), base), NodeKind::atomic, parent);
+    cell().node(id).capabilities.push_back({agent, model::Duration::fixed(duration), {}});
+    return id;
+  }
+  // Copies `source`'s subtree under `parent`, keeping only the atomic tasks in `keep` (and their structure).
+  void copy_pruned(NodeId source, NodeId parent, const std::unordered_set<NodeId>& keep) {
+    const model::Node original = cell().node(source);
+    if (original.kind == NodeKind::atomic) {
+      if (!keep.contains(source)) return;
+      NodeId id = cell().add_node(fresh_name(cell(), "redo-" + original.name), NodeKind::atomic, parent);
+      cell().node(id).capabilities = original.capabilities;
+      cell().node(id).parts = original.parts;
+      p.redo.push_back(id);
+      p.redone_originals.push_back(source);
+      return;
+    }
+    bool any = false;
+    for (NodeId t : cell().atomic_tasks(source)) any = any || keep.contains(t);
+    if (!any) return;
+    NodeId id = cell().add_node(fresh_name(cell(), "redo-" + original.name), original.kind, parent);
+    p.parents.push_back(id);
+    for (NodeId child : original.children) copy_pruned(child, id, keep);
+  }
+};
+
+std::optional<model::AgentId> first_mobile(const Cell& cell) {
+  for (std::size_t i = 0; i < cell.agents.size(); ++i)
+    if (cell.agents[i].kind == model::AgentKind::mobile) return model::AgentId(i);
+  return std::nullopt;
+}
+
+const model::Station* contingency_station(const Cell& cell) {
+  for (const auto& s : cell.stations)
+    if (s.contingency) return &s;
+  return nullptr;
+}
+
+double transfer_duration(const Cell& cell, model::AgentId mobile, std::vector<std::string>& notes) {
+  if (cell.disassembly && cell.disassembly->transfer_duration) return *cell.disassembly->transfer_duration;
+  double longest = 0;
+  for (NodeId t : cell.atomic_tasks())
+    if (const auto* c = cell.capability(t, mobile); c && c->duration) longest = std::max(longest, c->duration->mean());
+  notes.push_back("no disassembly.transfer_duration in the cell: the trip takes the mobile platform's longest task, " +
+                  std::to_string(static_cast<long long>(longest)) + " s");
+  return longest;
+}
+
+}  // namespace
+
+bool precedes(const Cell& cell, NodeId a, NodeId b) {
+  if (a == b) return false;
+  auto chain_a = ancestors_root_first(cell, a);
+  auto chain_b = ancestors_root_first(cell, b);
+  std::size_t k = 0;
+  while (k < chain_a.size() && k < chain_b.size() && chain_a[k] == chain_b[k]) ++k;
+  if (k == 0 || k >= chain_a.size() || k >= chain_b.size()) return false;  // different trees, or nested
+  const model::Node& lca = cell.node(chain_a[k - 1]);
+  if (lca.kind != NodeKind::sequential) return false;
+  auto pos = [&](NodeId child) { return std::find(lca.children.begin(), lca.children.end(), child); };
+  return pos(chain_a[k]) < pos(chain_b[k]);
+}
+
+std::expected<Prepared, model::Error> prepare(const Cell& input, const model::ExecutionState& state,
+                                              const Request& request) {
+  const NodeId failed = request.failed;
+  if (!failed.valid() || failed.index() >= input.nodes.size())
+    return std::unexpected(model::Error{"the failed node is not in the cell", {}, model::ErrorKind::invalid});
+  const NodeId parent = input.node(failed).parent;
+  if (!parent.valid())
+    return std::unexpected(model::Error{
+        "the failed node '" + input.node(failed).name + "' is the HTN root, which has no parent to split; "
+        "name the subtree or task that failed",
+        {}, model::ErrorKind::invalid});
+
+  Prepared p{.cell = input, .state = state};
+  Builder build{p};
+  Cell& cell = p.cell;
+
+  // 1. Work to undo: done tasks bound after the installation of each part to reach (within its scope), and
+  //    the parts covering it (by the cell's access rules) with what was done after them.
+  std::set<NodeId> undo_set;
+  auto add_after = [&](NodeId installer) {
+    NodeId scope = scope_of(cell, installer);
+    for (NodeId y : cell.atomic_tasks(scope))
+      if (state.status(y) == TaskStatus::done && precedes(cell, installer, y)) undo_set.insert(y);
+  };
+  for (model::PartId part : request.access) {
+    for (NodeId x : installers_of(cell, part)) add_after(x);
+    if (!cell.disassembly) continue;
+    for (const auto& rule : cell.disassembly->access) {
+      if (rule.part != part) continue;
+      for (model::PartId cover : rule.covered_by)
+        for (NodeId x : installers_of(cell, cover)) {
+          if (state.status(x) == TaskStatus::done) undo_set.insert(x);
+          add_after(x);
+        }
+    }
+  }
+  // The failed subtree's own history is not disassembled here: its failed and pending work is redone.
+  for (NodeId t : cell.atomic_tasks(failed)) undo_set.erase(t);
+
+  std::vector<NodeId> undo_order(undo_set.begin(), undo_set.end());
+  std::vector<NodeId> pre = cell.preorder();
+  std::unordered_map<NodeId, std::size_t> rank;
+  for (std::size_t i = 0; i < pre.size(); ++i) rank[pre[i]] = i;
+  std::sort(undo_order.begin(), undo_order.end(), [&](NodeId a, NodeId b) {  // latest completed first
+    double ea = state.tasks.at(a).end.value_or(0), eb = state.tasks.at(b).end.value_or(0);
+    return ea != eb ? ea > eb : rank[a] > rank[b];
+  });
+
+  // 2. Work to redo: everything undone, the failed subtree's failed and pending tasks, and pending tasks that
+  //    sit after the undone work in the same subtree (they would otherwise be done before the repair).
+  std::unordered_set<NodeId> redo_set(undo_set.begin(), undo_set.end());
+  std::vector<NodeId> moved_pending;
+  for (NodeId t : cell.atomic_tasks(failed)) {
+    TaskStatus s = state.status(t);
+    if (s == TaskStatus::failed || s == TaskStatus::pending) redo_set.insert(t);
+    if (s == TaskStatus::pending) moved_pending.push_back(t);
+  }
+  std::vector<NodeId> span(undo_set.begin(), undo_set.end());
+  span.push_back(failed);
+  const NodeId redo_root = lowest_common_ancestor(cell, span);
+  if (!undo_set.empty()) {
+    bool after_first = false;
+    for (NodeId t : cell.atomic_tasks(redo_root)) {
+      after_first = after_first || undo_set.contains(t);
+      if (after_first && state.status(t) == TaskStatus::pending && !is_under(cell, t, failed)) {
+        redo_set.insert(t);
+        moved_pending.push_back(t);
+      }
+    }
+  }
+
+  // 3. The split: the contingency operation takes the failed node's place in its parent.
+  const auto& siblings = cell.node(parent).children;
+  const std::size_t position =
+      static_cast<std::size_t>(std::find(siblings.begin(), siblings.end(), failed) - siblings.begin());
+  const std::string& fname = input.node(failed).name;
+  p.contingency_op = build.composite("contingency-" + fname, NodeKind::sequential, NodeId{});
+  {
+    auto& kids = cell.node(parent).children;
+    kids.erase(kids.begin() + static_cast<std::ptrdiff_t>(position));
+    kids.insert(kids.begin() + static_cast<std::ptrdiff_t>(position), p.contingency_op);
+    cell.node(p.contingency_op).parent = parent;
+    cell.node(p.contingency_op).children.push_back(failed);
+    cell.node(failed).parent = p.contingency_op;
+  }
+
+  const model::Station* station = contingency_station(cell);
+  const std::optional<model::AgentId> mobile = first_mobile(cell);
+  const bool trips = !undo_order.empty() && station && mobile;
+  const double trip = trips ? transfer_duration(cell, *mobile, p.notes) : 0;
+
+  if (!undo_order.empty()) {
+    NodeId undo_node = build.composite("disassemble-" + fname, NodeKind::sequential, p.contingency_op);
+    if (trips)
+      p.undo.push_back(build.task("undo-transfer_to_" + station->name, undo_node, *mobile, trip));
+    const double factor = cell.disassembly ? cell.disassembly->duration_factor : 1.0;
+    for (NodeId y : undo_order) {
+      const std::string original = cell.node(y).name;
+      Inverse inv = invert_name(cell, original);
+      p.undone_originals.push_back(y);
+      if (!inv.name) {
+        p.notes.push_back("'" + original + "' needs no undo task of its own (its verb's inverse is empty)");
+        continue;
+      }
+      if (!inv.verb_found) p.notes.push_back("'" + original + "' has no verb with an inverse in the rules");
+      model::AgentId agent = cell.disassembly && cell.disassembly->agent ? *cell.disassembly->agent
+                                                                          : state.tasks.at(y).agent;
+      if (!agent.valid()) agent = cell.node(y).capabilities.front().agent;
+      p.undo.push_back(build.task("undo-" + *inv.name, undo_node, agent, factor * history_duration(cell, state, y)));
+    }
+  }
+  p.planning_node = build.composite("recovery-" + fname, NodeKind::sequential, p.contingency_op);
+
+  if (!redo_set.empty()) {
+    NodeId redo_node = build.composite("reassemble-" + fname, NodeKind::sequential, p.contingency_op);
+    if (trips) p.redo.push_back(build.task("redo-transfer_from_" + station->name, redo_node, *mobile, trip));
+    build.copy_pruned(redo_root, redo_node, redo_set);
+  }
+
+  // 4. The failed attempt becomes history; pending work that moved into the redo copy leaves its old place.
+  for (NodeId t : cell.atomic_tasks(failed)) {
+    auto it = p.state.tasks.find(t);
+    if (it == p.state.tasks.end() || it->second.status != TaskStatus::failed) continue;
+    if (it->second.start && it->second.agent.valid()) {
+      it->second.status = TaskStatus::done;
+      if (!it->second.end) it->second.end = std::max(p.state.now, *it->second.start);
+    } else {
+      moved_pending.push_back(t);  // no recorded attempt: nothing to keep
+      p.state.tasks.erase(it);
+    }
+  }
+  detach(cell, moved_pending, p.contingency_op);
+  compact(p);
+  return p;
+}
+
+void finish(Prepared& prepared) {
+  Cell& cell = prepared.cell;
+  std::vector<NodeId> empty;
+  for (NodeId id : prepared.parents)
+    if (cell.node(id).kind != NodeKind::atomic && cell.node(id).children.empty()) empty.push_back(id);
+  if (empty.empty()) return;
+  detach(cell, empty, prepared.contingency_op);
+  compact(prepared);
+}
+
+}  // namespace mend::contingency

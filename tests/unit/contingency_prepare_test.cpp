@@ -1,0 +1,172 @@
+#include <mend/contingency/prepare.hpp>
+#include <mend/model/validate.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+using namespace mend::model;
+using mend::contingency::precedes;
+using mend::contingency::prepare;
+using mend::contingency::Prepared;
+
+namespace {
+
+// A small line: the engine goes in first; the cover goes over it (pick, insert, three fastenings); a wheel last.
+struct Line {
+  Cell cell;
+  AgentId robot, human, mobile;
+  PartId engine, cover;
+  NodeId root, insert_engine, pick_cover, insert_cover, fasten, f1, f2, f3, wheel;
+};
+
+Line make_line() {
+  Line l;
+  Cell& c = l.cell;
+  l.robot = c.add_agent({.name = "r1", .kind = AgentKind::robot});
+  l.human = c.add_agent({.name = "fix_H", .kind = AgentKind::human});
+  l.mobile = c.add_agent({.name = "m1", .kind = AgentKind::mobile});
+  l.engine = c.add_part({.name = "engine"});
+  l.cover = c.add_part({.name = "cover"});
+  c.stations.push_back({.name = "repair_cell", .contingency = true});
+  c.disassembly = DisassemblyRules{.inverse_verbs = {{"insert", "remove"}, {"fasten", "unfasten"}, {"pick", ""}},
+                                   .agent = l.human,
+                                   .duration_factor = 1.0,
+                                   .access = {{l.engine, {l.cover}}},
+                                   .transfer_duration = 20};
+  l.root = c.add_node("line", NodeKind::sequential, NodeId{});
+  NodeId engine_step = c.add_node("engine_step", NodeKind::sequential, l.root);
+  l.insert_engine = c.add_node("insert_engine", NodeKind::atomic, engine_step);
+  NodeId cover_step = c.add_node("cover_step", NodeKind::sequential, l.root);
+  l.pick_cover = c.add_node("pick_cover", NodeKind::atomic, cover_step);
+  l.insert_cover = c.add_node("insert_cover", NodeKind::atomic, cover_step);
+  l.fasten = c.add_node("fasten_cover", NodeKind::independent, cover_step);
+  l.f1 = c.add_node("fasten_cover1", NodeKind::atomic, l.fasten);
+  l.f2 = c.add_node("fasten_cover2", NodeKind::atomic, l.fasten);
+  l.f3 = c.add_node("fasten_cover3", NodeKind::atomic, l.fasten);
+  l.wheel = c.add_node("mount_wheel", NodeKind::atomic, l.root);
+  for (NodeId t : c.atomic_tasks()) c.node(t).capabilities.push_back({l.robot, Duration::fixed(5), {}});
+  c.node(l.insert_engine).parts = {l.engine};
+  for (NodeId t : {l.pick_cover, l.insert_cover, l.f1, l.f2, l.f3}) c.node(t).parts = {l.cover};
+  return l;
+}
+
+void mark_done(ExecutionState& s, NodeId t, AgentId a, double start) {
+  s.tasks[t] = {TaskStatus::done, a, start, start + 5};
+}
+
+std::vector<std::string> names(const Cell& c, const std::vector<NodeId>& ids) {
+  std::vector<std::string> out;
+  for (NodeId id : ids) out.push_back(c.node(id).name);
+  return out;
+}
+
+}  // namespace
+
+TEST(Precedes, FollowsSequentialAncestorsOnly) {
+  Line l = make_line();
+  EXPECT_TRUE(precedes(l.cell, l.insert_engine, l.f1));
+  EXPECT_TRUE(precedes(l.cell, l.insert_cover, l.f3));
+  EXPECT_FALSE(precedes(l.cell, l.f1, l.f2));  // independent siblings
+  EXPECT_FALSE(precedes(l.cell, l.f1, l.insert_cover));
+  EXPECT_FALSE(precedes(l.cell, l.fasten, l.f1));  // nested: an ancestor does not precede its own task
+}
+
+TEST(Prepare, EngineDefectUnderTheCoverUndoesAndRedoesTheCoverWork) {
+  Line l = make_line();
+  ExecutionState s;
+  s.now = 30;
+  mark_done(s, l.insert_engine, l.robot, 0);
+  mark_done(s, l.pick_cover, l.robot, 5);
+  mark_done(s, l.insert_cover, l.robot, 10);
+  mark_done(s, l.f1, l.robot, 15);
+  mark_done(s, l.f2, l.robot, 20);
+  s.tasks[l.f3] = {TaskStatus::failed, l.robot, 25.0, 30.0};
+
+  auto r = prepare(l.cell, s, {.failed = l.f3, .access = {l.engine}});
+  ASSERT_TRUE(r) << r.error().str();
+  const Cell& c = r->cell;
+  // Before a procedure is attached the recovery is the only empty node.
+  EXPECT_EQ(validate(c).str().find("recovery-fasten_cover3' has no children") != std::string::npos, true);
+  EXPECT_EQ(validate(c).error_count(), 1u) << validate(c).str();
+  // Undo: the trip, then the fastenings newest first, then the cover's removal; the pick needs no task.
+  EXPECT_EQ(names(c, r->undo), (std::vector<std::string>{"undo-transfer_to_repair_cell", "undo-unfasten_cover2",
+                                                          "undo-unfasten_cover1", "undo-remove_cover"}));
+  EXPECT_EQ(names(c, r->undone_originals),
+            (std::vector<std::string>{"fasten_cover2", "fasten_cover1", "insert_cover", "pick_cover"}));
+  // Redo: the trip back, then the cover work again in its own structure, including the failed fastening.
+  EXPECT_EQ(names(c, r->redo),
+            (std::vector<std::string>{"redo-transfer_from_repair_cell", "redo-pick_cover", "redo-insert_cover",
+                                      "redo-fasten_cover1", "redo-fasten_cover2", "redo-fasten_cover3"}));
+  // Disassembly is done by the rules' agent; the trips by the mobile platform with the rules' duration.
+  EXPECT_EQ(c.node(r->undo[1]).capabilities.front().agent, l.human);
+  EXPECT_EQ(c.node(r->undo[0]).capabilities.front().agent, l.mobile);
+  EXPECT_EQ(c.node(r->undo[0]).capabilities.front().duration->mean(), 20);
+  // The failed attempt is history; the contingency operation took its place, before the wheel.
+  auto f3 = c.find_node("fasten_cover3");
+  ASSERT_TRUE(f3);
+  EXPECT_EQ(r->state.status(*f3), TaskStatus::done);
+  EXPECT_EQ(c.path(*f3), "line/cover_step/fasten_cover/contingency-fasten_cover3/fasten_cover3");
+  EXPECT_TRUE(precedes(c, r->redo.back(), *c.find_node("mount_wheel")));
+  EXPECT_TRUE(precedes(c, *c.find_node("insert_cover"), r->undo.front()));
+  EXPECT_EQ(c.path(r->planning_node), "line/cover_step/fasten_cover/contingency-fasten_cover3/recovery-fasten_cover3");
+}
+
+TEST(Prepare, FailedFirstChildOfSequentialKeepsLaterSiblingsAfter) {
+  Line l = make_line();
+  ExecutionState s;
+  s.now = 5;
+  mark_done(s, l.insert_engine, l.robot, 0);
+  s.tasks[l.pick_cover] = {TaskStatus::failed, l.robot, 5.0, std::nullopt};
+  auto r = prepare(l.cell, s, {.failed = l.pick_cover});
+  ASSERT_TRUE(r) << r.error().str();
+  const Cell& c = r->cell;
+  EXPECT_TRUE(r->undo.empty());
+  EXPECT_EQ(names(c, r->redo), (std::vector<std::string>{"redo-pick_cover"}));
+  // The regular siblings keep their place: insert and fasten still follow the whole contingency operation.
+  EXPECT_TRUE(precedes(c, r->redo.front(), *c.find_node("insert_cover")));
+  EXPECT_TRUE(precedes(c, r->redo.front(), *c.find_node("fasten_cover1")));
+  EXPECT_TRUE(precedes(c, *c.find_node("insert_engine"), r->redo.front()));
+  EXPECT_EQ(c.node(c.node(r->contingency_op).parent).name, "cover_step");
+}
+
+TEST(Prepare, CompositeFailureMovesItsPendingWorkIntoTheRedo) {
+  Line l = make_line();
+  ExecutionState s;
+  s.now = 25;
+  for (NodeId t : {l.insert_engine, l.pick_cover, l.insert_cover}) mark_done(s, t, l.robot, 0);
+  mark_done(s, l.f1, l.robot, 15);
+  auto r = prepare(l.cell, s, {.failed = l.fasten});
+  ASSERT_TRUE(r) << r.error().str();
+  mend::contingency::finish(*r);  // no procedure attached: the empty recovery goes
+  const Cell& c = r->cell;
+  EXPECT_TRUE(validate(c).items.empty()) << validate(c).str();
+  // fasten_cover1 is done history inside the failed node; 2 and 3 were pending and now exist only as redo.
+  EXPECT_FALSE(c.find_node("fasten_cover2"));
+  EXPECT_EQ(names(c, r->redo), (std::vector<std::string>{"redo-fasten_cover2", "redo-fasten_cover3"}));
+  EXPECT_EQ(c.node(c.node(r->redo.front()).parent).kind, NodeKind::independent);
+}
+
+TEST(Prepare, SecondContingencyInTheSameRunGetsFreshIds) {
+  Line l = make_line();
+  ExecutionState s;
+  s.tasks[l.pick_cover] = {TaskStatus::failed, l.robot, 0.0, 5.0};
+  auto first = prepare(l.cell, s, {.failed = l.pick_cover});
+  ASSERT_TRUE(first);
+  mend::contingency::finish(*first);
+  NodeId redo = first->redo.front();
+  first->state.tasks[redo] = {TaskStatus::failed, l.robot, 10.0, 12.0};
+  auto second = prepare(first->cell, first->state, {.failed = redo});
+  ASSERT_TRUE(second) << second.error().str();
+  EXPECT_TRUE(second->cell.find_node("redo-redo-pick_cover"));
+  EXPECT_TRUE(second->cell.find_node("contingency-redo-pick_cover"));
+  mend::contingency::finish(*second);
+  EXPECT_TRUE(validate(second->cell).items.empty()) << validate(second->cell).str();
+}
+
+TEST(Prepare, RootCannotBeSplit) {
+  Line l = make_line();
+  auto r = prepare(l.cell, {}, {.failed = l.root});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("is the HTN root"), std::string::npos);
+}
