@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <queue>
+#include <set>
 
 namespace mend::schedule::detail {
 namespace {
@@ -47,7 +48,154 @@ void Timeline::insert(Time from, Time to, std::uint32_t label) {
 }
 
 Decoder::Decoder(const Problem& problem)
-    : p_(problem), agents_(problem.agent_count), groups_(problem.group_count), end_(problem.jobs.size(), 0) {}
+    : p_(problem), agents_(problem.agent_count), groups_(problem.group_count), end_(problem.jobs.size(), 0),
+      windows_of_(problem.agent_count) {
+  for (const auto& w : problem.windows) windows_of_[w.agent].push_back(w);
+}
+
+Time Decoder::dispatch(const std::vector<double>& priority, Time target, bool wait_for_faster, Decoded& out) {
+  const std::size_t n = p_.jobs.size();
+  out.start.assign(n, 0);
+  out.agent.assign(n, no_job);
+  std::vector<std::uint32_t> waiting(n, 0);
+  std::vector<Time> est(n, 0);
+  std::vector<Time> agent_free(p_.agent_count, p_.now);
+  std::vector<std::uint32_t> group_child(p_.group_count, 0);
+  std::vector<Time> group_until(p_.group_count, p_.now);
+  std::priority_queue<Time, std::vector<Time>, std::greater<>> events;
+  // Ready tasks by priority (highest first; ties: lower index).
+  std::set<std::pair<double, std::uint32_t>> ready;
+  Time makespan = p_.now;
+  std::size_t left = 0;
+
+  std::vector<std::uint32_t> released;  // jobs whose predecessors are all placed
+  auto finish = [&](std::uint32_t j, Time end) {
+    end_[j] = end;
+    for (auto s : p_.jobs[j].succ) {
+      if (p_.jobs[s].blocked) continue;
+      est[s] = std::max(est[s], end);
+      if (--waiting[s] == 0) released.push_back(s);
+    }
+  };
+  auto drain = [&]() {  // milestones pass through at once; tasks join the ready set
+    while (!released.empty()) {
+      const auto j = released.back();
+      released.pop_back();
+      if (p_.jobs[j].kind == JobKind::milestone) {
+        out.start[j] = est[j];
+        finish(j, est[j]);
+      } else {
+        ready.emplace(-priority[j], j);
+        events.push(est[j]);
+      }
+    }
+  };
+  for (std::uint32_t j = 0; j < n; ++j) {
+    const Job& job = p_.jobs[j];
+    est[j] = job.release;
+    if (job.kind == JobKind::fixed) {
+      out.start[j] = job.fixed_start;
+      out.agent[j] = job.fixed_agent;
+      end_[j] = job.fixed_end;
+      if (job.occupies) {
+        makespan = std::max(makespan, job.fixed_end);
+        events.push(job.fixed_end);
+        agent_free[job.fixed_agent] = std::max(agent_free[job.fixed_agent], job.fixed_end);
+        for (const auto& m : job.groups) {
+          group_child[m.group] = m.child;
+          group_until[m.group] = std::max(group_until[m.group], job.fixed_end);
+        }
+      }
+    }
+  }
+  for (std::uint32_t j = 0; j < n; ++j) {
+    const Job& job = p_.jobs[j];
+    if (job.kind == JobKind::fixed || job.blocked) continue;
+    if (job.kind == JobKind::task) ++left;
+    for (auto q : job.pred) {
+      if (p_.jobs[q].kind == JobKind::fixed) est[j] = std::max(est[j], p_.jobs[q].fixed_end);
+      else ++waiting[j];
+    }
+    if (waiting[j] == 0) released.push_back(j);
+  }
+  drain();
+  auto window_clear = [&](std::uint32_t agent, Time from, Time length, Time& resume) {
+    for (const auto& w : windows_of_[agent])
+      if (w.from < from + length && from < w.until) {
+        resume = std::max(resume, w.until);
+        return false;
+      }
+    return true;
+  };
+  Time t = p_.now;
+  while (left > 0) {
+    while (!events.empty() && events.top() <= t) events.pop();
+    bool started = false;
+    for (auto it = ready.begin(); it != ready.end();) {
+      const std::uint32_t j = it->second;
+      const Job& job = p_.jobs[j];
+      if (est[j] > t) { ++it; continue; }
+      bool group_ok = true;
+      for (const auto& m : job.groups)
+        if (group_until[m.group] > t && group_child[m.group] != m.child) group_ok = false;
+      if (!group_ok) { ++it; continue; }
+      // Best option startable now, and the best end any agent could give (for wait_for_faster).
+      std::size_t chosen = job.options.size();
+      Time chosen_end = time_infinity;
+      Time any_end = time_infinity;
+      bool chosen_meets = false;
+      for (std::size_t k = 0; k < job.options.size(); ++k) {
+        const Option& o = job.options[k];
+        Time resume = 0;
+        const Time s = std::max(t, agent_free[o.agent]);
+        const bool clear = window_clear(o.agent, s, o.duration, resume);
+        if (clear) any_end = std::min(any_end, s + o.duration);
+        if (agent_free[o.agent] > t || !clear) {
+          if (!clear) events.push(resume);
+          continue;
+        }
+        const Time e = t + o.duration;
+        const bool meets = e <= target;
+        if (chosen == job.options.size() || (meets && !chosen_meets) || (meets == chosen_meets && e < chosen_end)) {
+          chosen = k;
+          chosen_end = e;
+          chosen_meets = meets;
+        }
+      }
+      const bool defer = chosen == job.options.size() || (wait_for_faster && any_end < chosen_end) ||
+                         (!chosen_meets && any_end <= target);
+      if (defer) { ++it; continue; }
+      const Option& o = job.options[chosen];
+      out.start[j] = t;
+      out.agent[j] = o.agent;
+      agent_free[o.agent] = chosen_end;
+      for (const auto& m : job.groups) {
+        if (group_until[m.group] <= t) group_child[m.group] = m.child;
+        group_until[m.group] = std::max(group_until[m.group], chosen_end);
+      }
+      makespan = std::max(makespan, chosen_end);
+      events.push(chosen_end);
+      --left;
+      it = ready.erase(it);
+      finish(j, chosen_end);
+      started = true;
+    }
+    if (started) {
+      drain();
+      continue;  // newly released tasks may start at t too
+    }
+    if (events.empty()) {
+      // Nothing can start and nothing is pending in time: only deferrals remain; stop deferring.
+      if (target == time_infinity && !wait_for_faster) break;  // unreachable for a compiled problem
+      target = time_infinity;
+      wait_for_faster = false;
+      continue;
+    }
+    t = events.top();
+  }
+  out.makespan = makespan;
+  return makespan;
+}
 
 Time Decoder::run(const std::vector<std::uint32_t>& list, AgentRule rule, std::mt19937_64& rng, Decoded& out) {
   for (auto& t : agents_) t.clear();

@@ -43,6 +43,11 @@ class Decoder {
   explicit Decoder(const Problem& problem);
   // list holds every non-fixed, non-blocked job once, predecessors first. Fills out.start/out.agent.
   Time run(const std::vector<std::uint32_t>& list, AgentRule rule, std::mt19937_64& rng, Decoded& out);
+  // Parallel (event-driven) generation: whenever agents are free, start the eligible tasks of highest
+  // priority that can start now (a non-delay schedule). Options that would end after `target`
+  // are avoided while another option can still meet it; `wait_for_faster` keeps a task for a busy
+  // agent that would still finish it first.
+  Time dispatch(const std::vector<double>& priority, Time target, bool wait_for_faster, Decoded& out);
   // A precedence-feasible list that takes, among the jobs whose predecessors are listed, the one of
   // highest priority (milestones go as soon as they can).
   [[nodiscard]] std::vector<std::uint32_t> list_by_priority(const std::vector<double>& priority) const;
@@ -52,6 +57,7 @@ class Decoder {
   std::vector<Timeline> agents_;
   std::vector<Timeline> groups_;
   std::vector<Time> end_;
+  std::vector<std::vector<AgentWindow>> windows_of_;  // per agent, for dispatch
 };
 
 }  // namespace mend::schedule::detail

@@ -69,9 +69,23 @@ class Search {
       for (const auto& job : p_.jobs) sum += job.kind == JobKind::task ? job.min_duration() : 0;
       if (p_.task_count > 0) mean_duration = std::max<Time>(1, sum / static_cast<Time>(p_.task_count));
     }
+    // Non-delay dispatching suits load balancing (many agents per task); it costs O(ready tasks) per
+    // event, so it is used on instances of moderate size.
+    const bool use_dispatch = p_.task_count <= 3000;
+    if (use_dispatch) {
+      for (std::size_t j = 0; j < p_.jobs.size(); ++j) priority[j] = static_cast<double>(tail_[j]);
+      try_dispatch(priority, bound_, false);
+      try_dispatch(priority, bound_, true);
+    }
     for (std::uint64_t iteration = 0; !finished(); ++iteration) {
       const bool from_best = iteration % 3 != 0;
-      if (!from_best) {
+      if (use_dispatch && iteration % 2 == 0) {
+        const double noise = 0.05 + 0.5 * unit(rng_);
+        for (std::size_t j = 0; j < p_.jobs.size(); ++j)
+          priority[j] = static_cast<double>(tail_[j]) * (1.0 + noise * unit(rng_)) + 3 * unit(rng_);
+        const Time target = unit(rng_) < 0.7 ? bound_ : best_.makespan - 1;
+        try_dispatch(priority, target, unit(rng_) < 0.5);
+      } else if (!from_best) {
         // Biased random sampling around the tail rule.
         const double noise = 0.05 + 0.5 * unit(rng_);
         for (std::size_t j = 0; j < p_.jobs.size(); ++j)
@@ -121,6 +135,13 @@ class Search {
     Decoded trial;
     ++nodes_;
     decoder_.run(list, rule, rng_, trial);
+    consider(trial);
+  }
+
+  void try_dispatch(const std::vector<double>& priority, Time target, bool wait_for_faster) {
+    Decoded trial;
+    ++nodes_;
+    decoder_.dispatch(priority, target, wait_for_faster, trial);
     consider(trial);
   }
 
