@@ -19,7 +19,9 @@ function(mend_test_suite label)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${target} PRIVATE mendlib GTest::gtest GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE ${MEND_TEST_DEFINITIONS})
-  add_dependencies(${target} mend)
+  if(NOT label STREQUAL "unit")
+    add_dependencies(${target} mend)  # these suites run the binary
+  endif()
   gtest_discover_tests(${target}
     PROPERTIES LABELS ${label}
     DISCOVERY_TIMEOUT 60

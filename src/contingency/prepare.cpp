@@ -151,6 +151,7 @@ void compact(Prepared& p) {
   };
   p.contingency_op = map(p.contingency_op);
   p.planning_node = map(p.planning_node);
+  for (auto& id : p.planning_nodes) id = map(id);  // stays aligned with the requests; invalid once removed
   remap_all(p.parents);
   remap_all(p.undo);
   remap_all(p.redo);
@@ -232,69 +233,97 @@ bool precedes(const Cell& cell, NodeId a, NodeId b) {
 
 std::expected<Prepared, model::Error> prepare(const Cell& input, const model::ExecutionState& state,
                                               const Request& request) {
-  const NodeId failed = request.failed;
-  if (!failed.valid() || failed.index() >= input.nodes.size())
-    return std::unexpected(model::Error{"the failed node is not in the cell", {}, model::ErrorKind::invalid});
-  const NodeId parent = input.node(failed).parent;
-  if (!parent.valid())
-    return std::unexpected(model::Error{
-        "the failed node '" + input.node(failed).name + "' is the HTN root, which has no parent to split; "
-        "name the subtree or task that failed",
-        {}, model::ErrorKind::invalid});
+  return prepare(input, state, std::vector<Request>{request});
+}
+
+std::expected<Prepared, model::Error> prepare(const Cell& input, const model::ExecutionState& state,
+                                              const std::vector<Request>& requests) {
+  if (requests.empty())
+    return std::unexpected(model::Error{"no contingency to prepare", {}, model::ErrorKind::invalid});
+  for (const Request& request : requests) {
+    if (!request.failed.valid() || request.failed.index() >= input.nodes.size())
+      return std::unexpected(model::Error{"the failed node is not in the cell", {}, model::ErrorKind::invalid});
+    if (!input.node(request.failed).parent.valid())
+      return std::unexpected(model::Error{
+          "the failed node '" + input.node(request.failed).name + "' is the HTN root, which has no parent to split; "
+          "name the subtree or task that failed",
+          {}, model::ErrorKind::invalid});
+  }
 
   Prepared p{.cell = input, .state = state};
   Builder build{p};
   Cell& cell = p.cell;
+  std::vector<NodeId> pre = cell.preorder();
+  std::unordered_map<NodeId, std::size_t> rank;
+  for (std::size_t i = 0; i < pre.size(); ++i) rank[pre[i]] = i;
+
+  // The combined operation sits where the work front is: the failed node latest in HTN order.
+  NodeId failed = requests.front().failed;
+  for (const Request& r : requests)
+    if (rank[r.failed] > rank[failed]) failed = r.failed;
+  const NodeId parent = cell.node(failed).parent;
 
   // 1. Work to undo: done tasks bound after the installation of each part to reach (within its scope), and
-  //    the parts covering it (by the cell's access rules) with what was done after them.
+  //    the parts covering it (by the cell's access rules) with what was done after them. A set, so work
+  //    that two repairs need undone is undone once.
   std::set<NodeId> undo_set;
   auto add_after = [&](NodeId installer) {
     NodeId scope = scope_of(cell, installer);
     for (NodeId y : cell.atomic_tasks(scope))
       if (state.status(y) == TaskStatus::done && precedes(cell, installer, y)) undo_set.insert(y);
   };
-  for (model::PartId part : request.access) {
-    for (NodeId x : installers_of(cell, part)) add_after(x);
-    if (!cell.disassembly) continue;
-    for (const auto& rule : cell.disassembly->access) {
-      if (rule.part != part) continue;
-      for (model::PartId cover : rule.covered_by)
-        for (NodeId x : installers_of(cell, cover)) {
-          if (state.status(x) == TaskStatus::done) undo_set.insert(x);
-          add_after(x);
-        }
+  // Depth of a repair: HTN rank of the earliest installation it must reach (or of its failed node).
+  std::vector<std::size_t> depth(requests.size());
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    depth[i] = rank[requests[i].failed];
+    for (model::PartId part : requests[i].access) {
+      for (NodeId x : installers_of(cell, part)) {
+        add_after(x);
+        depth[i] = std::min(depth[i], rank[x]);
+      }
+      if (!cell.disassembly) continue;
+      for (const auto& rule : cell.disassembly->access) {
+        if (rule.part != part) continue;
+        for (model::PartId cover : rule.covered_by)
+          for (NodeId x : installers_of(cell, cover)) {
+            if (state.status(x) == TaskStatus::done) undo_set.insert(x);
+            add_after(x);
+          }
+      }
     }
   }
-  // The failed subtree's own history is not disassembled here: its failed and pending work is redone.
-  for (NodeId t : cell.atomic_tasks(failed)) undo_set.erase(t);
+  // The failed subtrees' own history is not disassembled: their failed and pending work is redone.
+  for (const Request& r : requests)
+    for (NodeId t : cell.atomic_tasks(r.failed)) undo_set.erase(t);
 
   std::vector<NodeId> undo_order(undo_set.begin(), undo_set.end());
-  std::vector<NodeId> pre = cell.preorder();
-  std::unordered_map<NodeId, std::size_t> rank;
-  for (std::size_t i = 0; i < pre.size(); ++i) rank[pre[i]] = i;
   std::sort(undo_order.begin(), undo_order.end(), [&](NodeId a, NodeId b) {  // latest completed first
     double ea = state.tasks.at(a).end.value_or(0), eb = state.tasks.at(b).end.value_or(0);
     return ea != eb ? ea > eb : rank[a] > rank[b];
   });
 
-  // 2. Work to redo: everything undone, the failed subtree's failed and pending tasks, and pending tasks that
+  // 2. Work to redo: everything undone, the failed subtrees' failed and pending tasks, and pending tasks that
   //    sit after the undone work in the same subtree (they would otherwise be done before the repair).
   std::unordered_set<NodeId> redo_set(undo_set.begin(), undo_set.end());
   std::vector<NodeId> moved_pending;
-  for (NodeId t : cell.atomic_tasks(failed)) {
-    TaskStatus s = state.status(t);
-    if (s == TaskStatus::failed || s == TaskStatus::pending) redo_set.insert(t);
-    if (s == TaskStatus::pending) moved_pending.push_back(t);
-  }
   std::vector<NodeId> span(undo_set.begin(), undo_set.end());
-  span.push_back(failed);
+  for (const Request& r : requests) {
+    span.push_back(r.failed);
+    for (NodeId t : cell.atomic_tasks(r.failed)) {
+      TaskStatus s = state.status(t);
+      if (s == TaskStatus::failed || s == TaskStatus::pending) redo_set.insert(t);
+      if (s == TaskStatus::pending) moved_pending.push_back(t);
+    }
+  }
   const NodeId redo_root = lowest_common_ancestor(cell, span);
+  auto in_a_failed_node = [&](NodeId t) {
+    return std::any_of(requests.begin(), requests.end(), [&](const Request& r) { return is_under(cell, t, r.failed); });
+  };
   if (!undo_set.empty()) {
     bool after_first = false;
     for (NodeId t : cell.atomic_tasks(redo_root)) {
       after_first = after_first || undo_set.contains(t);
-      if (after_first && state.status(t) == TaskStatus::pending && !is_under(cell, t, failed)) {
+      if (after_first && state.status(t) == TaskStatus::pending && !in_a_failed_node(t)) {
         redo_set.insert(t);
         moved_pending.push_back(t);
       }
@@ -305,7 +334,7 @@ std::expected<Prepared, model::Error> prepare(const Cell& input, const model::Ex
   const auto& siblings = cell.node(parent).children;
   const std::size_t position =
       static_cast<std::size_t>(std::find(siblings.begin(), siblings.end(), failed) - siblings.begin());
-  const std::string& fname = input.node(failed).name;
+  const std::string fname = input.node(failed).name;
   p.contingency_op = build.composite("contingency-" + fname, NodeKind::sequential, NodeId{});
   {
     auto& kids = cell.node(parent).children;
@@ -341,7 +370,16 @@ std::expected<Prepared, model::Error> prepare(const Cell& input, const model::Ex
       p.undo.push_back(build.task("undo-" + *inv.name, undo_node, agent, factor * history_duration(cell, state, y)));
     }
   }
-  p.planning_node = build.composite("recovery-" + fname, NodeKind::sequential, p.contingency_op);
+
+  // One recovery node per contingency, deepest repair first.
+  std::vector<std::size_t> order(requests.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return depth[a] < depth[b]; });
+  p.planning_nodes.resize(requests.size());
+  for (std::size_t i : order) {
+    const std::string label = requests[i].name.empty() ? input.node(requests[i].failed).name : requests[i].name;
+    p.planning_nodes[i] = build.composite("recovery-" + label, NodeKind::sequential, p.contingency_op);
+  }
 
   if (!redo_set.empty()) {
     NodeId redo_node = build.composite("reassemble-" + fname, NodeKind::sequential, p.contingency_op);
@@ -349,25 +387,41 @@ std::expected<Prepared, model::Error> prepare(const Cell& input, const model::Ex
     build.copy_pruned(redo_root, redo_node, redo_set);
   }
 
-  // 4. The failed attempt becomes history; pending work that moved into the redo copy leaves its old place.
-  for (NodeId t : cell.atomic_tasks(failed)) {
-    auto it = p.state.tasks.find(t);
-    if (it == p.state.tasks.end() || it->second.status != TaskStatus::failed) continue;
-    if (it->second.start && it->second.agent.valid()) {
-      it->second.status = TaskStatus::done;
-      if (!it->second.end) it->second.end = std::max(p.state.now, *it->second.start);
-    } else {
-      moved_pending.push_back(t);  // no recorded attempt: nothing to keep
-      p.state.tasks.erase(it);
+  // 4. The failed attempts become history; pending work that moved into the redo copy leaves its old place.
+  for (const Request& r : requests) {
+    for (NodeId t : cell.atomic_tasks(r.failed)) {
+      auto it = p.state.tasks.find(t);
+      if (it == p.state.tasks.end() || it->second.status != TaskStatus::failed) continue;
+      if (it->second.start && it->second.agent.valid()) {
+        it->second.status = TaskStatus::done;
+        if (!it->second.end) it->second.end = std::max(p.state.now, *it->second.start);
+      } else {
+        moved_pending.push_back(t);  // no recorded attempt: nothing to keep
+        p.state.tasks.erase(it);
+      }
     }
   }
   detach(cell, moved_pending, p.contingency_op);
   compact(p);
+  p.planning_node = p.planning_nodes.front();
   return p;
+}
+
+double added_work(const Prepared& prepared) {
+  double total = 0;
+  for (const auto* list : {&prepared.undo, &prepared.redo})
+    for (NodeId t : *list) {
+      double fastest = 0;
+      for (const auto& c : prepared.cell.node(t).capabilities)
+        if (c.duration) fastest = fastest == 0 ? c.duration->mean() : std::min(fastest, c.duration->mean());
+      total += fastest;
+    }
+  return total;
 }
 
 void finish(Prepared& prepared) {
   Cell& cell = prepared.cell;
+  prepared.planning_node = prepared.planning_nodes.empty() ? NodeId{} : prepared.planning_nodes.front();
   std::vector<NodeId> empty;
   for (NodeId id : prepared.parents)
     if (cell.node(id).kind != NodeKind::atomic && cell.node(id).children.empty()) empty.push_back(id);

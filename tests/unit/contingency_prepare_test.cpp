@@ -6,6 +6,7 @@
 #include <algorithm>
 
 using namespace mend::model;
+using mend::contingency::added_work;
 using mend::contingency::precedes;
 using mend::contingency::prepare;
 using mend::contingency::Prepared;
@@ -169,4 +170,41 @@ TEST(Prepare, RootCannotBeSplit) {
   auto r = prepare(l.cell, {}, {.failed = l.root});
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().message.find("is the HTN root"), std::string::npos);
+}
+
+TEST(Prepare, TwoContingenciesTogetherUndoAndRedoEachTaskOnceDeepestFirst) {
+  Line l = make_line();
+  ExecutionState s;
+  s.now = 30;
+  mark_done(s, l.insert_engine, l.robot, 0);
+  mark_done(s, l.pick_cover, l.robot, 5);
+  mark_done(s, l.insert_cover, l.robot, 10);
+  mark_done(s, l.f1, l.robot, 15);
+  mark_done(s, l.f2, l.robot, 20);
+  s.tasks[l.f3] = {TaskStatus::failed, l.robot, 25.0, 30.0};
+  const mend::contingency::Request cracked_cover{.failed = l.f3, .access = {l.cover}, .name = "cracked_cover"};
+  const mend::contingency::Request engine_leak{.failed = l.f3, .access = {l.engine}, .name = "engine_leak"};
+
+  auto cover_alone = prepare(l.cell, s, cracked_cover);
+  auto engine_alone = prepare(l.cell, s, engine_leak);
+  auto both = prepare(l.cell, s, std::vector{cracked_cover, engine_leak});
+  ASSERT_TRUE(cover_alone && engine_alone && both);
+  const Cell& c = both->cell;
+  // The engine sits under the cover: its repair is deeper and goes first, whatever the request order.
+  ASSERT_EQ(both->planning_nodes.size(), 2u);
+  EXPECT_EQ(c.node(both->planning_nodes[1]).name, "recovery-engine_leak");
+  const auto& kids = c.node(both->contingency_op).children;
+  auto at = [&](NodeId n) { return std::find(kids.begin(), kids.end(), n) - kids.begin(); };
+  EXPECT_LT(at(both->planning_nodes[1]), at(both->planning_nodes[0]));
+  // Each original is undone at most once and redone at most once.
+  auto unique = [](std::vector<NodeId> v) {
+    std::sort(v.begin(), v.end());
+    return std::adjacent_find(v.begin(), v.end()) == v.end();
+  };
+  EXPECT_TRUE(unique(both->undone_originals));
+  EXPECT_TRUE(unique(both->redone_originals));
+  EXPECT_EQ(both->undone_originals.size(), engine_alone->undone_originals.size());
+  // Combined derived work is not more than the two handled one by one (here: strictly less).
+  EXPECT_LT(added_work(*both), added_work(*cover_alone) + added_work(*engine_alone));
+  EXPECT_EQ(added_work(*both), added_work(*engine_alone));
 }

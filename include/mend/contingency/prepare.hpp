@@ -24,6 +24,7 @@ namespace mend::contingency {
 struct Request {
   model::NodeId failed;                // atomic or composite
   std::vector<model::PartId> access;   // parts the repair must reach (e.g. the defective part); may be empty
+  std::string name;                    // names the recovery node (default: the failed node's id)
 };
 
 struct Prepared {
@@ -31,6 +32,9 @@ struct Prepared {
   model::ExecutionState state;
   model::NodeId contingency_op;
   model::NodeId planning_node;  // recovery-<F>: attach the procedure here; removed by finish() if left empty
+  // With several requests: one recovery node per request (same order as the requests); they run in the
+  // order of depth, the repair of the part installed earliest first. planning_node is planning_nodes[0].
+  std::vector<model::NodeId> planning_nodes;
   // Nodes this step added, by role (ids in `cell`).
   std::vector<model::NodeId> parents;
   std::vector<model::NodeId> undo;  // atomic disassembly tasks, including the trip to the contingency cell
@@ -44,10 +48,19 @@ struct Prepared {
 // Precondition: cell is valid and state refers to its tasks. The failed node must not be the root.
 std::expected<Prepared, model::Error> prepare(const model::Cell& cell, const model::ExecutionState& state,
                                               const Request& request);
+// Several contingencies detected together, combined into one contingency operation at the place of the
+// failed node latest in HTN order: the union of their disassembly (nothing undone or redone twice), the
+// recoveries deepest first, one reassembly. Its recovery time never exceeds handling them one by one.
+std::expected<Prepared, model::Error> prepare(const model::Cell& cell, const model::ExecutionState& state,
+                                              const std::vector<Request>& requests);
 
 // After the procedure has been applied at planning_node: drops composite nodes the step added that stayed
 // empty (an empty recovery), so the cell validates.
 void finish(Prepared& prepared);
+
+// Seconds of work this step added (undo and redo tasks at their fastest agent): the derived part of the
+// recovery time, comparable between combined and one-by-one handling.
+[[nodiscard]] double added_work(const Prepared& prepared);
 
 // True when the HTN orders a before b: some sequential ancestor holds a in an earlier child than b.
 [[nodiscard]] bool precedes(const model::Cell& cell, model::NodeId a, model::NodeId b);
