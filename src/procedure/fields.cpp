@@ -1,0 +1,211 @@
+#include "fields.hpp"
+
+#include <cmath>
+
+namespace mend::procedure::detail {
+
+model::Error field_error(const Value& at, std::string code, std::string message, std::string hint) {
+  return syntax_error(at.mark, std::move(code), std::move(message), std::move(hint));
+}
+
+Status only_keys(const Value& dict, std::initializer_list<std::string_view> allowed, std::string_view what) {
+  for (std::size_t i = 0; i < dict.entries.size(); ++i) {
+    const auto& key = dict.entries[i].first;
+    bool ok = false;
+    for (auto a : allowed) ok = ok || a == key;
+    if (ok) continue;
+    std::string list;
+    for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+    return syntax_error(dict.key_marks[i], "unknown-key",
+                        "unknown key " + shown(key) + " in " + std::string(what), "use only: " + list);
+  }
+  for (std::size_t i = 0; i < dict.entries.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (dict.entries[i].first == dict.entries[j].first)
+        return syntax_error(dict.key_marks[i], "duplicate-key",
+                            "the key " + shown(dict.entries[i].first) + " appears twice in " + std::string(what),
+                            "keep one of them");
+  return std::nullopt;
+}
+
+Status want_kind(const Value& v, Value::Kind kind, std::string_view what) {
+  if (v.kind == kind) return std::nullopt;
+  return field_error(v, "wrong-type",
+                     std::string(what) + " must be " + std::string(kind_name(kind)) + ", not " +
+                         std::string(kind_name(v.kind)),
+                     kind == Value::Kind::string ? "write it in quotes" : "see docs/procedures.md for the shape");
+}
+
+Status get_string(const Value& dict, std::string_view key, std::string& out, bool required, std::string_view what) {
+  const Value* v = dict.get(key);
+  if (!v || v->kind == Value::Kind::null) {
+    if (!required) return std::nullopt;
+    return field_error(dict, "missing-key", std::string(what) + " has no `" + std::string(key) + "`",
+                       "add \"" + std::string(key) + "\": \"...\"");
+  }
+  if (auto bad = want_kind(*v, Value::Kind::string, "`" + std::string(key) + "` of " + std::string(what))) return bad;
+  out = v->text;
+  return std::nullopt;
+}
+
+Status get_number(const Value& dict, std::string_view key, std::optional<double>& out, std::string_view what) {
+  const Value* v = dict.get(key);
+  if (!v || v->kind == Value::Kind::null) return std::nullopt;
+  if (v->kind != Value::Kind::number)
+    return field_error(*v, "wrong-type",
+                       "`" + std::string(key) + "` of " + std::string(what) + " must be a number of seconds, not " +
+                           std::string(kind_name(v->kind)),
+                       "write it without quotes, e.g. \"" + std::string(key) + "\": 8");
+  out = v->number;
+  return std::nullopt;
+}
+
+Status get_position(const Value& dict, std::string_view key, std::optional<long long>& out, std::string_view what) {
+  std::optional<double> d;
+  if (auto bad = get_number(dict, key, d, what)) return bad;
+  if (!d) return std::nullopt;
+  if (!dict.get(key)->integer || *d < 0 || *d > 1e9)
+    return field_error(*dict.get(key), "bad-position", "`position` must be a whole number >= 0",
+                       "give the 0-based index among the parent's children, or omit it");
+  out = static_cast<long long>(*d);
+  return std::nullopt;
+}
+
+Status get_name(const Value& v, std::string& out) {
+  if (auto bad = want_kind(v, Value::Kind::string, "the procedure name")) return bad;
+  if (!is_identifier(v.text))
+    return field_error(v, "bad-name", "the procedure name " + shown(v.text) + " is not an identifier",
+                       "use letters, digits and '_' (not first), at most 128 characters, e.g. recovery_screw_missing");
+  out = v.text;
+  return std::nullopt;
+}
+
+Status read_contingency(const Value& v, Contingency& out) {
+  if (auto bad = want_kind(v, Value::Kind::dict, "`contingency`")) return bad;
+  if (auto bad = only_keys(v, {"name", "category", "failed_node", "agent", "part", "description"}, "the contingency"))
+    return bad;
+  for (auto [key, field] : {std::pair{"name", &out.name}, std::pair{"failed_node", &out.failed_node},
+                            std::pair{"agent", &out.agent}, std::pair{"part", &out.part},
+                            std::pair{"description", &out.description}})
+    if (auto bad = get_string(v, key, *field, false, "the contingency")) return bad;
+  std::string category;
+  if (auto bad = get_string(v, "category", category, false, "the contingency")) return bad;
+  if (!category.empty()) {
+    out.category = parse_category(category);
+    if (!out.category)
+      return field_error(*v.get("category"), "unknown-category", "unknown contingency category " + shown(category),
+                         "use agent, task, motion, part or misc");
+  }
+  return std::nullopt;
+}
+
+Value contingency_value(const Contingency& c) {
+  Value v = dict_value();
+  if (!c.name.empty()) put(v, "name", string_value(c.name));
+  if (c.category) put(v, "category", string_value(std::string(to_string(*c.category))));
+  if (!c.failed_node.empty()) put(v, "failed_node", string_value(c.failed_node));
+  if (!c.agent.empty()) put(v, "agent", string_value(c.agent));
+  if (!c.part.empty()) put(v, "part", string_value(c.part));
+  if (!c.description.empty()) put(v, "description", string_value(c.description));
+  return v;
+}
+
+Status read_agent_model(const Value& v, AddAgentModel& out) {
+  if (auto bad = only_keys(v, {"op", "task", "agent", "duration"}, "add_agent_model")) return bad;
+  if (auto bad = get_string(v, "task", out.task, true, "add_agent_model")) return bad;
+  if (auto bad = get_string(v, "agent", out.agent, true, "add_agent_model")) return bad;
+  return get_number(v, "duration", out.duration, "add_agent_model");
+}
+
+Status read_agent_state(const Value& v, SetAgentState& out) {
+  if (auto bad = only_keys(v, {"op", "agent", "state", "until"}, "set_agent_state")) return bad;
+  if (auto bad = get_string(v, "agent", out.agent, true, "set_agent_state")) return bad;
+  if (auto bad = get_string(v, "state", out.state, true, "set_agent_state")) return bad;
+  return get_number(v, "until", out.until, "set_agent_state");
+}
+
+namespace {
+
+bool scalar(const Value& v) { return v.kind != Value::Kind::list && v.kind != Value::Kind::dict; }
+
+void write(const Value& v, int indent, int level, std::string& out) {
+  const std::string pad(static_cast<std::size_t>(indent * (level + 1)), ' ');
+  const std::string close_pad(static_cast<std::size_t>(indent * level), ' ');
+  switch (v.kind) {
+    case Value::Kind::null: out += "null"; return;
+    case Value::Kind::boolean: out += v.boolean ? "true" : "false"; return;
+    case Value::Kind::number: out += format_number(v.number); return;
+    case Value::Kind::string: out += quote(v.text); return;
+    case Value::Kind::list: {
+      if (v.items.empty()) {
+        out += "[]";
+        return;
+      }
+      bool flat = true;
+      for (const auto& i : v.items) flat = flat && scalar(i);
+      out += "[";
+      for (std::size_t i = 0; i < v.items.size(); ++i) {
+        if (i) out += ",";
+        out += flat ? (i ? " " : "") : "\n" + pad;
+        write(v.items[i], indent, level + 1, out);
+      }
+      out += flat ? "]" : "\n" + close_pad + "]";
+      return;
+    }
+    case Value::Kind::dict: {
+      if (v.entries.empty()) {
+        out += "{}";
+        return;
+      }
+      bool flat = v.entries.size() <= 8;
+      for (const auto& [k, e] : v.entries) flat = flat && scalar(e);
+      out += "{";
+      for (std::size_t i = 0; i < v.entries.size(); ++i) {
+        if (i) out += ",";
+        out += flat ? (i ? " " : "") : "\n" + pad;
+        out += quote(v.entries[i].first) + ": ";
+        write(v.entries[i].second, indent, level + 1, out);
+      }
+      out += flat ? "}" : "\n" + close_pad + "}";
+      return;
+    }
+  }
+}
+
+}  // namespace
+
+std::string to_json(const Value& v, int indent) {
+  std::string out;
+  write(v, indent, 0, out);
+  return out + "\n";
+}
+
+Value string_value(std::string s) {
+  Value v;
+  v.kind = Value::Kind::string;
+  v.text = std::move(s);
+  return v;
+}
+Value number_value(double d) {
+  Value v;
+  v.kind = Value::Kind::number;
+  v.number = d;
+  v.integer = std::floor(d) == d;
+  return v;
+}
+Value dict_value() {
+  Value v;
+  v.kind = Value::Kind::dict;
+  return v;
+}
+Value list_value() {
+  Value v;
+  v.kind = Value::Kind::list;
+  return v;
+}
+void put(Value& dict, std::string key, Value v) {
+  dict.entries.emplace_back(std::move(key), std::move(v));
+  dict.key_marks.emplace_back();
+}
+
+}  // namespace mend::procedure::detail
