@@ -292,9 +292,6 @@ std::expected<Prepared, model::Error> prepare(const Cell& input, const model::Ex
       }
     }
   }
-  // The failed subtrees' own history is not disassembled: their failed and pending work is redone.
-  for (const Request& r : requests)
-    for (NodeId t : cell.atomic_tasks(r.failed)) undo_set.erase(t);
 
   std::vector<NodeId> undo_order(undo_set.begin(), undo_set.end());
   std::sort(undo_order.begin(), undo_order.end(), [&](NodeId a, NodeId b) {  // latest completed first

@@ -208,3 +208,21 @@ TEST(Prepare, TwoContingenciesTogetherUndoAndRedoEachTaskOnceDeepestFirst) {
   EXPECT_LT(added_work(*both), added_work(*cover_alone) + added_work(*engine_alone));
   EXPECT_EQ(added_work(*both), added_work(*engine_alone));
 }
+
+TEST(Prepare, DoneWorkInsideAFailedCompositeIsUndoneWhenTheRepairNeedsAccess) {
+  Line l = make_line();
+  ExecutionState s;
+  s.now = 25;
+  mark_done(s, l.insert_engine, l.robot, 0);
+  mark_done(s, l.pick_cover, l.robot, 5);
+  mark_done(s, l.insert_cover, l.robot, 10);
+  mark_done(s, l.f1, l.robot, 15);
+  mark_done(s, l.f2, l.robot, 20);
+  auto r = prepare(l.cell, s, {.failed = l.fasten, .access = {l.engine}});
+  ASSERT_TRUE(r) << r.error().str();
+  EXPECT_EQ(names(r->cell, r->undo), (std::vector<std::string>{"undo-transfer_to_repair_cell", "undo-unfasten_cover2",
+                                                                "undo-unfasten_cover1", "undo-remove_cover"}));
+  // Every cover task is redone once: the undone ones and the pending third fastening.
+  EXPECT_EQ(r->redo.size(), 6u);
+  EXPECT_FALSE(r->cell.find_node("fasten_cover3"));
+}
