@@ -163,12 +163,16 @@ void apply_task_model(Reading& r, NodeId id, const Value* htn_node, std::unorder
       r.diagnostics.error("unknown-agent", "task '" + name + "': agent_model names agent '" + who +
                                                "', which the problem description does not list",
                           mark, path, "add '" + who + "' to the problem description's agents or correct the id");
+      r.explained_paths.insert(path);
       continue;
     }
     model::Capability c{*agent, std::nullopt, mark};
     if (const Value* dv = dm ? dm->find(who) : nullptr) {
       c.duration = duration_of(r, *dv, "id", "the duration of '" + who + "' on '" + name + "'", path);
-      if (!c.duration) continue;  // reported
+      if (!c.duration) {  // reported
+        r.explained_paths.insert(path);
+        continue;
+      }
     } else if (compat) {
       c.duration = model::Duration::fixed(0);
       r.diagnostics.warning("compat-zero-duration", "task '" + name + "': agent '" + who +

@@ -19,8 +19,8 @@ struct Reading {
   model::Cell cell;
   model::Diagnostics diagnostics;
   bool unreadable = false;
-  // Atomic tasks whose missing capable agents were already explained by the reader (model::validate's
-  // generic "no capable agent" is dropped for them).
+  // Nodes whose shape problems the reader already explained (an unknown type, no task-model entry):
+  // model::validate's generic shape messages for them would only repeat it.
   std::set<std::string> explained_paths;
 };
 

@@ -148,7 +148,9 @@ LoadedCell finish(Reading&& r, const LoadOptions& options) {
   if (compat) rename_duplicates(r);
   model::Diagnostics checked = model::validate(r.cell, {.allow_zero_durations = compat});
   for (auto& d : checked.items) {
-    if (d.code == "no-capable-agent" && r.explained_paths.count(d.node_path)) continue;
+    const bool shape = d.code == "no-capable-agent" || d.code == "atomic-with-children" ||
+                       d.code == "empty-composite" || d.code == "empty-id";
+    if (shape && r.explained_paths.count(d.node_path)) continue;
     r.diagnostics.items.push_back(std::move(d));
   }
   return {std::move(r.cell), std::move(r.diagnostics)};
@@ -187,6 +189,8 @@ std::expected<LoadedCell, model::Error> load_authors_cell(const std::filesystem:
 std::expected<LoadedCell, model::Error> check_cell(const std::filesystem::path& path, const LoadOptions& options) {
   auto r = read_any(path, options);
   if (!r) return std::unexpected(r.error());
+  // Data of the wrong shape was not read as a cell at all: an `unreadable` error, as load_cell reports it.
+  if (r->unreadable) return fail_on_errors(finish(std::move(*r), options), true, path.string());
   return finish(std::move(*r), options);
 }
 

@@ -145,12 +145,16 @@ void build_htn(Reading& r, const Value& root, std::initializer_list<std::string_
                           parent_path, "add 'id: <unique name>'");
     }
     const std::string path = parent_path.empty() ? name : parent_path + "/" + name;
+    if (name.empty()) r.explained_paths.insert(path);
     NodeKind kind = NodeKind::atomic;
     if (const Value* type = v.find("type")) {
       if (auto k = enum_of<NodeKind>(r, *type, "the type of node '" + name + "'", model::parse_node_kind,
                                      "unknown-kind", "sequential, parallel, independent or atomic", path))
         kind = *k;
+      else
+        r.explained_paths.insert(path);
     } else {
+      r.explained_paths.insert(path);
       r.diagnostics.error("missing-type", "node '" + name + "' has no 'type'" + at_suffix(v), v.mark, path,
                           "add 'type: sequential|parallel|independent|atomic'");
     }

@@ -1,5 +1,6 @@
 #include <mend/io/document.hpp>
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <nlohmann/json.hpp>
@@ -66,6 +67,7 @@ struct Budget {
 
 // The limit errors are thrown inside the converters and caught at the parse boundary below.
 struct LimitExceeded {
+  std::string code;
   std::string message;
   SourceMark mark;
   std::string hint;
@@ -78,11 +80,11 @@ SourceMark yaml_mark(const YAML::Mark& m, const std::string& file) {
 
 void count(Budget& budget, std::size_t depth, const SourceMark& mark) {
   if (depth > budget.limits.max_depth)
-    throw LimitExceeded{"the document is nested more than " + std::to_string(budget.limits.max_depth) +
+    throw LimitExceeded{"too-deep", "the document is nested more than " + std::to_string(budget.limits.max_depth) +
                             " levels deep",
-                        mark, "flatten the structure; an HTN this deep is not a real cell"};
+                        mark, "flatten the structure"};
   if (++budget.values > budget.limits.max_values)
-    throw LimitExceeded{"the document has more than " + std::to_string(budget.limits.max_values) +
+    throw LimitExceeded{"too-many-values", "the document has more than " + std::to_string(budget.limits.max_values) +
                             " values (after expanding aliases)",
                         mark, "split the file or remove repeated aliases"};
 }
@@ -267,15 +269,18 @@ std::expected<Value, model::Error> parse_document(std::string_view text, Syntax 
     }
     YAML::Node root = YAML::Load(std::string(text));
     return from_yaml(root, file, "", 0, budget);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own guard (2000 levels) fires while parsing, before ours can; its message says "bad file".
+    return std::unexpected(unreadable("the document is nested too deeply (the YAML parser stops at 2000 levels)",
+                                      yaml_mark(e.mark, file), "too-deep", "flatten the structure"));
   } catch (const YAML::ParserException& e) {
-    // yaml-cpp's depth guard is a ParserException too; its message says so.
     return std::unexpected(unreadable("YAML " + (e.msg.empty() ? std::string("syntax error") : e.msg),
                                       yaml_mark(e.mark, file), "syntax", "fix the YAML syntax at this position"));
   } catch (const YAML::Exception& e) {
     return std::unexpected(
         unreadable("YAML error: " + e.msg, yaml_mark(e.mark, file), "syntax", "fix the YAML at this position"));
   } catch (const LimitExceeded& e) {
-    return std::unexpected(unreadable(e.message, e.mark, "limit", e.hint));
+    return std::unexpected(unreadable(e.message, e.mark, e.code, e.hint));
   } catch (const std::bad_alloc&) {
     return std::unexpected(unreadable("not enough memory to read the input", {file, 0, 0}, "limit",
                                       "split it into smaller files"));

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <charconv>
+#include <cmath>
 
 namespace mend::io::detail {
 namespace {
@@ -141,13 +142,17 @@ void read_node_extras(Reading& r, const Value& v, NodeId id) {
           r.diagnostics.error("unknown-agent", "task '" + n.name + "' names agent '" + who +
                                                    "', which 'agents' does not declare" + at_suffix(*agents),
                               agents->key_marks[i], path, "declare agent '" + who + "' or correct the name");
+          r.explained_paths.insert(path);
           continue;
         }
         model::Capability c;
         c.agent = *agent;
         c.mark = agents->key_marks[i];
         if (!dv.is_null()) c.duration = duration_of(r, dv, "dist", "the duration of '" + who + "' on '" + n.name + "'", path);
-        if (!dv.is_null() && !c.duration) continue;  // already reported
+        if (!dv.is_null() && !c.duration) {  // already reported
+          r.explained_paths.insert(path);
+          continue;
+        }
         r.cell.node(id).capabilities.push_back(std::move(c));
       }
     }
@@ -207,7 +212,8 @@ void read_disassembly(Reading& r, const Value& doc) {
     wrong_type(r, *d, "'disassembly'", "a map");
     return;
   }
-  check_keys(r, *d, {"inverse_verbs", "agent", "duration_factor", "scope"}, "'disassembly'");
+  check_keys(r, *d, {"inverse_verbs", "agent", "duration_factor", "scope", "access", "transfer_duration"},
+             "'disassembly'");
   model::DisassemblyRules rules;
   if (const Value* iv = d->find("inverse_verbs"); iv && !iv->is_null()) {
     if (!iv->is_map()) {
@@ -238,6 +244,59 @@ void read_disassembly(Reading& r, const Value& doc) {
   }
   if (const Value* s = d->find("scope"); s && !s->is_null())
     if (auto t = text_of(r, *s, "'disassembly.scope'")) rules.scope = *t;
+  if (const Value* t = d->find("transfer_duration"); t && !t->is_null()) {
+    if (auto x = number_of(r, *t, "'disassembly.transfer_duration'")) {
+      if (*x >= 0 && std::isfinite(*x)) rules.transfer_duration = *x;
+      else
+        r.diagnostics.error("non-positive-duration", "'disassembly.transfer_duration' must be a number of seconds >= 0" +
+                                                         at_suffix(*t),
+                            t->mark, {}, "write the mobile platform's trip time in seconds");
+    }
+  }
+  auto part_ref = [&](const Value& v, const std::string& what) -> std::optional<model::PartId> {
+    auto name = text_of(r, v, what);
+    if (!name) return std::nullopt;
+    if (auto p = r.cell.find_part(*name)) return p;
+    r.diagnostics.error("unknown-part", what + " names part '" + *name + "', which 'parts' does not declare" +
+                                            at_suffix(v),
+                        v.mark, {}, "declare part '" + *name + "' or correct the name");
+    return std::nullopt;
+  };
+  if (const Value* access = d->find("access"); access && !access->is_null()) {
+    if (!access->is_sequence()) {
+      wrong_type(r, *access, "'disassembly.access'", "a list of {part, covered_by} maps");
+    } else {
+      for (const Value& item : access->items) {
+        if (!item.is_map()) {
+          wrong_type(r, item, "an entry of 'disassembly.access'", "a map {part, covered_by}");
+          continue;
+        }
+        check_keys(r, item, {"part", "covered_by"}, "an entry of 'disassembly.access'");
+        const Value* part = item.find("part");
+        const Value* covers = item.find("covered_by");
+        if (!part || !covers) {
+          r.diagnostics.error("missing-key", "an entry of 'disassembly.access' needs 'part' and 'covered_by'" +
+                                                 at_suffix(item),
+                              item.mark, {}, "write {part: <part id>, covered_by: [<part ids>]}");
+          continue;
+        }
+        model::DisassemblyRules::Access a;
+        auto p = part_ref(*part, "'disassembly.access' part");
+        if (!covers->is_sequence()) {
+          wrong_type(r, *covers, "'covered_by'", "a list of part ids");
+          continue;
+        }
+        bool ok = p.has_value();
+        for (const Value& c : covers->items) {
+          if (auto q = part_ref(c, "'covered_by'")) a.covered_by.push_back(*q);
+          else ok = false;
+        }
+        if (!ok) continue;
+        a.part = *p;
+        rules.access.push_back(std::move(a));
+      }
+    }
+  }
   r.cell.disassembly = std::move(rules);
 }
 
@@ -399,6 +458,16 @@ Json native_json(const model::Cell& cell) {
     if (d.agent) e["agent"] = cell.agent(*d.agent).name;
     e["duration_factor"] = d.duration_factor;
     if (d.scope) e["scope"] = *d.scope;
+    if (!d.access.empty()) {
+      Json access = Json::array();
+      for (const auto& a : d.access) {
+        Json covers = Json::array();
+        for (auto c : a.covered_by) covers.push_back(cell.part(c).name);
+        access.push_back(Json{{"part", cell.part(a.part).name}, {"covered_by", covers}});
+      }
+      e["access"] = access;
+    }
+    if (d.transfer_duration) e["transfer_duration"] = *d.transfer_duration;
     j["disassembly"] = e;
   }
   return j;

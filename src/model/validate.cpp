@@ -91,6 +91,21 @@ Diagnostics validate(const Cell& cell, const ValidationOptions& options) {
                 cell.path(id), "add children or make it an atomic task with a capable agent");
     }
   }
+  // Extra orderings must join two different atomic tasks of this cell.
+  for (const Precedence& p : cell.precedences) {
+    const bool ok_before = p.before.valid() && p.before.index() < cell.nodes.size();
+    const bool ok_after = p.after.valid() && p.after.index() < cell.nodes.size();
+    if (!ok_before || !ok_after) {
+      out.error("bad-precedence", "a precedence names a node that is not in the cell", {}, {},
+                "make both ends atomic tasks of the HTN");
+      continue;
+    }
+    const std::string text = cell.node(p.before).name + " -> " + cell.node(p.after).name;
+    if (p.before == p.after || cell.node(p.before).kind != NodeKind::atomic ||
+        cell.node(p.after).kind != NodeKind::atomic)
+      out.error("bad-precedence", "precedence " + text + " must join two different atomic tasks",
+                cell.node(p.after).mark, cell.path(p.after), "make both ends atomic tasks of the HTN");
+  }
   return out;
 }
 
