@@ -375,7 +375,7 @@ std::expected<Prepared, model::Error> prepare(const Cell& input, const model::Ex
   p.planning_nodes.resize(requests.size());
   for (std::size_t i : order) {
     const std::string label = requests[i].name.empty() ? input.node(requests[i].failed).name : requests[i].name;
-    p.planning_nodes[i] = build.composite("recovery-" + label, NodeKind::sequential, p.contingency_op);
+    p.planning_nodes[i] = build.composite("handling-" + label, NodeKind::sequential, p.contingency_op);
   }
 
   if (!redo_set.empty()) {

@@ -1,3 +1,5 @@
+#include "contingency_fixtures.hpp"
+
 #include <mend/contingency/prepare.hpp>
 #include <mend/model/validate.hpp>
 
@@ -11,58 +13,7 @@ using mend::contingency::precedes;
 using mend::contingency::prepare;
 using mend::contingency::Prepared;
 
-namespace {
-
-// A small line: the engine goes in first; the cover goes over it (pick, insert, three fastenings); a wheel last.
-struct Line {
-  Cell cell;
-  AgentId robot, human, mobile;
-  PartId engine, cover;
-  NodeId root, insert_engine, pick_cover, insert_cover, fasten, f1, f2, f3, wheel;
-};
-
-Line make_line() {
-  Line l;
-  Cell& c = l.cell;
-  l.robot = c.add_agent({.name = "r1", .kind = AgentKind::robot});
-  l.human = c.add_agent({.name = "fix_H", .kind = AgentKind::human});
-  l.mobile = c.add_agent({.name = "m1", .kind = AgentKind::mobile});
-  l.engine = c.add_part({.name = "engine"});
-  l.cover = c.add_part({.name = "cover"});
-  c.stations.push_back({.name = "repair_cell", .contingency = true});
-  c.disassembly = DisassemblyRules{.inverse_verbs = {{"insert", "remove"}, {"fasten", "unfasten"}, {"pick", ""}},
-                                   .agent = l.human,
-                                   .duration_factor = 1.0,
-                                   .access = {{l.engine, {l.cover}}},
-                                   .transfer_duration = 20};
-  l.root = c.add_node("line", NodeKind::sequential, NodeId{});
-  NodeId engine_step = c.add_node("engine_step", NodeKind::sequential, l.root);
-  l.insert_engine = c.add_node("insert_engine", NodeKind::atomic, engine_step);
-  NodeId cover_step = c.add_node("cover_step", NodeKind::sequential, l.root);
-  l.pick_cover = c.add_node("pick_cover", NodeKind::atomic, cover_step);
-  l.insert_cover = c.add_node("insert_cover", NodeKind::atomic, cover_step);
-  l.fasten = c.add_node("fasten_cover", NodeKind::independent, cover_step);
-  l.f1 = c.add_node("fasten_cover1", NodeKind::atomic, l.fasten);
-  l.f2 = c.add_node("fasten_cover2", NodeKind::atomic, l.fasten);
-  l.f3 = c.add_node("fasten_cover3", NodeKind::atomic, l.fasten);
-  l.wheel = c.add_node("mount_wheel", NodeKind::atomic, l.root);
-  for (NodeId t : c.atomic_tasks()) c.node(t).capabilities.push_back({l.robot, Duration::fixed(5), {}});
-  c.node(l.insert_engine).parts = {l.engine};
-  for (NodeId t : {l.pick_cover, l.insert_cover, l.f1, l.f2, l.f3}) c.node(t).parts = {l.cover};
-  return l;
-}
-
-void mark_done(ExecutionState& s, NodeId t, AgentId a, double start) {
-  s.tasks[t] = {TaskStatus::done, a, start, start + 5};
-}
-
-std::vector<std::string> names(const Cell& c, const std::vector<NodeId>& ids) {
-  std::vector<std::string> out;
-  for (NodeId id : ids) out.push_back(c.node(id).name);
-  return out;
-}
-
-}  // namespace
+using namespace mend::test;
 
 TEST(Precedes, FollowsSequentialAncestorsOnly) {
   Line l = make_line();
@@ -88,7 +39,7 @@ TEST(Prepare, EngineDefectUnderTheCoverUndoesAndRedoesTheCoverWork) {
   ASSERT_TRUE(r) << r.error().str();
   const Cell& c = r->cell;
   // Before a procedure is attached the recovery is the only empty node.
-  EXPECT_EQ(validate(c).str().find("recovery-fasten_cover3' has no children") != std::string::npos, true);
+  EXPECT_EQ(validate(c).str().find("handling-fasten_cover3' has no children") != std::string::npos, true);
   EXPECT_EQ(validate(c).error_count(), 1u) << validate(c).str();
   // Undo: the trip, then the fastenings newest first, then the cover's removal; the pick needs no task.
   EXPECT_EQ(names(c, r->undo), (std::vector<std::string>{"undo-transfer_to_repair_cell", "undo-unfasten_cover2",
@@ -110,7 +61,7 @@ TEST(Prepare, EngineDefectUnderTheCoverUndoesAndRedoesTheCoverWork) {
   EXPECT_EQ(c.path(*f3), "line/cover_step/fasten_cover/contingency-fasten_cover3/fasten_cover3");
   EXPECT_TRUE(precedes(c, r->redo.back(), *c.find_node("mount_wheel")));
   EXPECT_TRUE(precedes(c, *c.find_node("insert_cover"), r->undo.front()));
-  EXPECT_EQ(c.path(r->planning_node), "line/cover_step/fasten_cover/contingency-fasten_cover3/recovery-fasten_cover3");
+  EXPECT_EQ(c.path(r->planning_node), "line/cover_step/fasten_cover/contingency-fasten_cover3/handling-fasten_cover3");
 }
 
 TEST(Prepare, FailedFirstChildOfSequentialKeepsLaterSiblingsAfter) {
@@ -192,7 +143,7 @@ TEST(Prepare, TwoContingenciesTogetherUndoAndRedoEachTaskOnceDeepestFirst) {
   const Cell& c = both->cell;
   // The engine sits under the cover: its repair is deeper and goes first, whatever the request order.
   ASSERT_EQ(both->planning_nodes.size(), 2u);
-  EXPECT_EQ(c.node(both->planning_nodes[1]).name, "recovery-engine_leak");
+  EXPECT_EQ(c.node(both->planning_nodes[1]).name, "handling-engine_leak");
   const auto& kids = c.node(both->contingency_op).children;
   auto at = [&](NodeId n) { return std::find(kids.begin(), kids.end(), n) - kids.begin(); };
   EXPECT_LT(at(both->planning_nodes[1]), at(both->planning_nodes[0]));

@@ -7,7 +7,7 @@
 //   contingency-<F>   sequential
 //     <F>             the failed node: its history (done/running tasks; the failed attempt becomes history)
 //     disassemble-<F> sequential: trip to the contingency cell, then inverse tasks in reverse completion order
-//     recovery-<F>    sequential: where the procedure's operations attach (planning_node)
+//     handling-<F>    sequential: where the procedure's operations attach (planning_node)
 //     reassemble-<F>  sequential: trip back, then copies of the undone and failed tasks in their HTN structure
 // Replacing F in place keeps every ordering the original HTN implied: siblings before F stay before the
 // whole contingency operation, those after stay after (the authors' split moved F before earlier siblings).
@@ -31,7 +31,7 @@ struct Prepared {
   model::Cell cell;
   model::ExecutionState state;
   model::NodeId contingency_op;
-  model::NodeId planning_node;  // recovery-<F>: attach the procedure here; removed by finish() if left empty
+  model::NodeId planning_node;  // handling-<F>: attach the procedure here; removed by finish() if left empty
   // With several requests: one recovery node per request (same order as the requests); they run in the
   // order of depth, the repair of the part installed earliest first. planning_node is planning_nodes[0].
   std::vector<model::NodeId> planning_nodes;

@@ -1,0 +1,28 @@
+#pragma once
+// The contingency file (docs/contingency.md): what went wrong, where, as detected by the cell monitor.
+// One contingency as a map, or several under `contingencies:` (detected together, handled together).
+#include <mend/io/document.hpp>
+#include <mend/model/cell.hpp>
+#include <mend/procedure/procedure.hpp>
+
+#include <expected>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace mend::io {
+
+struct ContingencyEntry {
+  procedure::Contingency contingency;
+  std::string procedure;  // the name of the procedure that handles it; empty = the one at the same position
+  model::SourceMark mark;
+};
+
+// Reads and checks the file against the cell: the failed node, agent and part must exist (each problem at
+// file:line:column with a fix). Syntax problems are `unreadable`, content problems `invalid`.
+[[nodiscard]] std::expected<std::vector<ContingencyEntry>, model::Error> read_contingencies(
+    const std::filesystem::path& path, const model::Cell& cell);
+[[nodiscard]] std::expected<std::vector<ContingencyEntry>, model::Error> contingencies_from_document(
+    const Value& document, const model::Cell& cell);
+
+}  // namespace mend::io
