@@ -276,7 +276,7 @@ class Parser {
     p.contingency = std::move(contingency);
     p.mark = positions_.at(def.begin);
     const Token& name = peek();
-    if (name.kind != Token::Kind::name || name.text == "def")
+    if (name.kind != Token::Kind::name)
       return fail(name, "expected-name", "expected the function name after `def`", "write `def recovery_name():`");
     if (!is_identifier(name.text))
       return fail(name, "bad-name", "the function name is longer than 128 characters", "use a shorter name");

@@ -25,8 +25,10 @@ constexpr std::array<std::string_view, 96> known_verbs{
     "return",   "rotate",     "scan",      "screw",      "search",     "secure",    "test",        "tighten",
     "transport", "trouble",   "troubleshoot", "undo",    "unfasten",   "uninstall", "unload",      "unmount",
     "unscrew",  "verify",     "wait",      "weld",       "wipe",       "alert",     "reposition",  "swap"};
-constexpr std::array<std::string_view, 7> movement_verbs{"move", "transport", "carry", "bring",
-                                                         "deliver", "fetch", "return"};
+// Verbs that take a part from one place to another; `move` and `return` only as "move_to_..." /
+// "return_to_...", since "move_away" is an arm's motion, not a trip.
+constexpr std::array<std::string_view, 5> transport_verbs{"transport", "carry", "bring", "deliver", "fetch"};
+constexpr std::array<std::string_view, 2> trip_verbs{"move", "return"};
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   if (a.size() > 64 || b.size() > 64) return 99;
@@ -270,7 +272,7 @@ class Run {
   bool check_kind(const Operation& op, std::string_view subject, const std::string& task_id, model::AgentId agent) {
     if (!options_.agent_kind_rules || !kind_rules_apply(out_.cell)) return true;
     const auto& a = out_.cell.agent(agent);
-    if (!is_movement_verb(task_verb(task_id)) || a.kind != model::AgentKind::robot) return true;
+    if (!is_transport_task(task_id) || a.kind != model::AgentKind::robot) return true;
     error(op, subject, "agent-cannot-move",
           "'" + a.name + "' is a stationary robot; in this cell only humans and mobile agents move parts",
           "give the task to a human or mobile agent: " + agent_list(out_.cell, true));
@@ -481,25 +483,41 @@ class Run {
 
 }  // namespace
 
+namespace {
+// The words of a task id after the "recovery" prefix, lower case.
+std::vector<std::string> words(std::string_view id) {
+  std::vector<std::string> out;
+  std::string word;
+  for (char c : id) {
+    if (c == '-' || c == '_' || c == '.' || c == ' ') {
+      if (!word.empty()) out.push_back(std::move(word));
+      word.clear();
+    } else {
+      word += (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
+    }
+  }
+  if (!word.empty()) out.push_back(std::move(word));
+  if (!out.empty() && out.front() == "recovery") out.erase(out.begin());
+  return out;
+}
+}  // namespace
+
+bool is_transport_task(std::string_view id) {
+  const auto w = words(id);
+  if (w.empty()) return false;
+  if (std::find(transport_verbs.begin(), transport_verbs.end(), w[0]) != transport_verbs.end()) return true;
+  return std::find(trip_verbs.begin(), trip_verbs.end(), w[0]) != trip_verbs.end() && w.size() > 1 && w[1] == "to";
+}
+
 std::string task_verb(std::string_view id) {
-  std::string lower;
-  for (char c : id) lower += (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
-  std::string_view rest = lower;
-  auto is_sep = [](char c) { return c == '-' || c == '_' || c == '.' || c == ' '; };
-  if (rest.starts_with("recovery")) rest.remove_prefix(8);
-  while (!rest.empty() && is_sep(rest.front())) rest.remove_prefix(1);
-  std::size_t end = 0;
-  while (end < rest.size() && !is_sep(rest[end])) ++end;
-  return std::string(rest.substr(0, end));
+  auto w = words(id);
+  return w.empty() ? std::string() : w.front();
 }
 
 bool is_known_verb(std::string_view verb) {
   return std::find(known_verbs.begin(), known_verbs.end(), verb) != known_verbs.end();
 }
 
-bool is_movement_verb(std::string_view verb) {
-  return std::find(movement_verbs.begin(), movement_verbs.end(), verb) != movement_verbs.end();
-}
 
 std::expected<model::NodeId, model::Error> resolve_planning_node(const Procedure& p, const model::Cell& cell,
                                                                  const ValidateOptions& options) {

@@ -18,8 +18,8 @@ struct ValidateOptions {
   double max_duration_s = 8 * 3600.0;   // one shift: a longer recovery task is a unit mistake
   // The authors' reading: a node without a duration gets 0 s, reported as a warning (their policies give none).
   bool allow_missing_durations = false;
-  // Movement tasks (verbs move, transport, carry, bring, deliver, fetch, return) need a human or a mobile
-  // agent when the cell says parts travel: it has a mobile agent or at least two stations.
+  // Tasks that take parts between places (is_transport_task) need a human or a mobile agent when the cell
+  // says parts travel: it has a mobile agent or at least two stations.
   bool agent_kind_rules = true;
   // The node `planning_node` stands for; empty = the parent of the contingency's failed node if the cell
   // has it, else the HTN root.
@@ -37,6 +37,8 @@ model::Diagnostics validate(const Procedure&, const model::Cell&, const model::E
 // The verb of a task id ("recovery-pick_new_screw" -> "pick"), lower case; empty when there is none.
 std::string task_verb(std::string_view id);
 [[nodiscard]] bool is_known_verb(std::string_view verb);
-[[nodiscard]] bool is_movement_verb(std::string_view verb);
+// A task that takes a part from one place to another: its verb is transport, carry, bring, deliver or fetch,
+// or it reads "move_to..." / "return_to..." ("move_away" is an arm's motion, not a trip).
+[[nodiscard]] bool is_transport_task(std::string_view id);
 
 }  // namespace mend::procedure

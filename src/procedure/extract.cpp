@@ -1,0 +1,245 @@
+#include <mend/procedure/extract.hpp>
+#include <mend/procedure/syntax.hpp>
+
+#include "text.hpp"
+
+#include <algorithm>
+
+namespace mend::procedure {
+namespace {
+
+struct Line {
+  std::string text;
+  int number = 0;  // physical line, 1-based
+  int shift = 0;   // column of text[0] in the physical line, minus 1
+  bool fence = false;
+  bool json = false;  // inside a fence that holds JSON
+};
+
+std::size_t indent_of(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
+  return i;
+}
+
+bool blank(std::string_view s) { return indent_of(s) == s.size(); }
+
+std::string shorten(std::string_view s) {
+  s.remove_prefix(std::min(indent_of(s), s.size()));
+  return std::string(s.substr(0, 80)) + (s.size() > 80 ? "..." : "");
+}
+
+// Offset of `def NAME(` in s (a word boundary before it), from `from`; npos when none.
+std::size_t find_def(std::string_view s, std::size_t from) {
+  for (std::size_t at = s.find("def", from); at != std::string_view::npos; at = s.find("def", at + 1)) {
+    if (at > 0 && detail::is_name_char(s[at - 1])) continue;
+    std::size_t i = at + 3;
+    if (i >= s.size() || (s[i] != ' ' && s[i] != '\t')) continue;
+    while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
+    if (i >= s.size() || !detail::is_name_start(s[i])) continue;
+    while (i < s.size() && detail::is_name_char(s[i])) ++i;
+    while (i < s.size() && s[i] == ' ') ++i;
+    if (i < s.size() && s[i] == '(') return at;
+  }
+  return std::string_view::npos;
+}
+
+bool is_def(std::string_view s) { return find_def(s, 0) == indent_of(s); }
+
+// Change of bracket depth over a line, ignoring brackets inside strings and comments.
+int depth_change(std::string_view s) {
+  int depth = 0;
+  char quote = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    if (quote) {
+      if (c == '\\') ++i;
+      else if (c == quote) quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '#') {
+      break;
+    } else if (c == '(' || c == '[' || c == '{') {
+      ++depth;
+    } else if (c == ')' || c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return depth;
+}
+
+bool is_pragma(std::string_view s) {
+  s.remove_prefix(indent_of(s));
+  if (!s.starts_with("#")) return false;
+  s.remove_prefix(1);
+  s.remove_prefix(indent_of(s));
+  return s.starts_with("contingency.");
+}
+
+std::string classify(std::string_view s) {
+  s.remove_prefix(indent_of(s));
+  if (s.starts_with("import ") || s.starts_with("from ")) return "an import outside a function (never run)";
+  std::size_t i = 0;
+  while (i < s.size() && (detail::is_name_char(s[i]) || s[i] == '.')) ++i;
+  if (i > 0 && i < s.size() && s[i] == '(') return "trailing call outside a function";
+  if (i > 0 && s.substr(i).starts_with(" = ")) return "a statement outside a function";
+  return "prose";
+}
+
+class Extractor {
+ public:
+  Extractor(std::string_view answer, std::string file) : file_(std::move(file)) { split(answer); }
+
+  Extraction run() {
+    std::size_t i = 0;
+    while (i < lines_.size()) {
+      const Line& line = lines_[i];
+      if (line.fence) {
+        ++i;
+        continue;
+      }
+      if (line.json) {
+        i = json_block(i);
+        continue;
+      }
+      if (is_def(line.text)) {
+        i = function(i);
+        continue;
+      }
+      if (blank(line.text) || is_pragma(line.text)) {
+        ++i;
+        continue;
+      }
+      skip(line, line, classify(line.text));
+      ++i;
+    }
+    return std::move(out_);
+  }
+
+ private:
+  void split(std::string_view answer) {
+    if (answer.size() > InputLimits::max_bytes) {
+      out_.skipped.push_back({1, 1, "the answer is larger than " + std::to_string(InputLimits::max_bytes) + " bytes", ""});
+      return;
+    }
+    bool in_fence = false, json = false;
+    int number = 0;
+    std::size_t start = 0;
+    while (start <= answer.size()) {
+      std::size_t end = answer.find('\n', start);
+      if (end == std::string_view::npos) end = answer.size();
+      std::string text(answer.substr(start, end - start));
+      start = end + 1;
+      ++number;
+      if (!text.empty() && text.back() == '\r') text.pop_back();
+      if (text.size() > InputLimits::max_line_length || text.find('\0') != std::string::npos) {
+        out_.skipped.push_back({number, number, "a line that is too long or holds a NUL byte", shorten(text.substr(0, 80))});
+        continue;
+      }
+      const std::string_view trimmed = std::string_view(text).substr(indent_of(text));
+      if (trimmed.starts_with("```") || trimmed.starts_with("~~~")) {
+        if (!in_fence) {
+          std::string lang(trimmed.substr(3));
+          json = lang.starts_with("json") || lang.starts_with("yaml");
+        }
+        in_fence = !in_fence;
+        lines_.push_back({text, number, 0, true, false});
+        continue;
+      }
+      // A `def` glued to the end of the previous statement starts a new line of its own.
+      std::size_t shift = 0;
+      if (!in_fence || !json) {
+        for (std::size_t at = find_def(text, indent_of(text) + 1); at != std::string::npos;
+             at = find_def(text, indent_of(text) + 1)) {
+          out_.notes.push_back("line " + std::to_string(number) + ": a function glued to the previous code at column " +
+                               std::to_string(shift + at + 1) + " was split onto its own line");
+          lines_.push_back({text.substr(0, at), number, static_cast<int>(shift), false, false});
+          text.erase(0, at);
+          shift += at;
+        }
+      }
+      lines_.push_back({text, number, static_cast<int>(shift), false, in_fence && json});
+    }
+  }
+
+  std::size_t function(std::size_t first) {
+    const std::size_t indent = indent_of(lines_[first].text);
+    std::size_t end = first + 1, last = first;
+    int depth = depth_change(lines_[first].text);
+    while (end < lines_.size()) {
+      const Line& l = lines_[end];
+      if (l.fence || l.json) break;
+      const bool inside = depth > 0;
+      if (!inside && !blank(l.text) && indent_of(l.text) <= indent) {
+        // A column-1 comment followed by more body still belongs to the function.
+        const bool comment = l.text.substr(indent_of(l.text)).starts_with("#") && !is_pragma(l.text);
+        if (!comment || end + 1 >= lines_.size() || indent_of(lines_[end + 1].text) <= indent ||
+            blank(lines_[end + 1].text))
+          break;
+      }
+      if (!blank(l.text)) last = end;
+      depth = std::max(0, depth + depth_change(l.text));
+      ++end;
+    }
+    // Contingency comments right above the def belong to it.
+    std::size_t begin = first;
+    while (begin > 0 && is_pragma(lines_[begin - 1].text) && !lines_[begin - 1].fence) --begin;
+    std::string text;
+    for (std::size_t k = begin; k <= last; ++k) {
+      std::string_view t = lines_[k].text;
+      if (k < first) t.remove_prefix(indent_of(t));  // pragmas: column 1
+      else t.remove_prefix(std::min(indent, indent_of(t)));
+      text += std::string(t) + "\n";
+    }
+    SourceInfo source{file_, lines_[begin].number, lines_[first].shift + static_cast<int>(indent)};
+    auto parsed = parse_code(text, source);
+    if (parsed) {
+      for (auto& p : *parsed) {
+        out_.procedures.push_back(std::move(p));
+        out_.sources.push_back(text);
+      }
+    } else {
+      skip(lines_[first], lines_[last], "could not parse: " + parsed.error().message);
+    }
+    return last + 1;
+  }
+
+  std::size_t json_block(std::size_t first) {
+    std::size_t end = first;
+    std::string text;
+    while (end < lines_.size() && lines_[end].json) text += lines_[end++].text + "\n";
+    if (blank(text)) return end;
+    SourceInfo source{file_, lines_[first].number, 0};
+    const Syntax syntax = detect_syntax(text);
+    auto parsed = parse(text, syntax == Syntax::code ? Syntax::tree : syntax, source);
+    if (parsed) {
+      for (auto& p : *parsed) {
+        out_.procedures.push_back(std::move(p));
+        out_.sources.push_back(text);
+      }
+    } else {
+      skip(lines_[first], lines_[end - 1], "could not parse: " + parsed.error().message);
+    }
+    return end;
+  }
+
+  void skip(const Line& first, const Line& last, std::string reason) {
+    // Consecutive prose lines make one entry.
+    if (!out_.skipped.empty() && reason == "prose" && out_.skipped.back().reason == "prose" &&
+        out_.skipped.back().last_line >= first.number - 2) {
+      out_.skipped.back().last_line = last.number;
+      return;
+    }
+    out_.skipped.push_back({first.number, last.number, std::move(reason), shorten(first.text)});
+  }
+
+  std::string file_;
+  std::vector<Line> lines_;
+  Extraction out_;
+};
+
+}  // namespace
+
+Extraction extract(std::string_view answer, const std::string& file) { return Extractor(answer, file).run(); }
+
+}  // namespace mend::procedure
