@@ -58,4 +58,17 @@ inline std::vector<std::string> names(const Cell& c, const std::vector<NodeId>& 
 }
 
 
+// The line at t = 30: engine and cover in, two fastenings done, the third failed when a leak was seen.
+inline ExecutionState at_leak(const Line& l) {
+  ExecutionState s;
+  s.now = 30;
+  mark_done(s, l.insert_engine, l.robot, 0);
+  mark_done(s, l.pick_cover, l.robot, 5);
+  mark_done(s, l.insert_cover, l.robot, 10);
+  mark_done(s, l.f1, l.robot, 15);
+  mark_done(s, l.f2, l.robot, 20);
+  s.tasks[l.f3] = {TaskStatus::failed, l.robot, 25.0, 30.0};
+  return s;
+}
+
 }  // namespace mend::test

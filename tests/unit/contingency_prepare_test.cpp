@@ -26,14 +26,7 @@ TEST(Precedes, FollowsSequentialAncestorsOnly) {
 
 TEST(Prepare, EngineDefectUnderTheCoverUndoesAndRedoesTheCoverWork) {
   Line l = make_line();
-  ExecutionState s;
-  s.now = 30;
-  mark_done(s, l.insert_engine, l.robot, 0);
-  mark_done(s, l.pick_cover, l.robot, 5);
-  mark_done(s, l.insert_cover, l.robot, 10);
-  mark_done(s, l.f1, l.robot, 15);
-  mark_done(s, l.f2, l.robot, 20);
-  s.tasks[l.f3] = {TaskStatus::failed, l.robot, 25.0, 30.0};
+  ExecutionState s = at_leak(l);
 
   auto r = prepare(l.cell, s, {.failed = l.f3, .access = {l.engine}});
   ASSERT_TRUE(r) << r.error().str();
@@ -125,14 +118,7 @@ TEST(Prepare, RootCannotBeSplit) {
 
 TEST(Prepare, TwoContingenciesTogetherUndoAndRedoEachTaskOnceDeepestFirst) {
   Line l = make_line();
-  ExecutionState s;
-  s.now = 30;
-  mark_done(s, l.insert_engine, l.robot, 0);
-  mark_done(s, l.pick_cover, l.robot, 5);
-  mark_done(s, l.insert_cover, l.robot, 10);
-  mark_done(s, l.f1, l.robot, 15);
-  mark_done(s, l.f2, l.robot, 20);
-  s.tasks[l.f3] = {TaskStatus::failed, l.robot, 25.0, 30.0};
+  ExecutionState s = at_leak(l);
   const mend::contingency::Request cracked_cover{.failed = l.f3, .access = {l.cover}, .name = "cracked_cover"};
   const mend::contingency::Request engine_leak{.failed = l.f3, .access = {l.engine}, .name = "engine_leak"};
 
@@ -162,13 +148,9 @@ TEST(Prepare, TwoContingenciesTogetherUndoAndRedoEachTaskOnceDeepestFirst) {
 
 TEST(Prepare, DoneWorkInsideAFailedCompositeIsUndoneWhenTheRepairNeedsAccess) {
   Line l = make_line();
-  ExecutionState s;
+  ExecutionState s = at_leak(l);
+  s.tasks.erase(l.f3);  // the leak is seen before the third fastening starts
   s.now = 25;
-  mark_done(s, l.insert_engine, l.robot, 0);
-  mark_done(s, l.pick_cover, l.robot, 5);
-  mark_done(s, l.insert_cover, l.robot, 10);
-  mark_done(s, l.f1, l.robot, 15);
-  mark_done(s, l.f2, l.robot, 20);
   auto r = prepare(l.cell, s, {.failed = l.fasten, .access = {l.engine}});
   ASSERT_TRUE(r) << r.error().str();
   EXPECT_EQ(names(r->cell, r->undo), (std::vector<std::string>{"undo-transfer_to_repair_cell", "undo-unfasten_cover2",

@@ -19,19 +19,6 @@ mend::procedure::Procedure code(const std::string& text) {
   return parsed->front();
 }
 
-// The line at t = 30: engine and cover in, two fastenings done, the third failed when the leak was seen.
-ExecutionState at_leak(const Line& l) {
-  ExecutionState s;
-  s.now = 30;
-  mark_done(s, l.insert_engine, l.robot, 0);
-  mark_done(s, l.pick_cover, l.robot, 5);
-  mark_done(s, l.insert_cover, l.robot, 10);
-  mark_done(s, l.f1, l.robot, 15);
-  mark_done(s, l.f2, l.robot, 20);
-  s.tasks[l.f3] = {TaskStatus::failed, l.robot, 25.0, 30.0};
-  return s;
-}
-
 const char* engine_repair = R"(def recovery_engine_leak():
     toolset.add_node(planning_node, "recovery-engine_leak", "sequential")
     toolset.add_node("recovery-engine_leak", "recovery-inspect_engine", "atomic", agent='fix_H', duration=10)
