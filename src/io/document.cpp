@@ -271,7 +271,7 @@ std::expected<Value, model::Error> parse_document(std::string_view text, Syntax 
     return from_yaml(root, file, "", 0, budget);
   } catch (const YAML::DeepRecursion& e) {
     // yaml-cpp's own guard (2000 levels) fires while parsing, before ours can; its message says "bad file".
-    return std::unexpected(unreadable("the document is nested too deeply (the YAML parser stops at 2000 levels)",
+    return std::unexpected(unreadable("the document is nested too deeply for the YAML parser (its depth guard stopped here)",
                                       yaml_mark(e.mark, file), "too-deep", "flatten the structure"));
   } catch (const YAML::ParserException& e) {
     return std::unexpected(unreadable("YAML " + (e.msg.empty() ? std::string("syntax error") : e.msg),

@@ -43,7 +43,7 @@ enum class Syntax { yaml, json };
 struct DocumentLimits {
   std::uintmax_t max_bytes = 64u << 20;  // 64 MiB
   std::size_t max_depth = 1000;          // nesting of maps/lists
-  std::size_t max_values = 5'000'000;    // after alias expansion
+  std::size_t max_values = 1'000'000;    // after alias expansion (a 10 MB cell has about 600 000)
 };
 
 // Parses text (file is used in marks). Errors are of kind `unreadable`, with the position when known.

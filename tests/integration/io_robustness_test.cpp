@@ -1,0 +1,217 @@
+// Broken, hostile and huge inputs through load_cell: each gives a clear Error (never a crash or an
+// exception), of kind `unreadable`, naming the file and, where there is one, the position.
+#include <mend/io/cell_io.hpp>
+
+#include <fstream>
+#include <random>
+
+#include "test_support.hpp"
+
+using namespace mend;
+using mend::test::TempDir;
+
+namespace {
+
+const std::string good_cell = R"(mend: 1
+name: tiny
+agents:
+  - {id: r1, kind: robot}
+htn:
+  id: root
+  type: sequential
+  children:
+    - {id: a, type: atomic, agents: {r1: 2}}
+    - {id: b, type: atomic, agents: {r1: 3}}
+)";
+
+// Loads and expects a failure whose text contains every piece.
+void expect_unreadable(const std::filesystem::path& path, std::initializer_list<std::string> pieces) {
+  std::expected<io::LoadedCell, model::Error> loaded;
+  ASSERT_NO_THROW(loaded = io::load_cell(path));
+  ASSERT_FALSE(loaded) << path;
+  EXPECT_EQ(loaded.error().kind, model::ErrorKind::unreadable);
+  const std::string text = loaded.error().str();
+  for (const auto& p : pieces) EXPECT_NE(text.find(p), std::string::npos) << "'" << p << "' not in:\n" << text;
+  EXPECT_FALSE(loaded.error().details.items.empty());
+}
+
+// An HTN nested `levels` deep: sequential nodes down to one atomic task, in block style (the size grows
+// with the square of the depth, so only for moderate depths) or flow style.
+std::string deep_flow_yaml(int levels) {
+  std::string s = "mend: 1\nagents: [{id: r1, kind: robot}]\nhtn: ";
+  for (int i = 0; i < levels; ++i) s += "{id: n" + std::to_string(i) + ", type: sequential, children: [";
+  s += "{id: leaf, type: atomic, agents: {r1: 1}}";
+  for (int i = 0; i < levels; ++i) s += "]}";
+  return s + "\n";
+}
+
+std::string deep_yaml(int levels) {
+  std::string s = "mend: 1\nagents: [{id: r1, kind: robot}]\nhtn:\n";
+  std::string indent = "  ";
+  for (int i = 0; i < levels; ++i) {
+    s += indent + "id: n" + std::to_string(i) + "\n" + indent + "type: sequential\n" + indent + "children:\n";
+    indent += "  ";
+    s += indent + "-\n";
+    indent += "  ";
+  }
+  s += indent + "id: leaf\n" + indent + "type: atomic\n" + indent + "agents: {r1: 1}\n";
+  return s;
+}
+
+std::string deep_json(int levels) {
+  std::string s = R"({"mend": 1, "agents": [{"id": "r1", "kind": "robot"}], "htn": )";
+  for (int i = 0; i < levels; ++i)
+    s += R"({"id": "n)" + std::to_string(i) + R"(", "type": "sequential", "children": [)";
+  s += R"({"id": "leaf", "type": "atomic", "agents": {"r1": 1}})";
+  for (int i = 0; i < levels; ++i) s += "]}";
+  return s + "}";
+}
+
+}  // namespace
+
+TEST(IoRobustness, TruncatedYamlAtEveryTenthByte) {
+  TempDir dir;
+  for (std::size_t cut = 10; cut < good_cell.size(); cut += 10) {
+    auto path = dir.file("cut.yaml", good_cell.substr(0, cut));
+    std::expected<io::LoadedCell, model::Error> loaded;
+    ASSERT_NO_THROW(loaded = io::load_cell(path)) << cut;
+    EXPECT_FALSE(loaded) << "a cell cut at byte " << cut << " loaded";
+    if (!loaded) {
+      EXPECT_NE(loaded.error().str().find("cut.yaml"), std::string::npos);
+      EXPECT_FALSE(loaded.error().details.items.empty());
+    }
+  }
+  expect_unreadable(dir.file("flow.yaml", "mend: 1\nagents: [{id: r1, kind: robot}\nhtn: {id: a"),
+                    {"flow.yaml:", "error: YAML", "syntax"});
+  expect_unreadable(dir.file("cut.json", R"({"mend": 1, "agents": [{"id": "r1")"), {"cut.json:1:", "JSON syntax error"});
+}
+
+TEST(IoRobustness, WrongTypes) {
+  TempDir dir;
+  expect_unreadable(dir.file("scalar.yaml", "just a sentence\n"), {"not a cell file"});
+  expect_unreadable(dir.file("list.json", "[1, 2, 3]"), {"not a cell file"});
+  expect_unreadable(dir.file("agents.yaml", "mend: 1\nagents: {r1: robot}\nhtn: {id: a, type: atomic, agents: {r1: 1}}\n"),
+                    {"agents.yaml:2:9:", "'agents' must be a list of agents, not a map"});
+  expect_unreadable(dir.file("htn.yaml", "mend: 1\nagents: []\nhtn: [a, b]\n"),
+                    {"htn.yaml:3:6:", "an HTN node (the HTN root) must be a map with id and type, not a list"});
+  expect_unreadable(dir.file("dur.json", R"({"mend": 1, "agents": [{"id": "r1", "kind": "robot"}],
+     "htn": {"id": "a", "type": "atomic", "agents": {"r1": [1, 2]}}})"),
+                    {"must be a number of seconds or a distribution map, not a list", "(at /htn/agents/r1)"});
+  expect_unreadable(dir.file("id.yaml", "mend: 1\nagents: []\nhtn: {id: [x], type: parallel, children: []}\n"),
+                    {"a node's id must be a single value (text), not a list"});
+}
+
+TEST(IoRobustness, TenMegabyteFiles) {
+  TempDir dir;
+  {  // A small cell with 10 MB of comments: read in full, loads.
+    std::ofstream out(dir.path / "padded.yaml");
+    out << good_cell;
+    const std::string line = "# " + std::string(1000, 'x') + "\n";
+    for (int i = 0; i < 10'000; ++i) out << line;
+  }
+  EXPECT_GT(std::filesystem::file_size(dir.path / "padded.yaml"), 10'000'000u);
+  auto padded = io::load_cell(dir.path / "padded.yaml");
+  ASSERT_TRUE(padded) << padded.error().str();
+  EXPECT_EQ(padded->cell.atomic_tasks().size(), 2u);
+  {  // 10 MB of real content: 115 000 tasks in JSON.
+    std::ofstream out(dir.path / "wide.json");
+    out << R"({"mend": 1, "agents": [{"id": "r1", "kind": "robot"}], "htn": {"id": "root", "type": "parallel", "children": [)";
+    for (int i = 0; i < 115'000; ++i)
+      out << (i ? "," : "") << R"({"id": "task_)" << i << R"(_with_a_long_descriptive_name", "type": "atomic", "agents": {"r1": )" << (1 + i % 7) << "}}";
+    out << "]}}";
+  }
+  EXPECT_GT(std::filesystem::file_size(dir.path / "wide.json"), 10'000'000u);
+  auto wide = io::load_cell(dir.path / "wide.json");
+  ASSERT_TRUE(wide) << wide.error().str();
+  EXPECT_EQ(wide->cell.atomic_tasks().size(), 115'000u);
+  // Over the size limit: refused before reading (a sparse file, so the test stays cheap).
+  {
+    std::ofstream out(dir.path / "huge.yaml");
+    out << good_cell;
+  }
+  std::filesystem::resize_file(dir.path / "huge.yaml", 65u << 20);
+  expect_unreadable(dir.path / "huge.yaml", {"huge.yaml", "more than the limit of", "split it"});
+}
+
+TEST(IoRobustness, DeepNesting) {
+  TempDir dir;
+  // Ten thousand levels: yaml-cpp's own depth guard stops the parse; JSON is refused before parsing.
+  expect_unreadable(dir.file("deep.yaml", deep_flow_yaml(10'000)), {"deep.yaml:3:", "nested too deeply"});
+  expect_unreadable(dir.file("deep.json", deep_json(10'000)), {"deep.json:1:", "nested more than 1000 levels"});
+  expect_unreadable(dir.file("brackets.yaml", "mend: 1\nhtn: " + std::string(10'000, '[') + std::string(10'000, ']') + "\n"),
+                    {"brackets.yaml:", "nested too deeply"});
+  expect_unreadable(dir.file("block.yaml", deep_yaml(400)), {"block.yaml:", "nested too deeply"});
+  expect_unreadable(dir.file("mid.json", deep_json(700)), {"mid.json:1:", "nested more than 1000 levels"});
+  // Deep but reasonable HTNs load, and the cell's own walks cope with them.
+  auto check = [&](const char* name, const std::string& text, std::size_t levels) {
+    auto loaded = io::load_cell(dir.file(name, text));
+    ASSERT_TRUE(loaded) << name << ": " << loaded.error().str();
+    EXPECT_EQ(loaded->cell.nodes.size(), levels + 1);
+    EXPECT_EQ(loaded->cell.atomic_tasks().size(), 1u);
+    const std::string path = loaded->cell.path(*loaded->cell.find_node("leaf"));
+    EXPECT_TRUE(path.starts_with("n0/n1/n2/")) << path.substr(0, 40);
+    EXPECT_TRUE(path.ends_with("n" + std::to_string(levels - 1) + "/leaf")) << name;
+  };
+  check("ok.yaml", deep_yaml(100), 100);
+  check("ok_flow.yaml", deep_flow_yaml(150), 150);
+  check("ok.json", deep_json(450), 450);
+}
+
+TEST(IoRobustness, AliasBombIsBounded) {
+  TempDir dir;
+  std::string bomb = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 9; ++i)
+    bomb += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [" +
+            [&] {
+              std::string s;
+              for (int k = 0; k < 10; ++k) s += (k ? ", *a" : "*a") + std::to_string(i - 1);
+              return s;
+            }() +
+            "]\n";
+  bomb += "mend: 1\n";
+  expect_unreadable(dir.file("bomb.yaml", bomb), {"bomb.yaml", "more than 1000000 values"});
+}
+
+TEST(IoRobustness, NonUtf8EmptyDirectoryMissing) {
+  TempDir dir;
+  expect_unreadable(dir.file("latin1.yaml", "mend: 1\nname: caf\xe9\n"), {"latin1.yaml:2:10:", "not UTF-8", "0xe9"});
+  expect_unreadable(dir.file("utf16.json", std::string("\xff\xfe{\0\"\0", 6)), {"utf16.json:1:1:", "not UTF-8"});
+  expect_unreadable(dir.file("empty.yaml", ""), {"empty.yaml", "the input is empty"});
+  expect_unreadable(dir.file("blank.yaml", "  \n\n\t\n"), {"blank.yaml", "the input is empty"});
+  expect_unreadable(dir.file("null.yaml", "~\n"), {"null.yaml", "not a cell file"});
+  std::filesystem::create_directory(dir.path / "cell.yaml");
+  expect_unreadable(dir.path / "cell.yaml", {"is a directory, not a file"});
+  expect_unreadable(dir.path / "absent.yaml", {"absent.yaml", "no such file"});
+  // A problem description whose HTN is missing names the missing file.
+  auto pd = dir.file("pd.yaml", "agents: [r1]\nhtn_model_id: gone.yaml\ntask_model_id: also_gone.yaml\n");
+  expect_unreadable(pd, {"HTN: cannot read", "gone.yaml", "task model: cannot read", "also_gone.yaml"});
+  // A UTF-8 byte-order mark is not a problem.
+  auto bom = io::load_cell(dir.file("bom.yaml", "\xEF\xBB\xBF" + good_cell));
+  EXPECT_TRUE(bom) << bom.error().str();
+}
+
+TEST(IoRobustness, RandomBytesNeverCrash) {
+  TempDir dir;
+  std::mt19937 rng(20261212);
+  std::uniform_int_distribution<int> byte(0, 255);
+  for (int round = 0; round < 200; ++round) {
+    std::string text = good_cell;
+    // Flip a few bytes of a valid cell, or write pure noise.
+    if (round % 4 == 0) {
+      text.assign(static_cast<std::size_t>(1 + round), '\0');
+      for (auto& c : text) c = static_cast<char>(byte(rng));
+    } else {
+      for (int k = 0; k < 1 + round % 5; ++k)
+        text[static_cast<std::size_t>(rng() % text.size())] = static_cast<char>(32 + byte(rng) % 95);
+    }
+    for (const char* name : {"r.yaml", "r.json"}) {
+      auto path = dir.file(name, text);
+      std::expected<io::LoadedCell, model::Error> loaded;
+      ASSERT_NO_THROW(loaded = io::load_cell(path)) << round;
+      if (!loaded) {
+        EXPECT_FALSE(loaded.error().details.items.empty()) << round << ": " << loaded.error().message;
+      }
+      ASSERT_NO_THROW((void)io::check_cell(path)) << round;
+    }
+  }
+}
