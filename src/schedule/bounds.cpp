@@ -40,8 +40,24 @@ struct Heads {
   std::vector<Time> agent_free;  // when each agent finishes its running task (>= now)
 };
 
-Heads compute_heads(const Problem& p) {
+// Earliest start of a job of `length` on an agent at or after `at`, outside the agent's known windows.
+Time fit_outside_windows(const std::vector<AgentWindow>& windows, Time at, Time length) {
+  for (bool moved = true; moved;) {
+    moved = false;
+    for (const auto& w : windows)
+      if (w.from < at + length && at < w.until) {
+        at = w.until;
+        moved = true;
+      }
+  }
+  return at;
+}
+
+// floor (optional): per job, a start bound found elsewhere (the subtree recursion).
+Heads compute_heads(const Problem& p, const std::vector<Time>* floor) {
   Heads h;
+  std::vector<std::vector<AgentWindow>> windows(p.agent_count);
+  for (const auto& w : p.windows) windows[w.agent].push_back(w);
   h.head.assign(p.jobs.size(), 0);
   h.agent_free.assign(p.agent_count, p.now);
   // Running tasks hold their agent and exclude other children of their independent groups.
@@ -58,6 +74,7 @@ Heads compute_heads(const Problem& p) {
       continue;
     }
     Time head = job.release;
+    if (floor) head = std::max(head, (*floor)[j]);
     for (auto q : job.pred) {
       const Job& pred = p.jobs[q];
       const Time end = pred.kind == JobKind::fixed ? pred.fixed_end : h.head[q] + pred.min_duration();
@@ -65,7 +82,9 @@ Heads compute_heads(const Problem& p) {
     }
     if (job.kind == JobKind::task && !job.options.empty()) {
       Time earliest_agent = time_infinity;
-      for (const auto& o : job.options) earliest_agent = std::min(earliest_agent, h.agent_free[o.agent]);
+      for (const auto& o : job.options)
+        earliest_agent = std::min(
+            earliest_agent, fit_outside_windows(windows[o.agent], std::max(head, h.agent_free[o.agent]), o.duration));
       head = std::max(head, earliest_agent);
       for (const auto& m : job.groups)
         for (const auto& [child, end] : group_running[m.group])
@@ -87,12 +106,14 @@ class SubtreeBounds {
  public:
   SubtreeBounds(const model::Cell& cell, const Problem& p, const Heads& heads, bool with_loads)
       : cell_(cell), p_(p), heads_(heads), with_loads_(with_loads), busy_(cell.nodes.size(), 0),
-        load_(cell.nodes.size()) {
+        load_(cell.nodes.size()), reached_(p.jobs.size(), 0) {
     const auto order = cell.preorder();
     for (auto it = order.rbegin(); it != order.rend(); ++it) compute_busy(*it);
   }
 
   [[nodiscard]] Time busy(model::NodeId id) const { return busy_[id.index()]; }
+  // Per job: the start bound completion() found for it (its earlier siblings' completion).
+  [[nodiscard]] const std::vector<Time>& reached() const { return reached_; }
 
   [[nodiscard]] Time completion(model::NodeId id, Time release) const {
     const model::Node& node = cell_.node(id);
@@ -105,6 +126,7 @@ class SubtreeBounds {
         const Job& job = p_.jobs[j];
         if (job.blocked) return release;
         if (job.kind == JobKind::fixed) return job.occupies ? std::max(release, job.fixed_end) : release;
+        reached_[j] = std::max(reached_[j], start);
         return std::max(start, heads_.head[j]) + job.min_duration();
       }
       case model::NodeKind::sequential:
@@ -181,6 +203,7 @@ class SubtreeBounds {
   bool with_loads_;
   std::vector<Time> busy_;
   std::vector<std::vector<std::pair<std::uint32_t, AgentLoad>>> load_;
+  mutable std::vector<Time> reached_;
 };
 
 }  // namespace
@@ -199,7 +222,9 @@ std::vector<Time> tails(const Problem& p) {
 
 TickBounds compute_bounds(const model::Cell& cell, const Problem& p) {
   TickBounds b;
-  const Heads heads = compute_heads(p);
+  // The subtree recursion finds start bounds (after earlier siblings' completion) that the DAG
+  // alone misses; a second pass feeds them to the heads so extra precedences see them.
+  const Heads heads = compute_heads(p, nullptr);
   const auto tail = tails(p);
   Time fixed_end = p.now;
   for (const auto& job : p.jobs)
@@ -264,8 +289,14 @@ TickBounds compute_bounds(const model::Cell& cell, const Problem& p) {
 
   const SubtreeBounds structure(cell, p, heads, false);
   b.critical_path = std::max(b.critical_path, structure.completion(cell.root, p.now));
-  const SubtreeBounds subtree(cell, p, heads, true);
-  b.subtree = std::max(fixed_end, subtree.completion(cell.root, p.now));
+  const SubtreeBounds first(cell, p, heads, true);
+  b.subtree = std::max(fixed_end, first.completion(cell.root, p.now));
+  const Heads refined = compute_heads(p, &first.reached());
+  for (auto j : p.topo)
+    if (p.jobs[j].kind == JobKind::task && !p.jobs[j].blocked)
+      b.subtree = std::max(b.subtree, refined.head[j] + tail[j]);
+  const SubtreeBounds second(cell, p, refined, true);
+  b.subtree = std::max(b.subtree, second.completion(cell.root, p.now));
   b.best = std::max({b.critical_path, b.agent_load, b.fractional_load, b.subtree});
   return b;
 }
