@@ -212,6 +212,10 @@ class Parser {
                                          "remove the blanks before `def`");
         auto p = function(std::move(pending));
         if (!p) return std::unexpected(p.error());
+        for (const auto& earlier : out)
+          if (earlier.name == p->name)
+            return fail(tok, "duplicate-procedure", "the function '" + p->name + "' is defined twice",
+                        "give each procedure its own name");
         out.push_back(std::move(*p));
         pending = {};
       } else {

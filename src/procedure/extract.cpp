@@ -193,14 +193,8 @@ class Extractor {
     }
     SourceInfo source{file_, lines_[begin].number, lines_[first].shift + static_cast<int>(indent)};
     auto parsed = parse_code(text, source);
-    if (parsed) {
-      for (auto& p : *parsed) {
-        out_.procedures.push_back(std::move(p));
-        out_.sources.push_back(text);
-      }
-    } else {
-      skip(lines_[first], lines_[last], "could not parse: " + parsed.error().message);
-    }
+    if (parsed) keep(*parsed, text, lines_[first], lines_[last]);
+    else skip(lines_[first], lines_[last], "could not parse: " + parsed.error().message);
     return last + 1;
   }
 
@@ -212,15 +206,23 @@ class Extractor {
     SourceInfo source{file_, lines_[first].number, 0};
     const Syntax syntax = detect_syntax(text);
     auto parsed = parse(text, syntax == Syntax::code ? Syntax::tree : syntax, source);
-    if (parsed) {
-      for (auto& p : *parsed) {
-        out_.procedures.push_back(std::move(p));
-        out_.sources.push_back(text);
-      }
-    } else {
-      skip(lines_[first], lines_[end - 1], "could not parse: " + parsed.error().message);
-    }
+    if (parsed) keep(*parsed, text, lines_[first], lines_[end - 1]);
+    else skip(lines_[first], lines_[end - 1], "could not parse: " + parsed.error().message);
     return end;
+  }
+
+  // A name seen before is skipped: procedures are looked up by name, so the first one is kept.
+  void keep(std::vector<Procedure>& parsed, const std::string& text, const Line& first, const Line& last) {
+    for (auto& p : parsed) {
+      const bool seen = std::any_of(out_.procedures.begin(), out_.procedures.end(),
+                                    [&](const Procedure& q) { return q.name == p.name; });
+      if (seen) {
+        skip(first, last, "a second procedure named '" + p.name + "' (the first one is kept)");
+        continue;
+      }
+      out_.procedures.push_back(std::move(p));
+      out_.sources.push_back(text);
+    }
   }
 
   void skip(const Line& first, const Line& last, std::string reason) {

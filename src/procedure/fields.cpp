@@ -9,8 +9,8 @@ model::Error field_error(const Value& at, std::string code, std::string message,
 }
 
 Status only_keys(const Value& dict, std::initializer_list<std::string_view> allowed, std::string_view what) {
-  for (std::size_t i = 0; i < dict.entries.size(); ++i) {
-    const auto& key = dict.entries[i].first;
+  for (std::size_t i = 0; i < dict.keys.size(); ++i) {
+    const auto& key = dict.keys[i];
     bool ok = false;
     for (auto a : allowed) ok = ok || a == key;
     if (ok) continue;
@@ -19,11 +19,11 @@ Status only_keys(const Value& dict, std::initializer_list<std::string_view> allo
     return syntax_error(dict.key_marks[i], "unknown-key",
                         "unknown key " + shown(key) + " in " + std::string(what), "use only: " + list);
   }
-  for (std::size_t i = 0; i < dict.entries.size(); ++i)
+  for (std::size_t i = 0; i < dict.keys.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
-      if (dict.entries[i].first == dict.entries[j].first)
+      if (dict.keys[i] == dict.keys[j])
         return syntax_error(dict.key_marks[i], "duplicate-key",
-                            "the key " + shown(dict.entries[i].first) + " appears twice in " + std::string(what),
+                            "the key " + shown(dict.keys[i]) + " appears twice in " + std::string(what),
                             "keep one of them");
   return std::nullopt;
 }
@@ -153,18 +153,18 @@ void write(const Value& v, int indent, int level, std::string& out) {
       return;
     }
     case Value::Kind::dict: {
-      if (v.entries.empty()) {
+      if (v.keys.empty()) {
         out += "{}";
         return;
       }
-      bool flat = v.entries.size() <= 8;
-      for (const auto& [k, e] : v.entries) flat = flat && scalar(e);
+      bool flat = v.keys.size() <= 8;
+      for (const auto& e : v.values) flat = flat && scalar(e);
       out += "{";
-      for (std::size_t i = 0; i < v.entries.size(); ++i) {
+      for (std::size_t i = 0; i < v.keys.size(); ++i) {
         if (i) out += ",";
         out += flat ? (i ? " " : "") : "\n" + pad;
-        out += quote(v.entries[i].first) + ": ";
-        write(v.entries[i].second, indent, level + 1, out);
+        out += quote(v.keys[i]) + ": ";
+        write(v.values[i], indent, level + 1, out);
       }
       out += flat ? "}" : "\n" + close_pad + "}";
       return;
@@ -204,7 +204,8 @@ Value list_value() {
   return v;
 }
 void put(Value& dict, std::string key, Value v) {
-  dict.entries.emplace_back(std::move(key), std::move(v));
+  dict.keys.push_back(std::move(key));
+  dict.values.push_back(std::move(v));
   dict.key_marks.emplace_back();
 }
 

@@ -3,8 +3,8 @@
 namespace mend::procedure::detail {
 
 const Value* Value::get(std::string_view key) const {
-  for (const auto& [k, v] : entries)
-    if (k == key) return &v;
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    if (keys[i] == key) return &values[i];
   return nullptr;
 }
 
@@ -116,7 +116,8 @@ class LiteralReader {
       ++pos_;
       auto item = value(depth + 1);
       if (!item) return item;
-      v.entries.emplace_back(std::move(*key), std::move(*item));
+      v.keys.push_back(std::move(*key));
+      v.values.push_back(std::move(*item));
       v.key_marks.push_back(key_mark);
       if (auto sep = separator('}', open); !sep) return std::unexpected(sep.error());
       else if (*sep) return v;
@@ -295,7 +296,8 @@ class YamlReader {
         child = std::move(*c);
         next_content(depth);
       }
-      v.entries.emplace_back(std::move(key), std::move(child));
+      v.keys.push_back(std::move(key));
+      v.values.push_back(std::move(child));
       v.key_marks.push_back(key_mark);
       if (line_ >= lines_.size() || indent_of(line_) != indent || is_item(first_char(line_))) return v;
       at = first_char(line_);

@@ -19,7 +19,8 @@ struct Value {
   bool integer = false;
   std::string text;  // string value
   std::vector<Value> items;
-  std::vector<std::pair<std::string, Value>> entries;  // dict, in written order
+  std::vector<std::string> keys;  // dict keys, in written order
+  std::vector<Value> values;      // dict values, one per key
   std::vector<model::SourceMark> key_marks;             // one per entry
   model::SourceMark mark;
 

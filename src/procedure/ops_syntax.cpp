@@ -111,6 +111,10 @@ std::expected<std::vector<Procedure>, model::Error> parse_ops(std::string_view t
     for (const auto& item : data->items) {
       Procedure p;
       if (auto bad = procedure(item, p)) return std::unexpected(*bad);
+      for (const auto& earlier : out)
+        if (earlier.name == p.name)
+          return std::unexpected(field_error(item, "duplicate-procedure", "the procedure '" + p.name + "' appears twice",
+                                             "give each procedure its own name"));
       out.push_back(std::move(p));
     }
   } else if (data->kind == Value::Kind::list) {

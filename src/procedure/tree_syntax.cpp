@@ -210,17 +210,17 @@ std::expected<std::vector<Procedure>, model::Error> parse_tree(std::string_view 
     out.push_back(std::move(p));
     return out;
   }
-  if (data->entries.empty())
+  if (data->keys.empty())
     return std::unexpected(field_error(*data, "no-procedure", "the tree holds no procedure",
                                        "write {name: {policy: {id, type, children}}}"));
-  for (std::size_t i = 0; i < data->entries.size(); ++i) {
+  for (std::size_t i = 0; i < data->keys.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j)
-      if (data->entries[j].first == data->entries[i].first)
+      if (data->keys[j] == data->keys[i])
         return std::unexpected(syntax_error(data->key_marks[i], "duplicate-key",
-                                            "the procedure " + shown(data->entries[i].first) + " appears twice",
+                                            "the procedure " + shown(data->keys[i]) + " appears twice",
                                             "rename one of them"));
     Procedure p;
-    if (auto bad = entry(data->entries[i].first, data->key_marks[i], data->entries[i].second, p))
+    if (auto bad = entry(data->keys[i], data->key_marks[i], data->values[i], p))
       return std::unexpected(*bad);
     out.push_back(std::move(p));
   }
