@@ -5,18 +5,6 @@
 
 namespace mend::schedule {
 
-model::ExecutionState state_at(const Schedule& schedule, double now) {
-  model::ExecutionState state;
-  state.now = now;
-  for (const auto& a : schedule.assignments) {
-    if (a.end <= now)
-      state.tasks[a.task] = {model::TaskStatus::done, a.agent, a.start, a.end};
-    else if (a.start < now)
-      state.tasks[a.task] = {model::TaskStatus::running, a.agent, a.start, std::nullopt};
-  }
-  return state;
-}
-
 std::optional<double> moment_with(const Schedule& schedule, std::size_t done, std::size_t running) {
   std::vector<double> moments;
   for (const auto& a : schedule.assignments) {

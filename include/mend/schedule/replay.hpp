@@ -1,17 +1,13 @@
 #pragma once
-// Execution states a schedule passes through: for re-planning scenarios in tests, benchmarks and
-// simulations (what a cell monitor would report at a given moment if the schedule ran as planned).
-#include <mend/model/state.hpp>
+// Moments of a schedule for re-planning scenarios (tests, benchmarks): pair with state_at()
+// (snapshot.hpp) to get the execution state there.
 #include <mend/schedule/schedule.hpp>
+#include <mend/schedule/snapshot.hpp>
 
 #include <cstddef>
 #include <optional>
 
 namespace mend::schedule {
-
-// At `now`: tasks that ended by now are done (with their times), tasks that started before now and
-// end after it are running (agent and start), the rest pending.
-[[nodiscard]] model::ExecutionState state_at(const Schedule& schedule, double now);
 
 // The earliest moment at which at least `done` tasks are done and exactly `running` are running
 // (looked for at start and end times and half-way between them); empty when there is none.
