@@ -1,6 +1,7 @@
 // mend show CELL: the HTN as an indented tree (kinds, capable agents and durations), then a summary line.
 #include "cell_options.hpp"
 
+#include <mend/io/state_io.hpp>
 #include <mend/model/summary.hpp>
 #include <mend/schedule/bounds.hpp>
 
@@ -15,6 +16,7 @@ struct ShowOptions {
   bool json = false;
   bool summary_only = false;
   int max_depth = -1;  // -1: the whole tree
+  std::string state;   // execution-state file: task states are shown beside the tasks
 };
 
 std::string duration_text(const model::Duration& d) {
@@ -38,6 +40,22 @@ std::string capabilities_text(const model::Cell& cell, const model::Node& n) {
     out += " " + (c.duration ? duration_text(*c.duration) : std::string("(no duration)"));
   }
   return out;
+}
+
+// "done by arm1, 0-4 s" / "running on arm1 since 12 s" / "failed on arm1 at 3 s" / "pending".
+std::string status_text(const model::Cell& cell, const model::ExecutionState& state, model::NodeId task) {
+  auto it = state.tasks.find(task);
+  if (it == state.tasks.end()) return "pending";
+  const model::TaskProgress& p = it->second;
+  const std::string who = p.agent.valid() && p.agent.index() < cell.agents.size() ? cell.agent(p.agent).name : "?";
+  auto at = [](const std::optional<double>& t) { return t ? model::format_seconds(*t) : std::string("?"); };
+  switch (p.status) {
+    case model::TaskStatus::done: return "done by " + who + ", " + at(p.start) + "-" + at(p.end) + " s";
+    case model::TaskStatus::running: return "running on " + who + " since " + at(p.start) + " s";
+    case model::TaskStatus::failed: return "failed on " + who + (p.end ? " at " + at(p.end) + " s" : std::string());
+    case model::TaskStatus::pending: break;
+  }
+  return "pending";
 }
 
 // Depth of every node reachable from the root, by walking the pre-order (a parent precedes its children).
@@ -86,7 +104,7 @@ nlohmann::json summary_json(const model::Summary& s) {
 
 // The tree as a flat pre-order list (depth and parent given), so any depth of HTN serialises without recursion.
 nlohmann::json tree_json(const model::Cell& cell, const std::vector<model::NodeId>& order,
-                         const std::vector<int>& depth, int max_depth) {
+                         const std::vector<int>& depth, int max_depth, const model::ExecutionState* state) {
   nlohmann::json nodes = nlohmann::json::array();
   for (model::NodeId id : order) {
     if (max_depth >= 0 && depth[id.index()] > max_depth) continue;
@@ -106,6 +124,10 @@ nlohmann::json tree_json(const model::Cell& cell, const std::vector<model::NodeI
         caps.push_back(std::move(cj));
       }
       j["capable"] = std::move(caps);
+      if (state) {
+        j["status"] = std::string(model::to_string(state->status(id)));
+        j["status_text"] = status_text(cell, *state, id);
+      }
       nlohmann::json parts = nlohmann::json::array();
       for (model::PartId p : n.parts)
         if (p.valid() && p.index() < cell.parts.size()) parts.push_back(cell.part(p).name);
@@ -131,15 +153,37 @@ nlohmann::json agents_json(const model::Cell& cell) {
   return agents;
 }
 
+// "3 done, 1 running, 0 failed, 90 pending"
+std::string state_counts(const model::Cell& cell, const model::ExecutionState& state) {
+  std::size_t counts[4] = {0, 0, 0, 0};  // indexed by TaskStatus
+  for (model::NodeId id : cell.atomic_tasks()) ++counts[static_cast<std::size_t>(state.status(id))];
+  using S = model::TaskStatus;
+  auto n = [&](S s) { return std::to_string(counts[static_cast<std::size_t>(s)]); };
+  return n(S::done) + " done, " + n(S::running) + " running, " + n(S::failed) + " failed, " + n(S::pending) +
+         " pending";
+}
+
+nlohmann::json state_json(const model::Cell& cell, const model::ExecutionState& state) {
+  nlohmann::json away = nlohmann::json::array();
+  for (const model::Unavailability& u : state.unavailable) {
+    nlohmann::json j{{"agent", cell.agent(u.agent).name}, {"from", u.from}};
+    if (u.until) j["until"] = *u.until;
+    away.push_back(std::move(j));
+  }
+  return {{"now", state.now}, {"tasks", state_counts(cell, state)}, {"unavailable", away}};
+}
+
 void print_tree(std::ostream& out, const model::Cell& cell, const std::vector<model::NodeId>& order,
-                const std::vector<int>& depth, int max_depth) {
+                const std::vector<int>& depth, int max_depth, const model::ExecutionState* state) {
   for (model::NodeId id : order) {
     const int d = depth[id.index()];
     if (max_depth >= 0 && d > max_depth) continue;
     const model::Node& n = cell.node(id);
     out << std::string(static_cast<std::size_t>(d) * 2, ' ') << n.name;
-    if (n.kind == model::NodeKind::atomic)
+    if (n.kind == model::NodeKind::atomic) {
       out << "  [" << capabilities_text(cell, n) << "]";
+      if (state) out << "  " << status_text(cell, *state, id);
+    }
     else
       out << "  (" << model::to_string(n.kind) << ", " << n.children.size() << " children)";
     out << "\n";
@@ -153,6 +197,13 @@ int run(const ShowOptions& o, const GlobalOptions& global) {
   auto loaded = load(ref, o.source, global);
   if (!loaded) return report_error(ref.label, loaded.error(), o.json);
   const model::Cell& cell = loaded->cell;
+  std::optional<model::ExecutionState> state;
+  if (!o.state.empty()) {
+    auto read = io::read_state(o.state, cell);
+    if (!read) return report_error(o.state, read.error(), o.json);
+    state = std::move(*read);
+  }
+  const model::ExecutionState* shown_state = state ? &*state : nullptr;
 
   model::Summary summary = model::summarize(cell);
   summary.critical_path = schedule::critical_path_length(cell);
@@ -167,7 +218,8 @@ int run(const ShowOptions& o, const GlobalOptions& global) {
                      {"summary", summary_json(summary)},
                      {"agents", agents_json(cell)},
                      {"warnings", to_json(loaded->diagnostics)}};
-    if (!o.summary_only) j["nodes"] = tree_json(cell, order, depth, o.max_depth);
+    if (!o.summary_only) j["nodes"] = tree_json(cell, order, depth, o.max_depth, shown_state);
+    if (state) j["state"] = state_json(cell, *state);
     std::cout << dump(j) << "\n";
     return ok;
   }
@@ -176,7 +228,14 @@ int run(const ShowOptions& o, const GlobalOptions& global) {
     std::cerr << ref.label << ": " << n << (n == 1 ? " warning" : " warnings")
               << " while reading (`mend validate` lists them)\n";
   if (!o.summary_only) {
-    print_tree(std::cout, cell, order, depth, o.max_depth);
+    print_tree(std::cout, cell, order, depth, o.max_depth, shown_state);
+    std::cout << "\n";
+  }
+  if (state) {
+    std::cout << "state: now " << model::format_seconds(state->now) << " s; " << state_counts(cell, *state);
+    for (const model::Unavailability& u : state->unavailable)
+      std::cout << "; " << cell.agent(u.agent).name << " away from " << model::format_seconds(u.from) << " s"
+                << (u.until ? " until " + model::format_seconds(*u.until) + " s" : std::string(", return unknown"));
     std::cout << "\n";
   }
   std::cout << (cell.name.empty() ? ref.label : cell.name) << ": " << model::summary_line(summary) << "\n";
@@ -199,6 +258,8 @@ const Registration registration{Command{
       app.add_flag("-s,--summary", o->summary_only, "Print only the summary line");
       app.add_option("--depth", o->max_depth, "Show the tree down to this depth only (root = 0)")
           ->check(CLI::NonNegativeNumber);
+      app.add_option("--state", o->state,
+                     "Execution-state file (docs/state-format.md): show each task's status and the agents away");
       return [o, &global] { return run(*o, global); };
     },
     20}};
