@@ -620,3 +620,15 @@ disassembly:
   agent: tech_X
   duration_factor: 0.8
   scope: subassembly
+  # to reach a part, the parts covering it come off first
+  access:
+    - {part: engine, covered_by: [body_panels, seat, fuel_tank, wiring_harness]}
+    - {part: transmission, covered_by: [body_panels, seat]}
+    - {part: rear_axle, covered_by: [wheel_rl, wheel_rr, rear_suspension]}
+    - {part: rear_suspension, covered_by: [wheel_rl, wheel_rr]}
+    - {part: front_suspension, covered_by: [wheel_fl, wheel_fr]}
+    - {part: steering_column, covered_by: [handlebar, body_panels]}
+    - {part: brake_system, covered_by: [wheel_fl, wheel_fr, wheel_rl, wheel_rr]}
+    - {part: fuel_tank, covered_by: [body_panels, seat]}
+    - {part: wiring_harness, covered_by: [body_panels, seat]}
+  transfer_duration: 30  # agv trip to or from the contingency cell

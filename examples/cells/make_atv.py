@@ -200,6 +200,17 @@ DISASSEMBLY = {
     "agent": "tech_X",
     "duration_factor": 0.8,
     "scope": "subassembly",
+    # what must come off before a part can be reached (direct covers only)
+    "access": [("engine", ["body_panels", "seat", "fuel_tank", "wiring_harness"]),
+               ("transmission", ["body_panels", "seat"]),
+               ("rear_axle", ["wheel_rl", "wheel_rr", "rear_suspension"]),
+               ("rear_suspension", ["wheel_rl", "wheel_rr"]),
+               ("front_suspension", ["wheel_fl", "wheel_fr"]),
+               ("steering_column", ["handlebar", "body_panels"]),
+               ("brake_system", ["wheel_fl", "wheel_fr", "wheel_rl", "wheel_rr"]),
+               ("fuel_tank", ["body_panels", "seat"]),
+               ("wiring_harness", ["body_panels", "seat"])],
+    "transfer_duration": 30,  # the agv's trip between the line and the contingency cell X
 }
 
 PAPER = {"parts": 17, "stations": 12, "contingency": 1, "agents": 24, "human": 8, "robot": 15, "mobile": 1,
@@ -224,6 +235,8 @@ def check():
     errors += [f"duplicate node id {i}" for i in sorted({i for i in ids if ids.count(i) > 1})]
     names = {a[0]: a[2] for a in AGENTS}
     parts = {p[0] for p in PARTS}
+    for part, covers in DISASSEMBLY["access"]:
+        errors += [f"access: unknown part {p}" for p in [part, *covers] if p not in parts]
     for n in nodes:
         for a in n.get("agents", {}):
             if a not in names:
@@ -298,7 +311,10 @@ def main():
     for verb, inverse in DISASSEMBLY["inverse_verbs"]:
         out.append(f"    {verb}: {inverse}")
     out += [f"  agent: {DISASSEMBLY['agent']}", f"  duration_factor: {DISASSEMBLY['duration_factor']}",
-            f"  scope: {DISASSEMBLY['scope']}"]
+            f"  scope: {DISASSEMBLY['scope']}", "  # to reach a part, the parts covering it come off first", "  access:"]
+    for part, covers in DISASSEMBLY["access"]:
+        out.append(f"    - {{part: {part}, covered_by: [" + ", ".join(covers) + "]}")
+    out.append(f"  transfer_duration: {DISASSEMBLY['transfer_duration']}  # agv trip to or from the contingency cell")
     print("\n".join(out))
 
 

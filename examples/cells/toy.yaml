@@ -64,3 +64,5 @@ disassembly:
   inverse_verbs: {place: pick, fasten: unfasten}
   agent: tech
   duration_factor: 1.0
+  access:
+    - {part: bracket, covered_by: [cover]}
