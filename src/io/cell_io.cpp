@@ -60,6 +60,7 @@ std::string describing(const std::filesystem::path& htn) {
     if (!entry.is_regular_file(ec) || entry.path() == htn) continue;
     const auto ext = entry.path().extension();
     if (ext != ".yaml" && ext != ".yml") continue;
+    if (entry.file_size(ec) > (1u << 20)) continue;  // problem descriptions are small; do not parse big files for a hint
     auto doc = read_document(entry.path());
     if (!doc || !doc->is_map()) continue;
     const Value* id = doc->find("htn_model_id");

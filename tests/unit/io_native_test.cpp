@@ -266,8 +266,10 @@ TEST(IoNative, DocumentedExampleLoadsAndAgreesWithTheSchema) {
   // The example, as JSON, has every required key and no key the schema does not know, at each level checked.
   const auto cell = nlohmann::json::parse(io::write_native(loaded->cell, io::NativeSyntax::json));
   auto agrees = [](const nlohmann::json& object, const nlohmann::json& def, const std::string& where) {
-    for (const auto& key : def["required"]) EXPECT_TRUE(object.contains(key)) << where << " lacks " << key;
-    for (const auto& [key, value] : object.items()) EXPECT_TRUE(def["properties"].contains(key)) << where << "." << key;
+    ASSERT_TRUE(def.contains("properties")) << where;
+    for (const auto& key : def.value("required", nlohmann::json::array()))
+      EXPECT_TRUE(object.contains(key)) << where << " lacks " << key;
+    for (const auto& [key, value] : object.items()) EXPECT_TRUE(def.at("properties").contains(key)) << where << "." << key;
   };
   agrees(cell, schema, "cell");
   for (const auto& a : cell["agents"]) agrees(a, schema["$defs"]["agent"], "agent");
