@@ -44,6 +44,28 @@ void Timeline::insert(Time from, Time to, std::uint32_t label) {
   auto pos = std::upper_bound(segments_.begin(), segments_.end(), seg, [](const Segment& a, const Segment& b) {
     return a.from != b.from ? a.from < b.from : a.to < b.to;
   });
+  // Join touching neighbours of the same label (contiguous work): fewer segments to scan. Only
+  // vector neighbours, so a zero-length segment of another label in between keeps them apart.
+  if (from < to) {
+    if (pos != segments_.end() && pos->label == label && pos->from == to && pos->from < pos->to) {
+      pos->from = from;
+      if (pos != segments_.begin()) {
+        auto left = pos - 1;
+        if (left->label == label && left->to == from && left->from < left->to) {
+          left->to = pos->to;
+          segments_.erase(pos);
+        }
+      }
+      return;
+    }
+    if (pos != segments_.begin()) {
+      auto left = pos - 1;
+      if (left->label == label && left->to == from && left->from < left->to) {
+        left->to = to;
+        return;
+      }
+    }
+  }
   segments_.insert(pos, seg);
 }
 

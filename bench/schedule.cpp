@@ -1,0 +1,201 @@
+// The engine benchmark: the authors' instances, multi-product another_atv, a re-plan after a
+// failure, and seeded generated cells; one table with makespan, bound, status, time to first and
+// to best schedule (medians of several runs) beside the reference figures.
+// Usage: bench_schedule [--quick] [--runs N]
+#include <mend/io/cell_io.hpp>
+#include <mend/schedule/bounds.hpp>
+#include <mend/schedule/generate.hpp>
+#include <mend/schedule/planner.hpp>
+#include <mend/schedule/products.hpp>
+#include <mend/schedule/replay.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace mend;
+
+namespace {
+
+struct Instance {
+  std::string name;
+  model::Cell cell;
+  model::ExecutionState state;
+  double time_limit_s = 10;
+  std::string reference;  // the known optimum or figure to compare with
+  std::string target;     // what the issue asks for
+  std::function<bool(const schedule::PlanResult&)> met;
+};
+
+struct Row {
+  std::string name;
+  std::size_t tasks = 0;
+  std::size_t agents = 0;
+  double makespan = 0, bound = 0, gap = 0, first_ms = 0, best_ms = 0, total_ms = 0;
+  std::string status, reference, target;
+  bool met = false;
+  int runs = 0;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : (v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2);
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(digits) << v;
+  return out.str();
+}
+
+Row measure(const Instance& instance, int runs) {
+  Row row{.name = instance.name, .reference = instance.reference, .target = instance.target, .runs = runs};
+  row.tasks = instance.cell.atomic_tasks().size();
+  row.agents = instance.cell.agents.size();
+  std::vector<double> makespan, first, best, total;
+  bool all_met = true;
+  for (int r = 0; r < runs; ++r) {
+    auto result = schedule::plan(instance.cell, instance.state,
+                                 {.time_limit_s = instance.time_limit_s, .seed = static_cast<std::uint64_t>(r + 1)});
+    if (!result) {
+      row.status = "error: " + result.error().message;
+      return row;
+    }
+    makespan.push_back(result->schedule.makespan);
+    first.push_back(result->stats.time_to_first_s * 1e3);
+    best.push_back(result->stats.time_to_best_s * 1e3);
+    total.push_back(result->stats.total_s * 1e3);
+    row.bound = result->schedule.lower_bound;
+    row.status = std::string(to_string(result->schedule.status));
+    all_met = all_met && instance.met(*result);
+  }
+  row.makespan = median(makespan);
+  row.gap = row.bound > 0 ? (row.makespan - row.bound) / row.bound : 0;
+  row.first_ms = median(first);
+  row.best_ms = median(best);
+  row.total_ms = median(total);
+  row.met = all_met;
+  return row;
+}
+
+std::function<bool(const schedule::PlanResult&)> optimal_value_within(double value, double ms) {
+  return [=](const schedule::PlanResult& r) {
+    return r.schedule.status == schedule::Status::optimal && r.schedule.makespan == value &&
+           r.stats.time_to_best_s * 1e3 <= ms;
+  };
+}
+
+std::optional<model::Cell> load(const std::filesystem::path& file) {
+  auto loaded = io::load_cell(file, {.compat = io::Compat::authors});
+  if (!loaded) {
+    std::cerr << "bench: cannot read " << file << ": " << loaded.error().str() << "\n";
+    return std::nullopt;
+  }
+  return loaded->cell;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  int runs = 3;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--quick") quick = true;
+    else if (arg == "--runs" && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
+    else {
+      std::cerr << "usage: bench_schedule [--quick] [--runs N]\n";
+      return 2;
+    }
+  }
+  std::vector<Instance> instances;
+  const std::filesystem::path lockheed = std::filesystem::path(MEND_SHARED_DIR) / "lockheed";
+  if (!std::filesystem::is_directory(lockheed)) {
+    std::cout << "note: " << lockheed.string() << " is absent: the authors' instances are skipped\n";
+  } else {
+    if (auto paper = load(lockheed / "atv_paper" / "problem_description_ATV.yaml")) {
+      instances.push_back({"atv_paper (compat authors)", *paper, {}, 10, "800 optimal", "800, optimal, <= 100 ms",
+                           optimal_value_within(800, 100)});
+      auto first = schedule::plan(*paper, {}, {});
+      auto override_cell = *paper;
+      const auto wheel = override_cell.find_node("stationI_fasten_wheel44");
+      const auto r12 = override_cell.find_agent("I_r12");
+      if (wheel && r12) {
+        override_cell.node(*wheel).capabilities = {{*r12, model::Duration::fixed(6), {}}};
+        instances.push_back({"atv_paper, fasten_wheel44 = 6 s on I_r12", override_cell, {}, 10, "806 optimal",
+                             "806, optimal, <= 100 ms", optimal_value_within(806, 100)});
+      }
+      // Re-plan: the first moment with >= 30 tasks done and 2 running; one running task fails.
+      if (first) {
+        if (const auto now = schedule::moment_with(first->schedule, 30, 2)) {
+          auto state = schedule::state_at(first->schedule, *now);
+          for (auto& [task, progress] : state.tasks)
+            if (progress.status == model::TaskStatus::running) {
+              progress = {model::TaskStatus::failed, progress.agent, progress.start, *now};
+              break;
+            }
+          std::size_t done = 0;
+          for (const auto& [task, progress] : state.tasks) done += progress.status == model::TaskStatus::done;
+          instances.push_back({"re-plan atv_paper at " + fixed(*now, 1) + " s (" + std::to_string(done) +
+                                   " done, 1 running, 1 failed)",
+                               *paper, state, 10, "-", "optimal, <= 50 ms", [](const schedule::PlanResult& r) {
+                                 return r.schedule.status == schedule::Status::optimal &&
+                                        r.stats.total_s * 1e3 <= 50;
+                               }});
+        }
+      }
+    }
+    if (auto study = load(lockheed / "atv_case_study" / "current_problem_description_ATV.yaml"))
+      instances.push_back({"atv_case_study (compat authors)", *study, {}, 10, "892 optimal (paper: 915)",
+                           "892, optimal, <= 100 ms", optimal_value_within(892, 100)});
+    if (auto another = load(lockheed / "another_atv" / "problem_description_toy.yaml")) {
+      const double optimum[] = {248, 495, 741, 988, 1235, 1480, 1728};
+      const double cpsat[] = {248, 515, 1060, 1415, 1902, 2965, 2519};
+      for (int n = 1; n <= 7; ++n) {
+        auto products = schedule::replicate_products(*another, n);
+        if (!products) continue;
+        instances.push_back({"another_atv N=" + std::to_string(n), *products, {}, 2,
+                             fixed(optimum[n - 1], 0) + " (CP-SAT 60 s: " + fixed(cpsat[n - 1], 0) + ")",
+                             fixed(optimum[n - 1], 0) + ", optimal, <= 2 s",
+                             optimal_value_within(optimum[n - 1], 2000)});
+      }
+      for (int n : {10, 20}) {
+        auto products = schedule::replicate_products(*another, n);
+        if (!products) continue;
+        instances.push_back({"another_atv N=" + std::to_string(n), *products, {}, 5, "load bound",
+                             "within 1 % of the bound, <= 5 s", [](const schedule::PlanResult& r) {
+                               return r.schedule.gap() <= 0.01 && r.stats.time_to_best_s <= 5;
+                             }});
+      }
+    }
+  }
+  // Generated cells: several capable agents per task, every node kind.
+  const double generated_limit = quick ? 2 : 10;
+  instances.push_back({"generated 1000 tasks, 10 agents",
+                       schedule::generate_cell({.tasks = 1000, .agents = 10, .max_capable = 4, .seed = 1000}), {},
+                       generated_limit, "-", "gap after the limit reported",
+                       [](const schedule::PlanResult&) { return true; }});
+  instances.push_back({"generated 10000 tasks, 50 agents",
+                       schedule::generate_cell({.tasks = 10000, .agents = 50, .max_capable = 4, .seed = 10000}), {},
+                       generated_limit, "-", "first schedule <= 1 s",
+                       [](const schedule::PlanResult& r) { return r.stats.time_to_first_s <= 1; }});
+
+  std::cout << "| instance | tasks | agents | makespan | bound | gap | status | first (ms) | best (ms) | total (ms) | "
+               "reference | target | met |\n"
+            << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& instance : instances) {
+    const Row row = measure(instance, quick ? 1 : runs);
+    std::cout << "| " << row.name << " | " << row.tasks << " | " << row.agents << " | " << fixed(row.makespan, 0)
+              << " | " << fixed(row.bound, 0) << " | " << fixed(100 * row.gap, 2) << " % | " << row.status << " | "
+              << fixed(row.first_ms, 2) << " | " << fixed(row.best_ms, 2) << " | " << fixed(row.total_ms, 1) << " | "
+              << row.reference << " | " << row.target << " | " << (row.met ? "yes" : "**no**") << " |" << std::endl;
+  }
+  std::cout << "\nmedians of " << (quick ? 1 : runs) << " runs (seeds 1..), 2 cores shared; times are wall clock\n";
+  return 0;
+}
