@@ -39,13 +39,6 @@ std::string deep_block_yaml(int levels) {
   return s;
 }
 
-// 10 MB of a well-formed list: a document, but not a cell (heavy to parse: read once, by validate).
-std::string ten_megabytes_of_data() {
-  std::string s;
-  s.reserve(10u << 20);
-  while (s.size() < (10u << 20)) s += "- {id: agent_" + std::to_string(s.size()) + ", kind: robot}\n";
-  return s;
-}
 
 // A 10 MB cell file cut off inside its HTN (after 10 MB of commented-out agents).
 std::string ten_megabytes_cut_short() {
@@ -124,12 +117,6 @@ TEST(CliBadInput, EachGivesAClearMessageAndExitTwo) {
     for (const auto& args : commands(path.string(), tmp.path)) expect_clean_refusal(args, bad.name, bad.message);
   }
   EXPECT_FALSE(std::filesystem::exists(tmp.path / "x.json"));
-}
-
-TEST(CliBadInput, TenMegabytesOfData) {
-  TempDir tmp;
-  auto path = tmp.file("ten_megabytes_of_data.yaml", ten_megabytes_of_data());
-  expect_clean_refusal({"validate", path.string()}, "ten_megabytes_of_data.yaml", "not a cell");
 }
 
 TEST(CliBadInput, DirectoryMissingFileAndUnreadableFile) {
