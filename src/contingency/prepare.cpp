@@ -185,6 +185,10 @@ struct Builder {
       p.redone_originals.push_back(source);
       return;
     }
+    if (source == p.contingency_op) {  // the split's own node: only its failed node is original work
+      copy_pruned(original.children.front(), parent, keep);
+      return;
+    }
     bool any = false;
     for (NodeId t : cell().atomic_tasks(source)) any = any || keep.contains(t);
     if (!any) return;
@@ -277,18 +281,21 @@ std::expected<Prepared, model::Error> prepare(const Cell& input, const model::Ex
   for (std::size_t i = 0; i < requests.size(); ++i) {
     depth[i] = rank[requests[i].failed];
     for (model::PartId part : requests[i].access) {
+      // The cell's access rules say what covers the part; without one, what was done after its installation.
+      bool ruled = false;
+      if (cell.disassembly)
+        for (const auto& rule : cell.disassembly->access) {
+          if (rule.part != part) continue;
+          ruled = true;
+          for (model::PartId cover : rule.covered_by)
+            for (NodeId x : installers_of(cell, cover)) {
+              if (state.status(x) == TaskStatus::done) undo_set.insert(x);
+              add_after(x);
+            }
+        }
       for (NodeId x : installers_of(cell, part)) {
-        add_after(x);
+        if (!ruled) add_after(x);
         depth[i] = std::min(depth[i], rank[x]);
-      }
-      if (!cell.disassembly) continue;
-      for (const auto& rule : cell.disassembly->access) {
-        if (rule.part != part) continue;
-        for (model::PartId cover : rule.covered_by)
-          for (NodeId x : installers_of(cell, cover)) {
-            if (state.status(x) == TaskStatus::done) undo_set.insert(x);
-            add_after(x);
-          }
       }
     }
   }

@@ -62,6 +62,8 @@ void build_htn(Reading& r, const Value& root, std::initializer_list<std::string_
 
 // ---- formats ----
 Reading read_native(const Value& doc);
+// The native format's `parts`, `stations` and `disassembly` sections, added to r.cell (rules files use them).
+void read_rule_sections(Reading& r, const Value& doc);
 Json native_json(const model::Cell& cell);
 // Emits JSON data as YAML (block style, small scalar-only collections in flow style).
 std::string emit_yaml(const Json& data);

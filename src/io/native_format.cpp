@@ -389,6 +389,12 @@ void emit(YAML::Emitter& out, const Json& j) {
 
 }  // namespace
 
+void read_rule_sections(Reading& r, const Value& doc) {
+  read_parts(r, doc);
+  read_stations(r, doc);
+  read_disassembly(r, doc);
+}
+
 Reading read_native(const Value& doc) {
   Reading r;
   check_keys(r, doc, {"mend", "name", "agents", "parts", "stations", "htn", "precedences", "disassembly"},
