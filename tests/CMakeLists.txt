@@ -30,4 +30,5 @@ endfunction()
 
 mend_test_suite(unit)
 mend_test_suite(integration)
+mend_test_suite(scenario)
 mend_test_suite(slow)
