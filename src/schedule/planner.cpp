@@ -48,9 +48,10 @@ Schedule to_schedule(const detail::Problem& p, const Decoded& d, Time bound) {
 
 class Search {
  public:
-  Search(const model::Cell& cell, const detail::Problem& p, const PlanOptions& options)
+  // start: when plan() was called, so reported times include compiling the problem and the bounds.
+  Search(const model::Cell& cell, const detail::Problem& p, const PlanOptions& options, Clock::time_point start)
       : p_(p), options_(options), decoder_(p), rng_(options.seed), tail_(detail::tails(p)),
-        bound_(detail::compute_bounds(cell, p).best), start_(Clock::now()) {}
+        bound_(detail::compute_bounds(cell, p).best), start_(start) {}
 
   PlanResult run() {
     PlanResult result;
@@ -175,9 +176,10 @@ class Search {
 
 std::expected<PlanResult, model::Error> plan(const model::Cell& cell, const model::ExecutionState& state,
                                              const PlanOptions& options) {
+  const auto start = Clock::now();
   auto problem = detail::compile(cell, state, options.resolution_s);
   if (!problem) return std::unexpected(problem.error());
-  Search search(cell, *problem, options);
+  Search search(cell, *problem, options, start);
   return search.run();
 }
 
