@@ -83,7 +83,13 @@ std::expected<Tokens, model::Error> lex(std::string_view text, const Positions& 
       while (end < text.size() && detail::is_name_char(text[end])) ++end;
       Token t{Token::Kind::name, pos, end};
       t.text = std::string(text.substr(pos, end - pos));
-      if (end < text.size() && (text[end] == '"' || text[end] == '\''))  // f"...", b'...', r"..."
+      auto is_prefix = [](std::string_view w) {
+        if (w.empty() || w.size() > 2) return false;
+        for (char p : w)
+          if (std::string_view("fFrRbBuU").find(p) == std::string_view::npos) return false;
+        return true;
+      };
+      if (end < text.size() && (text[end] == '"' || text[end] == '\'') && is_prefix(t.text))  // f"...", rb'...'
         return std::unexpected(syntax_error(positions.at(pos), "string-prefix",
                                             "string prefixes such as " + detail::shown(t.text) +
                                                 " are not part of the procedure language",

@@ -24,11 +24,33 @@ namespace {
 
 using Result = std::expected<Value, model::Error>;
 
+// A YAML plain scalar: null, boolean, number or string, as YAML 1.2 core reads it.
+Value plain_scalar(const std::string& word, const model::SourceMark& mark) {
+  Value v;
+  v.mark = mark;
+  std::size_t p = 0;
+  if (word.empty() || word == "~" || word == "null" || word == "Null" || word == "NULL") {
+    v.kind = Value::Kind::null;
+  } else if (word == "true" || word == "True" || word == "false" || word == "False") {
+    v.kind = Value::Kind::boolean;
+    v.boolean = word[0] == 't' || word[0] == 'T';
+  } else if (auto n = read_number(word, p); n && p == word.size()) {
+    v.kind = Value::Kind::number;
+    v.number = n->value;
+    v.integer = n->integer;
+  } else {
+    v.kind = Value::Kind::string;
+    v.text = word;
+  }
+  return v;
+}
+
 // Recursive descent over JSON / Python literals. `pos` moves through `text`.
 class LiteralReader {
  public:
-  LiteralReader(std::string_view text, const Positions& positions, std::size_t pos)
-      : text_(text), positions_(positions), pos_(pos) {}
+  // yaml: inside block YAML, flow collections may hold plain (unquoted) keys and scalars.
+  LiteralReader(std::string_view text, const Positions& positions, std::size_t pos, bool yaml = false)
+      : text_(text), positions_(positions), pos_(pos), yaml_(yaml) {}
 
   Result value(std::size_t depth) {
     skip_blank();
@@ -50,6 +72,7 @@ class LiteralReader {
       v.text = std::move(*s);
       return v;
     }
+    if (yaml_) return plain(std::move(v), false);
     if (auto n = read_number(text_, pos_)) {
       v.kind = Value::Kind::number;
       v.number = n->value;
@@ -94,6 +117,33 @@ class LiteralReader {
   }
 
  private:
+  // A plain scalar inside a YAML flow collection: up to , ] } or a line end (and ':' for keys).
+  Result plain(Value v, bool key) {
+    const std::size_t start = pos_;
+    while (pos_ < text_.size()) {
+      const char c = text_[pos_];
+      if (c == ',' || c == ']' || c == '}' || c == '\n' || c == '[' || c == '{') break;
+      if (c == '#' && pos_ > start && text_[pos_ - 1] == ' ') break;
+      if (c == ':' && (pos_ + 1 >= text_.size() || text_[pos_ + 1] == ' ' || text_[pos_ + 1] == ',' ||
+                       text_[pos_ + 1] == '}' || text_[pos_ + 1] == '\n'))
+        break;
+      ++pos_;
+    }
+    std::string_view word = text_.substr(start, pos_ - start);
+    while (!word.empty() && (word.back() == ' ' || word.back() == '\t' || word.back() == '\r')) word.remove_suffix(1);
+    if (word.empty())
+      return fail("unexpected-text", "expected a value but found " + shown(text_.substr(pos_, 1)),
+                  "write a value, or quote it");
+    if (word.size() > InputLimits::max_string_length)
+      return fail("string-too-long", "the value is too long", "shorten it");
+    if (key) {
+      v.kind = Value::Kind::string;
+      v.text = std::string(word);
+      return v;
+    }
+    return plain_scalar(std::string(word), v.mark);
+  }
+
   Result dict(std::size_t depth, Value v) {
     v.kind = Value::Kind::dict;
     const std::size_t open = pos_++;
@@ -104,11 +154,18 @@ class LiteralReader {
         ++pos_;
         return v;
       }
-      if (text_[pos_] != '"' && text_[pos_] != '\'')
+      if (text_[pos_] != '"' && text_[pos_] != '\'' && !yaml_)
         return fail("expected-key", "expected a quoted key or '}' but found " + shown(text_.substr(pos_, 1)),
                     "write keys in quotes, e.g. \"id\": \"x\"");
       const auto key_mark = positions_.at(pos_);
-      auto key = read_string(text_, pos_, positions_, false);
+      std::expected<std::string, model::Error> key;
+      if (text_[pos_] == '"' || text_[pos_] == '\'') {
+        key = read_string(text_, pos_, positions_, false);
+      } else {
+        auto k = plain(Value{}, true);
+        if (!k) return k;
+        key = k->text;
+      }
       if (!key) return std::unexpected(key.error());
       skip_blank();
       if (pos_ >= text_.size() || text_[pos_] != ':')
@@ -173,6 +230,7 @@ class LiteralReader {
   std::string_view text_;
   const Positions& positions_;
   std::size_t pos_;
+  bool yaml_ = false;
 };
 
 // Block YAML: one mapping or sequence per indentation level. Lines are split first; flow values (and
@@ -308,7 +366,7 @@ class YamlReader {
   Result inline_value(std::size_t depth, std::size_t pos) {
     const char c = text_[pos];
     if (c == '{' || c == '[' || c == '"' || c == '\'') {
-      LiteralReader reader(text_, positions_, pos);
+      LiteralReader reader(text_, positions_, pos, true);
       auto v = reader.value(depth + 1);
       if (!v) return v;
       std::size_t end = reader.pos();
@@ -325,25 +383,10 @@ class YamlReader {
       return fail_at(pos, "unsupported-yaml",
                      std::string("YAML block scalars, anchors, aliases and tags ('") + c + "') are not supported",
                      "write the value on one line, quoted if needed");
-    Value v;
-    v.mark = positions_.at(pos);
     const std::string word = trim(text_.substr(pos, content_end(line_) - pos));
-    std::size_t p = 0;
-    if (word.empty() || word == "~" || word == "null" || word == "Null" || word == "NULL") {
-      v.kind = Value::Kind::null;
-    } else if (word == "true" || word == "True" || word == "false" || word == "False") {
-      v.kind = Value::Kind::boolean;
-      v.boolean = word[0] == 't' || word[0] == 'T';
-    } else if (auto n = read_number(word, p); n && p == word.size()) {
-      v.kind = Value::Kind::number;
-      v.number = n->value;
-      v.integer = n->integer;
-    } else {
-      if (word.size() > InputLimits::max_string_length)
-        return fail_at(pos, "string-too-long", "the value is too long", "shorten it");
-      v.kind = Value::Kind::string;
-      v.text = word;
-    }
+    if (word.size() > InputLimits::max_string_length)
+      return fail_at(pos, "string-too-long", "the value is too long", "shorten it");
+    Value v = plain_scalar(word, positions_.at(pos));
     ++line_;
     return v;
   }

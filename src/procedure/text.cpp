@@ -104,7 +104,10 @@ std::expected<std::string, model::Error> read_string(std::string_view text, std:
       ++pos;
       continue;
     }
-    if (pos + 1 >= text.size()) continue;  // reported as unterminated on the next turn
+    if (pos + 1 >= text.size()) {  // a backslash at the very end: unterminated
+      pos = text.size();
+      continue;
+    }
     const char e = text[pos + 1];
     pos += 2;
     switch (e) {
