@@ -143,6 +143,7 @@ int run(const RecoverArgs& a, const GlobalOptions& global) {
                      {"lower_bound", sched.lower_bound},
                      {"status", std::string(schedule::to_string(sched.status))},
                      {"derived_work", r->derived_work_s},
+                     {"separate_derived_work", r->separate_derived_work_s},
                      {"added", {{"parents", strings(r->parents)},
                                 {"undo", strings(r->undo)},
                                 {"redo", strings(r->redo)},
@@ -164,7 +165,11 @@ int run(const RecoverArgs& a, const GlobalOptions& global) {
               << model::format_seconds(sched.lower_bound) << " s, " << schedule::to_string(sched.status) << "\n";
     std::cout << "  added nodes: " << r->parents.size() << " parents, " << r->undo.size() << " undo, "
               << r->redo.size() << " redo, " << r->recovery.size() << " recovery; derived undo+redo work "
-              << model::format_seconds(r->derived_work_s) << " s\n";
+              << model::format_seconds(r->derived_work_s) << " s";
+    if (handlings->size() > 1)
+      std::cout << " combined vs " << model::format_seconds(r->separate_derived_work_s)
+                << " s when each contingency is handled on its own";
+    std::cout << "\n";
     print_list("parents", r->parents);
     print_list("undo", r->undo);
     print_list("redo", r->redo);

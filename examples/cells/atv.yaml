@@ -617,6 +617,7 @@ disassembly:
     connect: disconnect
     clip: unclip
     route: unroute
+    pick: ""
   agent: tech_X
   duration_factor: 0.8
   scope: subassembly

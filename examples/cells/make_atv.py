@@ -196,7 +196,7 @@ HTN = seq("atv_line",
 DISASSEMBLY = {
     "inverse_verbs": [("insert", "remove"), ("fasten", "unfasten"), ("screw", "unscrew"), ("place", "pick"),
                       ("mount", "dismount"), ("attach", "detach"), ("connect", "disconnect"), ("clip", "unclip"),
-                      ("route", "unroute")],
+                      ("route", "unroute"), ("pick", "")],  # a pick is undone by the removal before it
     "agent": "tech_X",
     "duration_factor": 0.8,
     "scope": "subassembly",
@@ -309,7 +309,7 @@ def main():
             "# inverts the covering tasks (verb by verb) at 0.8 times their assembly time.", "disassembly:",
             "  inverse_verbs:"]
     for verb, inverse in DISASSEMBLY["inverse_verbs"]:
-        out.append(f"    {verb}: {inverse}")
+        out.append(f"    {verb}: " + (inverse or '""'))
     out += [f"  agent: {DISASSEMBLY['agent']}", f"  duration_factor: {DISASSEMBLY['duration_factor']}",
             f"  scope: {DISASSEMBLY['scope']}", "  # to reach a part, the parts covering it come off first", "  access:"]
     for part, covers in DISASSEMBLY["access"]:

@@ -88,6 +88,11 @@ std::expected<Recovery, model::Error> recover(const model::Cell& cell, const mod
       out.recovery.push_back(result.path(id));
   }
   out.derived_work_s = added_work(*prepared);
+  for (const Request& r : requests) {
+    auto alone = prepare(cell, state, r);
+    if (!alone) return std::unexpected(alone.error());
+    out.separate_derived_work_s += added_work(*alone);
+  }
 
   auto plan = schedule::plan(result, prepared->state, options.plan);
   if (!plan) return std::unexpected(plan.error());

@@ -40,6 +40,9 @@ struct Recovery {
   schedule::PlanResult plan;
   double nominal_makespan = 0;
   double derived_work_s = 0;  // seconds of undo + redo work (at fastest agents)
+  // With several contingencies: the same figure when each is prepared on its own, summed; the combined
+  // operation never needs more (docs/contingency.md).
+  double separate_derived_work_s = 0;
   [[nodiscard]] double delta() const { return plan.schedule.makespan - nominal_makespan; }
 };
 

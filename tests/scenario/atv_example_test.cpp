@@ -1,0 +1,66 @@
+// Golden scenarios on the project's own ATV line (examples/cells/atv.yaml): an engine leak at station L,
+// alone and together with a cracked upper cover, handled by `mend recover` from the nominal plan at 871 s.
+#include "test_support.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+nlohmann::json recover(const std::string& scenario) {
+  const auto root = mend::test::source_dir();
+  const auto dir = root / "examples/scenarios" / scenario;
+  auto r = mend::test::run_mend({"recover", (root / "examples/cells/atv.yaml").string(), "--at", "871",
+                                 "--contingency", (dir / "contingency.yaml").string(), "--procedure",
+                                 (dir / "procedure.py").string(), "--json"});
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  return nlohmann::json::parse(r.out);
+}
+
+std::vector<std::string> names(const nlohmann::json& paths) {
+  std::vector<std::string> out;
+  for (const auto& p : paths) {
+    const std::string s = p.get<std::string>();
+    out.push_back(s.substr(s.rfind('/') + 1));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(AtvExample, EngineLeakAtStationLTakesOffEverythingThatCoversTheEngine) {
+  const auto j = recover("atv_engine_leak");
+  EXPECT_TRUE(j["ok"].get<bool>()) << j["check"].dump();
+  EXPECT_EQ(j["nominal_makespan"], 977);
+  EXPECT_DOUBLE_EQ(j["makespan"].get<double>(), 1436.2);
+  EXPECT_EQ(j["status"], "optimal");
+  EXPECT_EQ(j["added"]["parents"].size(), 21u);
+  EXPECT_EQ(j["added"]["undo"].size(), 19u);
+  EXPECT_EQ(j["added"]["redo"].size(), 27u);
+  EXPECT_EQ(j["added"]["recovery"].size(), 3u);
+  // Body panels, seat, harness and fuel tank come off, newest first (the access rules of the cell).
+  const auto undone = j["undone_originals"].get<std::vector<std::string>>();
+  ASSERT_EQ(undone.size(), 19u);
+  EXPECT_EQ(undone.front(), "L_place_upper_cover");
+  EXPECT_EQ(undone.back(), "H_pick_fuel_tank");
+  EXPECT_EQ(names(j["added"]["undo"]).front(), "undo-transfer_to_X");
+  EXPECT_EQ(names(j["added"]["redo"]).front(), "redo-transfer_from_X");
+  EXPECT_TRUE(j["blocked"].empty());
+}
+
+TEST(AtvExample, LeakAndCrackedCoverTogetherShareOneDisassemblyEngineFirst) {
+  const auto alone = recover("atv_engine_leak");
+  const auto j = recover("atv_leak_and_cracked_cover");
+  EXPECT_TRUE(j["ok"].get<bool>()) << j["check"].dump();
+  // Nothing undone or redone twice: the same undo and redo as the leak alone, plus the cover's recovery.
+  EXPECT_EQ(j["undone_originals"], alone["undone_originals"]);
+  EXPECT_EQ(j["added"]["redo"].size(), alone["added"]["redo"].size());
+  EXPECT_EQ(j["added"]["recovery"].size(), 5u);
+  // The deeper repair (the engine) runs before the cover's.
+  const auto parents = names(j["added"]["parents"]);
+  const auto at = [&](const std::string& n) { return std::find(parents.begin(), parents.end(), n) - parents.begin(); };
+  EXPECT_LT(at("handling-engine_leak"), at("handling-cracked_upper_cover"));
+  // Combined derived work 537.2 s against 754.2 s when each is prepared on its own.
+  EXPECT_DOUBLE_EQ(j["derived_work"].get<double>(), 537.2);
+  EXPECT_DOUBLE_EQ(j["separate_derived_work"].get<double>(), 754.2);
+  EXPECT_DOUBLE_EQ(j["makespan"].get<double>(), 1461.2);  // the leak alone + 25 s of cover recovery
+}
