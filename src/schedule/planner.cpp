@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <numeric>
 #include <random>
 
@@ -51,7 +52,18 @@ class Search {
   // start: when plan() was called, so reported times include compiling the problem and the bounds.
   Search(const model::Cell& cell, const detail::Problem& p, const PlanOptions& options, Clock::time_point start)
       : p_(p), options_(options), decoder_(p), rng_(options.seed), tail_(detail::tails(p)),
-        bound_(detail::compute_bounds(cell, p).best), start_(start) {}
+        bound_(detail::compute_bounds(cell, p).best), start_(start), rank_(p.jobs.size(), 0) {
+    for (std::size_t i = 0; i < p.topo.size(); ++i) rank_[p.topo[i]] = static_cast<std::uint32_t>(i);
+    // Justification needs the mirrored problem; with fixed jobs or windows the mirror is not exact.
+    bool mirrorable = p.windows.empty();
+    for (const auto& job : p.jobs) mirrorable = mirrorable && job.kind != JobKind::fixed;
+    if (mirrorable) {
+      reversed_ = std::make_unique<detail::Problem>(p);
+      for (auto& job : reversed_->jobs) std::swap(job.pred, job.succ);
+      std::reverse(reversed_->topo.begin(), reversed_->topo.end());
+      reverse_decoder_ = std::make_unique<detail::Decoder>(*reversed_);
+    }
+  }
 
   PlanResult run() {
     PlanResult result;
@@ -80,7 +92,9 @@ class Search {
     }
     for (std::uint64_t iteration = 0; !finished(); ++iteration) {
       const bool from_best = iteration % 3 != 0;
-      if (use_dispatch && iteration % 2 == 0) {
+      if (reverse_decoder_ && best_.makespan != justified_) {
+        justify();
+      } else if (use_dispatch && iteration % 2 == 0) {
         const double noise = 0.05 + 0.5 * unit(rng_);
         for (std::size_t j = 0; j < p_.jobs.size(); ++j)
           priority[j] = static_cast<double>(tail_[j]) * (1.0 + noise * unit(rng_)) + 3 * unit(rng_);
@@ -139,6 +153,40 @@ class Search {
     consider(trial);
   }
 
+  Time duration_on(std::uint32_t j, std::uint32_t agent) const {
+    for (const auto& o : p_.jobs[j].options)
+      if (o.agent == agent) return o.duration;
+    return 0;
+  }
+
+  // Forward-backward justification of the best schedule: re-schedule it backwards in time (latest
+  // end first, same agents), then forwards in the order of the mirrored starts; it closes idle gaps.
+  void justify() {
+    justified_ = best_.makespan;
+    std::vector<std::uint32_t> jobs;
+    for (std::uint32_t j = 0; j < p_.jobs.size(); ++j)
+      if (p_.jobs[j].kind != JobKind::fixed && !p_.jobs[j].blocked) jobs.push_back(j);
+    std::vector<Time> end(p_.jobs.size(), 0);
+    for (auto j : jobs) end[j] = best_.start[j] + duration_on(j, best_.agent[j]);
+    std::sort(jobs.begin(), jobs.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return end[a] != end[b] ? end[a] > end[b] : rank_[a] > rank_[b];
+    });
+    Decoded backward;
+    backward.agent = best_.agent;
+    ++nodes_;
+    reverse_decoder_->run(jobs, detail::AgentRule::keep, rng_, backward);
+    std::vector<Time> mirrored(p_.jobs.size(), 0);
+    for (auto j : jobs) mirrored[j] = backward.makespan - (backward.start[j] + duration_on(j, backward.agent[j]));
+    std::sort(jobs.begin(), jobs.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return mirrored[a] != mirrored[b] ? mirrored[a] < mirrored[b] : rank_[a] < rank_[b];
+    });
+    Decoded forward;
+    forward.agent = backward.agent;
+    ++nodes_;
+    decoder_.run(jobs, detail::AgentRule::keep, rng_, forward);
+    consider(forward);
+  }
+
   void try_dispatch(const std::vector<double>& priority, Time target, bool wait_for_faster) {
     Decoded trial;
     ++nodes_;
@@ -170,6 +218,10 @@ class Search {
   std::uint64_t improvements_ = 0;
   double first_s_ = 0;
   double best_s_ = 0;
+  std::vector<std::uint32_t> rank_;  // position in the topological order (ties in sorted lists)
+  std::unique_ptr<detail::Problem> reversed_;
+  std::unique_ptr<detail::Decoder> reverse_decoder_;
+  Time justified_ = -1;  // makespan of the schedule last justified
 };
 
 }  // namespace
