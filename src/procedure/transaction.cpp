@@ -432,7 +432,8 @@ class Run {
         if (w.agent == *agent && w.from <= out_.state.now && (!w.until || *w.until > out_.state.now))
           w.until = out_.state.now;
     }
-    a.state = *state;
+    // The cell's own state means "away for good"; an absence with a known return lives only in the window.
+    if (*state == model::AgentState::available || !s.until) a.state = *state;
     out_.diff.agent_states.push_back({s.agent, from, s.state, s.until});
   }
 

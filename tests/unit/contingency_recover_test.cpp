@@ -87,3 +87,51 @@ TEST(Recover, UnknownFailedNodeIsRejectedWithTheFix) {
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().message.find("'no_such_task' is not in the cell"), std::string::npos);
 }
+
+TEST(Recover, AgentAwayUntilAKnownTimeGetsItsWorkAfterThatTime) {
+  Line l = make_line();
+  ExecutionState s;
+  s.now = 10;
+  mark_done(s, l.insert_engine, l.robot, 0);
+  mark_done(s, l.pick_cover, l.robot, 5);
+  s.tasks[l.insert_cover] = {TaskStatus::failed, l.robot, 10.0, 10.0};
+  Handling h{.contingency = {.name = "robot_service", .category = mend::procedure::Category::agent,
+                             .failed_node = "insert_cover", .agent = "r1"},
+             .procedure = code(R"(def recovery_robot_service():
+    toolset.set_agent_state("r1", "unavailable", until=100)
+    toolset.add_node(planning_node, "recovery-call_maintenance", "atomic", agent='fix_H', duration=4)
+)")};
+  auto r = recover(l.cell, s, {h});
+  ASSERT_TRUE(r) << r.error().str();
+  EXPECT_TRUE(r->plan.schedule.blocked.empty());
+  auto problems = mend::check::check_schedule(r->cell, r->state, r->plan.schedule);
+  EXPECT_FALSE(problems.has_errors()) << problems.str();
+  for (const auto& a : r->plan.schedule.assignments)
+    if (a.agent == l.robot && a.origin == TaskStatus::pending) EXPECT_GE(a.start, 100) << r->cell.path(a.task);
+  // r1 is back at 100: the redo of the insert, three fastenings and the wheel, 5 s each.
+  EXPECT_EQ(r->plan.schedule.makespan, 125);
+}
+
+TEST(Recover, AgentAvailableAgainUnblocksItsWork) {
+  Line l = make_line();
+  ExecutionState s;
+  s.now = 10;
+  mark_done(s, l.insert_engine, l.robot, 0);
+  mark_done(s, l.pick_cover, l.robot, 5);
+  s.unavailable.push_back({l.robot, 10.0, std::nullopt});  // r1 went away with no return time
+  s.tasks[l.insert_cover] = {TaskStatus::failed, l.robot, 10.0, 10.0};
+  Handling h{.contingency = {.name = "robot_back", .category = mend::procedure::Category::agent,
+                             .failed_node = "insert_cover", .agent = "r1"},
+             .procedure = code(R"(def recovery_robot_back():
+    toolset.add_node(planning_node, "recovery-recalibrate_r1", "atomic", agent='fix_H', duration=6)
+    toolset.set_agent_state("r1", "available")
+)")};
+  auto r = recover(l.cell, s, {h});
+  ASSERT_TRUE(r) << r.error().str();
+  EXPECT_TRUE(r->plan.schedule.blocked.empty());
+  ASSERT_EQ(r->diffs.size(), 1u);
+  ASSERT_EQ(r->diffs.front().agent_states.size(), 1u);
+  EXPECT_EQ(r->diffs.front().agent_states.front().to, "available");
+  auto problems = mend::check::check_schedule(r->cell, r->state, r->plan.schedule);
+  EXPECT_FALSE(problems.has_errors()) << problems.str();
+}
