@@ -5,6 +5,7 @@
 #include <mend/model/validate.hpp>
 
 #include <algorithm>
+#include <tuple>
 #include <unordered_map>
 
 namespace mend::io {
@@ -154,6 +155,12 @@ LoadedCell finish(Reading&& r, const LoadOptions& options) {
     if (shape && r.explained_paths.count(d.node_path)) continue;
     r.diagnostics.items.push_back(std::move(d));
   }
+  // File order reads best: by file, then line (stable, so same-place messages keep their order).
+  std::stable_sort(r.diagnostics.items.begin(), r.diagnostics.items.end(),
+                   [](const model::Diagnostic& a, const model::Diagnostic& b) {
+                     return std::tie(a.mark.file, a.mark.line, a.mark.column) <
+                            std::tie(b.mark.file, b.mark.line, b.mark.column);
+                   });
   return {std::move(r.cell), std::move(r.diagnostics)};
 }
 
