@@ -1,0 +1,75 @@
+// mend export-model CELL --format minizinc|lp: the same scheduling problem for other solvers.
+#include "cell_options.hpp"
+#include "command.hpp"
+
+#include <mend/export/model_export.hpp>
+#include <mend/schedule/products.hpp>
+
+#include <iostream>
+#include <sstream>
+
+namespace mend::cli {
+namespace {
+
+struct ExportArgs {
+  CellSource cell;
+  std::string format = "minizinc";
+  int products = 0;
+  std::string out;
+};
+
+std::string unit(double seconds) {
+  std::ostringstream out;
+  out << seconds;
+  return out.str();
+}
+
+int run_export(const ExportArgs& args, const GlobalOptions& global) {
+  auto refs = cells(args.cell, CellArity::one);
+  if (!refs) return report_usage("export-model", refs.error(), false);
+  const auto& ref = refs->front();
+  auto loaded = load(ref, args.cell, global);
+  if (!loaded) return report_error(ref.label, loaded.error(), false);
+  model::Cell cell = std::move(loaded->cell);
+  if (args.products > 0) {
+    auto many = schedule::replicate_products(cell, args.products);
+    if (!many) return report_error(ref.label, many.error(), false);
+    cell = std::move(*many);
+  }
+  auto format = args.format == "lp" ? exporter::ModelFormat::lp : exporter::ModelFormat::minizinc;
+  auto model = exporter::export_model(cell, format);
+  if (!model) return report_error(ref.label, model.error(), false);
+  if (args.out.empty()) {
+    std::cout << model->text;
+    return Exit::ok;
+  }
+  if (auto written = write_file(args.out, model->text); !written) return report_error(args.out, written.error(), false);
+  std::cerr << "wrote " << args.out << " (" << args.format << ", " << cell.atomic_tasks().size() << " tasks, "
+            << cell.agents.size() << " agents" << (format == exporter::ModelFormat::minizinc
+                                                       ? ", time unit " + unit(model->time_unit_s) + " s"
+                                                       : std::string())
+            << ")\n";
+  return Exit::ok;
+}
+
+const Registration registration{Command{
+    "export-model",
+    [](CLI::App& app, const GlobalOptions& global) -> std::function<int()> {
+      app.description(
+          "Write the cell's scheduling problem (minimum makespan, DESIGN §1 semantics, planned from the start) as a "
+          "MiniZinc model (span formulation; e.g. `minizinc --solver gecode model.mzn`) or CPLEX-LP text (a MILP "
+          "for CBC, GLPK, HiGHS...). Exit 0 written, 1 the cell cannot be exported, 2 bad usage or input.");
+      auto args = std::make_shared<ExportArgs>();
+      add_cell_options(app, args->cell, CellArity::one);
+      app.add_option("--format", args->format, "minizinc or lp")
+          ->check(CLI::IsMember({"minizinc", "lp"}))
+          ->default_val("minizinc");
+      app.add_option("--products", args->products, "N copies with the authors' multi-product convention")
+          ->check(CLI::Range(1, 100000));
+      app.add_option("-o,--out", args->out, "Output file (default: standard output)");
+      return [args, &global] { return run_export(*args, global); };
+    },
+    35}};
+
+}  // namespace
+}  // namespace mend::cli

@@ -1,0 +1,281 @@
+#include <mend/export/model_export.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace mend::exporter {
+namespace {
+
+using model::NodeId;
+using model::NodeKind;
+
+// The problem in index form, shared by both writers.
+struct Problem {
+  std::vector<NodeId> tasks;                   // index t (0-based)
+  std::vector<std::vector<double>> duration;   // [t][a] seconds, < 0 = not capable
+  std::vector<NodeId> composites;              // index c: composite nodes holding at least one task
+  std::vector<int> task_of, composite_of;      // node index -> t / c, or -1
+  double horizon = 0;                          // sum of each task's longest duration: no schedule needs more
+  // A child of a composite as a span: a task (leaf) or a composite, with the leaves under it.
+  struct Child {
+    bool leaf = true;
+    int index = 0;
+    std::vector<int> leaves;
+  };
+  std::vector<std::vector<Child>> children;  // [c]
+};
+
+std::expected<Problem, model::Error> build(const model::Cell& cell) {
+  Problem p;
+  p.task_of.assign(cell.nodes.size(), -1);
+  p.composite_of.assign(cell.nodes.size(), -1);
+  model::Diagnostics problems;
+  for (NodeId id : cell.preorder()) {
+    const auto& node = cell.node(id);
+    if (node.kind == NodeKind::atomic) {
+      std::vector<double> row(cell.agents.size(), -1);
+      double longest = -1;
+      for (const auto& c : node.capabilities)
+        if (c.agent.valid() && c.agent.index() < row.size() && c.duration) {
+          row[c.agent.index()] = c.duration->mean();
+          longest = std::max(longest, c.duration->mean());
+        }
+      if (longest < 0)
+        problems.error("no-capable-agent", "task '" + node.name + "' has no capable agent with a duration", node.mark,
+                       cell.path(id), "give the task model an agent and a duration for it");
+      p.task_of[id.index()] = static_cast<int>(p.tasks.size());
+      p.tasks.push_back(id);
+      p.duration.push_back(std::move(row));
+      p.horizon += std::max(0.0, longest);
+    } else if (!cell.atomic_tasks(id).empty()) {
+      p.composite_of[id.index()] = static_cast<int>(p.composites.size());
+      p.composites.push_back(id);
+    }
+  }
+  if (problems.has_errors()) {
+    model::Error e;
+    e.message = "the cell cannot be exported: " + std::to_string(problems.error_count()) + " task(s) cannot be done";
+    e.details = std::move(problems);
+    return std::unexpected(std::move(e));
+  }
+  p.children.resize(p.composites.size());
+  for (std::size_t c = 0; c < p.composites.size(); ++c)
+    for (NodeId child : cell.node(p.composites[c]).children) {
+      Problem::Child ch;
+      if (p.task_of[child.index()] >= 0) {
+        ch.index = p.task_of[child.index()];
+        ch.leaves = {ch.index};
+      } else if (p.composite_of[child.index()] >= 0) {
+        ch.leaf = false;
+        ch.index = p.composite_of[child.index()];
+        for (NodeId t : cell.atomic_tasks(child)) ch.leaves.push_back(p.task_of[t.index()]);
+      } else {
+        continue;  // an empty composite constrains nothing
+      }
+      p.children[c].push_back(std::move(ch));
+    }
+  return p;
+}
+
+// The coarsest of 1, 0.1, 0.01, 0.001 s in which every duration is a whole number.
+std::optional<double> time_unit(const Problem& p) {
+  for (double unit : {1.0, 0.1, 0.01, 0.001}) {
+    bool exact = true;
+    for (const auto& row : p.duration)
+      for (double d : row)
+        if (d >= 0 && std::abs(d / unit - std::round(d / unit)) > 1e-6) exact = false;
+    if (exact) return unit;
+  }
+  return std::nullopt;
+}
+
+std::string mzn_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c == '\n' ? ' ' : c;
+  }
+  return out + "\"";
+}
+
+std::string num(double v) {
+  std::ostringstream out;
+  out << std::setprecision(12) << v;
+  return out.str();
+}
+
+template <class Pair>
+void for_each_independent_pair(const model::Cell& cell, const Problem& p, Pair pair) {
+  for (std::size_t c = 0; c < p.composites.size(); ++c) {
+    if (cell.node(p.composites[c]).kind != NodeKind::independent) continue;
+    const auto& ch = p.children[c];
+    for (std::size_t x = 0; x < ch.size(); ++x)
+      for (std::size_t y = x + 1; y < ch.size(); ++y)
+        for (int i : ch[x].leaves)
+          for (int j : ch[y].leaves) pair(std::min(i, j), std::max(i, j));
+  }
+}
+
+std::string minizinc(const model::Cell& cell, const Problem& p, double unit) {
+  const std::size_t n = p.tasks.size(), m = cell.agents.size();
+  auto ticks = [&](double seconds) { return static_cast<long long>(std::llround(seconds / unit)); };
+  std::ostringstream o;
+  o << "% mend export-model: cell '" << cell.name << "', " << n << " atomic tasks, " << m
+    << " agents. Times are integers in units of " << num(unit) << " s.\n"
+    << "% Semantics (mend DESIGN §1): sequential children in order, independent children's tasks never\n"
+    << "% overlap (interleaving allowed), one task at a time per agent, agent-specific durations.\n"
+    << "include \"cumulative.mzn\";\n\n";
+  o << "int: n = " << n << ";\nint: m = " << m << ";\n";
+  o << "array[1..n] of string: task_name = [";
+  for (std::size_t t = 0; t < n; ++t) o << (t ? ", " : "") << mzn_string(cell.node(p.tasks[t]).name);
+  o << "];\narray[1..m] of string: agent_name = [";
+  for (std::size_t a = 0; a < m; ++a) o << (a ? ", " : "") << mzn_string(cell.agents[a].name);
+  o << "];\n% dur[t, a] = duration of task t on agent a; -1 = agent a cannot do task t\n";
+  o << "array[1..n, 1..m] of int: dur = [|";
+  for (std::size_t t = 0; t < n; ++t) {
+    for (std::size_t a = 0; a < m; ++a)
+      o << (a ? ", " : " ") << (p.duration[t][a] < 0 ? -1 : ticks(p.duration[t][a]));
+    o << (t + 1 < n ? "\n  |" : " |];\n");
+  }
+  if (n == 0) o << "|];\n";
+  o << "int: horizon = " << ticks(p.horizon) << ";\n\n";
+  o << "array[1..n] of var 0..horizon: s;  % start\n"
+    << "array[1..n] of var 1..m: agent;\n"
+    << "constraint forall(t in 1..n)(dur[t, agent[t]] >= 0);\n"
+    << "array[1..n] of var 0..horizon: d = [dur[t, agent[t]] | t in 1..n];\n"
+    << "array[1..n] of var 0..horizon: e = [s[t] + d[t] | t in 1..n];  % end\n"
+    << "% one task at a time per agent\n"
+    << "constraint forall(a in 1..m)(cumulative(s, [max(0, dur[t, a]) | t in 1..n], "
+       "[bool2int(agent[t] == a) | t in 1..n], 1));\n";
+  const std::size_t k = p.composites.size();
+  o << "\n% spans of composite nodes\nint: k = " << k << ";\narray[1..k] of var 0..horizon: S;\n"
+    << "array[1..k] of var 0..horizon: E;\n";
+  auto start = [](const Problem::Child& c) { return (c.leaf ? "s[" : "S[") + std::to_string(c.index + 1) + "]"; };
+  auto end = [](const Problem::Child& c) { return (c.leaf ? "e[" : "E[") + std::to_string(c.index + 1) + "]"; };
+  for (std::size_t c = 0; c < k; ++c) {
+    const auto& node = cell.node(p.composites[c]);
+    const auto& ch = p.children[c];
+    o << "% " << c + 1 << ": " << model::to_string(node.kind) << " " << cell.path(p.composites[c]) << "\n";
+    o << "constraint S[" << c + 1 << "] = min([";
+    for (std::size_t i = 0; i < ch.size(); ++i) o << (i ? ", " : "") << start(ch[i]);
+    o << "]);\nconstraint E[" << c + 1 << "] = max([";
+    for (std::size_t i = 0; i < ch.size(); ++i) o << (i ? ", " : "") << end(ch[i]);
+    o << "]);\n";
+    if (node.kind == NodeKind::sequential)
+      for (std::size_t i = 0; i + 1 < ch.size(); ++i) o << "constraint " << end(ch[i]) << " <= " << start(ch[i + 1]) << ";\n";
+  }
+  o << "\n% independent nodes: tasks under different children never overlap (zero-length tasks excepted)\n";
+  for_each_independent_pair(cell, p, [&](int i, int j) {
+    o << "constraint e[" << i + 1 << "] <= s[" << j + 1 << "] \\/ e[" << j + 1 << "] <= s[" << i + 1 << "] \\/ d["
+      << i + 1 << "] = 0 \\/ d[" << j + 1 << "] = 0;\n";
+  });
+  if (!cell.precedences.empty()) o << "\n% extra precedences: before ends before after starts\n";
+  for (const auto& pr : cell.precedences) {
+    int b = p.task_of[pr.before.index()], a = p.task_of[pr.after.index()];
+    if (b >= 0 && a >= 0) o << "constraint e[" << b + 1 << "] <= s[" << a + 1 << "];\n";
+  }
+  o << "\nvar 0..horizon: makespan = max(e);\n"
+    << "solve :: seq_search([int_search(agent, first_fail, indomain_min), int_search(s, smallest, indomain_min)])\n"
+    << "  minimize makespan;\n"
+    << "output [\"makespan = \", show(makespan), \"\\n\"] ++\n"
+    << "  [\"task \" ++ task_name[t] ++ \" agent \" ++ agent_name[fix(agent[t])] ++ \" start \" ++ show(s[t]) ++\n"
+    << "   \" end \" ++ show(e[t]) ++ \"\\n\" | t in 1..n];\n";
+  return o.str();
+}
+
+std::string lp(const model::Cell& cell, const Problem& p) {
+  const std::size_t n = p.tasks.size(), m = cell.agents.size();
+  const std::string M = num(std::max(1.0, p.horizon));
+  std::ostringstream o;
+  o << "\\ mend export-model: cell '" << cell.name << "', " << n << " atomic tasks, " << m << " agents (CPLEX LP)\n"
+    << "\\ s<t>, e<t>: start and end of task t (seconds); x<t>_<a> = 1: agent a does task t; C: makespan;\n"
+    << "\\ S<c>, E<c>: span of composite c; y<i>_<j> = 1: task i before task j; big M = " << M << "\n";
+  for (std::size_t t = 0; t < n; ++t) o << "\\ task " << t + 1 << " = " << cell.path(p.tasks[t]) << "\n";
+  for (std::size_t a = 0; a < m; ++a) o << "\\ agent " << a + 1 << " = " << cell.agents[a].name << "\n";
+  for (std::size_t c = 0; c < p.composites.size(); ++c)
+    o << "\\ composite " << c + 1 << " = " << model::to_string(cell.node(p.composites[c]).kind) << " "
+      << cell.path(p.composites[c]) << "\n";
+  auto x = [](std::size_t t, std::size_t a) { return "x" + std::to_string(t + 1) + "_" + std::to_string(a + 1); };
+  auto y = [](int i, int j) { return "y" + std::to_string(i + 1) + "_" + std::to_string(j + 1); };
+  auto sv = [](std::size_t t) { return "s" + std::to_string(t + 1); };
+  auto ev = [](std::size_t t) { return "e" + std::to_string(t + 1); };
+  o << "Minimize\n obj: C\nSubject To\n";
+  for (std::size_t t = 0; t < n; ++t) {
+    o << " assign" << t + 1 << ":";
+    for (std::size_t a = 0; a < m; ++a)
+      if (p.duration[t][a] >= 0) o << " + " << x(t, a);
+    o << " = 1\n end" << t + 1 << ": " << ev(t) << " - " << sv(t);
+    for (std::size_t a = 0; a < m; ++a)
+      if (p.duration[t][a] > 0) o << " - " << num(p.duration[t][a]) << " " << x(t, a);
+    o << " = 0\n makespan" << t + 1 << ": C - " << ev(t) << " >= 0\n";
+  }
+  auto start = [&](const Problem::Child& c) { return c.leaf ? sv(c.index) : "S" + std::to_string(c.index + 1); };
+  auto end = [&](const Problem::Child& c) { return c.leaf ? ev(c.index) : "E" + std::to_string(c.index + 1); };
+  int row = 0;
+  for (std::size_t c = 0; c < p.composites.size(); ++c) {
+    const auto& ch = p.children[c];
+    for (const auto& child : ch) {
+      o << " span" << ++row << ": S" << c + 1 << " - " << start(child) << " <= 0\n";
+      o << " span" << ++row << ": E" << c + 1 << " - " << end(child) << " >= 0\n";
+    }
+    if (cell.node(p.composites[c]).kind == NodeKind::sequential)
+      for (std::size_t i = 0; i + 1 < ch.size(); ++i)
+        o << " seq" << ++row << ": " << end(ch[i]) << " - " << start(ch[i + 1]) << " <= 0\n";
+  }
+  for (const auto& pr : cell.precedences) {
+    int b = p.task_of[pr.before.index()], a = p.task_of[pr.after.index()];
+    if (b >= 0 && a >= 0) o << " prec" << ++row << ": " << ev(static_cast<std::size_t>(b)) << " - "
+                            << sv(static_cast<std::size_t>(a)) << " <= 0\n";
+  }
+  // Ordered pairs: one y per pair, shared by the agent and the independence disjunctions.
+  std::vector<std::pair<int, int>> pairs;
+  for_each_independent_pair(cell, p, [&](int i, int j) {
+    pairs.emplace_back(i, j);
+    o << " ind" << ++row << ": " << ev(static_cast<std::size_t>(i)) << " - " << sv(static_cast<std::size_t>(j))
+      << " + " << M << " " << y(i, j) << " <= " << M << "\n";
+    o << " ind" << ++row << ": " << ev(static_cast<std::size_t>(j)) << " - " << sv(static_cast<std::size_t>(i))
+      << " - " << M << " " << y(i, j) << " <= 0\n";
+  });
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      for (std::size_t a = 0; a < m; ++a) {
+        if (p.duration[i][a] < 0 || p.duration[j][a] < 0) continue;
+        pairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
+        const auto yi = y(static_cast<int>(i), static_cast<int>(j));
+        o << " agent" << ++row << ": " << ev(i) << " - " << sv(j) << " + " << M << " " << yi << " + " << M << " "
+          << x(i, a) << " + " << M << " " << x(j, a) << " <= " << num(3 * std::max(1.0, p.horizon)) << "\n";
+        o << " agent" << ++row << ": " << ev(j) << " - " << sv(i) << " - " << M << " " << yi << " + " << M << " "
+          << x(i, a) << " + " << M << " " << x(j, a) << " <= " << num(2 * std::max(1.0, p.horizon)) << "\n";
+      }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  o << "Bounds\n";
+  for (std::size_t t = 0; t < n; ++t) o << " 0 <= " << sv(t) << " <= " << M << "\n";
+  o << "Binary\n";
+  for (std::size_t t = 0; t < n; ++t)
+    for (std::size_t a = 0; a < m; ++a)
+      if (p.duration[t][a] >= 0) o << " " << x(t, a) << "\n";
+  for (const auto& [i, j] : pairs) o << " " << y(i, j) << "\n";
+  o << "End\n";
+  return o.str();
+}
+
+}  // namespace
+
+std::expected<ExportedModel, model::Error> export_model(const model::Cell& cell, ModelFormat format) {
+  auto p = build(cell);
+  if (!p) return std::unexpected(p.error());
+  if (format == ModelFormat::lp) return ExportedModel{lp(cell, *p), 1};
+  auto unit = time_unit(*p);
+  if (!unit) {
+    model::Error e;
+    e.message = "durations need a finer time unit than 1 ms; MiniZinc times are integers";
+    e.details.error("time-unit", e.message, {}, {}, "round the task model's durations to milliseconds");
+    return std::unexpected(std::move(e));
+  }
+  return ExportedModel{minizinc(cell, *p, *unit), *unit};
+}
+
+}  // namespace mend::exporter

@@ -1,0 +1,134 @@
+// mend schedule / check / export-model end to end on the authors' files and on inline cells.
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+using mend::test::run_mend;
+
+namespace {
+
+std::string lockheed(const std::string& rel) { return (mend::test::lockheed_dir() / rel).string(); }
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+
+}  // namespace
+
+TEST(ScheduleCli, ToyIsOptimalAndEveryOutputPassesTheChecker) {
+  MEND_REQUIRE_LOCKHEED();
+  mend::test::TempDir dir;
+  const auto cell = lockheed("toy/problem_description_toy.yaml");
+  const auto json = (dir.path / "s.json").string(), csv = (dir.path / "s.csv").string(),
+             yaml = (dir.path / "s.yaml").string(), html = (dir.path / "g.html").string();
+  auto r = run_mend({"schedule", cell, "-o", json, "--csv", csv, "--allocation", yaml, "--gantt", html,
+                     "--time-limit", "5"});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("status optimal: makespan 84 s, lower bound 84 s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("checker: feasible"), std::string::npos) << r.out;
+  for (const auto& file : {json, csv, yaml}) {
+    auto c = run_mend({"check", cell, file});
+    EXPECT_EQ(c.exit_code, 0) << file << "\n" << c.out << c.err;
+    EXPECT_NE(c.out.find("makespan 84 s"), std::string::npos) << c.out;
+  }
+  const auto page = slurp(html);
+  EXPECT_NE(page.find("<svg"), std::string::npos);
+  EXPECT_NE(page.find("makespan 84 s, bound 84 s, gap 0.0 %, optimal"), std::string::npos);
+  EXPECT_EQ(page.find("http://"), page.find("http://www.w3.org/2000/svg"));  // nothing fetched from the net
+}
+
+TEST(ScheduleCli, JsonOnStandardOutput) {
+  MEND_REQUIRE_LOCKHEED();
+  auto r = run_mend({"schedule", lockheed("toy/problem_description_toy.yaml"), "--json", "--time-limit", "5"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"format\": \"mend-schedule\""), std::string::npos);
+  EXPECT_NE(r.out.find("\"makespan\": 84.0"), std::string::npos) << r.out;
+}
+
+TEST(ScheduleCli, ChecksTheAuthorsAllocations) {
+  MEND_REQUIRE_LOCKHEED();
+  struct Case {
+    std::string cell, schedule, makespan;
+  };
+  const Case cases[] = {
+      {"toy/problem_description_toy.yaml", "toy/task_allocation.yaml", "makespan 84 s"},
+      {"atv_paper/problem_description_ATV.yaml", "atv_paper/initial_task_allocation.yaml", "makespan 800 s"},
+      {"atv_case_study/current_problem_description_ATV.yaml", "atv_case_study/current_task_allocation.yaml",
+       "makespan 892 s"},
+  };
+  for (const auto& c : cases) {
+    auto r = run_mend({"--compat", "authors", "check", lockheed(c.cell), lockheed(c.schedule)});
+    EXPECT_EQ(r.exit_code, 0) << c.schedule << "\n" << r.out << r.err;
+    EXPECT_NE(r.out.find(c.makespan + " on"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("feasible (every rule"), std::string::npos) << r.out;
+  }
+}
+
+TEST(ScheduleCli, CatchesABrokenAllocation) {
+  MEND_REQUIRE_LOCKHEED();
+  mend::test::TempDir dir;
+  // The toy schedule with a1 moved 1 s earlier: it now overlaps a3 under the other child of sub_task_1.
+  auto text = slurp(lockheed("toy/task_allocation.yaml"));
+  auto at = text.find("  start: 4\n  end: 10");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 19, "  start: 3\n  end: 9");
+  auto bad = dir.file("bad.yaml", text);
+  auto r = run_mend({"check", lockheed("toy/problem_description_toy.yaml"), bad.string(), "--json"});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("independent-overlap"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("toy_prob/sub_task_1/sub_task_2/a1"), std::string::npos) << r.out;
+}
+
+TEST(ScheduleCli, PlansFromAStateAndListsBlockedTasks) {
+  MEND_REQUIRE_LOCKHEED();
+  mend::test::TempDir dir;
+  // a3 done, a1 running; H leaves for good at 10 s: a5 and a6 (H only) are blocked.
+  auto state = dir.file("state.yaml",
+                        "now: 5\n"
+                        "tasks:\n"
+                        "  a3: {status: done, agent: r2, start: 0, end: 4}\n"
+                        "  a1: {status: running, agent: r1, start: 4}\n"
+                        "unavailable:\n"
+                        "  - {agent: H, from: 0}\n");
+  const auto json = (dir.path / "s.json").string();
+  const auto cell = lockheed("toy/problem_description_toy.yaml");
+  auto r = run_mend({"schedule", cell, "--state", state.string(), "-o", json, "--time-limit", "5"});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;  // not every task can be planned
+  EXPECT_NE(r.out.find("blocked (2)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("toy_prob/sub_task_4/a5: every capable agent"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("planned from now = 5 s"), std::string::npos) << r.out;
+  auto c = run_mend({"check", cell, json, "--state", state.string()});
+  EXPECT_EQ(c.exit_code, 0) << c.out << c.err;
+  EXPECT_NE(c.out.find("2 blocked"), std::string::npos) << c.out;
+}
+
+TEST(ScheduleCli, ReportsABadStateAtItsLine) {
+  MEND_REQUIRE_LOCKHEED();
+  mend::test::TempDir dir;
+  auto state = dir.file("bad.yaml", "now: 5\ntasks:\n  a9: {status: done, agent: r1, start: 0, end: 1}\n");
+  auto r = run_mend({"schedule", lockheed("toy/problem_description_toy.yaml"), "--state", state.string()});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("bad.yaml:3:3: error: unknown task 'a9'"), std::string::npos) << r.err;
+}
+
+TEST(ScheduleCli, ExportsMiniZincAndLp) {
+  MEND_REQUIRE_LOCKHEED();
+  const auto cell = lockheed("toy/problem_description_toy.yaml");
+  auto mzn = run_mend({"export-model", cell, "--format", "minizinc"});
+  ASSERT_EQ(mzn.exit_code, 0) << mzn.err;
+  EXPECT_NE(mzn.out.find("solve"), std::string::npos);
+  EXPECT_NE(mzn.out.find("cumulative(s,"), std::string::npos);
+  EXPECT_NE(mzn.out.find("% 2: independent toy_prob/sub_task_1"), std::string::npos) << mzn.out;
+  auto lp = run_mend({"export-model", cell, "--format", "lp"});
+  ASSERT_EQ(lp.exit_code, 0) << lp.err;
+  EXPECT_NE(lp.out.find("Minimize\n obj: C"), std::string::npos);
+  EXPECT_NE(lp.out.find("Binary"), std::string::npos);
+  auto bad = run_mend({"export-model", cell, "--format", "ampl"});
+  EXPECT_EQ(bad.exit_code, 2);
+}
