@@ -5,7 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <fstream>
 #include <sstream>
 
@@ -126,38 +128,135 @@ Value from_yaml(const YAML::Node& node, const std::string& file, const std::stri
   return v;
 }
 
-// nlohmann's objects keep insertion order only with ordered_json; order matters (children, agents).
-using Json = nlohmann::ordered_json;
+using Json = nlohmann::json;
 
-Value from_json(const Json& j, const std::string& file, const std::string& where, std::size_t depth,
-                Budget& budget) {
-  Value v;
-  v.mark = {file, 0, 0};
-  v.where = where.empty() ? "/" : where;
-  count(budget, depth, v.mark);
-  if (j.is_null()) {
-    v.kind = Value::Kind::null;
-  } else if (j.is_array()) {
-    v.kind = Value::Kind::sequence;
-    for (std::size_t i = 0; i < j.size(); ++i)
-      v.items.push_back(from_json(j[i], file, where + "/" + std::to_string(i), depth + 1, budget));
-  } else if (j.is_object()) {
-    v.kind = Value::Kind::map;
-    for (const auto& [key, item] : j.items()) {
-      v.keys.push_back(key);
-      v.key_marks.push_back(v.mark);
-      v.items.push_back(from_json(item, file, where + "/" + key, depth + 1, budget));
-    }
-  } else {
-    v.kind = Value::Kind::scalar;
-    v.quoted = j.is_string();
-    v.text = j.is_string() ? j.get<std::string>() : j.dump();
+// An iterator over the text that publishes how far nlohmann's lexer has read, so that SAX events
+// (which carry no position) can be given a line and column.
+struct CountingIterator {
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+  const char* at = nullptr;
+  const char** cursor = nullptr;
+  reference operator*() const { return *at; }
+  CountingIterator& operator++() {
+    *cursor = ++at;
+    return *this;
   }
-  return v;
-}
+  CountingIterator operator++(int) {
+    CountingIterator before = *this;
+    ++*this;
+    return before;
+  }
+  bool operator==(const CountingIterator& other) const { return at == other.at; }
+};
 
-// Iterative depth check on the raw JSON text: nlohmann's parser is iterative, but its DOM destructor and
-// our converter are not, so refuse deep input before building anything.
+// Builds the Value tree straight from nlohmann's SAX events (no DOM, so order and positions are kept).
+class JsonBuilder {
+ public:
+  JsonBuilder(std::string_view text, const std::string& file, Budget& budget, const char* const* cursor)
+      : text_(text), file_(file), budget_(budget), cursor_(cursor) {
+    line_starts_.push_back(0);
+    for (std::size_t i = 0; i < text.size(); ++i)
+      if (text[i] == '\n') line_starts_.push_back(i + 1);
+  }
+
+  bool null() { return scalar(Value::Kind::null, {}, false); }
+  bool boolean(bool b) { return scalar(Value::Kind::scalar, b ? "true" : "false", false); }
+  bool number_integer(Json::number_integer_t v) { return scalar(Value::Kind::scalar, std::to_string(v), false); }
+  bool number_unsigned(Json::number_unsigned_t v) { return scalar(Value::Kind::scalar, std::to_string(v), false); }
+  bool number_float(Json::number_float_t, const std::string& raw) { return scalar(Value::Kind::scalar, raw, false); }
+  bool string(std::string& s) { return scalar(Value::Kind::scalar, std::move(s), true); }
+  bool binary(Json::binary_t&) { return false; }  // JSON text has no binary values
+  bool start_object(std::size_t) { return open(Value::Kind::map); }
+  bool start_array(std::size_t) { return open(Value::Kind::sequence); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool key(std::string& k) {
+    stack_.back()->keys.push_back(std::move(k));
+    stack_.back()->key_marks.push_back(here());
+    return true;
+  }
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) {
+    error_position = position;
+    error_message = e.what();
+    return false;
+  }
+
+  Value root;
+  std::size_t error_position = 0;
+  std::string error_message;
+
+ private:
+  // The start of the token the lexer has just read: back over a lookahead delimiter, then to the token's start.
+  model::SourceMark here() const {
+    std::size_t end = static_cast<std::size_t>(*cursor_ - text_.data());
+    std::size_t pos = end > 0 ? end - 1 : 0;
+    auto delimiter = [&](char c) { return c == ',' || c == ':' || c == ']' || c == '}' || std::isspace(static_cast<unsigned char>(c)); };
+    if (pos > 0 && delimiter(text_[pos]) && text_[pos] != ']' && text_[pos] != '}') --pos;
+    if (text_[pos] == '"' && pos > 0) {
+      std::size_t q = pos;
+      while (q > 0) {
+        --q;
+        if (text_[q] != '"') continue;
+        std::size_t slashes = 0;
+        while (q >= slashes + 1 && text_[q - slashes - 1] == '\\') ++slashes;
+        if (slashes % 2 == 0) break;
+      }
+      pos = q;
+    } else if (text_[pos] != '{' && text_[pos] != '[' && text_[pos] != ']' && text_[pos] != '}') {
+      while (pos > 0 && !delimiter(text_[pos - 1]) && text_[pos - 1] != '[' && text_[pos - 1] != '{') --pos;
+    }
+    auto line = std::upper_bound(line_starts_.begin(), line_starts_.end(), pos) - line_starts_.begin();
+    return {file_, static_cast<int>(line), static_cast<int>(pos - line_starts_[static_cast<std::size_t>(line - 1)] + 1)};
+  }
+
+  Value& place() {
+    Value* v = nullptr;
+    std::string where;
+    if (stack_.empty()) {
+      v = &root;
+    } else {
+      Value& parent = *stack_.back();
+      where = parent.where == "/" ? "" : parent.where;
+      where += "/" + (parent.is_map() ? parent.keys.back() : std::to_string(parent.items.size()));
+      parent.items.emplace_back();
+      v = &parent.items.back();
+    }
+    v->mark = here();
+    v->where = where.empty() ? "/" : where;
+    count(budget_, stack_.size(), v->mark);
+    return *v;
+  }
+  bool scalar(Value::Kind kind, std::string text, bool quoted) {
+    Value& v = place();
+    v.kind = kind;
+    v.text = std::move(text);
+    v.quoted = quoted;
+    return true;
+  }
+  bool open(Value::Kind kind) {
+    Value& v = place();
+    v.kind = kind;
+    stack_.push_back(&v);  // stays valid: siblings are only added after this value is closed
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    return true;
+  }
+
+  std::string_view text_;
+  const std::string& file_;
+  Budget& budget_;
+  const char* const* cursor_;
+  std::vector<std::size_t> line_starts_;
+  std::vector<Value*> stack_;
+};
+
+// Depth check on the raw JSON text before building anything: the Value tree's destructor is recursive.
 std::optional<std::size_t> too_deep_json(std::string_view text, std::size_t max_depth) {
   std::size_t depth = 0;
   bool in_string = false;
@@ -255,17 +354,19 @@ std::expected<Value, model::Error> parse_document(std::string_view text, Syntax 
         return std::unexpected(unreadable("the document is nested more than " + std::to_string(limits.max_depth) +
                                               " levels deep",
                                           mark_at(text, *at, file), "too-deep", "flatten the structure"));
-      Json j;
-      try {
-        j = Json::parse(text.begin(), text.end());
-      } catch (const Json::parse_error& e) {
-        // e.byte is the 1-based offset of the character where parsing stopped.
-        std::string what = e.what();
+      const char* cursor = text.data();
+      JsonBuilder builder(text, file, budget, &cursor);
+      const bool ok = Json::sax_parse(CountingIterator{text.data(), &cursor},
+                                      CountingIterator{text.data() + text.size(), &cursor}, &builder);
+      if (!ok) {
+        // The position is the 1-based offset of the character where parsing stopped.
+        std::string what = builder.error_message.empty() ? "syntax error" : builder.error_message;
         if (auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
-        return std::unexpected(unreadable("JSON " + what, mark_at(text, e.byte > 0 ? e.byte - 1 : 0, file),
-                                          "syntax", "fix the JSON syntax at this position"));
+        const std::size_t at = builder.error_position > 0 ? builder.error_position - 1 : 0;
+        return std::unexpected(unreadable("JSON " + what, mark_at(text, at, file), "syntax",
+                                          "fix the JSON syntax at this position"));
       }
-      return from_json(j, file, "", 0, budget);
+      return std::move(builder.root);
     }
     YAML::Node root = YAML::Load(std::string(text));
     return from_yaml(root, file, "", 0, budget);

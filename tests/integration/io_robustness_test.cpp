@@ -96,7 +96,7 @@ TEST(IoRobustness, WrongTypes) {
                     {"htn.yaml:3:6:", "an HTN node (the HTN root) must be a map with id and type, not a list"});
   expect_unreadable(dir.file("dur.json", R"({"mend": 1, "agents": [{"id": "r1", "kind": "robot"}],
      "htn": {"id": "a", "type": "atomic", "agents": {"r1": [1, 2]}}})"),
-                    {"must be a number of seconds or a distribution map, not a list", "(at /htn/agents/r1)"});
+                    {"dur.json:2:60:", "must be a number of seconds or a distribution map, not a list"});
   expect_unreadable(dir.file("id.yaml", "mend: 1\nagents: []\nhtn: {id: [x], type: parallel, children: []}\n"),
                     {"a node's id must be a single value (text), not a list"});
 }

@@ -222,7 +222,7 @@ htn:
   EXPECT_NE(all.find("the children of 'root' must be a list of nodes, not a map"), std::string::npos) << all;
 }
 
-TEST(IoNative, JsonProblemsNameTheirPlaceInTheDocument) {
+TEST(IoNative, JsonProblemsHaveLineAndColumn) {
   TempDir dir;
   auto loaded = io::load_cell(dir.file("c.json", R"({"mend": 1, "agents": [{"id": "r1", "kind": "robot"}],
   "htn": {"id": "root", "type": "sequential", "children": [
@@ -230,8 +230,20 @@ TEST(IoNative, JsonProblemsNameTheirPlaceInTheDocument) {
   ASSERT_FALSE(loaded);
   EXPECT_EQ(loaded.error().kind, model::ErrorKind::unreadable);
   const std::string all = messages(loaded.error().details);
-  EXPECT_NE(all.find("must be a number, not a single value 'soon' (at /htn/children/0/agents/r1)"), std::string::npos)
+  EXPECT_NE(all.find("c.json:3:52: error: the duration of 'r1' on 'a' must be a number, not a single value 'soon'"),
+            std::string::npos)
       << all;
+  // Valid JSON keeps the positions too: nodes at their '{', capabilities at the agent's key.
+  auto ok = io::load_cell(dir.file("ok.json", "{\"mend\": 1, \"agents\": [{\"id\": \"r1\", \"kind\": \"robot\"}],\n"
+                                              " \"htn\": {\"id\": \"a\", \"type\": \"atomic\",\n"
+                                              "   \"agents\": {\"r1\": 2.5}}}"));
+  ASSERT_TRUE(ok) << ok.error().str();
+  const auto& root = ok->cell.node(ok->cell.root);
+  EXPECT_EQ(root.mark.line, 2);
+  EXPECT_EQ(root.mark.column, 9);
+  EXPECT_EQ(root.capabilities[0].mark.line, 3);
+  EXPECT_EQ(root.capabilities[0].mark.column, 15);
+  EXPECT_EQ(ok->cell.agents[0].mark.line, 1);
   auto syntax = io::load_cell(dir.file("s.json", "{\"mend\": 1,\n  \"agents\": [,]}"));
   ASSERT_FALSE(syntax);
   EXPECT_EQ(syntax.error().kind, model::ErrorKind::unreadable);
