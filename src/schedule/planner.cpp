@@ -55,14 +55,8 @@ class Search {
         bound_(detail::compute_bounds(cell, p).best), start_(start), rank_(p.jobs.size(), 0) {
     for (std::size_t i = 0; i < p.topo.size(); ++i) rank_[p.topo[i]] = static_cast<std::uint32_t>(i);
     // Justification needs the mirrored problem; with fixed jobs or windows the mirror is not exact.
-    bool mirrorable = p.windows.empty();
-    for (const auto& job : p.jobs) mirrorable = mirrorable && job.kind != JobKind::fixed;
-    if (mirrorable) {
-      reversed_ = std::make_unique<detail::Problem>(p);
-      for (auto& job : reversed_->jobs) std::swap(job.pred, job.succ);
-      std::reverse(reversed_->topo.begin(), reversed_->topo.end());
-      reverse_decoder_ = std::make_unique<detail::Decoder>(*reversed_);
-    }
+    mirrorable_ = p.windows.empty();
+    for (const auto& job : p.jobs) mirrorable_ = mirrorable_ && job.kind != JobKind::fixed;
   }
 
   PlanResult run() {
@@ -92,7 +86,9 @@ class Search {
     }
     for (std::uint64_t iteration = 0; !finished(); ++iteration) {
       const bool from_best = iteration % 3 != 0;
-      if (reverse_decoder_ && best_.makespan != justified_) {
+      // Justify each new best; where dispatch runs (load balancing), only now and then: it is the
+      // dispatch that closes those instances, and a justification costs two serial schedules.
+      if (mirrorable_ && best_.makespan != justified_ && (!use_dispatch || iteration % 16 == 15)) {
         justify();
       } else if (use_dispatch && iteration % 2 == 0) {
         const double noise = 0.05 + 0.5 * unit(rng_);
@@ -163,6 +159,12 @@ class Search {
   // end first, same agents), then forwards in the order of the mirrored starts; it closes idle gaps.
   void justify() {
     justified_ = best_.makespan;
+    if (!reverse_decoder_) {  // built on first use: the first schedule should not wait for it
+      reversed_ = std::make_unique<detail::Problem>(p_);
+      for (auto& job : reversed_->jobs) std::swap(job.pred, job.succ);
+      std::reverse(reversed_->topo.begin(), reversed_->topo.end());
+      reverse_decoder_ = std::make_unique<detail::Decoder>(*reversed_);
+    }
     std::vector<std::uint32_t> jobs;
     for (std::uint32_t j = 0; j < p_.jobs.size(); ++j)
       if (p_.jobs[j].kind != JobKind::fixed && !p_.jobs[j].blocked) jobs.push_back(j);
@@ -219,6 +221,7 @@ class Search {
   double first_s_ = 0;
   double best_s_ = 0;
   std::vector<std::uint32_t> rank_;  // position in the topological order (ties in sorted lists)
+  bool mirrorable_ = false;
   std::unique_ptr<detail::Problem> reversed_;
   std::unique_ptr<detail::Decoder> reverse_decoder_;
   Time justified_ = -1;  // makespan of the schedule last justified
