@@ -1,6 +1,6 @@
 # libFuzzer targets for the procedure parsers (MEND_FUZZ=ON). They are built with clang++ whatever compiler
 # builds the rest, through custom commands, with -fsanitize=fuzzer,address,undefined. Run one with e.g.
-#   build/fuzz/fuzz_code -max_total_time=600 build/fuzz/corpus_code fuzz/seeds/code
+#   build/fuzz/fuzz_code -max_total_time=600 build/fuzz/corpus_code examples/procedures
 find_program(MEND_CLANGXX NAMES clang++ clang++-14 REQUIRED)
 set(MEND_FUZZ_SOURCES
   ${PROJECT_SOURCE_DIR}/src/model/diagnostic.cpp

@@ -7,6 +7,7 @@
 #include <mend/procedure/apply.hpp>
 #include <mend/procedure/extract.hpp>
 #include <mend/procedure/grammar.hpp>
+#include <mend/procedure/source.hpp>
 #include <mend/procedure/syntax.hpp>
 #include <mend/procedure/validate.hpp>
 
@@ -56,62 +57,8 @@ int fail(const model::Error& error, bool json) {
   return fail(message, code, json);
 }
 
-std::expected<std::string, model::Error> read_text(const std::string& path) {
-  std::ostringstream text;
-  if (path == "-") {
-    text << std::cin.rdbuf();
-    return text.str();
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path)) {
-    model::Error e;
-    e.kind = model::ErrorKind::unreadable;
-    e.message = path + ": cannot read the file (check the path and permissions)";
-    return std::unexpected(e);
-  }
-  text << in.rdbuf();
-  return text.str();
-}
-
-// Reads FILE in the syntax asked for (auto: by content; raw: through the LLM-answer extractor).
-std::expected<std::vector<Procedure>, model::Error> read_procedures(const ProcedureArgs& args,
-                                                                    procedure::Extraction* extraction = nullptr) {
-  auto text = read_text(args.file);
-  if (!text) return std::unexpected(text.error());
-  std::vector<Procedure> found;
-  if (args.from == "raw") {
-    auto x = procedure::extract(*text, args.file);
-    if (x.procedures.empty()) {
-      model::Error e;
-      e.kind = model::ErrorKind::unreadable;
-      e.message = args.file + ": no procedure found in the answer";
-      for (const auto& s : x.skipped)
-        e.details.error("skipped", "skipped lines " + std::to_string(s.first_line) + "-" + std::to_string(s.last_line) +
-                                       ": " + s.reason,
-                        {args.file, s.first_line, 0}, {}, "");
-      return std::unexpected(e);
-    }
-    found = x.procedures;
-    if (extraction) *extraction = std::move(x);
-  } else {
-    const auto syntax = args.from == "auto" ? procedure::detect_syntax(*text) : *procedure::parse_syntax(args.from);
-    auto parsed = procedure::parse(*text, syntax, {args.file});
-    if (!parsed) return std::unexpected(parsed.error());
-    found = std::move(*parsed);
-  }
-  if (!args.name.empty()) {
-    std::vector<Procedure> chosen;
-    for (auto& p : found)
-      if (p.name == args.name) chosen.push_back(std::move(p));
-    if (chosen.empty()) {
-      model::Error e;
-      e.kind = model::ErrorKind::unreadable;
-      e.message = args.file + ": no procedure named '" + args.name + "'";
-      return std::unexpected(e);
-    }
-    found = std::move(chosen);
-  }
-  return found;
+std::expected<std::vector<Procedure>, model::Error> read_procedures(const ProcedureArgs& args) {
+  return procedure::read_procedures(args.file, {args.from, args.name});
 }
 
 struct Context {
@@ -300,7 +247,7 @@ int run_convert(const ProcedureArgs& args) {
 }
 
 int run_extract(const ProcedureArgs& args) {
-  auto text = read_text(args.file);
+  auto text = procedure::read_source_text(args.file);
   if (!text) return fail(text.error(), args.json);
   auto x = procedure::extract(*text, args.file);
   const int code = x.procedures.empty() ? Exit::problems : Exit::ok;

@@ -16,7 +16,9 @@ model::Error unreadable(std::string message) {
   return e;
 }
 
-std::expected<std::string, model::Error> read_text(const std::string& path) {
+}  // namespace
+
+std::expected<std::string, model::Error> read_source_text(const std::string& path) {
   std::ostringstream text;
   if (path == "-") {
     text << std::cin.rdbuf();
@@ -29,12 +31,10 @@ std::expected<std::string, model::Error> read_text(const std::string& path) {
   return text.str();
 }
 
-}  // namespace
-
 std::expected<std::vector<Procedure>, model::Error> read_procedures(const std::string& path,
                                                                     const SourceOptions& options,
                                                                     Extraction* extraction) {
-  auto text = read_text(path);
+  auto text = read_source_text(path);
   if (!text) return std::unexpected(text.error());
   std::vector<Procedure> found;
   if (options.from == "raw") {

@@ -6,6 +6,8 @@
 #include <mend/procedure/extract.hpp>
 #include <mend/procedure/syntax.hpp>
 
+#include <algorithm>
+
 using namespace mend::procedure;
 
 namespace {
@@ -46,14 +48,18 @@ TEST(ProcedureExtract, ProseFencesGluedFunctionsAndTrailingCalls) {
 }
 
 TEST(ProcedureExtract, BadFunctionIsSkippedWithTheParserMessageAndOthersKept) {
-  const std::string answer = mend::test::fig5 + "\ndef broken():\n    import os\n\n" + mend::test::fig6 +
+  const std::string answer = mend::test::fig5() + "\ndef broken():\n    import os\n\n" + mend::test::fig6() +
                              "\ndef recovery_part_collision():\n    toolset.export_new_htn()\n";
+  auto line_of = [&](const std::string& what) {
+    return 1 + static_cast<int>(std::count(answer.begin(), answer.begin() + answer.find(what), '\n'));
+  };
   auto x = extract(answer);
   ASSERT_EQ(x.procedures.size(), 2u);
   EXPECT_EQ(x.procedures[1].name, "recovery_part_collision");
-  EXPECT_TRUE(skipped(x, "could not parse", 13));
-  EXPECT_TRUE(skipped(x, "only toolset.<method>(...) calls", 13));
-  EXPECT_TRUE(skipped(x, "a second procedure named 'recovery_part_collision'", 23));
+  EXPECT_EQ(x.procedures[1].contingency.name, "part collision");
+  EXPECT_TRUE(skipped(x, "could not parse", line_of("def broken")));
+  EXPECT_TRUE(skipped(x, "only toolset.<method>(...) calls", line_of("def broken")));
+  EXPECT_TRUE(skipped(x, "a second procedure named 'recovery_part_collision'", line_of("toolset.export_new_htn")));
 }
 
 TEST(ProcedureExtract, IndentedFunctionAndJsonFence) {

@@ -1,10 +1,14 @@
 #pragma once
 // An inline cell with the agents of the paper's Figs. 5 and 6 (H, r1) plus r2 and a mobile platform m1 on two
-// stations, and the two figures' procedures re-typed from the paper (the PDF's broken lines joined).
+// stations, and the two figures' procedures.
 #include <mend/model/cell.hpp>
 #include <mend/model/state.hpp>
 
+#include <fstream>
+#include <sstream>
 #include <string>
+
+#include "test_support.hpp"
 
 namespace mend::test {
 
@@ -52,24 +56,14 @@ inline model::ExecutionState screw_state(const model::Cell& c) {
   return s;
 }
 
-inline const std::string fig5 = R"(def recovery_screw_not_found():
-    # Add a node to the planning node
-    toolset.add_node(planning_node, "recovery-screw_not_found", "sequential")
-    toolset.add_node("recovery-screw_not_found", "recovery-search_screw",
-                    "sequential")
-    toolset.add_node("recovery-search_screw", "recovery-scan_workspace",
-                    "atomic", agent='H', duration=6)
-    toolset.add_node("recovery-search_screw", "recovery-notify_monitor",
-                    "atomic", agent='H', duration=6)
-    toolset.add_node("recovery-screw_not_found", "recovery-pick_new_screw",
-                    "atomic", agent='r1', duration=8)
-)";
-
-inline const std::string fig6 = R"(def recovery_part_collision():
-    toolset.add_node(planning_node, "recovery-part_collision", "sequential")
-    toolset.add_node("recovery-part_collision", "recovery-move_away", "atomic", agent="r1", duration=10)
-    toolset.add_node("recovery-part_collision", "recovery-check_damage", "atomic", agent="H", duration=6)
-    toolset.add_node("recovery-part_collision", "recovery-reattempt_motion", "atomic", agent="r1", duration=12)
-)";
+// The paper's figures, re-typed in examples/procedures/ (with contingency comments naming the failed node).
+inline std::string example_text(const std::string& name) {
+  std::ifstream in(source_dir() / "examples/procedures" / name);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+inline std::string fig5() { return example_text("fig5_screw_not_found.py"); }
+inline std::string fig6() { return example_text("fig6_part_collision.py"); }
 
 }  // namespace mend::test

@@ -22,7 +22,7 @@ const AddNode& node_op(const Procedure& p, std::size_t i) { return std::get<AddN
 }  // namespace
 
 TEST(ProcedureSyntax, Fig5ParsesWithKeywordsCommentsAndContinuationLines) {
-  auto ps = must_parse(mend::test::fig5, Syntax::code);
+  auto ps = must_parse(mend::test::fig5(), Syntax::code);
   ASSERT_EQ(ps.size(), 1u);
   const auto& p = ps[0];
   EXPECT_EQ(p.name, "recovery_screw_not_found");
@@ -35,13 +35,15 @@ TEST(ProcedureSyntax, Fig5ParsesWithKeywordsCommentsAndContinuationLines) {
   EXPECT_EQ(node_op(p, 4).id, "recovery-pick_new_screw");
   EXPECT_EQ(node_op(p, 4).agent, "r1");
   EXPECT_EQ(node_op(p, 4).duration, 8.0);
-  // Marks point at the call: line 6, column 5 for the third add_node.
-  EXPECT_EQ(p.operations[2].mark.line, 6);
+  EXPECT_EQ(p.contingency.failed_node, "insert_screw1");
+  EXPECT_EQ(p.contingency.category, Category::part);
+  // Marks point at the call: line 11, column 5 for the third add_node.
+  EXPECT_EQ(p.operations[2].mark.line, 11);
   EXPECT_EQ(p.operations[2].mark.column, 5);
 }
 
 TEST(ProcedureSyntax, Fig6Parses) {
-  auto ps = must_parse(mend::test::fig6, Syntax::code);
+  auto ps = must_parse(mend::test::fig6(), Syntax::code);
   ASSERT_EQ(ps.size(), 1u);
   ASSERT_EQ(ps[0].operations.size(), 4u);
   EXPECT_EQ(node_op(ps[0], 1).id, "recovery-move_away");
@@ -125,7 +127,7 @@ TEST(ProcedureSyntax, TreeFromPythonDictJsonAndYamlAgree) {
 }
 
 TEST(ProcedureSyntax, RoundTripsAcrossAllSyntaxes) {
-  auto ps = must_parse(mend::test::fig5 + "\n" + mend::test::fig6, Syntax::code);
+  auto ps = must_parse(mend::test::fig5() + "\n" + mend::test::fig6(), Syntax::code);
   ASSERT_EQ(ps.size(), 2u);
   ps[0].contingency = {"screw \"not\" found", Category::part, "insert_screw1", "r1", "screw1", "line one\nline two"};
   std::get<AddNode>(ps[1].operations[1].op).position = 0;

@@ -33,8 +33,8 @@ struct Case {
 TEST(ProcedureValidate, Fig5AndFig6AreValidOnACellWithTheirAgents) {
   const auto cell = mend::test::screw_cell();
   const auto state = mend::test::screw_state(cell);
-  for (const auto* text : {&mend::test::fig5, &mend::test::fig6}) {
-    auto p = parse_code(*text)->front();
+  for (const std::string& text : {mend::test::fig5(), mend::test::fig6()}) {
+    auto p = parse_code(text)->front();
     auto found = validate(p, cell, &state);
     EXPECT_FALSE(found.has_errors()) << found.str();
   }
@@ -139,8 +139,8 @@ TEST(ProcedureValidate, AuthorsReadingAcceptsMissingDurationsWithAWarning) {
 TEST(ProcedureApply, Fig5AttachesUnderTheFailedTasksParent) {
   const auto cell = mend::test::screw_cell();
   const auto state = mend::test::screw_state(cell);
-  auto p = parse_code(mend::test::fig5)->front();
-  p.contingency.failed_node = "insert_screw1";
+  auto p = parse_code(mend::test::fig5())->front();
+  ASSERT_EQ(p.contingency.failed_node, "insert_screw1");
   auto r = apply(p, cell, state);
   ASSERT_TRUE(r) << r.error().str();
   EXPECT_EQ(r->planning_node, "assembly/fasten_cover");
@@ -157,7 +157,8 @@ TEST(ProcedureApply, Fig5AttachesUnderTheFailedTasksParent) {
 
 TEST(ProcedureApply, Fig6AppliesAtTheRootByDefaultAndPositionIsHonoured) {
   const auto cell = mend::test::screw_cell();
-  auto p = parse_code(mend::test::fig6)->front();
+  auto p = parse_code(mend::test::fig6())->front();
+  p.contingency.failed_node.clear();  // no failed node: planning_node is the root
   std::get<AddNode>(p.operations[0].op).position = 1;  // between bring_plate and fasten_cover
   std::get<AddNode>(p.operations[3].op).position = 0;  // reattempt first among the recovery's children
   auto r = apply(p, cell, {});

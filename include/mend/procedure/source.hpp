@@ -16,6 +16,9 @@ struct SourceOptions {
   std::string name;           // keep only this procedure; empty = all
 };
 
+// The text of a file, or of standard input for "-"; the error (`unreadable`) names the file.
+std::expected<std::string, model::Error> read_source_text(const std::string& path);
+
 // Errors are `unreadable` and name the file: missing or unreadable, nothing found, no procedure of that name.
 std::expected<std::vector<Procedure>, model::Error> read_procedures(const std::string& path,
                                                                     const SourceOptions& options = {},
