@@ -1,7 +1,8 @@
 // The engine benchmark: the authors' instances, multi-product another_atv, a re-plan after a
 // failure, and seeded generated cells; one table with makespan, bound, status, time to first and
 // to best schedule (medians of several runs) beside the reference figures.
-// Usage: bench_schedule [--quick] [--runs N]
+// Usage: bench_schedule [--quick] [--runs N] [--no-minizinc]
+#include <mend/export/model_export.hpp>
 #include <mend/io/cell_io.hpp>
 #include <mend/schedule/bounds.hpp>
 #include <mend/schedule/generate.hpp>
@@ -11,7 +12,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <unistd.h>
 #include <functional>
 #include <iomanip>
 #include <iostream>
@@ -31,6 +35,7 @@ struct Instance {
   std::string reference;  // the known optimum or figure to compare with
   std::string target;     // what the issue asks for
   std::function<bool(const schedule::PlanResult&)> met;
+  bool minizinc = false;  // also solve it with MiniZinc + Gecode (when installed) for the ratio column
 };
 
 struct Row {
@@ -41,6 +46,7 @@ struct Row {
   std::string status, reference, target;
   bool met = false;
   int runs = 0;
+  std::string gecode = "-";  // MiniZinc + Gecode makespan after its limit, and its ratio to ours
 };
 
 double median(std::vector<double> v) {
@@ -91,6 +97,38 @@ std::function<bool(const schedule::PlanResult&)> optimal_value_within(double val
   };
 }
 
+// MiniZinc + Gecode on the model `mend export-model` writes; the best makespan within the limit
+// (-1: none), and whether it was proven. Debian's gecode.msc points at an outdated library folder,
+// so a solver configuration using the presolver library is written beside the model.
+std::pair<long, bool> gecode_makespan(const model::Cell& cell, int limit_s) {
+  auto exported = exporter::export_model(cell, exporter::ModelFormat::minizinc);
+  if (!exported) return {-1, false};
+  const auto dir = std::filesystem::temp_directory_path() / ("mend-bench-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "solvers");
+  std::ofstream(dir / "solvers" / "bench-gecode.msc")
+      << R"({"id": "org.mend.bench.gecode", "name": "Gecode", "version": "6.2.0", )"
+      << R"("mznlib": "/usr/share/minizinc/gecode_presolver", "executable": "/usr/bin/fzn-gecode", )"
+      << R"("tags": ["cp", "int"], "stdFlags": ["-a", "-f", "-n", "-p", "-r", "-s", "-t"], )"
+      << R"("supportsMzn": false, "supportsFzn": true, "needsSolns2Out": true})";
+  std::ofstream(dir / "model.mzn") << exported->text;
+  const auto out = dir / "out.txt";
+  const std::string command = "MZN_SOLVER_PATH='" + (dir / "solvers").string() + "' timeout " +
+                              std::to_string(limit_s + 30) + " minizinc --solver org.mend.bench.gecode -a --time-limit " +
+                              std::to_string(limit_s * 1000) + " '" + (dir / "model.mzn").string() + "' > '" +
+                              out.string() + "' 2>&1";
+  const int rc = std::system(command.c_str());
+  long best = -1;
+  bool proven = false;
+  std::ifstream in(out);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("makespan = ", 0) == 0) best = std::atol(line.c_str() + 11);
+    if (line == "==========") proven = true;
+  }
+  std::filesystem::remove_all(dir);
+  if (rc != 0 && best < 0) return {-1, false};
+  return {best, proven};
+}
+
 std::optional<model::Cell> load(const std::filesystem::path& file) {
   auto loaded = io::load_cell(file, {.compat = io::Compat::authors});
   if (!loaded) {
@@ -105,12 +143,16 @@ std::optional<model::Cell> load(const std::filesystem::path& file) {
 int main(int argc, char** argv) {
   bool quick = false;
   int runs = 3;
+  bool no_minizinc = false;
+  const bool have_minizinc = std::system("minizinc --version > /dev/null 2>&1") == 0;
+  constexpr int gecode_limit_s = 10;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--quick") quick = true;
+    else if (arg == "--no-minizinc") no_minizinc = true;
     else if (arg == "--runs" && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
     else {
-      std::cerr << "usage: bench_schedule [--quick] [--runs N]\n";
+      std::cerr << "usage: bench_schedule [--quick] [--runs N] [--no-minizinc]\n";
       return 2;
     }
   }
@@ -121,7 +163,7 @@ int main(int argc, char** argv) {
   } else {
     if (auto paper = load(lockheed / "atv_paper" / "problem_description_ATV.yaml")) {
       instances.push_back({"atv_paper (compat authors)", *paper, {}, 10, "800 optimal", "800, optimal, <= 100 ms",
-                           optimal_value_within(800, 100)});
+                           optimal_value_within(800, 100), true});
       auto first = schedule::plan(*paper, {}, {});
       auto override_cell = *paper;
       const auto wheel = override_cell.find_node("stationI_fasten_wheel44");
@@ -163,7 +205,7 @@ int main(int argc, char** argv) {
         instances.push_back({"another_atv N=" + std::to_string(n), *products, {}, 2,
                              fixed(optimum[n - 1], 0) + " (CP-SAT 60 s: " + fixed(cpsat[n - 1], 0) + ")",
                              fixed(optimum[n - 1], 0) + ", optimal, <= 2 s",
-                             optimal_value_within(optimum[n - 1], 2000)});
+                             optimal_value_within(optimum[n - 1], 2000), n <= 3 || n == 6});
       }
       for (int n : {10, 20}) {
         auto products = schedule::replicate_products(*another, n);
@@ -187,15 +229,25 @@ int main(int argc, char** argv) {
                        [](const schedule::PlanResult& r) { return r.stats.time_to_first_s <= 1; }});
 
   std::cout << "| instance | tasks | agents | makespan | bound | gap | status | first (ms) | best (ms) | total (ms) | "
-               "reference | target | met |\n"
-            << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+               "reference | target | met | Gecode " << gecode_limit_s << " s (ratio) |\n"
+            << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& instance : instances) {
-    const Row row = measure(instance, quick ? 1 : runs);
+    Row row = measure(instance, quick ? 1 : runs);
+    if (instance.minizinc && have_minizinc && !no_minizinc && !quick) {
+      const auto [gecode, proven] = gecode_makespan(instance.cell, gecode_limit_s);
+      row.gecode = gecode < 0 ? "no schedule" : std::to_string(gecode) + (proven ? " optimal" : "") + " (" +
+                                                    fixed(static_cast<double>(gecode) / row.makespan, 3) + ")";
+    }
     std::cout << "| " << row.name << " | " << row.tasks << " | " << row.agents << " | " << fixed(row.makespan, 0)
               << " | " << fixed(row.bound, 0) << " | " << fixed(100 * row.gap, 2) << " % | " << row.status << " | "
               << fixed(row.first_ms, 2) << " | " << fixed(row.best_ms, 2) << " | " << fixed(row.total_ms, 1) << " | "
-              << row.reference << " | " << row.target << " | " << (row.met ? "yes" : "**no**") << " |" << std::endl;
+              << row.reference << " | " << row.target << " | " << (row.met ? "yes" : "**no**") << " | " << row.gecode
+              << " |" << std::endl;
   }
   std::cout << "\nmedians of " << (quick ? 1 : runs) << " runs (seeds 1..), 2 cores shared; times are wall clock\n";
+  std::cout << "Gecode column: MiniZinc + Gecode on `mend export-model --format minizinc`, " << gecode_limit_s
+            << " s, one run; ratio = its makespan / mend's"
+            << (have_minizinc ? (quick || no_minizinc ? " (skipped: --quick / --no-minizinc)" : "") : " (minizinc is not installed)")
+            << "\n";
   return 0;
 }
