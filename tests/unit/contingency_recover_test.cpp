@@ -19,6 +19,16 @@ mend::procedure::Procedure code(const std::string& text) {
   return parsed->front();
 }
 
+// The line at t = 10: engine in, cover picked, the insert failed at once (the robot stopped).
+ExecutionState insert_failed(const Line& l) {
+  ExecutionState s;
+  s.now = 10;
+  mark_done(s, l.insert_engine, l.robot, 0);
+  mark_done(s, l.pick_cover, l.robot, 5);
+  s.tasks[l.insert_cover] = {TaskStatus::failed, l.robot, 10.0, 10.0};
+  return s;
+}
+
 const char* engine_repair = R"(def recovery_engine_leak():
     toolset.add_node(planning_node, "recovery-engine_leak", "sequential")
     toolset.add_node("recovery-engine_leak", "recovery-inspect_engine", "atomic", agent='fix_H', duration=10)
@@ -57,11 +67,7 @@ TEST(Recover, AgentUnavailableWithoutReturnBlocksOnlyItsWorkAndWhatFollows) {
   // A second robot that can do the wheel, so only the first robot's sequence must wait.
   AgentId r2 = l.cell.add_agent({.name = "r2", .kind = AgentKind::robot});
   l.cell.node(l.wheel).capabilities.push_back({r2, Duration::fixed(7), {}});
-  ExecutionState s;
-  s.now = 10;
-  mark_done(s, l.insert_engine, l.robot, 0);
-  mark_done(s, l.pick_cover, l.robot, 5);
-  s.tasks[l.insert_cover] = {TaskStatus::failed, l.robot, 10.0, 10.0};
+  ExecutionState s = insert_failed(l);
   Handling h{.contingency = {.name = "robot_down", .category = mend::procedure::Category::agent,
                              .failed_node = "insert_cover", .agent = "r1"},
              .procedure = code(R"(def recovery_robot_down():
@@ -90,11 +96,7 @@ TEST(Recover, UnknownFailedNodeIsRejectedWithTheFix) {
 
 TEST(Recover, AgentAwayUntilAKnownTimeGetsItsWorkAfterThatTime) {
   Line l = make_line();
-  ExecutionState s;
-  s.now = 10;
-  mark_done(s, l.insert_engine, l.robot, 0);
-  mark_done(s, l.pick_cover, l.robot, 5);
-  s.tasks[l.insert_cover] = {TaskStatus::failed, l.robot, 10.0, 10.0};
+  ExecutionState s = insert_failed(l);
   Handling h{.contingency = {.name = "robot_service", .category = mend::procedure::Category::agent,
                              .failed_node = "insert_cover", .agent = "r1"},
              .procedure = code(R"(def recovery_robot_service():
@@ -114,12 +116,8 @@ TEST(Recover, AgentAwayUntilAKnownTimeGetsItsWorkAfterThatTime) {
 
 TEST(Recover, AgentAvailableAgainUnblocksItsWork) {
   Line l = make_line();
-  ExecutionState s;
-  s.now = 10;
-  mark_done(s, l.insert_engine, l.robot, 0);
-  mark_done(s, l.pick_cover, l.robot, 5);
+  ExecutionState s = insert_failed(l);
   s.unavailable.push_back({l.robot, 10.0, std::nullopt});  // r1 went away with no return time
-  s.tasks[l.insert_cover] = {TaskStatus::failed, l.robot, 10.0, 10.0};
   Handling h{.contingency = {.name = "robot_back", .category = mend::procedure::Category::agent,
                              .failed_node = "insert_cover", .agent = "r1"},
              .procedure = code(R"(def recovery_robot_back():
