@@ -70,10 +70,7 @@ double history_duration(const Cell& cell, const model::ExecutionState& state, No
   if (it != state.tasks.end() && it->second.agent.valid())
     if (const auto* c = cell.capability(task, it->second.agent); c && c->duration) return c->duration->mean();
   if (it != state.tasks.end() && it->second.start && it->second.end) return *it->second.end - *it->second.start;
-  double best = 0;
-  for (const auto& c : cell.node(task).capabilities)
-    if (c.duration) best = best == 0 ? c.duration->mean() : std::min(best, c.duration->mean());
-  return best;
+  return cell.node(task).fastest_duration().value_or(0);
 }
 
 // "stationG_fasten_upper_cover1" with {fasten: unfasten} -> "stationG_unfasten_upper_cover1".
@@ -415,10 +412,7 @@ double added_work(const Prepared& prepared) {
   double total = 0;
   for (const auto* list : {&prepared.undo, &prepared.redo})
     for (NodeId t : *list) {
-      double fastest = 0;
-      for (const auto& c : prepared.cell.node(t).capabilities)
-        if (c.duration) fastest = fastest == 0 ? c.duration->mean() : std::min(fastest, c.duration->mean());
-      total += fastest;
+      total += prepared.cell.node(t).fastest_duration().value_or(0);
     }
   return total;
 }

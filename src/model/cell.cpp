@@ -53,6 +53,13 @@ double Duration::mean() const {
   return a;
 }
 
+std::optional<double> Node::fastest_duration() const {
+  std::optional<double> best;
+  for (const Capability& c : capabilities)
+    if (c.duration && (!best || c.duration->mean() < *best)) best = c.duration->mean();
+  return best;
+}
+
 std::optional<NodeId> Cell::find_node(std::string_view name) const {
   auto it = node_index_.find(std::string(name));
   if (it == node_index_.end()) return std::nullopt;

@@ -20,14 +20,10 @@ Summary summarize(const Cell& cell) {
     }
     if (n.kind != NodeKind::atomic) continue;
     if (n.capabilities.size() > 1) ++s.multi_agent_tasks;
-    double fastest = std::numeric_limits<double>::infinity();
-    for (const Capability& c : n.capabilities) {
-      if (!c.duration) continue;
-      if (c.duration->kind != Duration::Kind::deterministic) ++s.random_durations;
-      fastest = std::min(fastest, c.duration->mean());
-    }
-    if (std::isfinite(fastest))
-      s.duration_sum += fastest;
+    for (const Capability& c : n.capabilities)
+      if (c.duration && c.duration->kind != Duration::Kind::deterministic) ++s.random_durations;
+    if (auto fastest = n.fastest_duration())
+      s.duration_sum += *fastest;
     else
       ++s.tasks_without_duration;
   }

@@ -47,7 +47,7 @@ TEST_P(SplitMatrix, KeepsEveryOrderingAndPassesTheChecker) {
   NodeId parent = cell.add_node("P", k.kind, root);
   std::vector<NodeId> c;
   for (int i = 0; i < 3; ++i) c.push_back(cell.add_node("c" + std::to_string(i), NodeKind::atomic, parent));
-  NodeId after = cell.add_node("after", NodeKind::atomic, root);
+  cell.add_node("after", NodeKind::atomic, root);
   for (NodeId t : cell.atomic_tasks()) {
     cell.node(t).capabilities.push_back({r1, Duration::fixed(3), {}});
     cell.node(t).capabilities.push_back({r2, Duration::fixed(5), {}});

@@ -109,7 +109,9 @@ TEST(Recover, AgentAwayUntilAKnownTimeGetsItsWorkAfterThatTime) {
   auto problems = mend::check::check_schedule(r->cell, r->state, r->plan.schedule);
   EXPECT_FALSE(problems.has_errors()) << problems.str();
   for (const auto& a : r->plan.schedule.assignments)
-    if (a.agent == l.robot && a.origin == TaskStatus::pending) EXPECT_GE(a.start, 100) << r->cell.path(a.task);
+    if (a.agent == l.robot && a.origin == TaskStatus::pending) {
+      EXPECT_GE(a.start, 100) << r->cell.path(a.task);
+    }
   // r1 is back at 100: the redo of the insert, three fastenings and the wheel, 5 s each.
   EXPECT_EQ(r->plan.schedule.makespan, 125);
 }

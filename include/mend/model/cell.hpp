@@ -73,6 +73,9 @@ struct Node {
   std::vector<Capability> capabilities;  // atomic only: the task model
   std::vector<PartId> parts;             // parts this task installs or works on (optional)
   SourceMark mark;
+
+  // The shortest mean duration over the capable agents; empty when none has a duration.
+  [[nodiscard]] std::optional<double> fastest_duration() const;
 };
 
 // Station layout: named places where agents work; one may be the contingency (disassembly) cell.
