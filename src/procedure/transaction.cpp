@@ -12,7 +12,7 @@ namespace mend::procedure {
 namespace {
 
 // Verbs of assembly-cell recovery tasks; a task whose id starts with none of these gets a warning.
-constexpr std::array<std::string_view, 96> known_verbs{
+constexpr std::array<std::string_view, 97> known_verbs{
     "adjust",   "align",      "apply",     "assemble",   "attach",     "bring",     "calibrate",   "call",
     "carry",    "check",      "clean",     "clear",      "close",      "confirm",   "connect",     "deliver",
     "detach",   "disassemble", "discard",  "disconnect", "dispose",    "drill",     "drop",        "fasten",
@@ -24,7 +24,8 @@ constexpr std::array<std::string_view, 96> known_verbs{
     "replace",  "report",     "request",   "rescrew",    "reset",      "restart",   "retighten",   "retry",
     "return",   "rotate",     "scan",      "screw",      "search",     "secure",    "test",        "tighten",
     "transport", "trouble",   "troubleshoot", "undo",    "unfasten",   "uninstall", "unload",      "unmount",
-    "unscrew",  "verify",     "wait",      "weld",       "wipe",       "alert",     "reposition",  "swap"};
+    "unscrew",  "verify",     "wait",      "weld",       "wipe",       "alert",     "reposition",  "swap",
+    "revert"};
 // Verbs that take a part from one place to another; `move` and `return` only as "move_to_..." /
 // "return_to_...", since "move_away" is an arm's motion, not a trip.
 constexpr std::array<std::string_view, 5> transport_verbs{"transport", "carry", "bring", "deliver", "fetch"};

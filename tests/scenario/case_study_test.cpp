@@ -1,6 +1,7 @@
 // Golden scenario: the paper's case study on the authors' ATV cell (atv_paper), an engine leak seen while
-// the upper cover is being fastened at station G, handled by `mend recover` end to end. Expected figures are
-// the ones mend derives (docs/contingency.md explains how they differ from the paper's counts).
+// the upper cover is being fastened at station G, handled by `mend recover` end to end with the paper's own
+// handling tasks (revert to normal operation, notify the monitor). Expected figures are the ones mend derives
+// (docs/contingency.md explains how they differ from the paper's counts).
 #include "test_support.hpp"
 
 #include <nlohmann/json.hpp>
@@ -39,7 +40,7 @@ TEST(CaseStudy, EngineLeakDuringUpperCoverFasteningOnTheAuthorsCell) {
   const auto j = recover_case_study(677);
   EXPECT_TRUE(j["ok"].get<bool>()) << j["check"].dump();
   EXPECT_EQ(j["nominal_makespan"], 800);
-  EXPECT_EQ(j["makespan"], 940);
+  EXPECT_EQ(j["makespan"], 922);  // +15.3 %
   EXPECT_EQ(j["status"], "optimal");
   // The paper's five undo tasks: the trip to the contingency cell, three unscrews, the cover's removal.
   EXPECT_EQ(last_segments(j["added"]["undo"]),
@@ -53,7 +54,12 @@ TEST(CaseStudy, EngineLeakDuringUpperCoverFasteningOnTheAuthorsCell) {
                                       "redo-stationG_fasten_upper_cover2", "redo-stationG_fasten_upper_cover3",
                                       "redo-stationG_fasten_upper_cover4"}));
   EXPECT_EQ(j["added"]["parents"].size(), 7u);
-  EXPECT_EQ(j["added"]["recovery"].size(), 3u);
+  // The procedure's part: the paper's α's own handling tasks, in the authors' order.
+  EXPECT_EQ(last_segments(j["added"]["recovery"]),
+            (std::vector<std::string>{"recovery-revert_to_normal_operation",
+                                      "recovery-notify_monitor_for_completion"}));
+  EXPECT_EQ(j["derived_work"], 116);
+  EXPECT_TRUE(j["warnings"].empty()) << j["warnings"].dump();
   EXPECT_EQ(j["undone_originals"],
             (nlohmann::json{"stationG_fasten_upper_cover3", "stationG_fasten_upper_cover2",
                             "stationG_fasten_upper_cover1", "stationG_insert_upper_cover",
@@ -66,7 +72,11 @@ TEST(CaseStudy, SeenBeforeAnyScrewOnlyTheCoverComesOff) {
   // At 659 s the cover is in but not fastened: only the trip and the removal are undone.
   const auto j = recover_case_study(659);
   EXPECT_TRUE(j["ok"].get<bool>()) << j["check"].dump();
+  EXPECT_EQ(j["status"], "optimal");
   EXPECT_EQ(last_segments(j["added"]["undo"]),
             (std::vector<std::string>{"undo-transfer_to_contingency_cell", "undo-stationG_remove_upper_cover"}));
-  EXPECT_EQ(j["makespan"], 904);  // 659 + 25 + 8 + 30 (repair) + 25 + 40 (cover again) + 117 (stations H-K)
+  EXPECT_EQ(j["added"]["redo"].size(), 7u);
+  EXPECT_EQ(j["added"]["recovery"].size(), 2u);
+  // 659 + 25 (trip) + 8 (removal) + 12 (revert 6 + notify 6) + 25 (trip back) + 40 (cover again) + 117 (stations H-K)
+  EXPECT_EQ(j["makespan"], 886);
 }
