@@ -1,6 +1,7 @@
 #include <mend/schedule/planner.hpp>
 
 #include "decoder.hpp"
+#include "exact.hpp"
 #include "problem.hpp"
 
 #include <algorithm>
@@ -85,6 +86,10 @@ class Search {
       try_dispatch(priority, bound_, true);
     }
     for (std::uint64_t iteration = 0; !finished(); ++iteration) {
+      if (iteration == exact_after_iterations && exact_applies()) {
+        run_exact();
+        continue;
+      }
       const bool from_best = iteration % 3 != 0;
       // Justify each new best; where dispatch runs (load balancing), only now and then: it is the
       // dispatch that closes those instances, and a justification costs two serial schedules.
@@ -129,6 +134,7 @@ class Search {
     result.stats.time_to_best_s = best_s_;
     result.stats.total_s = elapsed();
     result.stats.proven = best_.makespan <= bound_;
+    result.stats.exhaustive = exhaustive_;
     return result;
   }
 
@@ -137,9 +143,38 @@ class Search {
 
   bool finished() const {
     if (p_.task_count == 0 || best_.makespan <= bound_) return true;
+    return interrupted(nodes_) || elapsed() >= options_.time_limit_s;
+  }
+  bool interrupted(std::uint64_t nodes) const {
     if (options_.cancel && options_.cancel->load(std::memory_order_relaxed)) return true;
-    if (options_.node_limit > 0 && nodes_ >= options_.node_limit) return true;
-    return elapsed() >= options_.time_limit_s;
+    return options_.node_limit > 0 && nodes >= options_.node_limit;
+  }
+
+  // The exact search pays off where the bounds are weak and the instance is small; zero-length tasks
+  // are left out because its canonical-order argument needs every task to take time.
+  bool exact_applies() const {
+    if (p_.task_count > exact_task_limit) return false;
+    for (const auto& job : p_.jobs)
+      for (const auto& o : job.options)
+        if (job.kind == JobKind::task && !job.blocked && o.duration == 0) return false;
+    return true;
+  }
+
+  // Gets half the time left, so the heuristics keep the rest if the tree is too large to finish.
+  void run_exact() {
+    const double until = elapsed() + (options_.time_limit_s - elapsed()) / 2;
+    std::uint64_t polled = 0;  // the search's nodes as its polls (one per 256 nodes) see them
+    const std::function<bool()> stop = [&] {
+      polled += 256;
+      return interrupted(nodes_ + polled) || elapsed() >= until;
+    };
+    const std::function<void(const Decoded&)> improved = [&](const Decoded& d) { consider(d); };
+    const auto outcome = detail::exact_search(p_, tail_, bound_, best_.makespan, improved, stop);
+    nodes_ += outcome.nodes;
+    if (outcome.complete) {
+      exhaustive_ = true;
+      bound_ = best_.makespan;  // nothing shorter exists
+    }
   }
 
   void try_list(const std::vector<std::uint32_t>& list, detail::AgentRule rule) {
@@ -225,6 +260,10 @@ class Search {
   std::unique_ptr<detail::Problem> reversed_;
   std::unique_ptr<detail::Decoder> reverse_decoder_;
   Time justified_ = -1;  // makespan of the schedule last justified
+  bool exhaustive_ = false;  // the exact search finished: the best schedule is optimal
+  // Heuristic rounds before the exact search starts: they give it a good incumbent to prune with.
+  static constexpr std::uint64_t exact_after_iterations = 200;
+  static constexpr std::size_t exact_task_limit = 60;
 };
 
 }  // namespace

@@ -1,6 +1,6 @@
 // Differential test: on many small random cells (every node kind, 2-4 agents, <= 12 tasks, extra
-// precedences) the planner's proven optimum equals the optimum of a plain exhaustive search written here,
-// and, where MiniZinc is installed, the optimum Gecode finds on `mend export-model`'s model. Every planner
+// precedences) the planner proves an optimum, and it equals the optimum of a plain exhaustive search
+// written here and, where MiniZinc is installed, the optimum Gecode finds on `mend export-model`'s model. Every planner
 // schedule passes the independent checker.
 #include <mend/check/check.hpp>
 #include <mend/export/model_export.hpp>
@@ -260,7 +260,7 @@ long minizinc_optimum(const model::Cell& cell, const test::TempDir& dir) {
 TEST(Differential, PlannerOptimumEqualsExhaustiveSearchAndMiniZinc) {
   const bool minizinc = have_minizinc();
   if (!minizinc) std::cerr << "minizinc is not installed: comparing with the exhaustive search only\n";
-  int compared = 0, with_minizinc = 0, minizinc_open = 0, skipped = 0, unproven = 0;
+  int compared = 0, with_minizinc = 0, minizinc_open = 0, skipped = 0, by_search = 0;
   const std::uint64_t cells = std::getenv("MEND_DIFF_CELLS") ? std::stoull(std::getenv("MEND_DIFF_CELLS")) : 100;
   for (std::uint64_t seed = 1; seed <= cells; ++seed) {
     auto g = random_cell(seed);
@@ -274,9 +274,9 @@ TEST(Differential, PlannerOptimumEqualsExhaustiveSearchAndMiniZinc) {
     const auto& s = result->schedule;
     auto checked = check::check_schedule(g.cell, {}, s);
     EXPECT_FALSE(checked.has_errors()) << checked.str();
-    // The engine proves optimality only when its schedule meets its lower bound (it has no exact search
-    // yet), so an unproven result is counted and reported, not failed; what must hold is below.
-    unproven += s.status != schedule::Status::optimal;
+    // Proven either by the lower bound or, where the bound is not tight, by the engine's exact search.
+    EXPECT_EQ(s.status, schedule::Status::optimal) << "not proven optimal within 1 s";
+    by_search += result->stats.exhaustive;
 
     Exhaustive search(g.cell);
     search.reset_work();
@@ -300,7 +300,7 @@ TEST(Differential, PlannerOptimumEqualsExhaustiveSearchAndMiniZinc) {
     }
   }
   std::cerr << "differential: " << cells << " cells; " << compared << " compared with the exhaustive search ("
-            << skipped << " over its node budget), " << with_minizinc << " with MiniZinc+Gecode (" << minizinc_open << " unproven by Gecode in 30 s); " << unproven
-            << " not proven optimal by the planner\n";
+            << skipped << " over its node budget), " << with_minizinc << " with MiniZinc+Gecode (" << minizinc_open << " unproven by Gecode in 30 s); " << by_search
+            << " proven by the planner's exact search, the others by its lower bound\n";
   EXPECT_GE(compared, static_cast<int>(cells * 9 / 10));
 }

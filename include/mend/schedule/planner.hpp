@@ -32,7 +32,8 @@ struct PlanStats {
   double total_s = 0;          // wall time of the whole call
   std::uint64_t nodes = 0;     // schedule constructions + branch-and-bound nodes
   std::uint64_t improvements = 0;
-  bool proven = false;         // best == bound (or exhaustive search finished)
+  bool proven = false;         // best == bound, or the exact search finished
+  bool exhaustive = false;     // proven by the exact search (small instances whose bounds are not tight)
 };
 
 struct PlanResult {
