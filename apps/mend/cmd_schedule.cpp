@@ -54,7 +54,9 @@ void print_summary(std::ostream& out, const model::Cell& cell, const model::Exec
   const auto& st = result.stats;
   out << "cell " << cell.name << ": " << cell.atomic_tasks().size() << " atomic tasks, " << cell.agents.size()
       << " agents; planned from now = " << seconds(state.now) << "\n";
-  out << "status " << schedule::to_string(s.status) << ": makespan " << seconds(s.makespan) << ", lower bound "
+  out << "status " << schedule::to_string(s.status)
+      << (st.exhaustive ? " (proven by the exact search)" : s.status == schedule::Status::optimal ? " (meets the lower bound)" : "")
+      << ": makespan " << seconds(s.makespan) << ", lower bound "
       << seconds(s.lower_bound) << ", gap " << fixed(100 * s.gap(), 2) << " %\n";
   out << "bounds: critical path " << seconds(bounds.critical_path) << ", agent load " << seconds(bounds.agent_load)
       << ", fractional load " << seconds(bounds.fractional_load) << ", subtree " << seconds(bounds.subtree) << "\n";
@@ -120,6 +122,7 @@ int run_schedule(const ScheduleArgs& args, const GlobalOptions& global) {
                                    {"time_to_best_s", st.time_to_best_s},
                                    {"total_s", st.total_s},
                                    {"nodes", static_cast<double>(st.nodes)},
+                                   {"proven_by_exact_search", st.exhaustive ? 1.0 : 0.0},
                                    {"seed", static_cast<double>(args.seed)},
                                    {"products", static_cast<double>(args.products)},
                                    {"now", state.now},

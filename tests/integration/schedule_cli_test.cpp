@@ -30,7 +30,7 @@ TEST(ScheduleCli, ToyIsOptimalAndEveryOutputPassesTheChecker) {
   auto r = run_mend({"schedule", cell, "-o", json, "--csv", csv, "--allocation", yaml, "--gantt", html,
                      "--time-limit", "5"});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("status optimal: makespan 84 s, lower bound 84 s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("status optimal (meets the lower bound): makespan 84 s, lower bound 84 s"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("checker: feasible"), std::string::npos) << r.out;
   for (const auto& file : {json, csv, yaml}) {
     auto c = run_mend({"check", cell, file});

@@ -64,10 +64,11 @@ TEST_P(SplitMatrix, KeepsEveryOrderingAndPassesTheChecker) {
   Handling h{.contingency = {.name = "fault", .failed_node = "c" + std::to_string(k.failed)},
              .procedure = repair("fault", "r1")};
   mend::contingency::RecoverOptions options;
-  options.plan.time_limit_s = 0.5;  // small enough to prove or to stop quickly
+  options.plan.time_limit_s = 0.5;  // ample: the exact search proves these in milliseconds
   auto r = mend::contingency::recover(cell, s, {h}, options);
   ASSERT_TRUE(r) << r.error().str();
   expect_checked(*r);
+  EXPECT_EQ(r->plan.schedule.status, mend::schedule::Status::optimal);
   const Cell& out = r->cell;
   NodeId redo = *out.find_node("redo-c" + std::to_string(k.failed));
   NodeId fix = *out.find_node("recovery-fault");
