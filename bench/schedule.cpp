@@ -1,5 +1,5 @@
 // The engine benchmark: the authors' instances, multi-product another_atv, a re-plan after a
-// failure, and seeded generated cells; one table with makespan, bound, status, time to first and
+// failure, a small cell only the exact search proves, and seeded generated cells; one table with makespan, bound, status, time to first and
 // to best schedule (medians of several runs) beside the reference figures.
 // Usage: bench_schedule [--quick] [--runs N] [--no-minizinc]
 #include <mend/export/model_export.hpp>
@@ -217,6 +217,13 @@ int main(int argc, char** argv) {
       }
     }
   }
+  // A small generated cell whose bounds are 5 % short of the optimum: the exact search proves it.
+  instances.push_back({"generated 12 tasks, 4 agents (exact search)",
+                       schedule::generate_cell({.tasks = 12, .agents = 4, .max_capable = 2, .max_children = 4, .seed = 32}),
+                       {}, 10, "-", "proven optimal", [](const schedule::PlanResult& r) {
+                         return r.schedule.status == schedule::Status::optimal && r.stats.exhaustive;
+                       },
+                       true});
   // Generated cells: several capable agents per task, every node kind.
   const double generated_limit = quick ? 2 : 10;
   instances.push_back({"generated 1000 tasks, 10 agents",
