@@ -33,6 +33,7 @@ struct RecoverArgs {
   std::string gantt;
   std::string out;
   std::string state_out;
+  std::string schedule_out;
   bool json = false;
 };
 
@@ -129,6 +130,11 @@ int run(const RecoverArgs& a, const GlobalOptions& global) {
   if (!a.state_out.empty())
     if (auto w = write_file(a.state_out, io::write_state(r->cell, r->state, io::Syntax::yaml)); !w)
       return report_error(a.state_out, w.error(), a.json);
+  if (!a.schedule_out.empty()) {
+    const std::string text = a.schedule_out.ends_with(".csv") ? io::write_schedule_csv(r->cell, sched)
+                                                              : io::write_schedule_json(r->cell, sched);
+    if (auto w = write_file(a.schedule_out, text); !w) return report_error(a.schedule_out, w.error(), a.json);
+  }
 
   std::vector<std::string> blocked;
   for (const auto& b : sched.blocked) blocked.push_back(r->cell.path(b.task) + ": " + b.reason);
@@ -215,6 +221,9 @@ const Registration registration{Command{
       app.add_option("--gantt", a->gantt, "Write the new schedule as an HTML Gantt chart");
       app.add_option("--out", a->out, "Write the new cell (native YAML)");
       app.add_option("--state-out", a->state_out, "Write the new execution state (YAML)");
+      app.add_option("--schedule-out", a->schedule_out,
+                     "Write the new schedule: mend JSON, or CSV when the name ends in .csv (with --out and "
+                     "--state-out it can be checked again: mend check NEW_CELL SCHEDULE --state NEW_STATE)");
       app.add_flag("--json", a->json, "Print the result as one JSON object");
       return [a, &global] { return run(*a, global); };
     },

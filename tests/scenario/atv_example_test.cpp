@@ -64,3 +64,22 @@ TEST(AtvExample, LeakAndCrackedCoverTogetherShareOneDisassemblyEngineFirst) {
   EXPECT_DOUBLE_EQ(j["separate_derived_work"].get<double>(), 754.2);
   EXPECT_DOUBLE_EQ(j["makespan"].get<double>(), 1461.2);  // the leak alone + 25 s of cover recovery
 }
+
+TEST(AtvExample, TheWrittenCellStateAndScheduleCheckOutAgain) {
+  // What `mend recover` writes is what the cell runs next: the independent checker must accept it as is.
+  const auto root = mend::test::source_dir();
+  const auto dir = root / "examples/scenarios/atv_engine_leak";
+  mend::test::TempDir out;
+  const auto cell = out.path / "cell.yaml", state = out.path / "state.yaml";
+  for (const char* schedule : {"schedule.json", "schedule.csv"}) {
+    auto r = mend::test::run_mend({"recover", (root / "examples/cells/atv.yaml").string(), "--at", "871",
+                                   "--contingency", (dir / "contingency.yaml").string(), "--procedure",
+                                   (dir / "procedure.py").string(), "--out", cell.string(), "--state-out",
+                                   state.string(), "--schedule-out", (out.path / schedule).string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+    auto checked = mend::test::run_mend(
+        {"check", cell.string(), (out.path / schedule).string(), "--state", state.string()});
+    EXPECT_EQ(checked.exit_code, 0) << schedule << "\n" << checked.err << checked.out;
+    EXPECT_NE(checked.out.find("1436.2"), std::string::npos) << checked.out;
+  }
+}
