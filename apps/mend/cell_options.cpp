@@ -77,10 +77,6 @@ nlohmann::json to_json(const model::Diagnostics& diagnostics) {
   return list;
 }
 
-std::string dump(const nlohmann::json& value) {
-  return value.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
-}
-
 int report_error(const std::string& label, const model::Error& error, bool json) {
   const int code = exit_code(error);
   if (json) {

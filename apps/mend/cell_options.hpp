@@ -60,7 +60,10 @@ void print_diagnostics(std::ostream& out, const model::Diagnostics& diagnostics)
 
 // Serialises for output; bytes that are not UTF-8 (names from a malformed file) become U+FFFD instead of
 // throwing.
-[[nodiscard]] std::string dump(const nlohmann::json& value);
+template <class Json = nlohmann::json>  // the default serves braced lists
+[[nodiscard]] std::string dump(const Json& value) {
+  return value.dump(2, ' ', false, Json::error_handler_t::replace);
+}
 
 // Reports a failed load and returns its exit code: as text on stderr, or with json as an object on stdout
 // ({"cell", "ok": false, "exit_code", "error", "diagnostics"}).

@@ -1,5 +1,6 @@
 // mend procedure check|apply|convert|extract|grammar: contingency handling procedures (docs/procedures.md).
 // Procedure text is parsed by mend's own parsers and never executed.
+#include "cell_options.hpp"
 #include "command.hpp"
 
 #include <mend/io/cell_io.hpp>
@@ -13,7 +14,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -39,9 +39,7 @@ struct ProcedureArgs {
 
 int fail(const std::string& message, int code, bool json) {
   if (json) {
-    std::cout << ordered_json{{"ok", false}, {"exit_code", code}, {"error", message}}.dump(2, ' ', false,
-                                                                                           ordered_json::error_handler_t::replace)
-              << "\n";
+    std::cout << dump(ordered_json{{"ok", false}, {"exit_code", code}, {"error", message}}) << "\n";
   } else {
     std::cerr << "mend procedure: " << message << "\n";
   }
@@ -90,23 +88,6 @@ std::expected<Context, model::Error> read_context(const ProcedureArgs& args, con
   return c;
 }
 
-ordered_json diagnostics_json(const model::Diagnostics& diagnostics) {
-  ordered_json out = ordered_json::array();
-  for (const auto& d : diagnostics.items) {
-    ordered_json j = {{"severity", d.severity == model::Severity::error ? "error" : "warning"},
-                      {"code", d.code},
-                      {"message", d.message}};
-    if (d.mark.known()) j["where"] = d.mark.str();
-    if (d.mark.line > 0) j["line"] = d.mark.line;
-    if (d.mark.column > 0) j["column"] = d.mark.column;
-    if (!d.node_path.empty()) j["node_path"] = d.node_path;
-    if (!d.hint.empty()) j["fix"] = d.hint;
-    out.push_back(std::move(j));
-  }
-  return out;
-}
-
-std::string dump(const ordered_json& j) { return j.dump(2, ' ', false, ordered_json::error_handler_t::replace); }
 
 int run_check(const ProcedureArgs& args, const GlobalOptions& global) {
   auto procedures = read_procedures(args);
@@ -124,7 +105,7 @@ int run_check(const ProcedureArgs& args, const GlobalOptions& global) {
                       {"ok", !found.has_errors()},
                       {"errors", found.error_count()},
                       {"warnings", found.warning_count()},
-                      {"diagnostics", diagnostics_json(found)}});
+                      {"diagnostics", ordered_json(to_json(found))}});
     } else {
       std::cout << found.str();
       std::cout << args.file << ": procedure '" << p.name << "' (" << p.operations.size() << " operations): "
@@ -134,7 +115,7 @@ int run_check(const ProcedureArgs& args, const GlobalOptions& global) {
   }
   const int code = ok ? Exit::ok : Exit::problems;
   if (args.json)
-    std::cout << dump({{"file", args.file}, {"cell", args.cell}, {"ok", ok}, {"exit_code", code}, {"procedures", list}})
+    std::cout << dump(ordered_json{{"file", args.file}, {"cell", args.cell}, {"ok", ok}, {"exit_code", code}, {"procedures", list}})
               << "\n";
   return code;
 }
@@ -158,11 +139,11 @@ int run_apply(const ProcedureArgs& args, const GlobalOptions& global) {
   auto applied = procedure::apply(p, context->cell, context->state, context->options);
   if (!applied) {
     if (args.json)
-      std::cout << dump({{"file", args.file},
+      std::cout << dump(ordered_json{{"file", args.file},
                          {"ok", false},
                          {"exit_code", Exit::problems},
                          {"error", applied.error().message},
-                         {"diagnostics", diagnostics_json(applied.error().details)}})
+                         {"diagnostics", ordered_json(to_json(applied.error().details))}})
                 << "\n";
     else
       std::cout << applied.error().details.str() << applied.error().message << "\n";
@@ -170,15 +151,13 @@ int run_apply(const ProcedureArgs& args, const GlobalOptions& global) {
   }
   if (!args.out.empty()) {
     const auto syntax = args.out.ends_with(".json") ? io::NativeSyntax::json : io::NativeSyntax::yaml;
-    std::ofstream out(args.out, std::ios::binary);
-    out << io::write_native(applied->cell, syntax);
-    if (!out) return fail(args.out + ": cannot write the new cell (check the directory and permissions)", Exit::bad_input, args.json);
+    if (auto written = write_file(args.out, io::write_native(applied->cell, syntax)); !written)
+      return fail(written.error(), args.json);
   }
   if (!args.state_out.empty()) {
     const auto syntax = args.state_out.ends_with(".json") ? io::Syntax::json : io::Syntax::yaml;
-    std::ofstream out(args.state_out, std::ios::binary);
-    out << io::write_state(applied->cell, applied->state, syntax);
-    if (!out) return fail(args.state_out + ": cannot write the new state", Exit::bad_input, args.json);
+    if (auto written = write_file(args.state_out, io::write_state(applied->cell, applied->state, syntax)); !written)
+      return fail(written.error(), args.json);
   }
   const auto& d = applied->diff;
   if (args.json) {
@@ -195,7 +174,7 @@ int run_apply(const ProcedureArgs& args, const GlobalOptions& global) {
       if (s.until) j["until"] = *s.until;
       states.push_back(std::move(j));
     }
-    std::cout << dump({{"file", args.file},
+    std::cout << dump(ordered_json{{"file", args.file},
                        {"procedure", p.name},
                        {"ok", true},
                        {"exit_code", Exit::ok},
@@ -205,7 +184,7 @@ int run_apply(const ProcedureArgs& args, const GlobalOptions& global) {
                        {"agent_states", states},
                        {"newly_blocked", applied->newly_blocked},
                        {"newly_unblocked", applied->newly_unblocked},
-                       {"diagnostics", diagnostics_json(applied->warnings)}})
+                       {"diagnostics", ordered_json(to_json(applied->warnings))}})
               << "\n";
     return Exit::ok;
   }
@@ -234,9 +213,7 @@ int write_or_print(const std::string& out, const std::string& text) {
     std::cout << text;
     return Exit::ok;
   }
-  std::ofstream f(out, std::ios::binary);
-  f << text;
-  if (!f) return fail(out + ": cannot write the file", Exit::bad_input, false);
+  if (auto written = write_file(out, text); !written) return fail(written.error(), false);
   return Exit::ok;
 }
 
@@ -257,7 +234,7 @@ int run_extract(const ProcedureArgs& args) {
       skipped.push_back({{"first_line", s.first_line}, {"last_line", s.last_line}, {"reason", s.reason}, {"text", s.excerpt}});
     ordered_json names = ordered_json::array();
     for (const auto& p : x.procedures) names.push_back(p.name);
-    std::cout << dump({{"file", args.file},
+    std::cout << dump(ordered_json{{"file", args.file},
                        {"ok", code == Exit::ok},
                        {"exit_code", code},
                        {"procedures", names},
