@@ -2,6 +2,7 @@
 // failure, a small cell only the exact search proves, and seeded generated cells; one table with makespan, bound, status, time to first and
 // to best schedule (medians of several runs) beside the reference figures.
 // Usage: bench_schedule [--quick] [--runs N] [--no-minizinc]
+#include <mend/contingency/prepare.hpp>
 #include <mend/export/model_export.hpp>
 #include <mend/io/cell_io.hpp>
 #include <mend/schedule/bounds.hpp>
@@ -11,6 +12,7 @@
 #include <mend/schedule/replay.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -90,6 +92,9 @@ Row measure(const Instance& instance, int runs) {
   return row;
 }
 
+// Whole seconds as integers, others with the tenths they need (a re-plan from 364.5 s ends at 800.5 s).
+std::string seconds(double v) { return fixed(v, v == std::floor(v) ? 0 : 1); }
+
 std::function<bool(const schedule::PlanResult&)> optimal_value_within(double value, double ms) {
   return [=](const schedule::PlanResult& r) {
     return r.schedule.status == schedule::Status::optimal && r.schedule.makespan == value &&
@@ -138,6 +143,63 @@ std::optional<model::Cell> load(const std::filesystem::path& file) {
   return loaded->cell;
 }
 
+// The lowest common ancestor of two nodes of one HTN.
+model::NodeId common_ancestor(const model::Cell& cell, model::NodeId a, model::NodeId b) {
+  std::vector<model::NodeId> up;
+  for (auto n = a; n.valid(); n = cell.node(n).parent) up.push_back(n);
+  for (auto n = b; n.valid(); n = cell.node(n).parent)
+    if (std::find(up.begin(), up.end(), n) != up.end()) return n;
+  return {};
+}
+
+// The re-plan state: 30 tasks done and 2 running. The ATV's optimal schedule never runs two tasks
+// while 30-39 are done (the chassis line is one chain there), but the HTN allows it. So: the first pair
+// of tasks (in the schedule's order) that may run side by side on different agents, the tasks the HTN
+// puts before them, and more tasks in the schedule's order (never after the pair) until 30 are done;
+// done tasks keep the schedule's times, and the pair starts when the last of them ends, on agents of
+// their own, half a second before now.
+std::optional<model::ExecutionState> thirty_done_two_running(const model::Cell& cell, const schedule::Schedule& s) {
+  constexpr std::size_t wanted = 30;
+  std::vector<const schedule::Assignment*> order;
+  for (const auto& a : s.assignments) order.push_back(&a);
+  std::sort(order.begin(), order.end(), [](auto* x, auto* y) { return x->start < y->start; });
+  auto before = [&](const schedule::Assignment* x, const schedule::Assignment* y) {
+    return contingency::precedes(cell, x->task, y->task);
+  };
+  for (std::size_t i = 0; i < order.size(); ++i)
+    for (std::size_t j = i + 1; j < order.size(); ++j) {
+      const auto *a = order[i], *b = order[j];
+      if (before(a, b) || before(b, a) || a->agent == b->agent) continue;
+      if (cell.node(common_ancestor(cell, a->task, b->task)).kind == model::NodeKind::independent) continue;
+      std::vector<const schedule::Assignment*> done;
+      auto is_done = [&](const schedule::Assignment* x) { return std::find(done.begin(), done.end(), x) != done.end(); };
+      auto addable = [&](const schedule::Assignment* x) {
+        if (x == a || x == b || is_done(x) || before(a, x) || before(b, x)) return false;
+        return std::all_of(order.begin(), order.end(), [&](auto* y) { return !before(y, x) || is_done(y); });
+      };
+      // The pair's predecessors first (in the schedule's order each has its own before it), then others.
+      for (auto* x : order)
+        if ((before(x, a) || before(x, b)) && addable(x)) done.push_back(x);
+      for (auto* x : order)
+        if (done.size() < wanted && addable(x)) done.push_back(x);
+      if (done.size() != wanted || std::any_of(order.begin(), order.end(), [&](auto* y) {
+            return (before(y, a) || before(y, b)) && !is_done(y);
+          }))
+        continue;
+      model::ExecutionState state;
+      double last = 0;
+      for (auto* x : done) {
+        state.tasks[x->task] = {model::TaskStatus::done, x->agent, x->start, x->end};
+        last = std::max(last, x->end);
+      }
+      state.now = last + 0.5;
+      state.tasks[a->task] = {model::TaskStatus::running, a->agent, last, {}};
+      state.tasks[b->task] = {model::TaskStatus::running, b->agent, last, {}};
+      if (a->end - a->start > 0.5 && b->end - b->start > 0.5) return state;
+    }
+  return std::nullopt;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -173,23 +235,23 @@ int main(int argc, char** argv) {
         instances.push_back({"atv_paper, fasten_wheel44 = 6 s on I_r12", override_cell, {}, 10, "806 optimal",
                              "806, optimal, <= 100 ms", optimal_value_within(806, 100)});
       }
-      // Re-plan: the first moment with >= 30 tasks done and 2 running; one running task fails.
+      // Re-plan: 30 tasks done and 2 running when one of them fails.
       if (first) {
-        if (const auto now = schedule::moment_with(first->schedule, 30, 2)) {
-          auto state = schedule::state_at(first->schedule, *now);
-          for (auto& [task, progress] : state.tasks)
+        if (const auto state = thirty_done_two_running(*paper, first->schedule)) {
+          auto failed = *state;
+          for (auto& [task, progress] : failed.tasks)
             if (progress.status == model::TaskStatus::running) {
-              progress = {model::TaskStatus::failed, progress.agent, progress.start, *now};
+              progress = {model::TaskStatus::failed, progress.agent, progress.start, failed.now};
               break;
             }
-          std::size_t done = 0;
-          for (const auto& [task, progress] : state.tasks) done += progress.status == model::TaskStatus::done;
-          instances.push_back({"re-plan atv_paper at " + fixed(*now, 1) + " s (" + std::to_string(done) +
-                                   " done, 1 running, 1 failed)",
-                               *paper, state, 10, "-", "optimal, <= 50 ms", [](const schedule::PlanResult& r) {
+          instances.push_back({"re-plan atv_paper at " + fixed(failed.now, 1) +
+                                   " s (30 done, 2 running; one of them fails)",
+                               *paper, failed, 10, "-", "optimal, <= 50 ms", [](const schedule::PlanResult& r) {
                                  return r.schedule.status == schedule::Status::optimal &&
                                         r.stats.total_s * 1e3 <= 50;
                                }});
+        } else {
+          std::cout << "note: no state with 30 done and 2 running was found; the re-plan row is skipped\n";
         }
       }
     }
@@ -245,8 +307,8 @@ int main(int argc, char** argv) {
       row.gecode = gecode < 0 ? "no schedule" : std::to_string(gecode) + (proven ? " optimal" : "") + " (" +
                                                     fixed(static_cast<double>(gecode) / row.makespan, 3) + ")";
     }
-    std::cout << "| " << row.name << " | " << row.tasks << " | " << row.agents << " | " << fixed(row.makespan, 0)
-              << " | " << fixed(row.bound, 0) << " | " << fixed(100 * row.gap, 2) << " % | " << row.status << " | "
+    std::cout << "| " << row.name << " | " << row.tasks << " | " << row.agents << " | " << seconds(row.makespan)
+              << " | " << seconds(row.bound) << " | " << fixed(100 * row.gap, 2) << " % | " << row.status << " | "
               << fixed(row.first_ms, 2) << " | " << fixed(row.best_ms, 2) << " | " << fixed(row.total_ms, 1) << " | "
               << row.reference << " | " << row.target << " | " << (row.met ? "yes" : "**no**") << " | " << row.gecode
               << " |" << std::endl;
