@@ -68,7 +68,9 @@ TEST(ExactSearch, SmallRandomCellsAreAllProvenOptimal) {
   for (std::uint64_t seed = 1; seed <= 60; ++seed) {
     const auto cell = schedule::generate_cell(
         {.tasks = 2 + seed % 11, .agents = 2 + seed % 3, .max_capable = 2, .max_children = 4, .seed = seed});
-    const auto result = plan_checked(cell, {}, {.time_limit_s = 2, .seed = seed});
+    // The hardest of these takes 0.3 s (1.3 M nodes) in a release build; the limit leaves room for
+    // sanitizer builds and busy machines, it is not what the test measures.
+    const auto result = plan_checked(cell, {}, {.time_limit_s = 60, .seed = seed});
     EXPECT_EQ(result.schedule.status, schedule::Status::optimal) << "seed " << seed;
     EXPECT_DOUBLE_EQ(result.schedule.lower_bound, result.schedule.makespan) << "seed " << seed;
     by_search += result.stats.exhaustive;
