@@ -10,6 +10,7 @@ struct Busy {
   Time from;
   Time to;
   std::uint32_t child;  // for group timelines: the child of the independent node the job belongs to
+  std::uint32_t agent;  // for group timelines: who does the job
 };
 
 struct Candidate {
@@ -30,7 +31,7 @@ class BranchAndBound {
     for (std::size_t i = 0; i < p.topo.size(); ++i) rank_[p.topo[i]] = static_cast<std::uint32_t>(i);
     // Windows first on each agent's list (the load bounds skip them: they may reach past the end).
     for (const auto& w : p.windows) {
-      agent_busy_[w.agent].push_back({w.from, w.until, 0});
+      agent_busy_[w.agent].push_back({w.from, w.until, 0, w.agent});
       ++windows_of_[w.agent];
     }
     root_makespan_ = p.now;
@@ -42,8 +43,9 @@ class BranchAndBound {
       agent_[j] = job.fixed_agent;
       if (!job.occupies) continue;
       root_makespan_ = std::max(root_makespan_, job.fixed_end);
-      agent_busy_[job.fixed_agent].push_back({job.fixed_start, job.fixed_end, 0});
-      for (const auto& m : job.groups) group_busy_[m.group].push_back({job.fixed_start, job.fixed_end, m.child});
+      agent_busy_[job.fixed_agent].push_back({job.fixed_start, job.fixed_end, 0, job.fixed_agent});
+      for (const auto& m : job.groups)
+        group_busy_[m.group].push_back({job.fixed_start, job.fixed_end, m.child, job.fixed_agent});
     }
     for (auto j : p.topo) {
       const Job& job = p.jobs[j];
@@ -80,13 +82,21 @@ class BranchAndBound {
       const Job& job = p_.jobs[j];
       const Time ready = earliest_by_predecessors(j);
       const Time after = tail_[j] - job.min_duration();
+      bool placeable = false;  // on some branch below
       for (std::uint32_t k = 0; k < job.options.size(); ++k) {
         const Time s = earliest(j, job.options[k], ready);
-        // Not canonical: this schedule is reached through the list that places this job earlier.
-        if (s < last_start || (s == last_start && static_cast<std::int64_t>(rank_[j]) < last_rank)) continue;
+        // Not canonical: this schedule is reached through the list that places this job earlier. A slot
+        // that ends by last_start stays free and first for good (later jobs start after it), so the job
+        // could never be placed canonically on this option; one reaching past it may still be taken.
+        if (s < last_start || (s == last_start && static_cast<std::int64_t>(rank_[j]) < last_rank)) {
+          placeable = placeable || s + job.options[k].duration > last_start;
+          continue;
+        }
+        placeable = true;
         if (s + job.options[k].duration + after >= best_) continue;
         candidates.push_back({s, j, k});
       }
+      if (!placeable) return;  // no complete schedule below this node
     }
     // Earliest starts first (they keep the most lists canonical), then the longest tail.
     std::sort(candidates.begin(), candidates.end(), [&](const Candidate& a, const Candidate& b) {
@@ -148,24 +158,38 @@ class BranchAndBound {
     }
     if (useful_count > 0) lb = std::max(lb, t + (booked_total + min_work + useful_count - 1) / useful_count);
     if (lb >= best_) return lb;
-    // Independent nodes: their children are busy at disjoint times, each at least as long as its longest
-    // chain left, or as what it has booked after t.
+    // Independent nodes: their children are busy at disjoint times. A child is busy at least as long as
+    // its longest chain left; as its longest booking after t; as any agent's booked time in it after t
+    // plus the work in it only that agent can do; and as all of that work spread over every agent.
+    const std::size_t agents = p_.agent_count;
     std::fill(occupied_.begin(), occupied_.end(), 0);
+    std::fill(child_work_.begin(), child_work_.end(), 0);
+    std::fill(child_agent_work_.begin(), child_agent_work_.end(), 0);
     for (auto j : tasks_) {
       if (placed_[j]) continue;
-      for (std::size_t k = 0; k < p_.jobs[j].groups.size(); ++k) {
-        const auto& m = p_.jobs[j].groups[k];
-        auto& o = occupied_[child_slot_[m.group] + m.child];
-        o = std::max(o, chain_[j][k]);
+      const Job& job = p_.jobs[j];
+      for (std::size_t k = 0; k < job.groups.size(); ++k) {
+        const std::size_t slot = child_slot_[job.groups[k].group] + job.groups[k].child;
+        occupied_[slot] = std::max(occupied_[slot], chain_[j][k]);
+        child_work_[slot] += job.min_duration();
+        if (job.options.size() == 1) child_agent_work_[slot * agents + job.options.front().agent] += job.min_duration();
       }
     }
     for (std::size_t g = 0; g < p_.group_count; ++g) {
       for (const auto& b : group_busy_[g]) {
-        auto& o = occupied_[child_slot_[g] + b.child];
-        o = std::max(o, b.to - std::max(b.from, t));
+        if (b.to <= t) continue;
+        const std::size_t slot = child_slot_[g] + b.child;
+        const Time booked = b.to - std::max(b.from, t);
+        occupied_[slot] = std::max(occupied_[slot], booked);
+        child_work_[slot] += booked;
+        child_agent_work_[slot * agents + b.agent] += booked;
       }
       Time sum = 0;
-      for (std::size_t c = child_slot_[g]; c < child_slot_[g + 1]; ++c) sum += occupied_[c];
+      for (std::size_t c = child_slot_[g]; c < child_slot_[g + 1]; ++c) {
+        Time busy = std::max(occupied_[c], (child_work_[c] + static_cast<Time>(agents) - 1) / static_cast<Time>(agents));
+        for (std::size_t a = 0; a < agents; ++a) busy = std::max(busy, child_agent_work_[c * agents + a]);
+        sum += busy;
+      }
       lb = std::max(lb, t + sum);
     }
     return lb;
@@ -179,6 +203,8 @@ class BranchAndBound {
       for (const auto& m : job.groups) child_slot_[m.group + 1] = std::max(child_slot_[m.group + 1], std::size_t{m.child} + 1);
     for (std::size_t g = 0; g < p_.group_count; ++g) child_slot_[g + 1] += child_slot_[g];
     occupied_.assign(child_slot_.back(), 0);
+    child_work_.assign(child_slot_.back(), 0);
+    child_agent_work_.assign(child_slot_.back() * p_.agent_count, 0);
     std::vector<std::vector<Membership>> inside(p_.jobs.size());
     for (std::uint32_t j = 0; j < p_.jobs.size(); ++j) {
       const Job& job = p_.jobs[j];
@@ -248,8 +274,8 @@ class BranchAndBound {
     start_[j] = s;
     end_[j] = s + o.duration;
     agent_[j] = o.agent;
-    agent_busy_[o.agent].push_back({s, end_[j], 0});
-    for (const auto& m : p_.jobs[j].groups) group_busy_[m.group].push_back({s, end_[j], m.child});
+    agent_busy_[o.agent].push_back({s, end_[j], 0, o.agent});
+    for (const auto& m : p_.jobs[j].groups) group_busy_[m.group].push_back({s, end_[j], m.child, o.agent});
     count_off(j);
   }
 
@@ -317,7 +343,9 @@ class BranchAndBound {
   std::vector<std::vector<Candidate>> candidates_;  // one buffer per depth
   std::vector<std::vector<Time>> chain_;  // see chains_within_children
   std::vector<std::size_t> child_slot_;   // group g's children are occupied_[child_slot_[g] ..]
-  std::vector<Time> occupied_;            // lower_bound's scratch: per independent child
+  std::vector<Time> occupied_;            // lower_bound's scratch, per independent child: longest chain
+  std::vector<Time> child_work_;          // ... all work left and booked
+  std::vector<Time> child_agent_work_;    // ... per agent: booked and only-this-agent work (child x agent)
   std::vector<Time> single_work_;
   std::vector<bool> useful_;
   Time root_makespan_ = 0;

@@ -262,7 +262,7 @@ class Search {
   Time justified_ = -1;  // makespan of the schedule last justified
   bool exhaustive_ = false;  // the exact search finished: the best schedule is optimal
   // Heuristic rounds before the exact search starts: they give it a good incumbent to prune with.
-  static constexpr std::uint64_t exact_after_iterations = 200;
+  static constexpr std::uint64_t exact_after_iterations = 2000;
   static constexpr std::size_t exact_task_limit = 60;
 };
 
