@@ -6,6 +6,10 @@
 
 #include "schedule_fixtures.hpp"
 
+#include <atomic>
+#include <chrono>
+#include <thread>
+
 using namespace mend;
 using model::AgentId;
 using model::NodeKind;
@@ -93,6 +97,22 @@ TEST(ExactSearch, TheNodeLimitStopsItWithTheBestScheduleFound) {
     EXPECT_EQ(limited.schedule.status, schedule::Status::feasible);
   }
   EXPECT_TRUE(seen);
+}
+
+TEST(ExactSearch, CancellingStopsItWithTheBestScheduleFound) {
+  // 20 tasks on 4 agents whose tree the search does not finish in minutes (seed 5: bound 103 s, 110 s found).
+  const auto cell = schedule::generate_cell({.tasks = 20, .agents = 4, .max_capable = 2, .max_children = 4, .seed = 5});
+  std::atomic<bool> cancel{false};
+  std::thread canceller([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    cancel = true;
+  });
+  const auto result = plan_checked(cell, {}, {.time_limit_s = 120, .cancel = &cancel});
+  canceller.join();
+  EXPECT_LT(result.stats.total_s, 10);
+  EXPECT_FALSE(result.stats.exhaustive);
+  EXPECT_EQ(result.schedule.assignments.size(), 20u);
+  EXPECT_GE(result.schedule.makespan, result.schedule.lower_bound);
 }
 
 }  // namespace
