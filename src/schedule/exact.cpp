@@ -1,7 +1,6 @@
 #include "exact.hpp"
 
 #include <algorithm>
-#include <limits>
 
 namespace mend::schedule::detail {
 namespace {
@@ -56,8 +55,10 @@ class BranchAndBound {
     }
     chains_within_children();
     // Milestones with nothing left before them pass at once.
-    for (auto j : p.topo)
-      if (p.jobs[j].kind == JobKind::milestone && !p.jobs[j].blocked && waiting_[j] == 0) pass_milestone(j);
+    for (auto j : p.topo) {
+      const Job& job = p.jobs[j];
+      if (job.kind == JobKind::milestone && !job.blocked && waiting_[j] == 0 && !placed_[j]) pass_milestone(j);
+    }
   }
 
   ExactOutcome run() {
@@ -186,7 +187,8 @@ class BranchAndBound {
       }
       Time sum = 0;
       for (std::size_t c = child_slot_[g]; c < child_slot_[g + 1]; ++c) {
-        Time busy = std::max(occupied_[c], (child_work_[c] + static_cast<Time>(agents) - 1) / static_cast<Time>(agents));
+        const auto spread = static_cast<Time>(agents);
+        Time busy = std::max(occupied_[c], (child_work_[c] + spread - 1) / spread);
         for (std::size_t a = 0; a < agents; ++a) busy = std::max(busy, child_agent_work_[c * agents + a]);
         sum += busy;
       }
@@ -200,7 +202,8 @@ class BranchAndBound {
   void chains_within_children() {
     child_slot_.assign(p_.group_count + 1, 0);
     for (const auto& job : p_.jobs)
-      for (const auto& m : job.groups) child_slot_[m.group + 1] = std::max(child_slot_[m.group + 1], std::size_t{m.child} + 1);
+      for (const auto& m : job.groups)
+        child_slot_[m.group + 1] = std::max(child_slot_[m.group + 1], std::size_t{m.child} + 1);
     for (std::size_t g = 0; g < p_.group_count; ++g) child_slot_[g + 1] += child_slot_[g];
     occupied_.assign(child_slot_.back(), 0);
     child_work_.assign(child_slot_.back(), 0);
