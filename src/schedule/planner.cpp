@@ -171,7 +171,8 @@ class Search {
     const std::function<void(const Decoded&)> improved = [&](const Decoded& d) { consider(d); };
     const auto outcome = detail::exact_search(p_, tail_, bound_, best_.makespan, improved, stop);
     nodes_ += outcome.nodes;
-    if (outcome.complete) {
+    // Complete with a schedule at the bound: the bound proves it. Complete above it: the search does.
+    if (outcome.complete && best_.makespan > bound_) {
       exhaustive_ = true;
       bound_ = best_.makespan;  // nothing shorter exists
     }
