@@ -42,8 +42,27 @@ TEST(AtvExample, EngineLeakAtStationLTakesOffEverythingThatCoversTheEngine) {
   ASSERT_EQ(undone.size(), 19u);
   EXPECT_EQ(undone.front(), "L_place_upper_cover");
   EXPECT_EQ(undone.back(), "H_pick_fuel_tank");
-  EXPECT_EQ(names(j["added"]["undo"]).front(), "undo-transfer_to_X");
-  EXPECT_EQ(names(j["added"]["redo"]).front(), "redo-transfer_from_X");
+  // The whole undo and redo sets, in their order: the trip out, the cover work undone newest first, the
+  // trip back and the redo in the HTN's order, then the failed node's own pending tasks.
+  EXPECT_EQ(names(j["added"]["undo"]),
+            (std::vector<std::string>{
+                "undo-transfer_to_X", "undo-L_pick_upper_cover", "undo-L_unscrew_rear_fender",
+                "undo-L_unscrew_front_fender", "undo-L_pick_rear_fender", "undo-L_pick_front_fender",
+                "undo-K_unfasten_seat", "undo-K_pick_seat", "undo-I_disconnect_brake_switch",
+                "undo-I_disconnect_starter", "undo-I_disconnect_ignition", "undo-I_disconnect_lights",
+                "undo-I_unclip_harness", "undo-I_unroute_harness", "undo-I_pick_harness",
+                "undo-H_disconnect_vent_hose", "undo-H_disconnect_fuel_line", "undo-H_unfasten_tank_straps",
+                "undo-H_pick_fuel_tank"}));
+  EXPECT_EQ(names(j["added"]["redo"]),
+            (std::vector<std::string>{
+                "redo-transfer_from_X", "redo-H_pick_fuel_tank", "redo-H_place_fuel_tank",
+                "redo-H_fasten_tank_straps", "redo-H_connect_fuel_line", "redo-H_connect_vent_hose",
+                "redo-I_place_harness", "redo-I_route_harness", "redo-I_clip_harness", "redo-I_connect_ignition",
+                "redo-I_connect_starter", "redo-I_connect_lights", "redo-I_connect_brake_switch",
+                "redo-K_place_seat", "redo-K_fasten_seat", "redo-L_place_front_fender", "redo-L_screw_front_fender",
+                "redo-L_place_rear_fender", "redo-L_screw_rear_fender", "redo-L_place_upper_cover",
+                "redo-L_screw_upper_cover", "redo-L_inspect_fasteners", "redo-L_test_lights", "redo-L_test_brakes",
+                "redo-L_label_vin", "redo-L_fill_fuel", "redo-L_agv_to_exit"}));
   EXPECT_TRUE(j["blocked"].empty());
 }
 
