@@ -159,8 +159,9 @@ const Registration registration{Command{
     [](CLI::App& app, const GlobalOptions& global) -> std::function<int()> {
       app.description(
           "Plan every remaining atomic task of a cell (optimal allocation and schedule, minimum makespan) from an "
-          "execution state, check the result with the independent checker and print a summary: status, makespan, "
-          "lower bound, gap, times, per-agent task lists, blocked tasks.\n"
+          "execution state, check the result with the independent checker and print a summary: status (and how "
+          "optimality was proven: the lower bound met, or the exact search on cells of at most 60 tasks), "
+          "makespan, lower bound, gap, times, per-agent task lists, blocked tasks.\n"
           "Exit codes: 0 = every task is scheduled (optimal or feasible); 1 = some work is not planned (blocked "
           "tasks, infeasible, no schedule within the limit) or the checker found a violation; the files are still "
           "written; 2 = bad usage or unreadable input.");
