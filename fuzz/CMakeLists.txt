@@ -4,6 +4,7 @@
 find_program(MEND_CLANGXX NAMES clang++ clang++-14 REQUIRED)
 set(MEND_FUZZ_SOURCES
   ${PROJECT_SOURCE_DIR}/src/model/diagnostic.cpp
+  ${PROJECT_SOURCE_DIR}/src/model/number.cpp
   ${PROJECT_SOURCE_DIR}/src/procedure/procedure.cpp
   ${PROJECT_SOURCE_DIR}/src/procedure/text.cpp
   ${PROJECT_SOURCE_DIR}/src/procedure/literal.cpp

@@ -4,6 +4,7 @@
 #include "command.hpp"
 
 #include <mend/check/check.hpp>
+#include <mend/model/number.hpp>
 #include <mend/io/schedule_io.hpp>
 #include <mend/io/state_io.hpp>
 #include <mend/viz/gantt.hpp>
@@ -73,9 +74,8 @@ int run_check(CheckArgs args, const GlobalOptions& global) {
     print_diagnostics(std::cout, found);
     std::cout << args.schedule << " (" << file->format << "): " << s.assignments.size() << " tasks";
     if (!s.blocked.empty()) std::cout << ", " << s.blocked.size() << " blocked";
-    std::cout << ", makespan " << s.makespan << " s on " << ref.label << ": "
-              << (ok ? "feasible (every rule of DESIGN §1 holds)"
-                     : std::to_string(found.error_count()) + " violation(s)")
+    std::cout << ", makespan " << model::format_number(s.makespan) << " s on " << ref.label << ": "
+              << (ok ? std::string(check::feasible_verdict) : std::to_string(found.error_count()) + " violation(s)")
               << "\n";
   }
   return ok ? Exit::ok : Exit::problems;

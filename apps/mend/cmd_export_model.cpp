@@ -3,10 +3,10 @@
 #include "command.hpp"
 
 #include <mend/export/model_export.hpp>
+#include <mend/model/number.hpp>
 #include <mend/schedule/products.hpp>
 
 #include <iostream>
-#include <sstream>
 
 namespace mend::cli {
 namespace {
@@ -18,12 +18,6 @@ struct ExportArgs {
   std::string out;
 };
 
-std::string unit(double seconds) {
-  std::ostringstream out;
-  out << seconds;
-  return out.str();
-}
-
 int run_export(const ExportArgs& args, const GlobalOptions& global) {
   auto refs = cells(args.cell, CellArity::one);
   if (!refs) return report_usage("export-model", refs.error(), false);
@@ -33,7 +27,7 @@ int run_export(const ExportArgs& args, const GlobalOptions& global) {
   model::Cell cell = std::move(loaded->cell);
   if (args.products > 0) {
     auto many = schedule::replicate_products(cell, args.products);
-    if (!many) return report_error(ref.label, many.error(), false);
+    if (!many) return report_usage("export-model", many.error().message, false);
     cell = std::move(*many);
   }
   auto format = args.format == "lp" ? exporter::ModelFormat::lp : exporter::ModelFormat::minizinc;
@@ -46,7 +40,7 @@ int run_export(const ExportArgs& args, const GlobalOptions& global) {
   if (auto written = write_file(args.out, model->text); !written) return report_error(args.out, written.error(), false);
   std::cerr << "wrote " << args.out << " (" << args.format << ", " << cell.atomic_tasks().size() << " tasks, "
             << cell.agents.size() << " agents" << (format == exporter::ModelFormat::minizinc
-                                                       ? ", time unit " + unit(model->time_unit_s) + " s"
+                                                       ? ", time unit " + model::format_number(model->time_unit_s) + " s"
                                                        : std::string())
             << ")\n";
   return Exit::ok;
@@ -56,8 +50,8 @@ const Registration registration{Command{
     "export-model",
     [](CLI::App& app, const GlobalOptions& global) -> std::function<int()> {
       app.description(
-          "Write the cell's scheduling problem (minimum makespan, DESIGN §1 semantics, planned from the start) as a "
-          "MiniZinc model (span formulation; e.g. `minizinc --solver gecode model.mzn`) or CPLEX-LP text (a MILP "
+          "Write the cell's scheduling problem (minimum makespan under the scheduling rules of docs/semantics.md, "
+          "planned from the start) as a MiniZinc model (span formulation; e.g. `minizinc --solver gecode model.mzn`) or CPLEX-LP text (a MILP "
           "for CBC, GLPK, HiGHS...). Exit 0 written, 1 the cell cannot be exported, 2 bad usage or input.");
       auto args = std::make_shared<ExportArgs>();
       add_cell_options(app, args->cell, CellArity::one);

@@ -5,6 +5,7 @@
 
 #include <mend/io/cell_io.hpp>
 #include <mend/io/state_io.hpp>
+#include <mend/model/number.hpp>
 #include <mend/procedure/apply.hpp>
 #include <mend/procedure/extract.hpp>
 #include <mend/procedure/grammar.hpp>
@@ -15,7 +16,6 @@
 #include <nlohmann/json.hpp>
 
 #include <iostream>
-#include <sstream>
 
 namespace mend::cli {
 namespace {
@@ -120,12 +120,6 @@ int run_check(const ProcedureArgs& args, const GlobalOptions& global) {
   return code;
 }
 
-std::string number_text(double d) {
-  std::ostringstream s;
-  s << d;
-  return s.str();
-}
-
 int run_apply(const ProcedureArgs& args, const GlobalOptions& global) {
   auto procedures = read_procedures(args);
   if (!procedures) return fail(procedures.error(), args.json);
@@ -194,14 +188,14 @@ int run_apply(const ProcedureArgs& args, const GlobalOptions& global) {
             << " agent state change(s)\n";
   for (const auto& n : d.added_nodes) {
     std::cout << "+ " << n.path << " (" << n.kind << ", position " << n.position;
-    if (n.agent) std::cout << ", " << *n.agent << " " << number_text(n.duration.value_or(0)) << " s";
+    if (n.agent) std::cout << ", " << *n.agent << " " << model::format_number(n.duration.value_or(0)) << " s";
     std::cout << ")\n";
   }
   for (const auto& m : d.agent_models)
-    std::cout << "+ model " << m.task << ": " << m.agent << " " << number_text(m.duration) << " s\n";
+    std::cout << "+ model " << m.task << ": " << m.agent << " " << model::format_number(m.duration) << " s\n";
   for (const auto& s : d.agent_states)
     std::cout << "~ agent " << s.agent << ": " << s.from << " -> " << s.to
-              << (s.until ? " until " + number_text(*s.until) : std::string()) << "\n";
+              << (s.until ? " until " + model::format_number(*s.until) : std::string()) << "\n";
   for (const auto& b : applied->newly_blocked) std::cout << "blocked: " << b << "\n";
   for (const auto& b : applied->newly_unblocked) std::cout << "unblocked: " << b << "\n";
   if (!args.out.empty()) std::cout << "new cell written to " << args.out << "\n";

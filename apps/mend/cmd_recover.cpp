@@ -1,6 +1,7 @@
 // mend recover CELL --contingency C --procedure FILE (--state S | --at T): split, derived disassembly and redo,
 // the procedures applied, and a re-plan of everything left from now (docs/contingency.md).
 #include "cell_options.hpp"
+#include "seconds_option.hpp"
 
 #include <mend/check/check.hpp>
 #include <mend/contingency/recover.hpp>
@@ -8,7 +9,7 @@
 #include <mend/io/contingency_io.hpp>
 #include <mend/io/schedule_io.hpp>
 #include <mend/io/state_io.hpp>
-#include <mend/model/summary.hpp>
+#include <mend/model/number.hpp>
 #include <mend/procedure/source.hpp>
 #include <mend/schedule/snapshot.hpp>
 #include <mend/viz/gantt.hpp>
@@ -163,17 +164,17 @@ int run(const RecoverArgs& a, const GlobalOptions& global) {
     std::cout << dump(j) << "\n";
   } else {
     std::cout << "recovery from " << handlings->size() << " contingenc" << (handlings->size() == 1 ? "y" : "ies")
-              << " detected at now = " << model::format_seconds(r->state.now) << " s\n";
-    std::cout << "  nominal makespan " << model::format_seconds(r->nominal_makespan) << " s -> new makespan "
-              << model::format_seconds(sched.makespan) << " s (delta " << (r->delta() >= 0 ? "+" : "")
-              << model::format_seconds(r->delta()) << " s, " << (pct >= 0 ? "+" : "")
-              << model::format_seconds(std::round(pct * 10) / 10) << " %), lower bound "
-              << model::format_seconds(sched.lower_bound) << " s, " << schedule::to_string(sched.status) << "\n";
+              << " detected at now = " << model::format_number(r->state.now) << " s\n";
+    std::cout << "  nominal makespan " << model::format_number(r->nominal_makespan) << " s -> new makespan "
+              << model::format_number(sched.makespan) << " s (delta " << (r->delta() >= 0 ? "+" : "")
+              << model::format_number(r->delta()) << " s, " << (pct >= 0 ? "+" : "")
+              << model::format_number(pct, 1) << " %), lower bound "
+              << model::format_number(sched.lower_bound) << " s, " << schedule::to_string(sched.status) << "\n";
     std::cout << "  added nodes: " << r->parents.size() << " parents, " << r->undo.size() << " undo, "
               << r->redo.size() << " redo, " << r->recovery.size() << " recovery; derived undo+redo work "
-              << model::format_seconds(r->derived_work_s) << " s";
+              << model::format_number(r->derived_work_s) << " s";
     if (handlings->size() > 1)
-      std::cout << " combined vs " << model::format_seconds(r->separate_derived_work_s)
+      std::cout << " combined vs " << model::format_number(r->separate_derived_work_s)
                 << " s when each contingency is handled on its own";
     std::cout << "\n";
     print_list("parents", r->parents);
@@ -204,7 +205,7 @@ const Registration registration{Command{
       add_cell_options(app, a->source, CellArity::one);
       app.add_option("--state", a->state, "Execution state at detection (docs/state-format.md)");
       app.add_option("--at", a->at, "Instead of --state: the detection time; the state is read off the nominal plan")
-          ->check(CLI::NonNegativeNumber);
+          ->check(seconds_option(0));
       app.add_option("--nominal", a->nominal,
                      "With --at: the nominal schedule (mend JSON, CSV or the authors' allocation YAML) to read "
                      "the state off; default: mend plans the cell");
@@ -216,7 +217,9 @@ const Registration registration{Command{
       app.add_option("--rules", a->rules,
                      "Rules file adding parts, task parts, stations and disassembly rules to the cell "
                      "(for cells in the authors' format; docs/contingency.md)");
-      app.add_option("--time-limit", a->time_limit, "Planner time limit in seconds")->capture_default_str();
+      app.add_option("--time-limit", a->time_limit, "Planner time limit in seconds")
+          ->check(seconds_option(0, 1e6))
+          ->capture_default_str();
       app.add_option("--seed", a->seed, "Planner seed")->capture_default_str();
       app.add_option("--gantt", a->gantt, "Write the new schedule as an HTML Gantt chart");
       app.add_option("--out", a->out, "Write the new cell (native YAML)");

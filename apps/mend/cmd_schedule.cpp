@@ -1,6 +1,8 @@
 // mend schedule CELL: plans every remaining task from an execution state, checks the result with the
 // independent checker, prints a summary and writes the requested files (JSON, CSV, authors' YAML, Gantt).
 #include "cell_options.hpp"
+#include <mend/model/number.hpp>
+#include "seconds_option.hpp"
 #include "command.hpp"
 
 #include <mend/check/check.hpp>
@@ -13,9 +15,7 @@
 
 #include <atomic>
 #include <csignal>
-#include <iomanip>
 #include <iostream>
-#include <sstream>
 
 namespace mend::cli {
 namespace {
@@ -35,17 +35,7 @@ struct ScheduleArgs {
 std::atomic<bool> interrupted{false};
 extern "C" void on_interrupt(int) { interrupted.store(true); }
 
-std::string seconds(double v) {
-  std::ostringstream out;
-  out << std::setprecision(10) << v << " s";
-  return out.str();
-}
-
-std::string fixed(double v, int digits) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(digits) << v;
-  return out.str();
-}
+std::string seconds(double v) { return model::format_number(v) + " s"; }
 
 void print_summary(std::ostream& out, const model::Cell& cell, const model::ExecutionState& state,
                    const schedule::PlanResult& result, const schedule::Bounds& bounds,
@@ -57,15 +47,15 @@ void print_summary(std::ostream& out, const model::Cell& cell, const model::Exec
   out << "status " << schedule::to_string(s.status)
       << (st.exhaustive ? " (proven by the exact search)" : s.status == schedule::Status::optimal ? " (meets the lower bound)" : "")
       << ": makespan " << seconds(s.makespan) << ", lower bound "
-      << seconds(s.lower_bound) << ", gap " << fixed(100 * s.gap(), 2) << " %\n";
+      << seconds(s.lower_bound) << ", gap " << model::format_number(100 * s.gap(), 2) << " %\n";
   out << "bounds: critical path " << seconds(bounds.critical_path) << ", agent load " << seconds(bounds.agent_load)
       << ", fractional load " << seconds(bounds.fractional_load) << ", subtree " << seconds(bounds.subtree) << "\n";
-  out << "time: first schedule " << fixed(st.time_to_first_s, 3) << " s, best " << fixed(st.time_to_best_s, 3)
-      << " s, total " << fixed(st.total_s, 3) << " s; " << st.nodes << " search nodes, " << st.improvements
-      << " improvements\n";
+  out << "time: first schedule " << model::format_number(st.time_to_first_s, 3) << " s, best "
+      << model::format_number(st.time_to_best_s, 3) << " s, total " << model::format_number(st.total_s, 3) << " s; "
+      << st.nodes << " search nodes, " << st.improvements << " improvements\n";
   out << "checker: "
       << (checked.has_errors() ? std::to_string(checked.error_count()) + " violation(s) (a planner bug; see above)"
-                               : std::string("feasible (every rule of DESIGN §1 holds)"))
+                               : std::string(check::feasible_verdict))
       << "\n";
   auto lists = s.by_agent(cell.agents.size());
   out << "per agent:\n";
@@ -74,7 +64,8 @@ void print_summary(std::ostream& out, const model::Cell& cell, const model::Exec
     if (lists[a].empty()) out << " (idle)";
     for (std::size_t k = 0; k < lists[a].size() && k < show; ++k) {
       const auto& as = s.assignments[lists[a][k]];
-      out << (k ? ", " : " ") << cell.node(as.task).name << " " << as.start << "-" << as.end;
+      out << (k ? ", " : " ") << cell.node(as.task).name << " " << model::format_number(as.start) << "-"
+          << model::format_number(as.end);
     }
     if (lists[a].size() > show) out << ", ... (" << lists[a].size() - show << " more)";
     out << "\n";
@@ -94,7 +85,7 @@ int run_schedule(const ScheduleArgs& args, const GlobalOptions& global) {
   model::Cell cell = std::move(loaded->cell);
   if (args.products > 0) {
     auto many = schedule::replicate_products(cell, args.products);
-    if (!many) return report_error(ref.label, many.error(), args.json);
+    if (!many) return report_usage("schedule", many.error().message, args.json);
     cell = std::move(*many);
   }
   model::ExecutionState state;
@@ -173,7 +164,7 @@ const Registration registration{Command{
                      "per sub-task); state ids then carry the prefix")
           ->check(CLI::Range(1, 100000));
       app.add_option("--time-limit", args->time_limit, "Seconds of search; the best schedule so far is returned")
-          ->check(CLI::Range(0.0, 1e6))
+          ->check(seconds_option(0, 1e6))
           ->default_val(10);
       app.add_option("--seed", args->seed, "Seed of the search (same seed, same input: same schedule)")->default_val(1);
       app.add_option("-o,--out", args->out, "Write the schedule as mend JSON (docs/schedule-format.md)");

@@ -2,6 +2,7 @@
 #include "cell_options.hpp"
 
 #include <mend/io/state_io.hpp>
+#include <mend/model/number.hpp>
 #include <mend/model/summary.hpp>
 #include <mend/schedule/bounds.hpp>
 
@@ -21,8 +22,8 @@ struct ShowOptions {
 
 std::string duration_text(const model::Duration& d) {
   using K = model::Duration::Kind;
-  const std::string a = model::format_seconds(d.a);
-  const std::string b = model::format_seconds(d.b);
+  const std::string a = model::format_number(d.a);
+  const std::string b = model::format_number(d.b);
   switch (d.kind) {
     case K::deterministic: return a + " s";
     case K::uniform: return "uniform(" + a + ", " + b + ") s";
@@ -48,7 +49,7 @@ std::string status_text(const model::Cell& cell, const model::ExecutionState& st
   if (it == state.tasks.end()) return "pending";
   const model::TaskProgress& p = it->second;
   const std::string who = p.agent.valid() && p.agent.index() < cell.agents.size() ? cell.agent(p.agent).name : "?";
-  auto at = [](const std::optional<double>& t) { return t ? model::format_seconds(*t) : std::string("?"); };
+  auto at = [](const std::optional<double>& t) { return t ? model::format_number(*t) : std::string("?"); };
   switch (p.status) {
     case model::TaskStatus::done: return "done by " + who + ", " + at(p.start) + "-" + at(p.end) + " s";
     case model::TaskStatus::running: return "running on " + who + " since " + at(p.start) + " s";
@@ -232,10 +233,10 @@ int run(const ShowOptions& o, const GlobalOptions& global) {
     std::cout << "\n";
   }
   if (state) {
-    std::cout << "state: now " << model::format_seconds(state->now) << " s; " << state_counts(cell, *state);
+    std::cout << "state: now " << model::format_number(state->now) << " s; " << state_counts(cell, *state);
     for (const model::Unavailability& u : state->unavailable)
-      std::cout << "; " << cell.agent(u.agent).name << " away from " << model::format_seconds(u.from) << " s"
-                << (u.until ? " until " + model::format_seconds(*u.until) + " s" : std::string(", return unknown"));
+      std::cout << "; " << cell.agent(u.agent).name << " away from " << model::format_number(u.from) << " s"
+                << (u.until ? " until " + model::format_number(*u.until) + " s" : std::string(", return unknown"));
     std::cout << "\n";
   }
   std::cout << (cell.name.empty() ? ref.label : cell.name) << ": " << model::summary_line(summary) << "\n";

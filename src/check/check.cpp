@@ -1,11 +1,11 @@
 #include <mend/check/check.hpp>
 
+#include <mend/model/number.hpp>
+
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
 #include <limits>
 #include <map>
-#include <sstream>
 
 namespace mend::check {
 namespace {
@@ -20,11 +20,7 @@ constexpr double infinity = std::numeric_limits<double>::infinity();
 // More than this many errors of one rule are summarised: a garbage schedule should not print 10 000 lines.
 constexpr std::size_t max_per_rule = 20;
 
-std::string t(double seconds) {
-  std::ostringstream out;
-  out << std::setprecision(10) << seconds << " s";
-  return out.str();
-}
+std::string t(double seconds) { return model::format_number(seconds) + " s"; }
 
 // One interval of work: from the schedule, or a done task's recorded interval from the state.
 struct Slot {

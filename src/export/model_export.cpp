@@ -1,8 +1,9 @@
 #include <mend/export/model_export.hpp>
 
+#include <mend/model/number.hpp>
+
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
 #include <sstream>
 
 namespace mend::exporter {
@@ -37,12 +38,21 @@ std::expected<Problem, model::Error> build(const model::Cell& cell) {
     if (node.kind == NodeKind::atomic) {
       std::vector<double> row(cell.agents.size(), -1);
       double longest = -1;
+      bool out_of_range = false;
       for (const auto& c : node.capabilities)
         if (c.agent.valid() && c.agent.index() < row.size() && c.duration) {
-          row[c.agent.index()] = c.duration->mean();
-          longest = std::max(longest, c.duration->mean());
+          const double mean = c.duration->mean();
+          if (auto problem = model::time_range_problem(mean)) {
+            problems.error("time-out-of-range", "task '" + node.name + "': a duration is " +
+                                                    model::format_number(mean) + " s: " + *problem,
+                           c.mark.known() ? c.mark : node.mark, cell.path(id), model::time_range_hint());
+            out_of_range = true;
+            continue;
+          }
+          row[c.agent.index()] = mean;
+          longest = std::max(longest, mean);
         }
-      if (longest < 0)
+      if (longest < 0 && !out_of_range)
         problems.error("no-capable-agent", "task '" + node.name + "' has no capable agent with a duration", node.mark,
                        cell.path(id), "give the task model an agent and a duration for it");
       p.task_of[id.index()] = static_cast<int>(p.tasks.size());
@@ -54,9 +64,18 @@ std::expected<Problem, model::Error> build(const model::Cell& cell) {
       p.composites.push_back(id);
     }
   }
+  // Every time of the model, in its finest unit (1 ms), must stay an exact integer for the solvers (MiniZinc
+  // reads 64-bit integers, LP solvers doubles), and the LP's big M is three times the horizon.
+  constexpr double max_exact_ticks = 9007199254740992.0;  // 2^53
+  if (!problems.has_errors() && 3 * p.horizon / 0.001 > max_exact_ticks)
+    problems.error("horizon-too-long",
+                   "the sum of the tasks' longest durations, " + model::format_number(p.horizon) +
+                       " s, is too long for an exact model (at most " +
+                       model::format_number(max_exact_ticks * 0.001 / 3) + " s)",
+                   {}, {}, "export fewer or shorter tasks");
   if (problems.has_errors()) {
     model::Error e;
-    e.message = "the cell cannot be exported: " + std::to_string(problems.error_count()) + " task(s) cannot be done";
+    e.message = "the cell cannot be exported: " + problems.items.front().message;
     e.details = std::move(problems);
     return std::unexpected(std::move(e));
   }
@@ -100,11 +119,6 @@ std::string mzn_string(const std::string& s) {
   return out + "\"";
 }
 
-std::string num(double v) {
-  std::ostringstream out;
-  out << std::setprecision(12) << v;
-  return out.str();
-}
 
 template <class Pair>
 void for_each_independent_pair(const model::Cell& cell, const Problem& p, Pair pair) {
@@ -123,9 +137,11 @@ std::string minizinc(const model::Cell& cell, const Problem& p, double unit) {
   auto ticks = [&](double seconds) { return static_cast<long long>(std::llround(seconds / unit)); };
   std::ostringstream o;
   o << "% mend export-model: cell '" << cell.name << "', " << n << " atomic tasks, " << m
-    << " agents. Times are integers in units of " << num(unit) << " s.\n"
-    << "% Semantics (mend DESIGN §1): sequential children in order, independent children's tasks never\n"
-    << "% overlap (interleaving allowed), one task at a time per agent, agent-specific durations.\n"
+    << " agents. Times are integers in units of " << model::format_number(unit) << " s.\n"
+    << "% Semantics: the children of a sequential node run one after another; tasks under different children\n"
+    << "% of an independent node never overlap (any order, interleaving allowed); parallel children are free;\n"
+    << "% each task runs without a break on one capable agent for that agent's duration, one task at a time\n"
+    << "% per agent; the makespan (end of the last task) is minimised.\n"
     << "include \"cumulative.mzn\";\n\n";
   o << "int: n = " << n << ";\nint: m = " << m << ";\n";
   o << "array[1..n] of string: task_name = [";
@@ -187,7 +203,7 @@ std::string minizinc(const model::Cell& cell, const Problem& p, double unit) {
 
 std::string lp(const model::Cell& cell, const Problem& p) {
   const std::size_t n = p.tasks.size(), m = cell.agents.size();
-  const std::string M = num(std::max(1.0, p.horizon));
+  const std::string M = model::exact_number(std::max(1.0, p.horizon));
   std::ostringstream o;
   o << "\\ mend export-model: cell '" << cell.name << "', " << n << " atomic tasks, " << m << " agents (CPLEX LP)\n"
     << "\\ s<t>, e<t>: start and end of task t (seconds); x<t>_<a> = 1: agent a does task t; C: makespan;\n"
@@ -208,7 +224,7 @@ std::string lp(const model::Cell& cell, const Problem& p) {
       if (p.duration[t][a] >= 0) o << " + " << x(t, a);
     o << " = 1\n end" << t + 1 << ": " << ev(t) << " - " << sv(t);
     for (std::size_t a = 0; a < m; ++a)
-      if (p.duration[t][a] > 0) o << " - " << num(p.duration[t][a]) << " " << x(t, a);
+      if (p.duration[t][a] > 0) o << " - " << model::exact_number(p.duration[t][a]) << " " << x(t, a);
     o << " = 0\n makespan" << t + 1 << ": C - " << ev(t) << " >= 0\n";
   }
   auto start = [&](const Problem::Child& c) { return c.leaf ? sv(c.index) : "S" + std::to_string(c.index + 1); };
@@ -245,9 +261,11 @@ std::string lp(const model::Cell& cell, const Problem& p) {
         pairs.emplace_back(static_cast<int>(i), static_cast<int>(j));
         const auto yi = y(static_cast<int>(i), static_cast<int>(j));
         o << " agent" << ++row << ": " << ev(i) << " - " << sv(j) << " + " << M << " " << yi << " + " << M << " "
-          << x(i, a) << " + " << M << " " << x(j, a) << " <= " << num(3 * std::max(1.0, p.horizon)) << "\n";
+          << x(i, a) << " + " << M << " " << x(j, a) << " <= " << model::exact_number(3 * std::max(1.0, p.horizon))
+          << "\n";
         o << " agent" << ++row << ": " << ev(j) << " - " << sv(i) << " - " << M << " " << yi << " + " << M << " "
-          << x(i, a) << " + " << M << " " << x(j, a) << " <= " << num(2 * std::max(1.0, p.horizon)) << "\n";
+          << x(i, a) << " + " << M << " " << x(j, a) << " <= " << model::exact_number(2 * std::max(1.0, p.horizon))
+          << "\n";
       }
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());

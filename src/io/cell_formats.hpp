@@ -50,6 +50,10 @@ std::optional<E> enum_of(Reading& r, const Value& v, const std::string& what, Pa
 }
 std::optional<double> number_of(Reading& r, const Value& v, const std::string& what,
                                 const std::string& node_path = {});
+// A number of seconds within the range of times (model/number.hpp); a value outside it, NaN or infinity is
+// reported and marks the reading unreadable, as a value that is not a number does.
+std::optional<double> seconds_of(Reading& r, const Value& v, const std::string& what,
+                                 const std::string& node_path = {});
 // A duration written as a number of seconds or as a map whose `kind_key` names the distribution
 // (det|deterministic, uniform {low, high}, normal|lognormal {mean, stddev}).
 std::optional<model::Duration> duration_of(Reading& r, const Value& v, std::string_view kind_key,

@@ -1,6 +1,8 @@
 // Reading helpers shared by the native and the authors' cell formats.
 #include "cell_formats.hpp"
 
+#include <mend/model/number.hpp>
+
 #include <unordered_map>
 #include <utility>
 
@@ -58,11 +60,24 @@ std::optional<double> number_of(Reading& r, const Value& v, const std::string& w
   return std::nullopt;
 }
 
+std::optional<double> seconds_of(Reading& r, const Value& v, const std::string& what,
+                                 const std::string& node_path) {
+  auto s = number_of(r, v, what, node_path);
+  if (!s) return std::nullopt;
+  if (auto problem = model::time_range_problem(*s)) {
+    r.unreadable = true;
+    r.diagnostics.error("time-out-of-range", what + " is " + v.text + " s: " + *problem + at_suffix(v), v.mark,
+                        node_path, model::time_range_hint());
+    return std::nullopt;
+  }
+  return s;
+}
+
 std::optional<model::Duration> duration_of(Reading& r, const Value& v, std::string_view kind_key,
                                            const std::string& what, const std::string& node_path) {
   using K = model::Duration::Kind;
   if (v.is_scalar()) {
-    auto s = number_of(r, v, what, node_path);
+    auto s = seconds_of(r, v, what, node_path);
     if (!s) return std::nullopt;
     return model::Duration::fixed(*s);
   }
@@ -95,7 +110,7 @@ std::optional<model::Duration> duration_of(Reading& r, const Value& v, std::stri
                           node_path, std::string("add '") + name + ": <seconds>'");
       return std::nullopt;
     }
-    return number_of(r, *f, what + " '" + name + "'", node_path);
+    return seconds_of(r, *f, what + " '" + name + "'", node_path);
   };
   model::Duration d;
   d.kind = *kind;

@@ -1,9 +1,10 @@
 // The native single-file cell format (docs/cell-format.md), in YAML or JSON with the same structure.
 #include "cell_formats.hpp"
 
+#include <mend/model/number.hpp>
+
 #include <yaml-cpp/yaml.h>
 
-#include <charconv>
 #include <cmath>
 
 namespace mend::io::detail {
@@ -245,8 +246,8 @@ void read_disassembly(Reading& r, const Value& doc) {
   if (const Value* s = d->find("scope"); s && !s->is_null())
     if (auto t = text_of(r, *s, "'disassembly.scope'")) rules.scope = *t;
   if (const Value* t = d->find("transfer_duration"); t && !t->is_null()) {
-    if (auto x = number_of(r, *t, "'disassembly.transfer_duration'")) {
-      if (*x >= 0 && std::isfinite(*x)) rules.transfer_duration = *x;
+    if (auto x = seconds_of(r, *t, "'disassembly.transfer_duration'")) {
+      if (*x >= 0) rules.transfer_duration = *x;
       else
         r.diagnostics.error("non-positive-duration", "'disassembly.transfer_duration' must be a number of seconds >= 0" +
                                                          at_suffix(*t),
@@ -301,12 +302,6 @@ void read_disassembly(Reading& r, const Value& doc) {
 }
 
 // ---- writing ----
-
-std::string number_text(double x) {
-  char buffer[64];
-  auto res = std::to_chars(buffer, buffer + sizeof buffer, x);  // shortest text that reads back exactly
-  return std::string(buffer, res.ptr);
-}
 
 Json duration_json(const model::Duration& d) {
   using K = model::Duration::Kind;
@@ -379,7 +374,7 @@ void emit(YAML::Emitter& out, const Json& j) {
     if (needs_quotes(s)) out << YAML::DoubleQuoted;
     out << s;
   } else if (j.is_number_float()) {
-    out << number_text(j.get<double>());
+    out << model::exact_number(j.get<double>());
   } else if (j.is_null()) {
     out << YAML::Null;
   } else {

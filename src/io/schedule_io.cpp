@@ -1,12 +1,12 @@
 #include <mend/io/schedule_io.hpp>
 
+#include <mend/model/number.hpp>
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cctype>
-#include <cmath>
 #include <fstream>
-#include <iomanip>
 #include <map>
 #include <sstream>
 
@@ -18,12 +18,6 @@ using model::NodeId;
 using schedule::Schedule;
 
 using Json = nlohmann::ordered_json;
-
-std::string number(double v) {
-  std::ostringstream out;
-  out << std::setprecision(15) << v;
-  return out.str();
-}
 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
@@ -87,9 +81,14 @@ struct Builder {
   }
   std::optional<double> time(const Value& v, const std::string& what) {
     auto n = v.number();
-    if (!n || !std::isfinite(*n)) {
+    if (!n) {
       out.error("bad-time", what + " must be a number of seconds, not '" + v.text + "'", mark_of(v), {},
                 "write a plain number");
+      return std::nullopt;
+    }
+    if (auto problem = model::time_range_problem(*n)) {
+      out.error("time-out-of-range", what + " is " + v.text + " s: " + *problem, mark_of(v), {},
+                model::time_range_hint());
       return std::nullopt;
     }
     return n;
@@ -310,8 +309,9 @@ std::string write_schedule_csv(const model::Cell& cell, const Schedule& s) {
   for (std::size_t i : by_start(s)) {
     const auto& a = s.assignments[i];
     out += csv_field(cell.node(a.task).name) + "," + csv_field(cell.path(a.task)) + "," +
-           csv_field(cell.agent(a.agent).name) + "," + number(a.start) + "," + number(a.end) + "," +
-           number(a.end - a.start) + "," + std::string(model::to_string(a.origin)) + ",\n";
+           csv_field(cell.agent(a.agent).name) + "," + model::exact_number(a.start) + "," +
+           model::exact_number(a.end) + "," + model::format_number(a.end - a.start) + "," +
+           std::string(model::to_string(a.origin)) + ",\n";
   }
   for (const auto& b : s.blocked)
     out += csv_field(cell.node(b.task).name) + "," + csv_field(cell.path(b.task)) + ",,,,,blocked," +
@@ -360,8 +360,8 @@ std::string write_authors_allocation(const model::Cell& cell, const Schedule& s)
              (w < 0 ? std::string("''")
                     : nlohmann::json(cell.node(s.assignments[static_cast<std::size_t>(w)].task).name).dump()) +
              "\n";
-      out += "  start: " + number(as.start) + "\n";
-      out += "  end: " + number(as.end) + "\n";
+      out += "  start: " + model::exact_number(as.start) + "\n";
+      out += "  end: " + model::exact_number(as.end) + "\n";
     }
   }
   if (out.empty()) out = "[]\n";

@@ -1,11 +1,10 @@
 #include <mend/io/state_io.hpp>
 
+#include <mend/model/number.hpp>
+
 #include <nlohmann/json.hpp>
 
-#include <cmath>
-#include <iomanip>
 #include <set>
-#include <sstream>
 
 namespace mend::io {
 namespace {
@@ -40,7 +39,11 @@ struct Reader {
 
   std::optional<double> time(const Value& v, const std::string& what) {
     auto n = v.number();
-    if (!n || !std::isfinite(*n) || *n < 0) {
+    if (auto problem = n ? model::time_range_problem(*n) : std::nullopt) {
+      error(v, "time-out-of-range", what + " is " + v.text + " s: " + *problem, model::time_range_hint());
+      return std::nullopt;
+    }
+    if (!n || *n < 0) {
       error(v, "bad-time", what + " must be a number of seconds >= 0, not '" + v.text + "'",
             "write a plain number such as 12.5");
       return std::nullopt;
@@ -132,7 +135,7 @@ struct Reader {
                 "swap or correct start and end", path);
         if (ok && *p.end > state.now)
           error(*v.find("end"), "done-after-now",
-                what + " ends at " + v.find("end")->text + ", after now = " + std::to_string(state.now),
+                what + " ends at " + v.find("end")->text + ", after now = " + model::format_number(state.now),
                 "a done task ended in the past: raise now or mark it running", path);
         break;
       case TaskStatus::running:
@@ -192,12 +195,6 @@ struct Reader {
     if (ok) state.unavailable.push_back(w);
   }
 };
-
-std::string number(double v) {
-  std::ostringstream out;
-  out << std::setprecision(15) << v;
-  return out.str();
-}
 
 std::string quoted(const std::string& s) { return nlohmann::json(s).dump(); }
 
@@ -288,18 +285,18 @@ std::string write_state(const model::Cell& cell, const model::ExecutionState& st
     }
     return j.dump(2) + "\n";
   }
-  std::string out = "now: " + number(state.now) + "\ntasks:" + (state.tasks.empty() ? " {}\n" : "\n");
+  std::string out = "now: " + model::exact_number(state.now) + "\ntasks:" + (state.tasks.empty() ? " {}\n" : "\n");
   for (const auto& [task, p] : state.tasks) {
     out += "  " + quoted(cell.node(task).name) + ": {status: " + std::string(model::to_string(p.status));
     if (p.agent.valid()) out += ", agent: " + quoted(cell.agent(p.agent).name);
-    if (p.start) out += ", start: " + number(*p.start);
-    if (p.end) out += ", end: " + number(*p.end);
+    if (p.start) out += ", start: " + model::exact_number(*p.start);
+    if (p.end) out += ", end: " + model::exact_number(*p.end);
     out += "}\n";
   }
   out += std::string("unavailable:") + (state.unavailable.empty() ? " []\n" : "\n");
   for (const auto& w : state.unavailable) {
-    out += "  - {agent: " + quoted(cell.agent(w.agent).name) + ", from: " + number(w.from);
-    if (w.until) out += ", until: " + number(*w.until);
+    out += "  - {agent: " + quoted(cell.agent(w.agent).name) + ", from: " + model::exact_number(w.from);
+    if (w.until) out += ", until: " + model::exact_number(*w.until);
     out += "}\n";
   }
   return out;

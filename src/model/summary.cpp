@@ -1,9 +1,8 @@
 #include <mend/model/summary.hpp>
 
+#include <mend/model/number.hpp>
+
 #include <algorithm>
-#include <cmath>
-#include <limits>
-#include <sstream>
 
 namespace mend::model {
 
@@ -43,13 +42,6 @@ Summary summarize(const Cell& cell) {
   return s;
 }
 
-std::string format_seconds(double seconds) {
-  std::ostringstream out;
-  out.precision(12);  // enough for any realistic duration, and no exponent below 1e12 s
-  out << seconds;
-  return out.str();
-}
-
 std::string summary_line(const Summary& s) {
   std::string out = std::to_string(s.nodes) + " nodes: " + std::to_string(s.atomic) + " atomic, " +
                     std::to_string(s.internal()) + " internal (" + std::to_string(s.sequential) + " sequential, " +
@@ -62,12 +54,12 @@ std::string summary_line(const Summary& s) {
   if (s.contingency_stations > 0)
     out += " + " + std::to_string(s.contingency_stations) +
            (s.contingency_stations == 1 ? " contingency cell" : " contingency cells");
-  out += "; duration sum " + format_seconds(s.duration_sum) + " s";
+  out += "; duration sum " + format_number(s.duration_sum) + " s";
   if (s.tasks_without_duration > 0)
     out += " (" + std::to_string(s.tasks_without_duration) + " tasks without a duration)";
   if (s.multi_agent_tasks > 0) out += "; " + std::to_string(s.multi_agent_tasks) + " tasks with several agents";
   if (s.random_durations > 0) out += "; " + std::to_string(s.random_durations) + " random durations";
-  if (s.critical_path) out += "; critical path " + format_seconds(*s.critical_path) + " s";
+  if (s.critical_path) out += "; critical path " + format_number(*s.critical_path) + " s";
   return out;
 }
 

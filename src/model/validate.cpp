@@ -1,5 +1,7 @@
 #include <mend/model/validate.hpp>
 
+#include <mend/model/number.hpp>
+
 #include <cmath>
 #include <unordered_map>
 
@@ -47,7 +49,7 @@ void check_duration(const Cell& cell, NodeId id, const Capability& c, const Vali
   const double mean = d.mean();
   if (!std::isfinite(mean) || mean < 0 || (mean == 0 && !options.allow_zero_durations)) {
     out.error("non-positive-duration",
-              "task '" + n.name + "': duration for agent '" + who + "' is " + std::to_string(mean) + " s", mark,
+              "task '" + n.name + "': duration for agent '" + who + "' is " + format_number(mean) + " s", mark,
               cell.path(id), "durations must be finite and greater than 0 seconds");
   }
   if ((d.kind == Duration::Kind::uniform && d.b < d.a) ||

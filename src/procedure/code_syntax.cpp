@@ -2,6 +2,7 @@
 // parser over a closed grammar (docs/procedures.md, grammars/procedure_code.gbnf). Nothing is evaluated.
 #include "text.hpp"
 
+#include <mend/model/number.hpp>
 #include <mend/procedure/syntax.hpp>
 
 #include <array>
@@ -582,7 +583,7 @@ std::expected<std::vector<Procedure>, model::Error> parse_code(std::string_view 
 }
 
 std::string print_code(const std::vector<Procedure>& procedures) {
-  using detail::format_number;
+  using model::exact_number;
   using detail::quote;
   std::string out;
   for (const auto& p : procedures) {
@@ -605,13 +606,13 @@ std::string print_code(const std::vector<Procedure>& procedures) {
         out += a->parent.planning_node ? std::string("planning_node") : quote(a->parent.name);
         out += ", " + quote(a->id) + ", " + quote(a->type);
         if (a->agent) out += ", agent=" + quote(*a->agent);
-        if (a->duration) out += ", duration=" + format_number(*a->duration);
+        if (a->duration) out += ", duration=" + exact_number(*a->duration);
         if (a->position) out += ", position=" + std::to_string(*a->position);
       } else if (const auto* m = std::get_if<AddAgentModel>(&op.op)) {
-        out += quote(m->task) + ", " + quote(m->agent) + ", " + (m->duration ? format_number(*m->duration) : "None");
+        out += quote(m->task) + ", " + quote(m->agent) + ", " + (m->duration ? exact_number(*m->duration) : "None");
       } else if (const auto* s = std::get_if<SetAgentState>(&op.op)) {
         out += quote(s->agent) + ", " + quote(s->state);
-        if (s->until) out += ", until=" + format_number(*s->until);
+        if (s->until) out += ", until=" + exact_number(*s->until);
       }
       out += ")\n";
     }

@@ -1,5 +1,7 @@
 #include "fields.hpp"
 
+#include <mend/model/number.hpp>
+
 #include <cmath>
 
 namespace mend::procedure::detail {
@@ -134,7 +136,7 @@ void write(const Value& v, int indent, int level, std::string& out) {
   switch (v.kind) {
     case Value::Kind::null: out += "null"; return;
     case Value::Kind::boolean: out += v.boolean ? "true" : "false"; return;
-    case Value::Kind::number: out += format_number(v.number); return;
+    case Value::Kind::number: out += model::exact_number(v.number); return;
     case Value::Kind::string: out += quote(v.text); return;
     case Value::Kind::list: {
       if (v.items.empty()) {

@@ -199,14 +199,6 @@ std::string quote(std::string_view text) {
   return out + "\"";
 }
 
-std::string format_number(double value) {
-  if (value == 0) return "0";  // also folds -0
-  char buffer[64];
-  auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  if (ec != std::errc()) return "0";
-  return std::string(buffer, end);
-}
-
 std::string shown(std::string_view text) {
   constexpr std::size_t limit = 40;
   std::string out = "'";

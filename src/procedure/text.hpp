@@ -44,8 +44,6 @@ std::optional<NumberLiteral> read_number(std::string_view text, std::size_t& pos
 
 // Double-quoted with JSON escapes (also valid Python).
 std::string quote(std::string_view text);
-// Shortest text that reads back as the same double; integers without a fraction.
-std::string format_number(double value);
 
 [[nodiscard]] inline bool is_name_start(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';

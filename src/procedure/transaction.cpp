@@ -1,10 +1,10 @@
 #include "transaction.hpp"
 
+#include <mend/model/number.hpp>
 #include <mend/model/validate.hpp>
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <set>
 #include <unordered_map>
 
@@ -242,20 +242,26 @@ class Run {
             "add " + std::string(param) + "=SECONDS (a number > 0)");
       return false;
     }
-    if (!std::isfinite(*duration) || *duration <= 0) {
-      error(op, subject, "bad-duration", "the duration " + std::to_string(*duration) + " s is not greater than 0",
+    if (auto problem = model::time_range_problem(*duration)) {
+      error(op, subject, "time-out-of-range", "the duration " + model::format_number(*duration) + " s is " + *problem,
+            model::time_range_hint());
+      return false;
+    }
+    if (*duration <= 0) {
+      error(op, subject, "bad-duration", "the duration " + model::format_number(*duration) + " s is not greater than 0",
             "give the expected time in seconds, a number > 0");
       return false;
     }
     if (*duration > options_.max_duration_s) {
       error(op, subject, "duration-too-long",
-            "the duration " + std::to_string(*duration) + " s is more than the cap of " +
-                std::to_string(options_.max_duration_s) + " s",
+            "the duration " + model::format_number(*duration) + " s is more than the cap of " +
+                model::format_number(options_.max_duration_s) + " s",
             "durations are in seconds; check the unit");
       return false;
     }
     if (task_verb(task_id) == "wait" && *duration < 1)
-      warning(op, subject, "short-wait", "a wait task of " + std::to_string(*duration) + " s waits for almost nothing",
+      warning(op, subject, "short-wait",
+              "a wait task of " + model::format_number(*duration) + " s waits for almost nothing",
               "give the expected waiting time, or remove the task");
     return true;
   }
@@ -408,9 +414,14 @@ class Run {
         error(op, s.agent, "until-on-available", "`until` only applies to an agent made unavailable",
               "remove until=, or set the state to \"unavailable\"");
         ok = false;
-      } else if (!std::isfinite(*s.until) || *s.until < out_.state.now) {
+      } else if (auto problem = model::time_range_problem(*s.until)) {
+        error(op, s.agent, "time-out-of-range", "until=" + model::format_number(*s.until) + " s is " + *problem,
+              model::time_range_hint());
+        ok = false;
+      } else if (*s.until < out_.state.now) {
         error(op, s.agent, "until-in-past",
-              "until=" + std::to_string(*s.until) + " is before now (" + std::to_string(out_.state.now) + " s)",
+              "until=" + model::format_number(*s.until) + " is before now (" + model::format_number(out_.state.now) +
+                  " s)",
               "give the expected return time on the cell clock, later than now, or omit it when unknown");
         ok = false;
       }

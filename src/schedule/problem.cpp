@@ -1,17 +1,22 @@
 #include "problem.hpp"
 
+#include <mend/model/number.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <string>
 
 namespace mend::schedule::detail {
 namespace {
 
+// Whole ticks up to the rounding error of the division (a few units in the last place); a relative
+// tolerance any coarser would take 600000.5 s for a whole number of seconds.
 bool representable(double value, double resolution) {
   const double ticks = value / resolution;
-  return std::abs(ticks - std::round(ticks)) < 1e-6 * std::max(1.0, std::abs(ticks));
+  return std::abs(ticks - std::round(ticks)) <= 1e-9 + 1e-15 * std::abs(ticks);
 }
 
 double pick_resolution(const model::Cell& cell, const model::ExecutionState& state) {
@@ -41,24 +46,78 @@ model::Error error_at(const model::Cell& cell, model::NodeId node, std::string c
   return error;
 }
 
+// Every time and duration the plan uses within the model's range, and the horizon within max_horizon
+// ticks (see problem.hpp): cells and states from mend's readers always pass, other callers' may not.
+std::optional<model::Error> out_of_range(const model::Cell& cell, const model::ExecutionState& state,
+                                         double resolution) {
+  model::Diagnostics found;
+  double latest = 0;  // the latest time of the state
+  auto time = [&](double seconds, const std::string& what) {
+    if (auto problem = model::time_range_problem(seconds))
+      found.error("time-out-of-range", what + " is " + model::format_number(seconds) + " s: " + *problem, {}, {},
+                  model::time_range_hint());
+    else
+      latest = std::max(latest, std::abs(seconds));
+  };
+  time(state.now, "the execution state's now");
+  for (const auto& [task, progress] : state.tasks) {
+    const std::string name = task.index() < cell.nodes.size() ? cell.node(task).name : "?";
+    if (progress.start) time(*progress.start, "the start of task '" + name + "' in the execution state");
+    if (progress.end) time(*progress.end, "the end of task '" + name + "' in the execution state");
+  }
+  for (const auto& window : state.unavailable) {
+    time(window.from, "the start of an unavailability window");
+    if (window.until) time(*window.until, "the end of an unavailability window");
+  }
+  double work = 0;  // every task at its slowest agent
+  for (model::NodeId id : cell.atomic_tasks()) {
+    const model::Node& node = cell.node(id);
+    double slowest = 0;
+    for (const auto& cap : node.capabilities) {
+      if (!cap.duration) continue;
+      const double mean = cap.duration->mean();
+      if (auto problem = model::time_range_problem(mean))
+        found.error("time-out-of-range", "a duration of task '" + node.name + "' is " + model::format_number(mean) +
+                                             " s: " + *problem,
+                    cap.mark.known() ? cap.mark : node.mark, cell.path(id), model::time_range_hint());
+      else
+        slowest = std::max(slowest, mean);
+    }
+    work += slowest;
+  }
+  const double horizon = (latest + work) / resolution;  // in double: cannot overflow, exact enough to compare
+  if (!found.has_errors() && !(horizon <= static_cast<double>(max_horizon)))
+    found.error("horizon-too-long",
+                "the work to plan (" + model::format_number(latest + work) + " s at a resolution of " +
+                    model::format_number(resolution) + " s) does not fit the planner's clock of " +
+                    model::format_number(static_cast<double>(max_horizon)) + " ticks",
+                {}, {}, "plan fewer or shorter tasks, or a coarser resolution");
+  if (!found.has_errors()) return std::nullopt;
+  model::Error error;
+  error.message = found.items.front().message;
+  error.details = std::move(found);
+  return error;
+}
+
 }  // namespace
 
 std::expected<Problem, model::Error> compile(const model::Cell& cell, const model::ExecutionState& state,
                                              double resolution) {
   Problem p;
   p.resolution = resolution > 0 ? resolution : pick_resolution(cell, state);
-  const double res = p.resolution;
-  auto ticks = [res](double seconds) { return static_cast<Time>(std::llround(seconds / res)); };
-  auto ticks_up = [res](double seconds) { return static_cast<Time>(std::ceil(seconds / res - 1e-6)); };
-  p.now = ticks_up(state.now);
-  p.agent_count = cell.agents.size();
-  p.job_of_node.assign(cell.nodes.size(), no_job);
   if (!cell.root.valid()) {
     model::Error error;
     error.message = "the cell has no HTN root: add a root node";
     error.details.error("no-root", "the cell has no HTN root", {}, {}, "add a root node");
     return std::unexpected(error);
   }
+  if (auto error = out_of_range(cell, state, p.resolution)) return std::unexpected(std::move(*error));
+  const double res = p.resolution;
+  auto ticks = [res](double seconds) { return static_cast<Time>(std::llround(seconds / res)); };
+  auto ticks_up = [res](double seconds) { return static_cast<Time>(std::ceil(seconds / res - 1e-6)); };
+  p.now = ticks_up(state.now);
+  p.agent_count = cell.agents.size();
+  p.job_of_node.assign(cell.nodes.size(), no_job);
 
   // Agents away for good (no return time) get no new work; known windows are holes in their time.
   std::vector<bool> gone(cell.agents.size(), false);

@@ -7,6 +7,7 @@
 #include <mend/model/state.hpp>
 #include <mend/schedule/schedule.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <expected>
 #include <limits>
@@ -16,6 +17,10 @@ namespace mend::schedule::detail {
 
 using Time = std::int64_t;
 constexpr Time time_infinity = std::numeric_limits<Time>::max() / 4;
+// compile() refuses a problem whose horizon (the latest time of the state plus every task at its slowest
+// agent) exceeds this many ticks. Every time the bounds, the decoder and the exact search compute is a
+// sum of at most a few such values, so with this margin none of their sums can overflow.
+constexpr Time max_horizon = time_infinity / 8;
 constexpr std::uint32_t no_job = std::numeric_limits<std::uint32_t>::max();
 
 struct Option {
@@ -72,11 +77,18 @@ struct Problem {
   std::vector<BlockedTask> blocked;
   std::size_t task_count = 0;               // jobs of kind task
 
-  [[nodiscard]] double seconds(Time t) const { return static_cast<double>(t) * resolution; }
+  // Divides by the ticks per second when that is a whole number (the usual 1, 10, 100, 1000), so that
+  // 29 ticks of 0.1 s give 2.9 (the double nearest 2.9), not 29 * 0.1 = 2.9000000000000004.
+  [[nodiscard]] double seconds(Time t) const {
+    const double per_second = std::round(1 / resolution);
+    return std::abs(per_second * resolution - 1) < 1e-12 ? static_cast<double>(t) / per_second
+                                                         : static_cast<double>(t) * resolution;
+  }
 };
 
 // Builds the problem; the resolution 0 picks the coarsest of 1, 0.1, 0.01, 0.001 s that represents
-// every duration and time of the input exactly (else 0.001 s, rounded).
+// every duration and time of the input exactly (else 0.001 s, rounded). Errors name a time or duration
+// outside the model's range (model/number.hpp) and a horizon beyond max_horizon ticks.
 [[nodiscard]] std::expected<Problem, model::Error> compile(const model::Cell& cell, const model::ExecutionState& state,
                                                            double resolution);
 

@@ -1,9 +1,10 @@
 #include <mend/viz/gantt.hpp>
 
+#include <mend/model/number.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <iomanip>
 #include <sstream>
 
 namespace mend::viz {
@@ -26,17 +27,10 @@ std::string esc(const std::string& s) {
   return out;
 }
 
-std::string num(double v, int precision = 6) {
-  std::ostringstream out;
-  out << std::setprecision(precision) << v;
-  return out.str();
-}
+using model::format_number;
 
-std::string px(double v) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(1) << v;
-  return out.str();
-}
+// SVG coordinates: a tenth of a pixel is finer than any screen shows.
+std::string px(double v) { return format_number(v, 1); }
 
 // Colour-blind-friendly palette; a task's colour is that of its top-level subtree (child of the root).
 constexpr std::array<const char*, 12> palette{"#4e79a7", "#f28e2b", "#59a14f", "#e15759", "#76b7b2", "#edc948",
@@ -139,7 +133,7 @@ std::string gantt_html(const model::Cell& cell, const schedule::Schedule& s, con
     svg << "<line x1='" << px(x(t)) << "' y1='" << px(top + axis_h - 5) << "' x2='" << px(x(t)) << "' y2='"
         << px(height - 10) << "' stroke='#dddddd'/>\n";
     svg << "<text x='" << px(x(t)) << "' y='" << px(top + axis_h - 9) << "' text-anchor='middle' fill='#444444'>"
-        << num(t) << " s</text>\n";
+        << format_number(t) << " s</text>\n";
   }
   // Windows when agents are away.
   if (options.state)
@@ -150,8 +144,9 @@ std::string gantt_html(const model::Cell& cell, const schedule::Schedule& s, con
       const double y = top + axis_h + w.agent.index() * row_h;
       svg << "<rect x='" << px(x(from)) << "' y='" << px(y + 2) << "' width='" << px((until - from) * px_per_s)
           << "' height='" << px(row_h - 4) << "' fill='url(#away)'><title>" << esc(cell.agents[w.agent.index()].name)
-          << " unavailable from " << num(w.from) << " s"
-          << (w.until ? " until " + num(*w.until) + " s" : std::string(", return unknown")) << "</title></rect>\n";
+          << " unavailable from " << format_number(w.from) << " s"
+          << (w.until ? " until " + format_number(*w.until) + " s" : std::string(", return unknown"))
+          << "</title></rect>\n";
     }
   // Task bars: colour by subtree; done work faded, running work outlined. A label goes inside its bar when
   // it fits, else above or below it in a free lane, else only in the tooltip (and the table below).
@@ -168,8 +163,9 @@ std::string gantt_html(const model::Cell& cell, const schedule::Schedule& s, con
       const bool done = as.origin == model::TaskStatus::done;
       const bool running = as.origin == model::TaskStatus::running;
       svg << "<g><title>" << esc(cell.path(as.task)) << "\n"
-          << esc(cell.agents[a].name) << ": " << num(as.start) << " s \u2013 " << num(as.end) << " s ("
-          << num(as.end - as.start) << " s)" << (done ? ", done" : running ? ", running" : "") << "</title>";
+          << esc(cell.agents[a].name) << ": " << format_number(as.start) << " s \u2013 " << format_number(as.end)
+          << " s (" << format_number(as.end - as.start) << " s)" << (done ? ", done" : running ? ", running" : "")
+          << "</title>";
       svg << "<rect x='" << px(x0) << "' y='" << px(y) << "' width='" << px(w) << "' height='" << px(bar_h)
           << "' rx='3' fill='" << colour << "' fill-opacity='" << (done ? "0.35" : "0.9") << "' stroke='"
           << (running ? "#000000" : "#ffffff") << "' stroke-width='" << (running ? "1.5" : "1") << "'/>";
@@ -205,16 +201,16 @@ std::string gantt_html(const model::Cell& cell, const schedule::Schedule& s, con
     svg << "<text x='" << px(x(t) + 3) << "' y='" << px(top - 10 + dy) << "' fill='" << colour << "'>" << esc(text)
         << "</text>\n";
   };
-  if (now > 0) marker(now, "#d62728", "now " + num(now) + " s", 0);
-  marker(s.makespan, "#222222", "makespan " + num(s.makespan) + " s", 0);
-  if (s.lower_bound > 0 && s.lower_bound < s.makespan) marker(s.lower_bound, "#1f77b4", "bound " + num(s.lower_bound) + " s", 12);
+  if (now > 0) marker(now, "#d62728", "now " + format_number(now) + " s", 0);
+  marker(s.makespan, "#222222", "makespan " + format_number(s.makespan) + " s", 0);
+  if (s.lower_bound > 0 && s.lower_bound < s.makespan)
+    marker(s.lower_bound, "#1f77b4", "bound " + format_number(s.lower_bound) + " s", 12);
   svg << "</svg>\n";
 
   std::ostringstream html;
-  std::ostringstream gap;
-  gap << std::fixed << std::setprecision(1) << 100 * s.gap();
-  const std::string heading = title + " \u2014 makespan " + num(s.makespan) + " s, " +
-                              (s.lower_bound > 0 ? "bound " + num(s.lower_bound) + " s, gap " + gap.str() + " %, "
+  const std::string heading = title + " \u2014 makespan " + format_number(s.makespan) + " s, " +
+                              (s.lower_bound > 0 ? "bound " + format_number(s.lower_bound) + " s, gap " +
+                                                       format_number(100 * s.gap(), 1) + " %, "
                                                  : std::string("no lower bound given, ")) +
                               std::string(schedule::to_string(s.status));
   html << "<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'><title>" << esc(heading) << "</title>\n"
@@ -227,7 +223,7 @@ std::string gantt_html(const model::Cell& cell, const schedule::Schedule& s, con
           "</style></head><body>\n";
   html << "<h1>" << esc(heading) << "</h1>\n";
   html << "<div>" << s.assignments.size() << " tasks on " << rows << " agents";
-  if (now > 0) html << "; planned from now = " << num(now) << " s";
+  if (now > 0) html << "; planned from now = " << format_number(now) << " s";
   html << ". Hover a bar for the task's full id and times.</div>\n";
   if (!s.blocked.empty()) {
     html << "<div class='blocked'><b>" << s.blocked.size() << " blocked task(s)</b>, not scheduled:<ul>\n";
@@ -250,8 +246,8 @@ std::string gantt_html(const model::Cell& cell, const schedule::Schedule& s, con
     bool first = true;
     for (std::size_t i : lists[a]) {
       const auto& as = s.assignments[i];
-      html << (first ? "" : " \u2192 ") << esc(cell.node(as.task).name) << " (" << num(as.start) << "\u2013"
-           << num(as.end) << ")";
+      html << (first ? "" : " \u2192 ") << esc(cell.node(as.task).name) << " (" << format_number(as.start) << "\u2013"
+           << format_number(as.end) << ")";
       first = false;
     }
     html << "</td></tr>\n";

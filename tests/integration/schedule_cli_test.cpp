@@ -39,7 +39,7 @@ TEST(ScheduleCli, ToyIsOptimalAndEveryOutputPassesTheChecker) {
   }
   const auto page = slurp(html);
   EXPECT_NE(page.find("<svg"), std::string::npos);
-  EXPECT_NE(page.find("makespan 84 s, bound 84 s, gap 0.0 %, optimal"), std::string::npos);
+  EXPECT_NE(page.find("makespan 84 s, bound 84 s, gap 0 %, optimal"), std::string::npos);
   EXPECT_EQ(page.find("http://"), page.find("http://www.w3.org/2000/svg"));  // nothing fetched from the net
 }
 
@@ -66,7 +66,7 @@ TEST(ScheduleCli, ChecksTheAuthorsAllocations) {
     auto r = run_mend({"--compat", "authors", "check", lockheed(c.cell), lockheed(c.schedule)});
     EXPECT_EQ(r.exit_code, 0) << c.schedule << "\n" << r.out << r.err;
     EXPECT_NE(r.out.find(c.makespan + " on"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("feasible (every rule"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("feasible (HTN order"), std::string::npos) << r.out;
   }
 }
 

@@ -67,10 +67,5 @@ TEST(Summary, LineNamesEveryCount) {
   EXPECT_NE(line.find("critical path 12.5 s"), std::string::npos) << line;
 }
 
-TEST(Summary, FormatsSecondsWithoutNoise) {
-  EXPECT_EQ(format_seconds(870), "870");
-  EXPECT_EQ(format_seconds(2.5), "2.5");
-  EXPECT_EQ(format_seconds(0), "0");
-}
 
 }  // namespace

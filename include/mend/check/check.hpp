@@ -1,7 +1,7 @@
 #pragma once
-// The independent feasibility checker: judges a schedule against the cell and the execution
-// state by DESIGN §1, with its own code (it shares nothing with the planner but the data types),
-// so a planner bug cannot hide behind the same mistake in the check.
+// The independent feasibility checker: judges a schedule against the cell and the execution state by
+// the scheduling rules (docs/semantics.md), with its own code (it shares nothing with the planner but the
+// data types), so a planner bug cannot hide behind the same mistake in the check.
 #include <mend/model/cell.hpp>
 #include <mend/model/diagnostic.hpp>
 #include <mend/model/state.hpp>
@@ -27,6 +27,11 @@ struct CheckOptions {
 // schedule (their recorded interval from the state is used); a running task ends at
 // max(start + mean duration, now); tasks listed as blocked must be blocked (every capable agent away with
 // no return time, or ordered after such a task) and every blocked task must be listed.
+// How a schedule without violations is described to users: the rules in a few words.
+inline constexpr const char* feasible_verdict =
+    "feasible (HTN order, precedences, one task at a time per agent, durations, availability and the execution "
+    "state all hold)";
+
 [[nodiscard]] model::Diagnostics check_schedule(const model::Cell& cell, const model::ExecutionState& state,
                                                 const schedule::Schedule& schedule, const CheckOptions& options = {});
 

@@ -40,7 +40,4 @@ struct Summary {
 // One line: "148 nodes: 94 atomic, 54 internal (42 sequential, 6 parallel, 6 independent); 24 agents: ...".
 [[nodiscard]] std::string summary_line(const Summary& summary);
 
-// Seconds without a trailing ".000000": 870 -> "870", 2.5 -> "2.5".
-[[nodiscard]] std::string format_seconds(double seconds);
-
 }  // namespace mend::model
