@@ -1,4 +1,4 @@
-// The planner: DESIGN §1 semantics on small cells, re-planning from execution states (done, running,
+// The planner: the scheduling rules (docs/semantics.md) on small cells, re-planning from execution states (done, running,
 // failed, away agents), determinism, cancellation, the anytime callback, and the authors' instances.
 // Every schedule is judged by the independent checker (schedule_fixtures.hpp).
 #include <mend/schedule/bounds.hpp>

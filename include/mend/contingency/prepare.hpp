@@ -1,5 +1,5 @@
 #pragma once
-// The contingency manager's structural step (paper §IV-B, Fig. 3; DESIGN §3): split the failed node's
+// The contingency manager's structural step (paper §IV-B, Fig. 3; docs/contingency.md): split the failed node's
 // parent, derive the disassembly that a repair needs and the redo of what it undoes, and return the
 // restructured cell and state with the node where the recovery procedure attaches (`planning_node`).
 //

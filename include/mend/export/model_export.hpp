@@ -1,5 +1,5 @@
 #pragma once
-// Writes a cell's scheduling problem (DESIGN §1) as a model for other solvers, so users can compare:
+// Writes a cell's scheduling problem (docs/semantics.md) as a model for other solvers, so users can compare:
 // MiniZinc (a span/interval formulation: per-agent cumulative over optional assignments, one span per
 // composite node for sequential order, leaf-pair disjunctions for independent nodes) and CPLEX-LP text
 // (a MILP with big-M disjunctions, readable by CBC, GLPK, HiGHS, SCIP...). Both minimise the makespan

@@ -1,5 +1,5 @@
 #pragma once
-// The execution state a plan starts from (DESIGN §1): the current time, what is done or
+// The execution state a plan starts from (docs/semantics.md): the current time, what is done or
 // running, and when agents are away.
 #include <mend/model/ids.hpp>
 

@@ -1,6 +1,6 @@
 #pragma once
-// A contingency handling procedure (alpha, DESIGN §2): a named, ordered list of HTN edits plus the
-// contingency it answers. Plain data; the three surface syntaxes (code, tree, ops) parse into it and
+// A contingency handling procedure (the paper's alpha; docs/procedures.md): a named, ordered list of HTN
+// edits plus the contingency it answers. Plain data; the three surface syntaxes (code, tree, ops) parse into it and
 // print from it. Every operation keeps the place it was written so validation can point back at it.
 #include <mend/model/diagnostic.hpp>
 

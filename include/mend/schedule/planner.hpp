@@ -1,6 +1,6 @@
 #pragma once
-// The scheduling engine: plans every remaining atomic task of a cell from an execution state
-// (DESIGN §1), minimising the makespan, with a lower bound that proves optimality when met.
+// The scheduling engine: plans every remaining atomic task of a cell from an execution state under the
+// rules of docs/semantics.md, minimising the makespan, with a lower bound that proves optimality when met.
 //
 // Time is integral inside the engine: durations and times are multiples of PlanOptions::resolution_s
 // (by default the coarsest of 1, 0.1, 0.01, 0.001 s that is exact for the input; the authors' files
