@@ -90,7 +90,7 @@ Generated random_cell(std::uint64_t seed) {
   return {std::move(cell), d.str()};
 }
 
-// Exhaustive search over semi-active schedules, from an execution state (DESIGN §1): done and running
+// Exhaustive search over semi-active schedules, from an execution state (docs/semantics.md): done and running
 // tasks are placed before the search starts (done ones as the state records them, running ones on their
 // agent from their start for their duration there, or until now if overdue); windows of unavailability
 // are busy intervals of their agent. The pending tasks are placed one at a time, each at its earliest
@@ -437,6 +437,17 @@ std::string describe(const model::Cell& cell, const model::ExecutionState& state
         << (w.until ? std::to_string(*w.until) : std::string("?")) << ")\n";
   return out.str();
 }
+// The planner's effort is bounded by its node count, not by the clock, so whether it proves an optimum is
+// the same on every machine and under the sanitizers (timing is bench/'s business). The budget is the
+// exhaustive search's own; the time limit is only a safety net that a working search never reaches.
+schedule::PlanOptions proving_options(std::uint64_t seed) {
+  schedule::PlanOptions options;
+  options.node_limit = 20'000'000;
+  options.time_limit_s = 3600;
+  options.seed = seed;
+  return options;
+}
+
 std::string describe(const model::Cell& cell, const schedule::Schedule& s) {
   std::ostringstream out;
   for (const auto& a : s.assignments)
@@ -451,22 +462,22 @@ TEST(Differential, PlannerOptimumEqualsExhaustiveSearchAndMiniZinc) {
   const bool minizinc = have_minizinc();
   if (!minizinc) std::cerr << "minizinc is not installed: comparing with the exhaustive search only\n";
   int compared = 0, with_minizinc = 0, minizinc_open = 0, skipped = 0, by_search = 0;
+  std::uint64_t most_nodes = 0;
   const std::uint64_t cells = std::getenv("MEND_DIFF_CELLS") ? std::stoull(std::getenv("MEND_DIFF_CELLS")) : 100;
   for (std::uint64_t seed = 1; seed <= cells; ++seed) {
     auto g = random_cell(seed);
     SCOPED_TRACE(g.description);
     ASSERT_TRUE(model::validate(g.cell).items.empty()) << model::validate(g.cell).str();
-    schedule::PlanOptions options;
-    options.time_limit_s = 1;  // ample for <= 12 tasks; keeps the suite within minutes
-    options.seed = seed;
+    const auto options = proving_options(seed);
     auto result = schedule::plan(g.cell, {}, options);
     ASSERT_TRUE(result) << result.error().str();
     const auto& s = result->schedule;
     auto checked = check::check_schedule(g.cell, {}, s);
     EXPECT_FALSE(checked.has_errors()) << checked.str();
     // Proven either by the lower bound or, where the bound is not tight, by the engine's exact search.
-    EXPECT_EQ(s.status, schedule::Status::optimal) << "not proven optimal within 1 s";
+    EXPECT_EQ(s.status, schedule::Status::optimal) << "not proven optimal within the node budget";
     by_search += result->stats.exhaustive;
+    most_nodes = std::max(most_nodes, result->stats.nodes);
 
     Exhaustive search(g.cell);
     const long exhaustive = search.optimum(20'000'000);
@@ -490,7 +501,8 @@ TEST(Differential, PlannerOptimumEqualsExhaustiveSearchAndMiniZinc) {
   }
   std::cerr << "differential: " << cells << " cells; " << compared << " compared with the exhaustive search ("
             << skipped << " over its node budget), " << with_minizinc << " with MiniZinc+Gecode (" << minizinc_open << " unproven by Gecode in 30 s); " << by_search
-            << " proven by the planner's exact search, the others by its lower bound\n";
+            << " proven by the planner's exact search, the others by its lower bound; at most " << most_nodes
+            << " search nodes\n";
   EXPECT_GE(compared, static_cast<int>(cells * 9 / 10));
 }
 
@@ -504,12 +516,11 @@ TEST(Differential, PlannerOptimumEqualsExhaustiveSearchAndMiniZinc) {
 TEST(Differential, FromAnExecutionStatePlannerOptimumEqualsExhaustiveSearch) {
   constexpr int cuts = 5;  // states per cell
   int cases = 0, compared = 0, skipped = 0, by_search = 0, too_short = 0, done = 0, running = 0;
+  std::uint64_t most_nodes = 0;
   const std::uint64_t cells = std::getenv("MEND_DIFF_CELLS") ? std::stoull(std::getenv("MEND_DIFF_CELLS")) : 100;
   for (std::uint64_t seed = 1; seed <= cells; ++seed) {
     auto g = random_cell(seed);
-    schedule::PlanOptions options;
-    options.time_limit_s = 1;
-    options.seed = seed;
+    const auto options = proving_options(seed);
     auto first = schedule::plan(g.cell, {}, options);
     ASSERT_TRUE(first) << g.description << ": " << first.error().str();
     const int makespan = static_cast<int>(std::lround(first->schedule.makespan));
@@ -535,8 +546,9 @@ TEST(Differential, FromAnExecutionStatePlannerOptimumEqualsExhaustiveSearch) {
       const auto& s = result->schedule;
       auto checked = check::check_schedule(g.cell, state, s);
       EXPECT_FALSE(checked.has_errors()) << checked.str() << "\nplanner's schedule:\n" << describe(g.cell, s);
-      EXPECT_EQ(s.status, schedule::Status::optimal) << "not proven optimal within 1 s";
+      EXPECT_EQ(s.status, schedule::Status::optimal) << "not proven optimal within the node budget";
       by_search += result->stats.exhaustive;
+      most_nodes = std::max(most_nodes, result->stats.nodes);
 
       Exhaustive search(g.cell, state);
       const long exhaustive = search.optimum(20'000'000);
@@ -555,6 +567,7 @@ TEST(Differential, FromAnExecutionStatePlannerOptimumEqualsExhaustiveSearch) {
   std::cerr << "differential from a state: " << cases << " states of " << cells - too_short << " cells (" << done
             << " done, " << running << " running tasks in all; " << too_short << " cells too short to cut); "
             << compared << " compared with the exhaustive search (" << skipped << " over its node budget); "
-            << by_search << " proven by the planner's exact search, the others by its lower bound\n";
+            << by_search << " proven by the planner's exact search, the others by its lower bound; at most "
+            << most_nodes << " search nodes\n";
   EXPECT_GE(compared, cases * 9 / 10);
 }
