@@ -1,5 +1,7 @@
 #include <mend/contingency/prepare.hpp>
 
+#include <mend/model/number.hpp>
+
 #include <algorithm>
 #include <set>
 #include <unordered_map>
@@ -213,7 +215,7 @@ double transfer_duration(const Cell& cell, model::AgentId mobile, std::vector<st
   for (NodeId t : cell.atomic_tasks())
     if (const auto* c = cell.capability(t, mobile); c && c->duration) longest = std::max(longest, c->duration->mean());
   notes.push_back("no disassembly.transfer_duration in the cell: the trip takes the mobile platform's longest task, " +
-                  std::to_string(static_cast<long long>(longest)) + " s");
+                  model::format_number(longest) + " s");
   return longest;
 }
 

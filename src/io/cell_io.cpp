@@ -170,7 +170,7 @@ std::expected<LoadedCell, Error> fail_on_errors(LoadedCell&& loaded, bool unread
   e.kind = unreadable ? ErrorKind::unreadable : ErrorKind::invalid;
   const auto errors = loaded.diagnostics.error_count();
   e.message = source + ": " + std::to_string(errors) + (errors == 1 ? " error" : " errors") +
-              (unreadable ? " (the data has the wrong shape)" : "") + "; the cell was not loaded";
+              (unreadable ? " (some data has the wrong shape or is not a usable number)" : "") + "; the cell was not loaded";
   e.details = std::move(loaded.diagnostics);
   return std::unexpected(std::move(e));
 }
