@@ -22,7 +22,7 @@ inline CLI::Validator seconds_option(double least, double most = model::max_time
           return shown + " s is outside " + model::format_number(least) + ".." + model::format_number(most) + " s";
         return {};
       },
-      "SECONDS");
+      "SECONDS in [" + model::format_number(least) + " - " + model::format_number(most) + "]");
 }
 
 }  // namespace mend::cli
