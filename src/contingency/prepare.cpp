@@ -219,6 +219,219 @@ double transfer_duration(const Cell& cell, model::AgentId mobile, std::vector<st
   return longest;
 }
 
+model::Error invalid(std::string message) { return {std::move(message), {}, model::ErrorKind::invalid}; }
+
+// Every request names a node of the cell below the root (the root has no parent to split).
+std::expected<void, model::Error> check_requests(const Cell& cell, const std::vector<Request>& requests) {
+  if (requests.empty()) return std::unexpected(invalid("no contingency to prepare"));
+  for (const Request& request : requests) {
+    if (!request.failed.valid() || request.failed.index() >= cell.nodes.size())
+      return std::unexpected(invalid("the failed node is not in the cell"));
+    if (!cell.node(request.failed).parent.valid())
+      return std::unexpected(invalid("the failed node '" + cell.node(request.failed).name +
+                                     "' is the HTN root, which has no parent to split; name the subtree or task "
+                                     "that failed"));
+  }
+  return {};
+}
+
+// Position of each node in the HTN's pre-order: "earlier in HTN order".
+using Ranks = std::unordered_map<NodeId, std::size_t>;
+Ranks ranks(const Cell& cell) {
+  Ranks rank;
+  std::vector<NodeId> pre = cell.preorder();
+  for (std::size_t i = 0; i < pre.size(); ++i) rank[pre[i]] = i;
+  return rank;
+}
+
+// The combined operation sits where the work front is: the failed node latest in HTN order.
+NodeId latest_failed(const std::vector<Request>& requests, const Ranks& rank) {
+  NodeId failed = requests.front().failed;
+  for (const Request& r : requests)
+    if (rank.at(r.failed) > rank.at(failed)) failed = r.failed;
+  return failed;
+}
+
+struct Undo {
+  std::set<NodeId> tasks;          // done tasks to undo; a set, so work two repairs need undone is undone once
+  std::vector<std::size_t> depth;  // per request: HTN rank of the earliest installation it must reach
+};
+
+// Work to undo: done tasks bound after the installation of each part to reach (within its scope), and the
+// parts covering it (by the cell's access rules) with what was done after them.
+Undo work_to_undo(const Cell& cell, const model::ExecutionState& state, const std::vector<Request>& requests,
+                  const Ranks& rank) {
+  Undo undo;
+  auto add_after = [&](NodeId installer) {
+    NodeId scope = scope_of(cell, installer);
+    for (NodeId y : cell.atomic_tasks(scope))
+      if (state.status(y) == TaskStatus::done && precedes(cell, installer, y)) undo.tasks.insert(y);
+  };
+  undo.depth.resize(requests.size());
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    undo.depth[i] = rank.at(requests[i].failed);
+    for (model::PartId part : requests[i].access) {
+      // The cell's access rules say what covers the part; without one, what was done after its installation.
+      bool ruled = false;
+      if (cell.disassembly)
+        for (const auto& rule : cell.disassembly->access) {
+          if (rule.part != part) continue;
+          ruled = true;
+          for (model::PartId cover : rule.covered_by)
+            for (NodeId x : installers_of(cell, cover)) {
+              if (state.status(x) == TaskStatus::done) undo.tasks.insert(x);
+              add_after(x);
+            }
+        }
+      for (NodeId x : installers_of(cell, part)) {
+        if (!ruled) add_after(x);
+        undo.depth[i] = std::min(undo.depth[i], rank.at(x));
+      }
+    }
+  }
+  return undo;
+}
+
+// The undo runs backwards: latest completed first.
+std::vector<NodeId> undo_order(const std::set<NodeId>& tasks, const model::ExecutionState& state, const Ranks& rank) {
+  std::vector<NodeId> order(tasks.begin(), tasks.end());
+  std::sort(order.begin(), order.end(), [&](NodeId a, NodeId b) {
+    double ea = state.tasks.at(a).end.value_or(0), eb = state.tasks.at(b).end.value_or(0);
+    return ea != eb ? ea > eb : rank.at(a) > rank.at(b);
+  });
+  return order;
+}
+
+struct Redo {
+  std::unordered_set<NodeId> tasks;
+  std::vector<NodeId> moved_pending;  // pending tasks that move into the redo copy and leave their old place
+  NodeId root;                        // the subtree the redo copy is pruned from
+};
+
+// Work to redo: everything undone, the failed subtrees' failed and pending tasks, and pending tasks that sit
+// after the undone work in the same subtree (they would otherwise be done before the repair).
+Redo work_to_redo(const Cell& cell, const model::ExecutionState& state, const std::vector<Request>& requests,
+                  const std::set<NodeId>& undone) {
+  Redo redo{.tasks = {undone.begin(), undone.end()}};
+  std::vector<NodeId> span(undone.begin(), undone.end());
+  for (const Request& r : requests) {
+    span.push_back(r.failed);
+    for (NodeId t : cell.atomic_tasks(r.failed)) {
+      TaskStatus s = state.status(t);
+      if (s == TaskStatus::failed || s == TaskStatus::pending) redo.tasks.insert(t);
+      if (s == TaskStatus::pending) redo.moved_pending.push_back(t);
+    }
+  }
+  redo.root = lowest_common_ancestor(cell, span);
+  auto in_a_failed_node = [&](NodeId t) {
+    return std::any_of(requests.begin(), requests.end(), [&](const Request& r) { return is_under(cell, t, r.failed); });
+  };
+  if (!undone.empty()) {
+    bool after_first = false;
+    for (NodeId t : cell.atomic_tasks(redo.root)) {
+      after_first = after_first || undone.contains(t);
+      if (after_first && state.status(t) == TaskStatus::pending && !in_a_failed_node(t)) {
+        redo.tasks.insert(t);
+        redo.moved_pending.push_back(t);
+      }
+    }
+  }
+  return redo;
+}
+
+// The split: the contingency operation takes the failed node's place in its parent, the failed node its first
+// child.
+void split(Prepared& p, Builder& build, NodeId failed) {
+  Cell& cell = p.cell;
+  const NodeId parent = cell.node(failed).parent;
+  p.contingency_op = build.composite("contingency-" + cell.node(failed).name, NodeKind::sequential, NodeId{});
+  auto& kids = cell.node(parent).children;
+  *std::find(kids.begin(), kids.end(), failed) = p.contingency_op;
+  cell.node(p.contingency_op).parent = parent;
+  cell.node(p.contingency_op).children.push_back(failed);
+  cell.node(failed).parent = p.contingency_op;
+}
+
+// Trips between the station and the contingency cell exist when there is undo work, a contingency station and
+// a mobile agent to make them.
+struct Trips {
+  const model::Station* station = nullptr;
+  std::optional<model::AgentId> mobile;
+  double duration = 0;
+};
+Trips trips(Prepared& p, bool undo_work) {
+  Trips t{contingency_station(p.cell), first_mobile(p.cell), 0};
+  if (!undo_work || !t.station || !t.mobile) return {};
+  t.duration = transfer_duration(p.cell, *t.mobile, p.notes);
+  return t;
+}
+
+// disassemble-<F>: the trip to the contingency cell, then an inverse task for each undone task.
+void add_disassembly(Prepared& p, Builder& build, const std::string& failed_name, const std::vector<NodeId>& order,
+                     const Trips& trip) {
+  if (order.empty()) return;
+  Cell& cell = p.cell;
+  NodeId undo_node = build.composite("disassemble-" + failed_name, NodeKind::sequential, p.contingency_op);
+  if (trip.station)
+    p.undo.push_back(build.task("undo-transfer_to_" + trip.station->name, undo_node, *trip.mobile, trip.duration));
+  const double factor = cell.disassembly ? cell.disassembly->duration_factor : 1.0;
+  for (NodeId y : order) {
+    const std::string original = cell.node(y).name;
+    Inverse inv = invert_name(cell, original);
+    p.undone_originals.push_back(y);
+    if (!inv.name) {
+      p.notes.push_back("'" + original + "' needs no undo task of its own (its verb's inverse is empty)");
+      continue;
+    }
+    if (!inv.verb_found) p.notes.push_back("'" + original + "' has no verb with an inverse in the rules");
+    model::AgentId agent = cell.disassembly && cell.disassembly->agent ? *cell.disassembly->agent
+                                                                        : p.state.tasks.at(y).agent;
+    if (!agent.valid()) agent = cell.node(y).capabilities.front().agent;
+    p.undo.push_back(build.task("undo-" + *inv.name, undo_node, agent, factor * history_duration(cell, p.state, y)));
+  }
+}
+
+// handling-<name>: one recovery node per contingency, deepest repair first.
+void add_recovery_nodes(Prepared& p, Builder& build, const Cell& input, const std::vector<Request>& requests,
+                        const std::vector<std::size_t>& depth) {
+  std::vector<std::size_t> order(requests.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return depth[a] < depth[b]; });
+  p.planning_nodes.resize(requests.size());
+  for (std::size_t i : order) {
+    const std::string label = requests[i].name.empty() ? input.node(requests[i].failed).name : requests[i].name;
+    p.planning_nodes[i] = build.composite("handling-" + label, NodeKind::sequential, p.contingency_op);
+  }
+}
+
+// reassemble-<F>: the trip back, then copies of the redone tasks in their HTN structure.
+void add_reassembly(Prepared& p, Builder& build, const std::string& failed_name, const Redo& redo,
+                    const Trips& trip) {
+  if (redo.tasks.empty()) return;
+  NodeId redo_node = build.composite("reassemble-" + failed_name, NodeKind::sequential, p.contingency_op);
+  if (trip.station)
+    p.redo.push_back(build.task("redo-transfer_from_" + trip.station->name, redo_node, *trip.mobile, trip.duration));
+  build.copy_pruned(redo.root, redo_node, redo.tasks);
+}
+
+// The failed attempts become history (done at their end); a failed task without a recorded attempt leaves its
+// place like the pending work that moved into the redo copy.
+void record_failed_attempts(Prepared& p, const std::vector<Request>& requests, std::vector<NodeId>& leaving) {
+  for (const Request& r : requests) {
+    for (NodeId t : p.cell.atomic_tasks(r.failed)) {
+      auto it = p.state.tasks.find(t);
+      if (it == p.state.tasks.end() || it->second.status != TaskStatus::failed) continue;
+      if (it->second.start && it->second.agent.valid()) {
+        it->second.status = TaskStatus::done;
+        if (!it->second.end) it->second.end = std::max(p.state.now, *it->second.start);
+      } else {
+        leaving.push_back(t);
+        p.state.tasks.erase(it);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 bool precedes(const Cell& cell, NodeId a, NodeId b) {
@@ -241,170 +454,21 @@ std::expected<Prepared, model::Error> prepare(const Cell& input, const model::Ex
 
 std::expected<Prepared, model::Error> prepare(const Cell& input, const model::ExecutionState& state,
                                               const std::vector<Request>& requests) {
-  if (requests.empty())
-    return std::unexpected(model::Error{"no contingency to prepare", {}, model::ErrorKind::invalid});
-  for (const Request& request : requests) {
-    if (!request.failed.valid() || request.failed.index() >= input.nodes.size())
-      return std::unexpected(model::Error{"the failed node is not in the cell", {}, model::ErrorKind::invalid});
-    if (!input.node(request.failed).parent.valid())
-      return std::unexpected(model::Error{
-          "the failed node '" + input.node(request.failed).name + "' is the HTN root, which has no parent to split; "
-          "name the subtree or task that failed",
-          {}, model::ErrorKind::invalid});
-  }
-
+  if (auto usable = check_requests(input, requests); !usable) return std::unexpected(usable.error());
   Prepared p{.cell = input, .state = state};
+  const Ranks rank = ranks(p.cell);
+  const NodeId failed = latest_failed(requests, rank);
+  const Undo undo = work_to_undo(p.cell, state, requests, rank);
+  const Redo redo = work_to_redo(p.cell, state, requests, undo.tasks);
   Builder build{p};
-  Cell& cell = p.cell;
-  std::vector<NodeId> pre = cell.preorder();
-  std::unordered_map<NodeId, std::size_t> rank;
-  for (std::size_t i = 0; i < pre.size(); ++i) rank[pre[i]] = i;
-
-  // The combined operation sits where the work front is: the failed node latest in HTN order.
-  NodeId failed = requests.front().failed;
-  for (const Request& r : requests)
-    if (rank[r.failed] > rank[failed]) failed = r.failed;
-  const NodeId parent = cell.node(failed).parent;
-
-  // 1. Work to undo: done tasks bound after the installation of each part to reach (within its scope), and
-  //    the parts covering it (by the cell's access rules) with what was done after them. A set, so work
-  //    that two repairs need undone is undone once.
-  std::set<NodeId> undo_set;
-  auto add_after = [&](NodeId installer) {
-    NodeId scope = scope_of(cell, installer);
-    for (NodeId y : cell.atomic_tasks(scope))
-      if (state.status(y) == TaskStatus::done && precedes(cell, installer, y)) undo_set.insert(y);
-  };
-  // Depth of a repair: HTN rank of the earliest installation it must reach (or of its failed node).
-  std::vector<std::size_t> depth(requests.size());
-  for (std::size_t i = 0; i < requests.size(); ++i) {
-    depth[i] = rank[requests[i].failed];
-    for (model::PartId part : requests[i].access) {
-      // The cell's access rules say what covers the part; without one, what was done after its installation.
-      bool ruled = false;
-      if (cell.disassembly)
-        for (const auto& rule : cell.disassembly->access) {
-          if (rule.part != part) continue;
-          ruled = true;
-          for (model::PartId cover : rule.covered_by)
-            for (NodeId x : installers_of(cell, cover)) {
-              if (state.status(x) == TaskStatus::done) undo_set.insert(x);
-              add_after(x);
-            }
-        }
-      for (NodeId x : installers_of(cell, part)) {
-        if (!ruled) add_after(x);
-        depth[i] = std::min(depth[i], rank[x]);
-      }
-    }
-  }
-
-  std::vector<NodeId> undo_order(undo_set.begin(), undo_set.end());
-  std::sort(undo_order.begin(), undo_order.end(), [&](NodeId a, NodeId b) {  // latest completed first
-    double ea = state.tasks.at(a).end.value_or(0), eb = state.tasks.at(b).end.value_or(0);
-    return ea != eb ? ea > eb : rank[a] > rank[b];
-  });
-
-  // 2. Work to redo: everything undone, the failed subtrees' failed and pending tasks, and pending tasks that
-  //    sit after the undone work in the same subtree (they would otherwise be done before the repair).
-  std::unordered_set<NodeId> redo_set(undo_set.begin(), undo_set.end());
-  std::vector<NodeId> moved_pending;
-  std::vector<NodeId> span(undo_set.begin(), undo_set.end());
-  for (const Request& r : requests) {
-    span.push_back(r.failed);
-    for (NodeId t : cell.atomic_tasks(r.failed)) {
-      TaskStatus s = state.status(t);
-      if (s == TaskStatus::failed || s == TaskStatus::pending) redo_set.insert(t);
-      if (s == TaskStatus::pending) moved_pending.push_back(t);
-    }
-  }
-  const NodeId redo_root = lowest_common_ancestor(cell, span);
-  auto in_a_failed_node = [&](NodeId t) {
-    return std::any_of(requests.begin(), requests.end(), [&](const Request& r) { return is_under(cell, t, r.failed); });
-  };
-  if (!undo_set.empty()) {
-    bool after_first = false;
-    for (NodeId t : cell.atomic_tasks(redo_root)) {
-      after_first = after_first || undo_set.contains(t);
-      if (after_first && state.status(t) == TaskStatus::pending && !in_a_failed_node(t)) {
-        redo_set.insert(t);
-        moved_pending.push_back(t);
-      }
-    }
-  }
-
-  // 3. The split: the contingency operation takes the failed node's place in its parent.
-  const auto& siblings = cell.node(parent).children;
-  const std::size_t position =
-      static_cast<std::size_t>(std::find(siblings.begin(), siblings.end(), failed) - siblings.begin());
-  const std::string fname = input.node(failed).name;
-  p.contingency_op = build.composite("contingency-" + fname, NodeKind::sequential, NodeId{});
-  {
-    auto& kids = cell.node(parent).children;
-    kids.erase(kids.begin() + static_cast<std::ptrdiff_t>(position));
-    kids.insert(kids.begin() + static_cast<std::ptrdiff_t>(position), p.contingency_op);
-    cell.node(p.contingency_op).parent = parent;
-    cell.node(p.contingency_op).children.push_back(failed);
-    cell.node(failed).parent = p.contingency_op;
-  }
-
-  const model::Station* station = contingency_station(cell);
-  const std::optional<model::AgentId> mobile = first_mobile(cell);
-  const bool trips = !undo_order.empty() && station && mobile;
-  const double trip = trips ? transfer_duration(cell, *mobile, p.notes) : 0;
-
-  if (!undo_order.empty()) {
-    NodeId undo_node = build.composite("disassemble-" + fname, NodeKind::sequential, p.contingency_op);
-    if (trips)
-      p.undo.push_back(build.task("undo-transfer_to_" + station->name, undo_node, *mobile, trip));
-    const double factor = cell.disassembly ? cell.disassembly->duration_factor : 1.0;
-    for (NodeId y : undo_order) {
-      const std::string original = cell.node(y).name;
-      Inverse inv = invert_name(cell, original);
-      p.undone_originals.push_back(y);
-      if (!inv.name) {
-        p.notes.push_back("'" + original + "' needs no undo task of its own (its verb's inverse is empty)");
-        continue;
-      }
-      if (!inv.verb_found) p.notes.push_back("'" + original + "' has no verb with an inverse in the rules");
-      model::AgentId agent = cell.disassembly && cell.disassembly->agent ? *cell.disassembly->agent
-                                                                          : state.tasks.at(y).agent;
-      if (!agent.valid()) agent = cell.node(y).capabilities.front().agent;
-      p.undo.push_back(build.task("undo-" + *inv.name, undo_node, agent, factor * history_duration(cell, state, y)));
-    }
-  }
-
-  // One recovery node per contingency, deepest repair first.
-  std::vector<std::size_t> order(requests.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return depth[a] < depth[b]; });
-  p.planning_nodes.resize(requests.size());
-  for (std::size_t i : order) {
-    const std::string label = requests[i].name.empty() ? input.node(requests[i].failed).name : requests[i].name;
-    p.planning_nodes[i] = build.composite("handling-" + label, NodeKind::sequential, p.contingency_op);
-  }
-
-  if (!redo_set.empty()) {
-    NodeId redo_node = build.composite("reassemble-" + fname, NodeKind::sequential, p.contingency_op);
-    if (trips) p.redo.push_back(build.task("redo-transfer_from_" + station->name, redo_node, *mobile, trip));
-    build.copy_pruned(redo_root, redo_node, redo_set);
-  }
-
-  // 4. The failed attempts become history; pending work that moved into the redo copy leaves its old place.
-  for (const Request& r : requests) {
-    for (NodeId t : cell.atomic_tasks(r.failed)) {
-      auto it = p.state.tasks.find(t);
-      if (it == p.state.tasks.end() || it->second.status != TaskStatus::failed) continue;
-      if (it->second.start && it->second.agent.valid()) {
-        it->second.status = TaskStatus::done;
-        if (!it->second.end) it->second.end = std::max(p.state.now, *it->second.start);
-      } else {
-        moved_pending.push_back(t);  // no recorded attempt: nothing to keep
-        p.state.tasks.erase(it);
-      }
-    }
-  }
-  detach(cell, moved_pending, p.contingency_op);
+  split(p, build, failed);
+  const Trips trip = trips(p, !undo.tasks.empty());
+  add_disassembly(p, build, input.node(failed).name, undo_order(undo.tasks, state, rank), trip);
+  add_recovery_nodes(p, build, input, requests, undo.depth);
+  add_reassembly(p, build, input.node(failed).name, redo, trip);
+  std::vector<NodeId> leaving = redo.moved_pending;
+  record_failed_attempts(p, requests, leaving);
+  detach(p.cell, leaving, p.contingency_op);
   compact(p);
   p.planning_node = p.planning_nodes.front();
   return p;
