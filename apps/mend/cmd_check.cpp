@@ -1,12 +1,12 @@
 // mend check CELL SCHEDULE: judges a schedule file (mend JSON or CSV, or the authors' allocation YAML)
 // with the independent feasibility checker.
-#include "cell_options.hpp"
-#include "command.hpp"
+#include "cell_arguments.hpp"
+#include "output.hpp"
 
 #include <mend/check/check.hpp>
-#include <mend/model/number.hpp>
 #include <mend/io/schedule_io.hpp>
 #include <mend/io/state_io.hpp>
+#include <mend/model/number.hpp>
 #include <mend/viz/gantt.hpp>
 
 #include <iostream>
@@ -15,7 +15,7 @@ namespace mend::cli {
 namespace {
 
 struct CheckArgs {
-  CellSource cell;
+  frontend::CellInput input;
   std::string schedule;
   std::string state;
   std::string gantt;
@@ -24,16 +24,16 @@ struct CheckArgs {
 
 int run_check(CheckArgs args, const GlobalOptions& global) {
   // The last positional argument is the schedule (the only one with --htn/--task-model/--problem).
-  if (!args.cell.paths.empty() && (args.cell.paths.size() == 2 || args.cell.three_files())) {
-    args.schedule = args.cell.paths.back();
-    args.cell.paths.pop_back();
+  if (!args.input.paths.empty() && (args.input.paths.size() == 2 || args.input.three_files())) {
+    args.schedule = args.input.paths.back();
+    args.input.paths.pop_back();
   }
   if (args.schedule.empty()) return report_usage("check", "no SCHEDULE given: mend check CELL SCHEDULE", args.json);
-  auto refs = cells(args.cell, CellArity::one);
-  if (!refs) return report_usage("check", refs.error(), args.json);
-  const auto& ref = refs->front();
-  auto loaded = load(ref, args.cell, global);
-  if (!loaded) return report_error(ref.label, loaded.error(), args.json);
+  auto cells = frontend::cells(args.input, frontend::CellCount::one);
+  if (!cells) return report_usage("check", cells.error().message, args.json);
+  const frontend::CellFiles& files = cells->front();
+  auto loaded = frontend::load(files, global.compat);
+  if (!loaded) return report_error(files.label(), loaded.error(), args.json);
   const model::Cell& cell = loaded->cell;
 
   model::ExecutionState state;
@@ -50,7 +50,7 @@ int run_check(CheckArgs args, const GlobalOptions& global) {
   model::Diagnostics found = file->diagnostics;
   found.append(check::check_schedule(cell, state, file->schedule, options));
   const auto& s = file->schedule;
-  const bool ok = !found.has_errors();
+  const int code = found.has_errors() ? Exit::problems : Exit::ok;
   if (!args.gantt.empty()) {
     viz::GanttOptions g;
     g.title = cell.name + " (" + args.schedule + ")";
@@ -58,27 +58,15 @@ int run_check(CheckArgs args, const GlobalOptions& global) {
     if (auto written = write_file(args.gantt, viz::gantt_html(cell, s, g)); !written)
       return report_error(args.gantt, written.error(), args.json);
   }
-  if (args.json) {
-    nlohmann::json j = {{"cell", ref.label},
-                        {"schedule", args.schedule},
-                        {"format", file->format},
-                        {"tasks", s.assignments.size()},
-                        {"blocked", s.blocked.size()},
-                        {"makespan", s.makespan},
-                        {"ok", ok},
-                        {"errors", found.error_count()},
-                        {"exit_code", ok ? static_cast<int>(Exit::ok) : static_cast<int>(Exit::problems)},
-                        {"diagnostics", to_json(found)}};
-    std::cout << dump(j) << "\n";
-  } else {
-    print_diagnostics(std::cout, found);
-    std::cout << args.schedule << " (" << file->format << "): " << s.assignments.size() << " tasks";
-    if (!s.blocked.empty()) std::cout << ", " << s.blocked.size() << " blocked";
-    std::cout << ", makespan " << model::format_number(s.makespan) << " s on " << ref.label << ": "
-              << (ok ? std::string(check::feasible_verdict) : std::to_string(found.error_count()) + " violation(s)")
-              << "\n";
-  }
-  return ok ? Exit::ok : Exit::problems;
+  if (args.json) return print_json(report::schedule_check(files.label(), args.schedule, *file, found), code);
+  print_diagnostics(std::cout, found);
+  std::cout << args.schedule << " (" << file->format << "): " << s.assignments.size() << " tasks";
+  if (!s.blocked.empty()) std::cout << ", " << s.blocked.size() << " blocked";
+  std::cout << ", makespan " << model::format_number(s.makespan) << " s on " << files.label() << ": "
+            << (code == Exit::ok ? std::string(check::feasible_verdict)
+                                 : std::to_string(found.error_count()) + " violation(s)")
+            << "\n";
+  return code;
 }
 
 const Registration registration{Command{
@@ -90,7 +78,7 @@ const Registration registration{Command{
           "--state) now, done and running tasks, unavailability and blocked tasks. SCHEDULE is mend's JSON or CSV "
           "or the authors' allocation YAML. Exit 0 feasible, 1 violations found, 2 unreadable input.");
       auto args = std::make_shared<CheckArgs>();
-      add_cell_options(app, args->cell, CellArity::one);
+      add_cell_arguments(app, args->input, frontend::CellCount::one);
       // CELL and SCHEDULE share the positional slot (CLI11 fills one vector), split in run_check.
       app.get_option("CELL")->expected(0, 2)->description(
           "CELL SCHEDULE: the cell file (native, or the authors' problem description) and the schedule file");

@@ -1,5 +1,8 @@
-// mend convert CELL --to FORMAT: rewrites a cell in the native format (YAML or JSON) or the authors' three files.
-#include "cell_options.hpp"
+// mend convert CELL [--format FORMAT] [-o OUT]: rewrites a cell in the native format (YAML or JSON) or the
+// authors' three files.
+#include "cell_arguments.hpp"
+#include "formats.hpp"
+#include "output.hpp"
 
 #include <filesystem>
 #include <iostream>
@@ -9,35 +12,39 @@ namespace mend::cli {
 namespace {
 
 struct ConvertOptions {
-  CellSource source;
-  std::string to;
+  frontend::CellInput input;
+  std::string format;
   std::string out;
   std::string stem;
   bool json = false;
 };
 
 // The authors' files are named after the cell: an explicit --stem, else the cell's name, else the input's stem.
-std::string authors_stem(const ConvertOptions& o, const model::Cell& cell, const CellRef& ref) {
+std::string authors_stem(const ConvertOptions& o, const model::Cell& cell, const frontend::CellFiles& files) {
   if (!o.stem.empty()) return o.stem;
   if (!cell.name.empty()) return cell.name;
-  return std::filesystem::path(ref.label).stem().string();
+  return std::filesystem::path(files.label()).stem().string();
 }
 
 int run(const ConvertOptions& o, const GlobalOptions& global) {
-  auto refs = cells(o.source, CellArity::one);
-  if (!refs) return report_usage("convert", refs.error(), o.json);
-  if (o.to == "authors" && o.out.empty())
-    return report_usage("convert", "--to authors writes three files: name their directory with -o DIR", o.json);
+  auto cells = frontend::cells(o.input, frontend::CellCount::one);
+  if (!cells) return report_usage("convert", cells.error().message, o.json);
+  // Without -o the cell goes to standard output, as native YAML unless --format says otherwise.
+  auto format = choose_format(o.format, o.out, cell_formats(),
+                              o.out.empty() ? std::optional(CellFormat::native_yaml) : std::nullopt);
+  if (!format) return report_usage("convert", format.error(), o.json);
+  if (*format == CellFormat::authors && o.out.empty())
+    return report_usage("convert", "--format authors writes three files: name their directory with -o DIR", o.json);
   if (o.json && o.out.empty())
     return report_usage("convert", "--json reports what was written: name the output with -o OUT", o.json);
-  const CellRef& ref = refs->front();
-  auto loaded = load(ref, o.source, global);
-  if (!loaded) return report_error(ref.label, loaded.error(), o.json);
+  const frontend::CellFiles& files = cells->front();
+  auto loaded = frontend::load(files, global.compat);
+  if (!loaded) return report_error(files.label(), loaded.error(), o.json);
 
   model::Diagnostics warnings = loaded->diagnostics;
   std::vector<std::string> written;
-  if (o.to == "authors") {
-    const std::string stem = authors_stem(o, loaded->cell, *refs->begin());
+  if (*format == CellFormat::authors) {
+    const std::string stem = authors_stem(o, loaded->cell, files);
     std::error_code ec;
     std::filesystem::create_directories(o.out, ec);
     if (ec || !std::filesystem::is_directory(o.out))
@@ -54,8 +61,8 @@ int run(const ConvertOptions& o, const GlobalOptions& global) {
     for (const char* suffix : {"_htn.yaml", "_task_model.yaml", "_problem_description.yaml"})
       written.push_back((std::filesystem::path(o.out) / (stem + suffix)).string());
   } else {
-    const auto syntax = o.to == "native-json" ? io::NativeSyntax::json : io::NativeSyntax::yaml;
-    const std::string text = io::write_native(loaded->cell, syntax);
+    const std::string text =
+        io::write_native(loaded->cell, *format == CellFormat::native_json ? io::Syntax::json : io::Syntax::yaml);
     if (o.out.empty()) {
       std::cout << text;
     } else {
@@ -64,18 +71,10 @@ int run(const ConvertOptions& o, const GlobalOptions& global) {
       written.push_back(o.out);
     }
   }
-  if (o.json) {
-    std::cout << dump({{"cell", ref.label},
-                       {"ok", true},
-                       {"exit_code", static_cast<int>(ok)},
-                       {"to", o.to},
-                       {"written", written},
-                       {"warnings", to_json(warnings)}})
-              << "\n";
-  } else {
-    print_diagnostics(std::cerr, warnings);
-    for (const auto& f : written) std::cerr << "wrote " << f << "\n";
-  }
+  if (o.json)
+    return print_json(report::conversion(files.label(), format_name(cell_formats(), *format), written, warnings), ok);
+  print_diagnostics(std::cerr, warnings);
+  for (const auto& f : written) std::cerr << "wrote " << f << "\n";
   return ok;
 }
 
@@ -86,17 +85,17 @@ const Registration registration{Command{
       app.footer(
           "Rewrite a cell in another format: native-yaml or native-json (one file; stdout unless -o), or authors "
           "(the HTN, task model and problem description files in -o DIR; what that format cannot hold is listed "
-          "as warnings).\n"
+          "as warnings). The format is --format, else the suffix of -o (.json native-json, .yaml/.yml "
+          "native-yaml), else native-yaml on standard output.\n"
           "Exit codes: 0 written, 1 the cell has problems (run `mend validate`), 2 unreadable input, unwritable "
           "output or bad usage.");
       auto o = std::make_shared<ConvertOptions>();
-      add_cell_options(app, o->source, CellArity::one);
-      app.add_option("--to", o->to, "Output format")
-          ->required()
-          ->check(CLI::IsMember({"native-yaml", "native-json", "authors"}));
+      add_cell_arguments(app, o->input, frontend::CellCount::one);
+      add_format_option(app, o->format, cell_formats(),
+                        "Output format: native-yaml, native-json or authors (--to is its older name)", "--format,--to");
       app.add_option("-o,--output", o->out, "Output file (native formats) or directory (authors)");
-      app.add_option("--stem", o->stem, "File name stem for --to authors (default: the cell's name)");
-      app.add_flag("--json", o->json, "Print one JSON object: {cell, ok, to, written: [files], warnings}");
+      app.add_option("--stem", o->stem, "File name stem for --format authors (default: the cell's name)");
+      app.add_flag("--json", o->json, "Print one JSON object: {cell, ok, to, written: [files], diagnostics, exit_code}");
       return [o, &global] { return run(*o, global); };
     },
     30}};

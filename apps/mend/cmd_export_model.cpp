@@ -1,6 +1,7 @@
-// mend export-model CELL --format minizinc|lp: the same scheduling problem for other solvers.
-#include "cell_options.hpp"
-#include "command.hpp"
+// mend export-model CELL [--format minizinc|lp]: the same scheduling problem for other solvers.
+#include "cell_arguments.hpp"
+#include "formats.hpp"
+#include "output.hpp"
 
 #include <mend/export/model_export.hpp>
 #include <mend/model/number.hpp>
@@ -12,36 +13,44 @@ namespace mend::cli {
 namespace {
 
 struct ExportArgs {
-  CellSource cell;
-  std::string format = "minizinc";
+  frontend::CellInput input;
+  std::string format;
   int products = 0;
   std::string out;
 };
 
+const FormatTable<exporter::ModelFormat>& model_formats() {
+  static const FormatTable<exporter::ModelFormat> table{
+      {{"minizinc", exporter::ModelFormat::minizinc}, {"lp", exporter::ModelFormat::lp}},
+      {{".mzn", exporter::ModelFormat::minizinc}, {".lp", exporter::ModelFormat::lp}}};
+  return table;
+}
+
 int run_export(const ExportArgs& args, const GlobalOptions& global) {
-  auto refs = cells(args.cell, CellArity::one);
-  if (!refs) return report_usage("export-model", refs.error(), false);
-  const auto& ref = refs->front();
-  auto loaded = load(ref, args.cell, global);
-  if (!loaded) return report_error(ref.label, loaded.error(), false);
+  auto cells = frontend::cells(args.input, frontend::CellCount::one);
+  if (!cells) return report_usage("export-model", cells.error().message, false);
+  auto format = choose_format(args.format, args.out, model_formats(), exporter::ModelFormat::minizinc);
+  if (!format) return report_usage("export-model", format.error(), false);
+  const frontend::CellFiles& files = cells->front();
+  auto loaded = frontend::load(files, global.compat);
+  if (!loaded) return report_error(files.label(), loaded.error(), false);
   model::Cell cell = std::move(loaded->cell);
   if (args.products > 0) {
     auto many = schedule::replicate_products(cell, args.products);
     if (!many) return report_usage("export-model", many.error().message, false);
     cell = std::move(*many);
   }
-  auto format = args.format == "lp" ? exporter::ModelFormat::lp : exporter::ModelFormat::minizinc;
-  auto model = exporter::export_model(cell, format);
-  if (!model) return report_error(ref.label, model.error(), false);
+  auto model = exporter::export_model(cell, *format);
+  if (!model) return report_error(files.label(), model.error(), false);
   if (args.out.empty()) {
     std::cout << model->text;
     return Exit::ok;
   }
   if (auto written = write_file(args.out, model->text); !written) return report_error(args.out, written.error(), false);
-  std::cerr << "wrote " << args.out << " (" << args.format << ", " << cell.atomic_tasks().size() << " tasks, "
-            << cell.agents.size() << " agents" << (format == exporter::ModelFormat::minizinc
-                                                       ? ", time unit " + model::format_number(model->time_unit_s) + " s"
-                                                       : std::string())
+  std::cerr << "wrote " << args.out << " (" << format_name(model_formats(), *format) << ", "
+            << cell.atomic_tasks().size() << " tasks, " << cell.agents.size() << " agents"
+            << (*format == exporter::ModelFormat::minizinc ? ", time unit " + model::format_number(model->time_unit_s) + " s"
+                                                           : std::string())
             << ")\n";
   return Exit::ok;
 }
@@ -51,13 +60,12 @@ const Registration registration{Command{
     [](CLI::App& app, const GlobalOptions& global) -> std::function<int()> {
       app.description(
           "Write the cell's scheduling problem (minimum makespan under the scheduling rules of docs/semantics.md, "
-          "planned from the start) as a MiniZinc model (span formulation; e.g. `minizinc --solver gecode model.mzn`) or CPLEX-LP text (a MILP "
-          "for CBC, GLPK, HiGHS...). Exit 0 written, 1 the cell cannot be exported, 2 bad usage or input.");
+          "planned from the start) as a MiniZinc model (span formulation; e.g. `minizinc --solver gecode "
+          "model.mzn`) or CPLEX-LP text (a MILP for CBC, GLPK, HiGHS...). The format is --format, else the suffix of -o (.mzn, .lp), else minizinc. "
+          "Exit 0 written, 1 the cell cannot be exported, 2 bad usage or input.");
       auto args = std::make_shared<ExportArgs>();
-      add_cell_options(app, args->cell, CellArity::one);
-      app.add_option("--format", args->format, "minizinc or lp")
-          ->check(CLI::IsMember({"minizinc", "lp"}))
-          ->default_val("minizinc");
+      add_cell_arguments(app, args->input, frontend::CellCount::one);
+      add_format_option(app, args->format, model_formats(), "minizinc or lp");
       app.add_option("--products", args->products, "N copies with the authors' multi-product convention")
           ->check(CLI::Range(1, 100000));
       app.add_option("-o,--out", args->out, "Output file (default: standard output)");

@@ -1,49 +1,44 @@
 // mend schedule CELL: plans every remaining task from an execution state, checks the result with the
 // independent checker, prints a summary and writes the requested files (JSON, CSV, authors' YAML, Gantt).
-#include "cell_options.hpp"
-#include <mend/model/number.hpp>
+#include "cell_arguments.hpp"
+#include "formats.hpp"
+#include "interrupt.hpp"
+#include "output.hpp"
 #include "seconds_option.hpp"
-#include "command.hpp"
 
 #include <mend/check/check.hpp>
-#include <mend/io/schedule_io.hpp>
 #include <mend/io/state_io.hpp>
+#include <mend/model/number.hpp>
+#include <mend/report/text.hpp>
 #include <mend/schedule/bounds.hpp>
 #include <mend/schedule/planner.hpp>
 #include <mend/schedule/products.hpp>
-#include <mend/viz/gantt.hpp>
 
-#include <atomic>
-#include <csignal>
 #include <iostream>
 
 namespace mend::cli {
 namespace {
 
 struct ScheduleArgs {
-  CellSource cell;
+  frontend::CellInput input;
   std::string state;
   int products = 0;  // 0 = the cell as it is; N >= 1 = the authors' N-product convention
   double time_limit = 10;
   std::uint64_t seed = 1;
-  std::string gantt, csv, allocation, out;
+  std::string out, format, gantt, csv, allocation;
   bool json = false;
   std::size_t show = 12;  // tasks listed per agent in the summary
 };
 
-// Ctrl-C stops the search early; the best schedule so far is still reported.
-std::atomic<bool> interrupted{false};
-extern "C" void on_interrupt(int) { interrupted.store(true); }
-
 std::string seconds(double v) { return model::format_number(v) + " s"; }
 
-void print_summary(std::ostream& out, const model::Cell& cell, const model::ExecutionState& state,
-                   const schedule::PlanResult& result, const schedule::Bounds& bounds,
-                   const model::Diagnostics& checked, std::size_t show) {
-  const auto& s = result.schedule;
-  const auto& st = result.stats;
+void print_summary(std::ostream& out, const model::Cell& cell, const report::PlanReport& plan, std::size_t show) {
+  const auto& s = plan.result.schedule;
+  const auto& st = plan.result.stats;
+  const auto& bounds = plan.bounds;
   out << "cell " << cell.name << ": " << cell.atomic_tasks().size() << " atomic tasks, " << cell.agents.size()
-      << " agents; planned from now = " << seconds(state.now) << "\n";
+      << " agents; planned from now = " << seconds(plan.state.now) << "\n";
+  if (plan.interrupted) out << "interrupted (Ctrl-C): the search stopped early; the best schedule so far follows\n";
   out << "status " << schedule::to_string(s.status)
       << (st.exhaustive ? " (proven by the exact search)" : s.status == schedule::Status::optimal ? " (meets the lower bound)" : "")
       << ": makespan " << seconds(s.makespan) << ", lower bound "
@@ -54,8 +49,8 @@ void print_summary(std::ostream& out, const model::Cell& cell, const model::Exec
       << model::format_number(st.time_to_best_s, 3) << " s, total " << model::format_number(st.total_s, 3) << " s; "
       << st.nodes << " search nodes, " << st.improvements << " improvements\n";
   out << "checker: "
-      << (checked.has_errors() ? std::to_string(checked.error_count()) + " violation(s) (a planner bug; see above)"
-                               : std::string(check::feasible_verdict))
+      << (plan.checked.has_errors() ? std::to_string(plan.checked.error_count()) + " violation(s) (a planner bug; see above)"
+                                    : std::string(check::feasible_verdict))
       << "\n";
   auto lists = s.by_agent(cell.agents.size());
   out << "per agent:\n";
@@ -72,16 +67,19 @@ void print_summary(std::ostream& out, const model::Cell& cell, const model::Exec
   }
   if (!s.blocked.empty()) {
     out << "blocked (" << s.blocked.size() << "), not scheduled:\n";
-    for (const auto& b : s.blocked) out << "  " << cell.path(b.task) << ": " << b.reason << "\n";
+    for (const auto& line : report::blocked_text(cell, s)) out << "  " << line << "\n";
   }
 }
 
 int run_schedule(const ScheduleArgs& args, const GlobalOptions& global) {
-  auto refs = cells(args.cell, CellArity::one);
-  if (!refs) return report_usage("schedule", refs.error(), args.json);
-  const auto& ref = refs->front();
-  auto loaded = load(ref, args.cell, global);
-  if (!loaded) return report_error(ref.label, loaded.error(), args.json);
+  const StopOnInterrupt interrupt;
+  auto cells = frontend::cells(args.input, frontend::CellCount::one);
+  if (!cells) return report_usage("schedule", cells.error().message, args.json);
+  auto out_format = choose_format(args.format, args.out, schedule_formats(), ScheduleFormat::json);
+  if (!out_format) return report_usage("schedule", out_format.error(), args.json);
+  const frontend::CellFiles& files = cells->front();
+  auto loaded = frontend::load(files, global.compat);
+  if (!loaded) return report_error(files.label(), loaded.error(), args.json);
   model::Cell cell = std::move(loaded->cell);
   if (args.products > 0) {
     auto many = schedule::replicate_products(cell, args.products);
@@ -95,54 +93,37 @@ int run_schedule(const ScheduleArgs& args, const GlobalOptions& global) {
     state = std::move(*s);
   }
 
-  schedule::PlanOptions options;
-  options.time_limit_s = args.time_limit;
-  options.seed = args.seed;
-  options.cancel = &interrupted;
-  auto previous = std::signal(SIGINT, on_interrupt);
-  auto result = schedule::plan(cell, state, options);
-  std::signal(SIGINT, previous);
-  if (!result) return report_error(ref.label, result.error(), args.json);
+  auto result = schedule::plan(cell, state,
+                               {.time_limit_s = args.time_limit, .seed = args.seed, .cancel = interrupt.flag()});
+  if (!result) return report_error(files.label(), result.error(), args.json);
   const auto& s = result->schedule;
 
   // Every schedule mend prints is judged by the independent checker first.
   const auto checked = check::check_schedule(cell, state, s);
   const auto bounds = schedule::lower_bounds(cell, state);
-  const auto& st = result->stats;
-  const io::ScheduleFacts facts = {{"time_to_first_s", st.time_to_first_s},
-                                   {"time_to_best_s", st.time_to_best_s},
-                                   {"total_s", st.total_s},
-                                   {"nodes", static_cast<double>(st.nodes)},
-                                   {"proven_by_exact_search", st.exhaustive ? 1.0 : 0.0},
-                                   {"seed", static_cast<double>(args.seed)},
-                                   {"products", static_cast<double>(args.products)},
-                                   {"now", state.now},
-                                   {"bound_critical_path", bounds.critical_path},
-                                   {"bound_agent_load", bounds.agent_load},
-                                   {"bound_fractional_load", bounds.fractional_load},
-                                   {"bound_subtree", bounds.subtree},
-                                   {"checker_errors", static_cast<double>(checked.error_count())}};
-  const std::string json = io::write_schedule_json(cell, s, facts);
-  std::vector<std::pair<std::string, std::string>> files;
-  if (!args.out.empty()) files.emplace_back(args.out, json);
-  if (!args.csv.empty()) files.emplace_back(args.csv, io::write_schedule_csv(cell, s));
-  if (!args.allocation.empty()) files.emplace_back(args.allocation, io::write_authors_allocation(cell, s));
-  if (!args.gantt.empty()) {
-    viz::GanttOptions g;
-    g.state = &state;
-    files.emplace_back(args.gantt, viz::gantt_html(cell, s, g));
-  }
-  for (const auto& [path, text] : files)
-    if (auto written = write_file(path, text); !written) return report_error(path, written.error(), args.json);
+  const report::PlanReport plan{.result = *result,
+                                .bounds = bounds,
+                                .state = state,
+                                .checked = checked,
+                                .seed = args.seed,
+                                .products = args.products,
+                                .interrupted = interrupt.interrupted()};
+  const io::ScheduleFacts facts = report::plan_facts(plan);
+  const viz::GanttOptions gantt{.title = {}, .state = &state};
+  std::vector<std::pair<std::string, ScheduleFormat>> files_out;
+  if (!args.out.empty()) files_out.emplace_back(args.out, *out_format);
+  if (!args.csv.empty()) files_out.emplace_back(args.csv, ScheduleFormat::csv);
+  if (!args.allocation.empty()) files_out.emplace_back(args.allocation, ScheduleFormat::allocation);
+  if (!args.gantt.empty()) files_out.emplace_back(args.gantt, ScheduleFormat::gantt);
+  for (const auto& [path, format] : files_out)
+    if (auto written = write_file(path, schedule_text(format, cell, s, facts, gantt)); !written)
+      return report_error(path, written.error(), args.json);
 
+  const int code = report::complete(s, checked) ? Exit::ok : Exit::problems;
+  if (args.json) return print_json(report::plan(cell, plan), code);
   if (checked.has_errors()) print_diagnostics(std::cerr, checked);
-  if (args.json)
-    std::cout << json;
-  else
-    print_summary(std::cout, cell, state, *result, bounds, checked, args.show);
-  const bool ok = !checked.has_errors() && s.blocked.empty() &&
-                  (s.status == schedule::Status::optimal || s.status == schedule::Status::feasible);
-  return ok ? Exit::ok : Exit::problems;
+  print_summary(std::cout, cell, plan, args.show);
+  return code;
 }
 
 const Registration registration{Command{
@@ -152,12 +133,13 @@ const Registration registration{Command{
           "Plan every remaining atomic task of a cell (optimal allocation and schedule, minimum makespan) from an "
           "execution state, check the result with the independent checker and print a summary: status (and how "
           "optimality was proven: the lower bound met, or the exact search on cells of at most 60 tasks), "
-          "makespan, lower bound, gap, times, per-agent task lists, blocked tasks.\n"
+          "makespan, lower bound, gap, times, per-agent task lists, blocked tasks. Ctrl-C stops the search; the "
+          "best schedule so far is reported and written, marked as interrupted.\n"
           "Exit codes: 0 = every task is scheduled (optimal or feasible); 1 = some work is not planned (blocked "
           "tasks, infeasible, no schedule within the limit) or the checker found a violation; the files are still "
           "written; 2 = bad usage or unreadable input.");
       auto args = std::make_shared<ScheduleArgs>();
-      add_cell_options(app, args->cell, CellArity::one);
+      add_cell_arguments(app, args->input, frontend::CellCount::one);
       app.add_option("--state", args->state, "Execution state to plan from (docs/state-format.md); default: start");
       app.add_option("--products", args->products,
                      "Plan N copies of the cell with the authors' convention (ids p1_..pN_, product k before k+1 "
@@ -167,12 +149,17 @@ const Registration registration{Command{
           ->check(seconds_option(0, 1e6))
           ->default_val(10);
       app.add_option("--seed", args->seed, "Seed of the search (same seed, same input: same schedule)")->default_val(1);
-      app.add_option("-o,--out", args->out, "Write the schedule as mend JSON (docs/schedule-format.md)");
-      app.add_option("--csv", args->csv, "Write the schedule as CSV, one row per task");
-      app.add_option("--allocation", args->allocation, "Write the authors' allocation YAML");
-      app.add_option("--gantt", args->gantt, "Write a self-contained HTML/SVG Gantt chart");
+      app.add_option("-o,--out", args->out,
+                     "Write the schedule; its format is --format, else the suffix (.json mend JSON, .csv, .yaml/.yml "
+                     "the authors' allocation, .html a Gantt chart), else mend JSON (docs/schedule-format.md)");
+      add_format_option(app, args->format, schedule_formats(), "Format of -o: json, csv, allocation or gantt");
+      app.add_option("--csv", args->csv, "Also write the schedule as CSV, one row per task");
+      app.add_option("--allocation", args->allocation, "Also write the authors' allocation YAML");
+      app.add_option("--gantt", args->gantt, "Also write a self-contained HTML/SVG Gantt chart");
       app.add_option("--show", args->show, "Tasks listed per agent in the summary")->default_val(12);
-      app.add_flag("--json", args->json, "Print the schedule as mend JSON instead of the summary");
+      app.add_flag("--json", args->json,
+                   "Print the schedule as mend JSON, with ok, diagnostics (the checker's) and exit_code, instead of "
+                   "the summary");
       return [args, &global] { return run_schedule(*args, global); };
     },
     30}};

@@ -1,5 +1,6 @@
 // mend validate CELL...: lists every problem in each cell, with where it is and how to fix it.
-#include "cell_options.hpp"
+#include "cell_arguments.hpp"
+#include "output.hpp"
 
 #include <algorithm>
 #include <iostream>
@@ -9,53 +10,39 @@ namespace mend::cli {
 namespace {
 
 struct ValidateOptions {
-  CellSource source;
+  frontend::CellInput input;
   bool json = false;
   bool quiet = false;
 };
 
-nlohmann::json cell_report(const std::string& label, const model::Diagnostics& diagnostics, int code) {
-  return {{"cell", label},
-          {"ok", code == ok},
-          {"exit_code", code},
-          {"errors", diagnostics.error_count()},
-          {"warnings", diagnostics.warning_count()},
-          {"diagnostics", to_json(diagnostics)}};
-}
-
 int run(const ValidateOptions& o, const GlobalOptions& global) {
-  auto refs = cells(o.source, CellArity::many);
-  if (!refs) return report_usage("validate", refs.error(), o.json);
+  auto cells = frontend::cells(o.input, frontend::CellCount::many);
+  if (!cells) return report_usage("validate", cells.error().message, o.json);
   int worst = ok;
-  nlohmann::json reports = nlohmann::json::array();
-  for (const CellRef& ref : *refs) {
-    auto checked = check(ref, o.source, global);
-    int code = ok;
-    const model::Diagnostics* diagnostics = nullptr;
-    if (checked) {
-      diagnostics = &checked->diagnostics;
-      code = diagnostics->has_errors() ? problems : ok;
-    } else {
-      diagnostics = &checked.error().details;
-      code = exit_code(checked.error());
-    }
+  report::Json reports = report::Json::array();
+  model::Diagnostics all;  // every cell's, so that the object has the diagnostics array every command has
+  for (const frontend::CellFiles& cell : *cells) {
+    auto checked = frontend::check(cell, global.compat);
+    const model::Diagnostics& found = checked ? checked->diagnostics : checked.error().details;
+    const int code = !checked ? exit_code(checked.error()) : found.has_errors() ? problems : ok;
     worst = std::max(worst, code);
+    all.append(found);
     if (o.json) {
-      nlohmann::json r = cell_report(ref.label, *diagnostics, code);
+      report::Json r = report::validation(cell.label(), found);
+      r["exit_code"] = code;
       if (!checked) r["error"] = checked.error().message;
       reports.push_back(std::move(r));
       continue;
     }
     if (!checked) {
-      report_error(ref.label, checked.error(), false);
+      report_error(cell.label(), checked.error(), false);
       continue;
     }
-    if (!o.quiet) print_diagnostics(std::cout, *diagnostics);
-    std::cout << ref.label << ": "
-              << (code == ok ? "ok" : std::to_string(diagnostics->error_count()) + " errors") << ", "
-              << diagnostics->warning_count() << " warnings\n";
+    if (!o.quiet) print_diagnostics(std::cout, found);
+    std::cout << cell.label() << ": " << (code == ok ? "ok" : std::to_string(found.error_count()) + " errors") << ", "
+              << found.warning_count() << " warnings\n";
   }
-  if (o.json) std::cout << dump({{"ok", worst == ok}, {"exit_code", worst}, {"cells", reports}}) << "\n";
+  if (o.json) return print_json({{"ok", worst == ok}, {"cells", reports}, {"diagnostics", report::diagnostics(all)}}, worst);
   return worst;
 }
 
@@ -67,9 +54,10 @@ const Registration registration{Command{
           "Check cells and list every problem, each with file:line:column and/or the HTN node path and a fix.\n"
           "Exit codes: 0 no errors (warnings allowed), 1 problems found, 2 unreadable input or bad usage.");
       auto o = std::make_shared<ValidateOptions>();
-      add_cell_options(app, o->source, CellArity::many);
-      app.add_flag("--json", o->json, "Print one JSON object: {ok, exit_code, cells: [{cell, ok, errors, warnings, "
-                                      "diagnostics: [{severity, code, message, file, line, column, node_path, hint}]}]}");
+      add_cell_arguments(app, o->input, frontend::CellCount::many);
+      app.add_flag("--json", o->json, "Print one JSON object: {ok, cells: [{cell, ok, errors, warnings, diagnostics: "
+                                      "[{severity, code, message, file, line, column, node_path, hint}], exit_code}], "
+                                      "diagnostics: every cell's, exit_code}");
       app.add_flag("-q,--quiet", o->quiet, "Print only the one-line verdict per cell");
       return [o, &global] { return run(*o, global); };
     },

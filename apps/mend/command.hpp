@@ -1,6 +1,8 @@
 #pragma once
 // Sub-commands register themselves (one file per command, apps/mend/cmd_*.cpp) so the
 // tool grows without a central list to edit.
+#include <mend/io/cell_io.hpp>
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
@@ -14,7 +16,7 @@ enum Exit : int { ok = 0, problems = 1, bad_input = 2 };
 
 // Options every cell-reading command understands.
 struct GlobalOptions {
-  std::string compat;  // "" (strict) or "authors"
+  io::Compat compat = io::Compat::strict;
 };
 
 struct Command {

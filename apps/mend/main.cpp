@@ -1,6 +1,8 @@
 // mend: keeps human-robot assembly cells running when things go wrong.
 #include "command.hpp"
 
+#include <mend/frontend/cell_input.hpp>
+
 #include <algorithm>
 #include <iostream>
 #include <map>
@@ -21,12 +23,23 @@ int main(int argc, char** argv) {
       "Exit codes: 0 ok, 1 problems found (validation errors, infeasible plan), 2 bad usage or unreadable input.\n"
       "Run `mend COMMAND --help` for a command's options.");
   GlobalOptions global;
+  std::string readings;  // "strict|authors"
+  for (const auto& [name, compat] : mend::frontend::compat_names()) readings += (readings.empty() ? "" : "|") + name;
   app.add_option("--compat", global.compat,
-                 "Reading of cell files: 'authors' reads the paper authors' files the way their solver did "
-                 "(duplicate ids renamed, missing durations = 0 s, task model wins), reporting each deviation "
-                 "as a warning")
-      ->check(CLI::IsMember({"authors"}))
-      ->option_text("authors");
+                 "Reading of cell files: 'strict' (the default) refuses the paper authors' known defects; "
+                 "'authors' reads their files the way their solver did (duplicate ids renamed, missing "
+                 "durations = 0 s, task model wins), reporting each deviation as a warning")
+      ->transform(CLI::Validator(
+          [readings](std::string& value) -> std::string {
+            for (const auto& [name, compat] : mend::frontend::compat_names())
+              if (value == name) {
+                value = std::to_string(static_cast<int>(compat));  // what CLI11 turns into the enum
+                return {};
+              }
+            return "no reading '" + value + "': use one of " + readings;
+          },
+          readings))
+      ->option_text(readings);
 
   auto commands = registry();
   std::stable_sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.order < b.order; });

@@ -14,6 +14,11 @@ model::Error invalid(std::string message, std::string hint = {}) {
 
 }  // namespace
 
+std::expected<schedule::PlanResult, model::Error> plan_nominal(const model::Cell& cell,
+                                                               const schedule::PlanOptions& options) {
+  return schedule::plan(cell, model::ExecutionState{}, options);
+}
+
 std::expected<Recovery, model::Error> recover(const model::Cell& cell, const model::ExecutionState& state,
                                               const std::vector<Handling>& handlings,
                                               const RecoverOptions& options) {
@@ -99,7 +104,7 @@ std::expected<Recovery, model::Error> recover(const model::Cell& cell, const mod
   out.plan = std::move(*plan);
   out.nominal_makespan = options.nominal_makespan;
   if (out.nominal_makespan <= 0) {
-    auto nominal = schedule::plan(cell, model::ExecutionState{}, options.plan);
+    auto nominal = plan_nominal(cell, options.plan);
     if (!nominal) return std::unexpected(nominal.error());
     out.nominal_makespan = nominal->schedule.makespan;
   }

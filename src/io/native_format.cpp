@@ -485,9 +485,9 @@ std::string emit_yaml(const Json& data) {
 
 namespace mend::io {
 
-std::string write_native(const model::Cell& cell, NativeSyntax syntax) {
+std::string write_native(const model::Cell& cell, Syntax syntax) {
   const detail::Json data = detail::native_json(cell);
-  if (syntax == NativeSyntax::json) return data.dump(2) + "\n";
+  if (syntax == Syntax::json) return data.dump(2) + "\n";
   return detail::emit_yaml(data);
 }
 

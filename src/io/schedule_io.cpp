@@ -268,7 +268,7 @@ std::vector<std::size_t> by_start(const Schedule& s) {
 
 }  // namespace
 
-std::string write_schedule_json(const model::Cell& cell, const Schedule& s, const ScheduleFacts& facts) {
+nlohmann::ordered_json schedule_document(const model::Cell& cell, const Schedule& s, const ScheduleFacts& facts) {
   Json j;
   j["format"] = "mend-schedule";
   j["version"] = 1;
@@ -301,7 +301,11 @@ std::string write_schedule_json(const model::Cell& cell, const Schedule& s, cons
     j["facts"] = Json::object();
     for (const auto& [name, value] : facts) j["facts"][name] = value;
   }
-  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+  return j;
+}
+
+std::string write_schedule_json(const model::Cell& cell, const Schedule& s, const ScheduleFacts& facts) {
+  return schedule_document(cell, s, facts).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 std::string write_schedule_csv(const model::Cell& cell, const Schedule& s) {

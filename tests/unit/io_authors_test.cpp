@@ -227,8 +227,8 @@ TEST(IoAuthors, AuthorsNativeAuthorsRoundTrips) {
     ASSERT_TRUE(original) << c.file << ": " << original.error().str();
     TempDir dir;
     // authors -> native -> authors
-    for (auto syntax : {io::NativeSyntax::yaml, io::NativeSyntax::json}) {
-      auto native = io::load_cell(dir.file(syntax == io::NativeSyntax::yaml ? "n.yaml" : "n.json",
+    for (auto syntax : {io::Syntax::yaml, io::Syntax::json}) {
+      auto native = io::load_cell(dir.file(syntax == io::Syntax::yaml ? "n.yaml" : "n.json",
                                            io::write_native(original->cell, syntax)),
                                   c.options);
       ASSERT_TRUE(native) << c.file << ": " << native.error().str();

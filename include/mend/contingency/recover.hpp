@@ -44,7 +44,12 @@ struct Recovery {
   // operation never needs more (docs/contingency.md).
   double separate_derived_work_s = 0;
   [[nodiscard]] double delta() const { return plan.schedule.makespan - nominal_makespan; }
+  [[nodiscard]] double delta_percent() const { return nominal_makespan > 0 ? 100.0 * delta() / nominal_makespan : 0.0; }
 };
+
+// The nominal plan a recovery is measured against: the cell planned from its start.
+[[nodiscard]] std::expected<schedule::PlanResult, model::Error> plan_nominal(const model::Cell& cell,
+                                                                             const schedule::PlanOptions& options);
 
 std::expected<Recovery, model::Error> recover(const model::Cell& cell, const model::ExecutionState& state,
                                               const std::vector<Handling>& handlings,

@@ -1,6 +1,7 @@
 #pragma once
 // Reading and writing cells: the native single-file format (YAML or JSON, docs/cell-format.md)
 // and the paper authors' three-file format (HTN, task model, problem description).
+#include <mend/io/document.hpp>
 #include <mend/model/cell.hpp>
 #include <mend/model/diagnostic.hpp>
 
@@ -39,8 +40,7 @@ std::expected<LoadedCell, model::Error> load_authors_cell(const std::filesystem:
 // directory, not YAML/JSON...).
 std::expected<LoadedCell, model::Error> check_cell(const std::filesystem::path& path, const LoadOptions& = {});
 
-enum class NativeSyntax { yaml, json };
-std::string write_native(const model::Cell&, NativeSyntax);
+std::string write_native(const model::Cell&, Syntax);
 
 // Writes <dir>/<stem>_htn.yaml, <stem>_task_model.yaml, <stem>_problem_description.yaml; error if the cell
 // holds content the authors' format cannot express; what is lost (non-deterministic durations, parts,

@@ -6,6 +6,8 @@
 #include <mend/model/cell.hpp>
 #include <mend/schedule/schedule.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <expected>
 #include <filesystem>
 #include <string>
@@ -20,6 +22,8 @@ using ScheduleFacts = std::vector<std::pair<std::string, double>>;
 // {"format": "mend-schedule", "version": 1, "cell", "status", "makespan", "lower_bound", "gap",
 //  "assignments": [{task, path, agent, start, end, origin}], "agents": {agent: [task...]},
 //  "blocked": [{task, path, reason}], "facts": {...}}
+[[nodiscard]] nlohmann::ordered_json schedule_document(const model::Cell& cell, const schedule::Schedule& schedule,
+                                                       const ScheduleFacts& facts = {});
 [[nodiscard]] std::string write_schedule_json(const model::Cell& cell, const schedule::Schedule& schedule,
                                               const ScheduleFacts& facts = {});
 // One row per task: task,path,agent,start,end,duration,origin,reason (blocked tasks: origin "blocked",

@@ -1,0 +1,294 @@
+#include <mend/report/json.hpp>
+
+#include <mend/procedure/syntax.hpp>
+#include <mend/report/text.hpp>
+
+namespace mend::report {
+namespace {
+
+std::string agent_name(const model::Cell& cell, model::AgentId agent) {
+  return agent.valid() && agent.index() < cell.agents.size() ? cell.agent(agent).name : std::string("?");
+}
+
+Json duration(const model::Duration& d) {
+  Json j{{"kind", std::string(model::to_string(d.kind))}, {"mean", d.mean()}};
+  if (d.kind == model::Duration::Kind::deterministic) {
+    j["seconds"] = d.a;
+  } else if (d.kind == model::Duration::Kind::uniform) {
+    j["low"] = d.a;
+    j["high"] = d.b;
+  } else {
+    j["stddev"] = d.b;
+  }
+  return j;
+}
+
+Json tree(const model::Cell& cell, int max_depth, const model::ExecutionState* state) {
+  const auto order = cell.preorder();
+  const auto depth = node_depths(cell, order);
+  Json nodes = Json::array();
+  for (model::NodeId id : order) {
+    if (max_depth >= 0 && depth[id.index()] > max_depth) continue;
+    const model::Node& n = cell.node(id);
+    Json j{{"id", n.name},
+           {"kind", std::string(model::to_string(n.kind))},
+           {"depth", depth[id.index()]},
+           {"path", cell.path(id)}};
+    if (n.parent.valid()) j["parent"] = cell.node(n.parent).name;
+    if (n.kind == model::NodeKind::atomic) {
+      Json capable = Json::array();
+      for (const model::Capability& c : n.capabilities) {
+        Json cj{{"agent", agent_name(cell, c.agent)}};
+        if (c.duration) cj["duration"] = duration(*c.duration);
+        capable.push_back(std::move(cj));
+      }
+      j["capable"] = std::move(capable);
+      if (state) {
+        j["status"] = std::string(model::to_string(state->status(id)));
+        j["status_text"] = task_status_text(cell, *state, id);
+      }
+      Json parts = Json::array();
+      for (model::PartId p : n.parts)
+        if (p.valid() && p.index() < cell.parts.size()) parts.push_back(cell.part(p).name);
+      if (!parts.empty()) j["parts"] = std::move(parts);
+    } else {
+      j["children"] = n.children.size();
+    }
+    if (n.mark.line > 0) j["line"] = n.mark.line;
+    nodes.push_back(std::move(j));
+  }
+  return nodes;
+}
+
+Json agents(const model::Cell& cell) {
+  Json out = Json::array();
+  for (const model::Agent& a : cell.agents) {
+    Json j{{"id", a.name},
+           {"kind", std::string(model::to_string(a.kind))},
+           {"state", std::string(model::to_string(a.state))}};
+    if (a.station) j["station"] = *a.station;
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
+Json state_of(const model::Cell& cell, const model::ExecutionState& state) {
+  Json away = Json::array();
+  for (const model::Unavailability& u : state.unavailable) {
+    Json j{{"agent", agent_name(cell, u.agent)}, {"from", u.from}};
+    if (u.until) j["until"] = *u.until;
+    away.push_back(std::move(j));
+  }
+  return {{"now", state.now}, {"tasks", task_counts_text(cell, state)}, {"unavailable", away}};
+}
+
+}  // namespace
+
+std::string dump(const Json& value) { return value.dump(2, ' ', false, Json::error_handler_t::replace); }
+
+Json diagnostic(const model::Diagnostic& d) {
+  Json j{{"severity", d.severity == model::Severity::error ? "error" : "warning"},
+         {"code", d.code},
+         {"message", d.message}};
+  if (!d.mark.file.empty()) j["file"] = d.mark.file;
+  if (d.mark.line > 0) j["line"] = d.mark.line;
+  if (d.mark.column > 0) j["column"] = d.mark.column;
+  if (!d.node_path.empty()) j["node_path"] = d.node_path;
+  if (!d.hint.empty()) j["hint"] = d.hint;
+  return j;
+}
+
+Json diagnostics(const model::Diagnostics& found) {
+  Json list = Json::array();
+  for (const auto& d : found.items) list.push_back(diagnostic(d));
+  return list;
+}
+
+Json failure(const std::string& input, const model::Error& error) {
+  Json j;
+  if (!input.empty()) j["input"] = input;
+  j["ok"] = false;
+  j["error"] = error.message;
+  j["diagnostics"] = diagnostics(error.details);
+  return j;
+}
+
+Json validation(const std::string& cell, const model::Diagnostics& found) {
+  return {{"cell", cell},
+          {"ok", !found.has_errors()},
+          {"errors", found.error_count()},
+          {"warnings", found.warning_count()},
+          {"diagnostics", diagnostics(found)}};
+}
+
+Json summary(const model::Summary& s) {
+  Json j{{"nodes", s.nodes},
+         {"atomic", s.atomic},
+         {"internal", s.internal()},
+         {"sequential", s.sequential},
+         {"parallel", s.parallel},
+         {"independent", s.independent},
+         {"agents", s.agents},
+         {"humans", s.humans},
+         {"robots", s.robots},
+         {"mobiles", s.mobiles},
+         {"unavailable_agents", s.unavailable_agents},
+         {"parts", s.parts},
+         {"stations", s.stations},
+         {"contingency_stations", s.contingency_stations},
+         {"multi_agent_tasks", s.multi_agent_tasks},
+         {"random_durations", s.random_durations},
+         {"tasks_without_duration", s.tasks_without_duration},
+         {"duration_sum", s.duration_sum}};
+  if (s.critical_path) j["critical_path"] = *s.critical_path;
+  return j;
+}
+
+Json cell(const std::string& label, const model::Cell& cell, const model::Summary& s,
+          const model::Diagnostics& warnings, const CellView& view) {
+  Json j{{"cell", label}, {"name", cell.name}, {"ok", true}, {"summary", summary(s)}, {"agents", agents(cell)}};
+  if (view.tree) j["nodes"] = tree(cell, view.max_depth, view.state);
+  if (view.state) j["state"] = state_of(cell, *view.state);
+  j["diagnostics"] = diagnostics(warnings);
+  return j;
+}
+
+Json conversion(const std::string& cell, const std::string& to, const std::vector<std::string>& written,
+                const model::Diagnostics& warnings) {
+  return {{"cell", cell}, {"ok", true}, {"to", to}, {"written", written}, {"diagnostics", diagnostics(warnings)}};
+}
+
+Json schedule_check(const std::string& cell, const std::string& schedule_file, const io::LoadedSchedule& file,
+                    const model::Diagnostics& found) {
+  const auto& s = file.schedule;
+  return {{"cell", cell},
+          {"schedule", schedule_file},
+          {"ok", !found.has_errors()},
+          {"format", file.format},
+          {"tasks", s.assignments.size()},
+          {"blocked", s.blocked.size()},
+          {"makespan", s.makespan},
+          {"errors", found.error_count()},
+          {"diagnostics", diagnostics(found)}};
+}
+
+io::ScheduleFacts plan_facts(const PlanReport& p) {
+  const auto& st = p.result.stats;
+  return {{"time_to_first_s", st.time_to_first_s},
+          {"time_to_best_s", st.time_to_best_s},
+          {"total_s", st.total_s},
+          {"nodes", static_cast<double>(st.nodes)},
+          {"proven_by_exact_search", st.exhaustive ? 1.0 : 0.0},
+          {"interrupted", p.interrupted ? 1.0 : 0.0},
+          {"seed", static_cast<double>(p.seed)},
+          {"products", static_cast<double>(p.products)},
+          {"now", p.state.now},
+          {"bound_critical_path", p.bounds.critical_path},
+          {"bound_agent_load", p.bounds.agent_load},
+          {"bound_fractional_load", p.bounds.fractional_load},
+          {"bound_subtree", p.bounds.subtree},
+          {"checker_errors", static_cast<double>(p.checked.error_count())}};
+}
+
+bool complete(const schedule::Schedule& s, const model::Diagnostics& checked) {
+  return !checked.has_errors() && s.blocked.empty() &&
+         (s.status == schedule::Status::optimal || s.status == schedule::Status::feasible);
+}
+
+Json plan(const model::Cell& cell, const PlanReport& p) {
+  Json j = io::schedule_document(cell, p.result.schedule, plan_facts(p));
+  j["ok"] = complete(p.result.schedule, p.checked);
+  j["diagnostics"] = diagnostics(p.checked);
+  return j;
+}
+
+Json procedure_checks(const std::string& file, const std::string& cell, const std::vector<ProcedureCheck>& checks,
+                      const model::Diagnostics& cell_warnings) {
+  bool ok = true;
+  Json list = Json::array();
+  for (const auto& c : checks) {
+    ok = ok && !c.found.has_errors();
+    list.push_back({{"name", c.procedure.name},
+                    {"operations", c.procedure.operations.size()},
+                    {"ok", !c.found.has_errors()},
+                    {"errors", c.found.error_count()},
+                    {"warnings", c.found.warning_count()},
+                    {"diagnostics", diagnostics(c.found)}});
+  }
+  return {{"file", file}, {"cell", cell}, {"ok", ok}, {"procedures", list}, {"diagnostics", diagnostics(cell_warnings)}};
+}
+
+Json diff(const procedure::Diff& d) {
+  Json nodes = Json::array(), models = Json::array(), states = Json::array();
+  for (const auto& n : d.added_nodes) {
+    Json j = {{"path", n.path}, {"type", n.kind}, {"position", n.position}};
+    if (n.agent) j["agent"] = *n.agent;
+    if (n.duration) j["duration"] = *n.duration;
+    nodes.push_back(std::move(j));
+  }
+  for (const auto& m : d.agent_models) models.push_back({{"task", m.task}, {"agent", m.agent}, {"duration", m.duration}});
+  for (const auto& s : d.agent_states) {
+    Json j = {{"agent", s.agent}, {"from", s.from}, {"to", s.to}};
+    if (s.until) j["until"] = *s.until;
+    states.push_back(std::move(j));
+  }
+  return {{"added_nodes", nodes}, {"agent_models", models}, {"agent_states", states}};
+}
+
+Json application(const std::string& file, const procedure::Procedure& procedure,
+                 const procedure::ApplyResult& applied) {
+  Json j{{"file", file}, {"procedure", procedure.name}, {"ok", true}, {"planning_node", applied.planning_node}};
+  Json changes = diff(applied.diff);
+  for (const char* key : {"added_nodes", "agent_models", "agent_states"}) j[key] = std::move(changes[key]);
+  j["newly_blocked"] = applied.newly_blocked;
+  j["newly_unblocked"] = applied.newly_unblocked;
+  j["diagnostics"] = diagnostics(applied.warnings);
+  return j;
+}
+
+Json extraction(const std::string& file, const procedure::Extraction& x) {
+  Json skipped = Json::array();
+  for (const auto& s : x.skipped)
+    skipped.push_back({{"first_line", s.first_line}, {"last_line", s.last_line}, {"reason", s.reason}, {"text", s.excerpt}});
+  Json names = Json::array();
+  for (const auto& p : x.procedures) names.push_back(p.name);
+  model::Diagnostics found;
+  if (x.procedures.empty())
+    found.error("no-procedure", "no procedure found", {file, 0, 0}, {},
+                "the answer needs a `def NAME():` with toolset calls, a tree or an ops list");
+  return {{"file", file},
+          {"ok", !x.procedures.empty()},
+          {"procedures", names},
+          {"code", procedure::print_code(x.procedures)},
+          {"skipped", skipped},
+          {"notes", x.notes},
+          {"diagnostics", diagnostics(found)}};
+}
+
+Json recovery(const contingency::Recovery& r, const model::Diagnostics& checked, bool interrupted) {
+  const auto& s = r.plan.schedule;
+  Json procedures = Json::array();
+  for (const auto& d : r.diffs) procedures.push_back(diff(d));
+  model::Diagnostics found = r.warnings;
+  found.append(checked);
+  return {{"ok", !checked.has_errors()},
+          {"interrupted", interrupted},
+          {"now", r.state.now},
+          {"nominal_makespan", r.nominal_makespan},
+          {"makespan", s.makespan},
+          {"delta", r.delta()},
+          {"delta_percent", r.delta_percent()},
+          {"lower_bound", s.lower_bound},
+          {"status", std::string(schedule::to_string(s.status))},
+          {"derived_work", r.derived_work_s},
+          {"separate_derived_work", r.separate_derived_work_s},
+          {"added", {{"parents", r.parents}, {"undo", r.undo}, {"redo", r.redo}, {"recovery", r.recovery}}},
+          {"undone_originals", r.undone_originals},
+          {"redone_originals", r.redone_originals},
+          {"blocked", blocked_text(r.cell, s)},
+          {"notes", r.notes},
+          {"procedures", procedures},
+          {"diagnostics", diagnostics(found)}};
+}
+
+}  // namespace mend::report
