@@ -84,8 +84,8 @@ std::vector<std::vector<std::string>> commands(const std::string& path, const st
           {"validate", "--json", path},
           {"show", path},
           {"show", "--json", path},
-          {"convert", path, "--to", "native-json", "-o", (out / "x.json").string()},
-          {"convert", path, "--to", "authors", "-o", (out / "authors").string()}};
+          {"convert", path, "--format", "native-json", "-o", (out / "x.json").string()},
+          {"convert", path, "--format", "authors", "-o", (out / "authors").string()}};
 }
 
 void expect_clean_refusal(const std::vector<std::string>& args, const std::string& file, const std::string& message) {
@@ -101,9 +101,14 @@ void expect_clean_refusal(const std::vector<std::string>& args, const std::strin
   const bool json = std::find(args.begin(), args.end(), "--json") != args.end();
   const std::string& text = json ? r.out : r.err;
   if (json) {
-    nlohmann::json j = parse_json(r);
-    EXPECT_EQ(j.value("ok", true), false);
-    EXPECT_EQ(j.value("exit_code", 0), 2);
+    MEND_ASSERT_JSON(j, parse_json(r));
+    EXPECT_EQ(j.at("ok"), false);
+    EXPECT_EQ(j.at("exit_code"), 2);
+    // validate reports per cell; the other commands name the input the refusal concerns
+    const auto& named = j.contains("cells") ? j["cells"].at(0).at("cell") : j.at("input");
+    EXPECT_TRUE(contains(named.get<std::string>(), file)) << j.dump();
+    ASSERT_TRUE(j.at("diagnostics").is_array());
+    EXPECT_FALSE(j["diagnostics"].empty()) << "a refusal says where: " << j.dump();
   }
   EXPECT_TRUE(contains(text, file)) << "the message names the file:\n" << text.substr(0, 2000);
   EXPECT_TRUE(contains(text, message)) << "expected '" << message << "' in:\n" << text.substr(0, 2000);

@@ -11,7 +11,7 @@ TEST(CliShow, AtvExampleMatchesThePapersFigures) {
   EXPECT_TRUE(contains(r.out, "24 agents: 8 human, 15 robot, 1 mobile;")) << r.out;
   EXPECT_TRUE(contains(r.out, "17 parts; 12 stations + 1 contingency cell;")) << r.out;
 
-  nlohmann::json s = summary_of(example("atv.yaml"));
+  MEND_ASSERT_JSON(s, summary_of(example("atv.yaml")));
   EXPECT_EQ(s["nodes"], 148);
   EXPECT_EQ(s["atomic"], 94);
   EXPECT_EQ(s["internal"], 54);
@@ -68,8 +68,12 @@ TEST(CliShow, TaskStatesFromAStateFile) {
   EXPECT_TRUE(contains(r.out, "state: now 12 s; 2 done, 1 running, 0 failed, 4 pending; arm2 away from 10 s, return "
                               "unknown\n"))
       << r.out;
-  nlohmann::json j = parse_json(run_mend({"show", "--json", example("toy.yaml"), "--state", state.string()}));
+  RunResult shown = run_mend({"show", "--json", example("toy.yaml"), "--state", state.string()});
+  EXPECT_EQ(shown.exit_code, 0) << shown.err;
+  MEND_ASSERT_JSON(j, parse_json(shown));
+  EXPECT_EQ(j["exit_code"], 0);
   EXPECT_EQ(j["state"]["now"], 12);
+  EXPECT_EQ(j["state"]["tasks"], "2 done, 1 running, 0 failed, 4 pending");
   EXPECT_EQ(j["nodes"][2]["id"], "pick_base");
   EXPECT_EQ(j["nodes"][2]["status"], "done");
 
@@ -83,8 +87,12 @@ TEST(CliShow, TaskStatesFromAStateFile) {
 TEST(CliShow, JsonTree) {
   RunResult r = run_mend({"show", "--json", example("atv.yaml")});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  nlohmann::json j = parse_json(r);
+  MEND_ASSERT_JSON(j, parse_json(r));
   EXPECT_EQ(j["name"], "atv_line");
+  EXPECT_EQ(j["ok"], true);
+  EXPECT_EQ(j["exit_code"], 0);
+  EXPECT_TRUE(j.at("diagnostics").is_array());
+  EXPECT_TRUE(j.at("diagnostics").empty());
   ASSERT_EQ(j["nodes"].size(), 148u);
   EXPECT_EQ(j["nodes"][0]["id"], "atv_line");
   EXPECT_EQ(j["nodes"][0]["depth"], 0);
@@ -103,7 +111,7 @@ TEST(CliShow, SharedCellsCounts) {
   MEND_REQUIRE_LOCKHEED();
   // the authors' ATV: 148 nodes, 94 tasks, 42/6/6 internal, 26 agent ids; 870 s of work, of which the 6 s of
   // stationI_fasten_wheel44 are read as 0 s in the compatibility reading
-  nlohmann::json atv = summary_of(shared("atv_paper/problem_description_ATV.yaml"), {"--compat", "authors"});
+  MEND_ASSERT_JSON(atv, summary_of(shared("atv_paper/problem_description_ATV.yaml"), {"--compat", "authors"}));
   EXPECT_EQ(atv["nodes"], 148);
   EXPECT_EQ(atv["atomic"], 94);
   EXPECT_EQ(atv["sequential"], 42);
@@ -112,14 +120,14 @@ TEST(CliShow, SharedCellsCounts) {
   EXPECT_EQ(atv["agents"], 26);
   EXPECT_DOUBLE_EQ(atv["duration_sum"].get<double>(), 864.0);
   EXPECT_DOUBLE_EQ(atv["critical_path"].get<double>(), 705.0);  // the README's precedence-only figure
-  nlohmann::json study = summary_of(shared("atv_case_study/current_problem_description_ATV.yaml"), {"--compat", "authors"});
+  MEND_ASSERT_JSON(study, summary_of(shared("atv_case_study/current_problem_description_ATV.yaml"), {"--compat", "authors"}));
   EXPECT_EQ(study["nodes"], 163);
   EXPECT_EQ(study["atomic"], 102);
-  nlohmann::json toy = summary_of(shared("toy/problem_description_toy.yaml"));
+  MEND_ASSERT_JSON(toy, summary_of(shared("toy/problem_description_toy.yaml")));
   EXPECT_EQ(toy["atomic"], 6);
   EXPECT_EQ(toy["agents"], 3);
   EXPECT_DOUBLE_EQ(toy["duration_sum"].get<double>(), 84.0);
-  nlohmann::json other = summary_of(shared("another_atv/problem_description_toy.yaml"));
+  MEND_ASSERT_JSON(other, summary_of(shared("another_atv/problem_description_toy.yaml")));
   EXPECT_EQ(other["atomic"], 99);
   EXPECT_EQ(other["multi_agent_tasks"], 99);  // every task: r1, r2 or H1
 }
@@ -133,6 +141,13 @@ TEST(CliShow, RefusesAnInvalidCellAndPointsToValidate) {
   RunResult compat = run_mend({"show", "-s", shared("atv_paper/problem_description_ATV.yaml"), "--compat", "authors"});
   EXPECT_EQ(compat.exit_code, 0);
   EXPECT_TRUE(contains(compat.err, "7 warnings while reading (`mend validate` lists them)")) << compat.err;
+  // In JSON the same 7 warnings are the object's diagnostics.
+  RunResult compat_json =
+      run_mend({"--compat", "authors", "show", "--json", "-s", shared("atv_paper/problem_description_ATV.yaml")});
+  EXPECT_EQ(compat_json.exit_code, 0);
+  MEND_ASSERT_JSON(j, parse_json(compat_json));
+  EXPECT_EQ(j.at("diagnostics").size(), 7u);
+  EXPECT_EQ(j.at("diagnostics").at(0).at("severity"), "warning");
   EXPECT_EQ(run_mend({"show", example("toy.yaml"), example("atv.yaml")}).exit_code, 2);  // one cell at a time
 }
 

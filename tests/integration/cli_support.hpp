@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,23 +40,32 @@ inline std::vector<std::filesystem::path> shared_yaml_files() {
   return out;
 }
 
-// Parses a command's stdout as JSON; an empty object (and a test failure) when it is not JSON.
-inline nlohmann::json parse_json(const RunResult& r) {
+// Parses a command's stdout as JSON; nullopt (and a test failure naming the output) when it is not JSON.
+inline std::optional<nlohmann::json> parse_json(const RunResult& r) {
   try {
     return nlohmann::json::parse(r.out);
   } catch (const nlohmann::json::exception& e) {
-    ADD_FAILURE() << "not JSON (" << e.what() << "):\n" << r.out << "\nstderr:\n" << r.err;
-    return nlohmann::json::object();
+    ADD_FAILURE() << "not JSON (" << e.what() << "):\n" << r.out.substr(0, 4000) << "\nstderr:\n" << r.err.substr(0, 4000);
+    return std::nullopt;
   }
 }
 
-// `mend [global...] show --json --summary CELL` -> its summary object.
-inline nlohmann::json summary_of(const std::string& cell, const std::vector<std::string>& global = {}) {
+// `mend [global...] show --json --summary CELL` -> its summary object; nullopt (and a failure) when the command
+// fails or its output is not JSON.
+inline std::optional<nlohmann::json> summary_of(const std::string& cell, const std::vector<std::string>& global = {}) {
   std::vector<std::string> args = global;
   args.insert(args.end(), {"show", "--json", "--summary", cell});
   RunResult r = run_mend(args);
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  return parse_json(r).value("summary", nlohmann::json::object());
+  auto j = parse_json(r);
+  if (!j || !j->contains("summary")) return std::nullopt;
+  return (*j)["summary"];
+}
+
+// A file's whole content ("" when it cannot be read).
+inline std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 inline bool contains(const std::string& text, const std::string& part) {
@@ -61,3 +73,10 @@ inline bool contains(const std::string& text, const std::string& part) {
 }
 
 }  // namespace mend::test
+
+// Declares `nlohmann::json name` from an optional JSON result (parse_json, summary_of) after asserting that
+// there is one, so that no test reads a field of output that was not JSON.
+#define MEND_ASSERT_JSON(name, optional_json)                   \
+  auto name##_result = (optional_json);                         \
+  ASSERT_TRUE(name##_result.has_value()) << "no JSON result";   \
+  nlohmann::json name = std::move(*name##_result)

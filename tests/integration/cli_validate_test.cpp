@@ -50,6 +50,11 @@ TEST(CliValidate, CompatAuthorsBeforeOrAfterTheCommand) {
   RunResult bad = run_mend({"--compat", "solver", "validate", cell});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_TRUE(contains(bad.err, "--compat")) << bad.err;
+  // The default reading has a name too: naming it gives the strict verdict.
+  RunResult strict = run_mend({"--compat", "strict", "validate", "--json", cell});
+  EXPECT_EQ(strict.exit_code, 1) << strict.err;
+  MEND_ASSERT_JSON(j, parse_json(strict));
+  EXPECT_EQ(j.at("cells").at(0).at("errors"), 3);
 }
 
 TEST(CliValidate, TheAuthorsThreeFiles) {
@@ -68,11 +73,19 @@ TEST(CliValidate, TheAuthorsThreeFiles) {
 
   RunResult incomplete = run_mend({"validate", "--htn", shared("atv_paper/ATV_Assembly_Problem.yaml")});
   EXPECT_EQ(incomplete.exit_code, 2);
-  EXPECT_TRUE(contains(incomplete.err, "all three of --htn, --task-model and --problem")) << incomplete.err;
+  EXPECT_TRUE(contains(incomplete.err, "the authors' files need all three")) << incomplete.err;
+  EXPECT_TRUE(contains(incomplete.err, "(--htn, --task-model, --problem)")) << incomplete.err;
 }
 
 TEST(CliValidate, EverySharedFileIsAcceptedOrRejectedWithAMessage) {
   MEND_REQUIRE_LOCKHEED();
+  // The problem descriptions are cells (0, or 1 for the defective ones read strictly); every other file (an
+  // HTN, a task model, an allocation, the policies) is not a cell on its own: 2, with the fix.
+  auto expected_code = [](const std::filesystem::path& path, bool compat) {
+    for (const auto& c : shared_cells())
+      if (std::filesystem::path(shared(c.problem)) == path) return compat || c.strict_ok ? 0 : 1;
+    return 2;
+  };
   std::size_t files = 0;
   for (const auto& path : shared_yaml_files()) {
     ++files;
@@ -81,8 +94,7 @@ TEST(CliValidate, EverySharedFileIsAcceptedOrRejectedWithAMessage) {
       if (compat) args.insert(args.begin(), {"--compat", "authors"});
       RunResult r = run_mend(args);
       SCOPED_TRACE(path.string() + (compat ? " (compat)" : ""));
-      ASSERT_GE(r.exit_code, 0);
-      ASSERT_LE(r.exit_code, 2) << "crashed: " << r.err;
+      EXPECT_EQ(r.exit_code, expected_code(path, compat)) << r.out << r.err;
       EXPECT_FALSE(contains(r.err, "internal error")) << r.err;
       const std::string all = r.out + r.err;
       EXPECT_TRUE(contains(all, path.filename().string())) << all;
@@ -137,7 +149,7 @@ TEST(CliValidate, JsonReport) {
   RunResult r = run_mend({"validate", "--json", example("toy.yaml"), shared("atv_paper/problem_description_ATV.yaml"),
                           "/nonexistent/cell.yaml"});
   EXPECT_EQ(r.exit_code, 2);  // the worst of the cells
-  nlohmann::json j = parse_json(r);
+  MEND_ASSERT_JSON(j, parse_json(r));
   EXPECT_EQ(j["ok"], false);
   EXPECT_EQ(j["exit_code"], 2);
   ASSERT_EQ(j["cells"].size(), 3u);
@@ -157,6 +169,8 @@ TEST(CliValidate, JsonReport) {
   EXPECT_TRUE(duplicate) << atv.dump(2);
   EXPECT_EQ(j["cells"][2]["exit_code"], 2);
   EXPECT_EQ(j["cells"][2]["diagnostics"][0]["code"], "missing-file");
+  // The object's own diagnostics array holds every cell's, as every command's JSON has one.
+  EXPECT_EQ(j.at("diagnostics").size(), atv["diagnostics"].size() + j["cells"][2]["diagnostics"].size());
 }
 
 TEST(CliValidate, UsageErrorsExitTwo) {

@@ -1,23 +1,15 @@
 // mend schedule / check / export-model end to end on the authors' files and on inline cells.
-#include "test_support.hpp"
-
-#include <gtest/gtest.h>
+#include "cli_support.hpp"
 
 #include <fstream>
 #include <sstream>
 
-using mend::test::run_mend;
+using namespace mend::test;
 
 namespace {
 
 std::string lockheed(const std::string& rel) { return (mend::test::lockheed_dir() / rel).string(); }
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
 
 }  // namespace
 
@@ -37,7 +29,7 @@ TEST(ScheduleCli, ToyIsOptimalAndEveryOutputPassesTheChecker) {
     EXPECT_EQ(c.exit_code, 0) << file << "\n" << c.out << c.err;
     EXPECT_NE(c.out.find("makespan 84 s"), std::string::npos) << c.out;
   }
-  const auto page = slurp(html);
+  const auto page = read_text(html);
   EXPECT_NE(page.find("<svg"), std::string::npos);
   EXPECT_NE(page.find("makespan 84 s, bound 84 s, gap 0 %, optimal"), std::string::npos);
   EXPECT_EQ(page.find("http://"), page.find("http://www.w3.org/2000/svg"));  // nothing fetched from the net
@@ -47,8 +39,23 @@ TEST(ScheduleCli, JsonOnStandardOutput) {
   MEND_REQUIRE_LOCKHEED();
   auto r = run_mend({"schedule", lockheed("toy/problem_description_toy.yaml"), "--json", "--time-limit", "5"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("\"format\": \"mend-schedule\""), std::string::npos);
-  EXPECT_NE(r.out.find("\"makespan\": 84.0"), std::string::npos) << r.out;
+  MEND_ASSERT_JSON(j, parse_json(r));
+  EXPECT_EQ(j.at("format"), "mend-schedule");
+  EXPECT_EQ(j.at("makespan"), 84);
+  EXPECT_EQ(j.at("status"), "optimal");
+  EXPECT_EQ(j.at("ok"), true);
+  EXPECT_EQ(j.at("exit_code"), 0);
+  EXPECT_EQ(j.at("facts").at("interrupted"), 0);
+  EXPECT_TRUE(j.at("diagnostics").empty());  // the checker found nothing
+  EXPECT_EQ(j.at("assignments").size(), 6u);
+  // What --json prints is a schedule file mend reads back (its extra fields are ignored).
+  TempDir dir;
+  auto file = dir.file("s.json", r.out);
+  auto checked = run_mend({"check", lockheed("toy/problem_description_toy.yaml"), file.string(), "--json"});
+  EXPECT_EQ(checked.exit_code, 0) << checked.out << checked.err;
+  MEND_ASSERT_JSON(c, parse_json(checked));
+  EXPECT_EQ(c.at("format"), "mend-json");
+  EXPECT_EQ(c.at("makespan"), 84);
 }
 
 TEST(ScheduleCli, ChecksTheAuthorsAllocations) {
@@ -74,15 +81,24 @@ TEST(ScheduleCli, CatchesABrokenAllocation) {
   MEND_REQUIRE_LOCKHEED();
   mend::test::TempDir dir;
   // The toy schedule with a1 moved 1 s earlier: it now overlaps a3 under the other child of sub_task_1.
-  auto text = slurp(lockheed("toy/task_allocation.yaml"));
+  auto text = read_text(lockheed("toy/task_allocation.yaml"));
   auto at = text.find("  start: 4\n  end: 10");
   ASSERT_NE(at, std::string::npos);
   text.replace(at, 19, "  start: 3\n  end: 9");
   auto bad = dir.file("bad.yaml", text);
   auto r = run_mend({"check", lockheed("toy/problem_description_toy.yaml"), bad.string(), "--json"});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_NE(r.out.find("independent-overlap"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("toy_prob/sub_task_1/sub_task_2/a1"), std::string::npos) << r.out;
+  MEND_ASSERT_JSON(j, parse_json(r));
+  EXPECT_EQ(j.at("ok"), false);
+  EXPECT_EQ(j.at("exit_code"), 1);
+  EXPECT_EQ(j.at("format"), "authors-yaml");
+  bool overlap = false;
+  for (const auto& d : j.at("diagnostics"))
+    if (d.at("code") == "independent-overlap") {
+      overlap = true;
+      EXPECT_TRUE(contains(d.dump(), "toy_prob/sub_task_1/sub_task_2/a1")) << d;
+    }
+  EXPECT_TRUE(overlap) << j.dump(2);
 }
 
 TEST(ScheduleCli, PlansFromAStateAndListsBlockedTasks) {
@@ -131,4 +147,32 @@ TEST(ScheduleCli, ExportsMiniZincAndLp) {
   EXPECT_NE(lp.out.find("Binary"), std::string::npos);
   auto bad = run_mend({"export-model", cell, "--format", "ampl"});
   EXPECT_EQ(bad.exit_code, 2);
+  // Without --format the output's suffix decides.
+  TempDir dir;
+  const auto lp_file = (dir.path / "model.lp").string();
+  auto by_suffix = run_mend({"export-model", cell, "-o", lp_file});
+  ASSERT_EQ(by_suffix.exit_code, 0) << by_suffix.err;
+  EXPECT_TRUE(read_text(lp_file).starts_with(lp.out.substr(0, 40))) << read_text(lp_file).substr(0, 200);
+  EXPECT_TRUE(contains(by_suffix.err, "(lp, 6 tasks, 3 agents)")) << by_suffix.err;
+}
+
+TEST(ScheduleCli, TheOutputFormatIsNamedOrTakenFromTheSuffix) {
+  MEND_REQUIRE_LOCKHEED();
+  TempDir dir;
+  const auto cell = lockheed("toy/problem_description_toy.yaml");
+  const auto csv = (dir.path / "plan.csv").string(), html = (dir.path / "plan.html").string(),
+             yaml = (dir.path / "plan.yaml").string(), named = (dir.path / "plan.out").string();
+  for (const auto& out : {csv, html, yaml}) {
+    auto r = run_mend({"schedule", cell, "-o", out, "--time-limit", "5"});
+    ASSERT_EQ(r.exit_code, 0) << out << "\n" << r.err;
+  }
+  EXPECT_TRUE(read_text(csv).starts_with("task,path,agent,start,end")) << read_text(csv).substr(0, 100);
+  EXPECT_TRUE(contains(read_text(html), "<svg"));
+  EXPECT_TRUE(read_text(yaml).starts_with("- task_id: ")) << read_text(yaml).substr(0, 100);
+  auto r = run_mend({"schedule", cell, "-o", named, "--format", "csv", "--time-limit", "5"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_text(named), read_text(csv));
+  // Every format written is one mend reads back: the checker accepts each.
+  for (const auto& out : {csv, yaml}) EXPECT_EQ(run_mend({"check", cell, out}).exit_code, 0) << out;
+  EXPECT_EQ(run_mend({"schedule", cell, "-o", named, "--format", "pdf"}).exit_code, 2);
 }

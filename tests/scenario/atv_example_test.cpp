@@ -29,7 +29,7 @@ std::vector<std::string> names(const nlohmann::json& paths) {
 
 TEST(AtvExample, EngineLeakAtStationLTakesOffEverythingThatCoversTheEngine) {
   const auto j = recover("atv_engine_leak");
-  EXPECT_TRUE(j["ok"].get<bool>()) << j["check"].dump();
+  EXPECT_TRUE(j["ok"].get<bool>()) << j.at("diagnostics").dump();
   EXPECT_EQ(j["nominal_makespan"], 977);
   EXPECT_DOUBLE_EQ(j["makespan"].get<double>(), 1436.2);
   EXPECT_EQ(j["status"], "optimal");
@@ -69,7 +69,7 @@ TEST(AtvExample, EngineLeakAtStationLTakesOffEverythingThatCoversTheEngine) {
 TEST(AtvExample, LeakAndCrackedCoverTogetherShareOneDisassemblyEngineFirst) {
   const auto alone = recover("atv_engine_leak");
   const auto j = recover("atv_leak_and_cracked_cover");
-  EXPECT_TRUE(j["ok"].get<bool>()) << j["check"].dump();
+  EXPECT_TRUE(j["ok"].get<bool>()) << j.at("diagnostics").dump();
   // Nothing undone or redone twice: the same undo and redo as the leak alone, plus the cover's recovery.
   EXPECT_EQ(j["undone_originals"], alone["undone_originals"]);
   EXPECT_EQ(j["added"]["redo"].size(), alone["added"]["redo"].size());

@@ -38,7 +38,7 @@ TEST(CaseStudy, EngineLeakDuringUpperCoverFasteningOnTheAuthorsCell) {
   MEND_REQUIRE_LOCKHEED();
   // At 677 s the authors' 800 s schedule has picked and inserted the cover and driven three of four screws.
   const auto j = recover_case_study(677);
-  EXPECT_TRUE(j["ok"].get<bool>()) << j["check"].dump();
+  EXPECT_TRUE(j["ok"].get<bool>()) << j.at("diagnostics").dump();
   EXPECT_EQ(j["nominal_makespan"], 800);
   EXPECT_EQ(j["makespan"], 922);  // +15.3 %
   EXPECT_EQ(j["status"], "optimal");
@@ -59,7 +59,7 @@ TEST(CaseStudy, EngineLeakDuringUpperCoverFasteningOnTheAuthorsCell) {
             (std::vector<std::string>{"recovery-revert_to_normal_operation",
                                       "recovery-notify_monitor_for_completion"}));
   EXPECT_EQ(j["derived_work"], 116);
-  EXPECT_TRUE(j["warnings"].empty()) << j["warnings"].dump();
+  EXPECT_TRUE(j.at("diagnostics").empty()) << j["diagnostics"].dump();
   EXPECT_EQ(j["undone_originals"],
             (nlohmann::json{"stationG_fasten_upper_cover3", "stationG_fasten_upper_cover2",
                             "stationG_fasten_upper_cover1", "stationG_insert_upper_cover",
@@ -71,7 +71,7 @@ TEST(CaseStudy, SeenBeforeAnyScrewOnlyTheCoverComesOff) {
   MEND_REQUIRE_LOCKHEED();
   // At 659 s the cover is in but not fastened: only the trip and the removal are undone.
   const auto j = recover_case_study(659);
-  EXPECT_TRUE(j["ok"].get<bool>()) << j["check"].dump();
+  EXPECT_TRUE(j["ok"].get<bool>()) << j.at("diagnostics").dump();
   EXPECT_EQ(j["status"], "optimal");
   EXPECT_EQ(last_segments(j["added"]["undo"]),
             (std::vector<std::string>{"undo-transfer_to_contingency_cell", "undo-stationG_remove_upper_cover"}));
