@@ -36,7 +36,7 @@ TEST(CliTimeRange, DurationsBeyondTheRangeAreOneUnreadableClassInEveryCommand) {
   }
   auto json = run_mend({"validate", "--json", dir.file("c.yaml", toy_cell_with("1e29")).string()});
   EXPECT_EQ(json.exit_code, 2);
-  const auto report = parse_json(json);
+  MEND_ASSERT_JSON(report, parse_json(json));
   ASSERT_TRUE(report.contains("cells")) << json.out;
   bool named = false;
   for (const auto& d : report["cells"][0]["diagnostics"])
