@@ -12,18 +12,10 @@ model::Error invalid(std::string message, std::string hint = {}) {
   return e;
 }
 
-}  // namespace
-
-std::expected<schedule::PlanResult, model::Error> plan_nominal(const model::Cell& cell,
-                                                               const schedule::PlanOptions& options) {
-  return schedule::plan(cell, model::ExecutionState{}, options);
-}
-
-std::expected<Recovery, model::Error> recover(const model::Cell& cell, const model::ExecutionState& state,
-                                              const std::vector<Handling>& handlings,
-                                              const RecoverOptions& options) {
-  if (handlings.empty()) return std::unexpected(invalid("no contingency given"));
-  Recovery out;
+// One request per contingency: its failed node, and the part the repair must reach when the cell has it.
+std::expected<std::vector<Request>, model::Error> requests_for(const model::Cell& cell,
+                                                               const std::vector<Handling>& handlings,
+                                                               std::vector<std::string>& notes) {
   std::vector<Request> requests;
   for (const Handling& h : handlings) {
     const auto& c = h.contingency;
@@ -37,30 +29,29 @@ std::expected<Recovery, model::Error> recover(const model::Cell& cell, const mod
       if (auto part = cell.find_part(c.part))
         r.access.push_back(*part);
       else
-        out.notes.push_back("contingency '" + c.name + "': part '" + c.part +
-                            "' is not a part of the cell, so no disassembly is derived for it");
+        notes.push_back("contingency '" + c.name + "': part '" + c.part +
+                        "' is not a part of the cell, so no disassembly is derived for it");
     }
     requests.push_back(std::move(r));
   }
+  return requests;
+}
 
-  auto prepared = prepare(cell, state, requests);
-  if (!prepared) return std::unexpected(prepared.error());
-  out.notes.insert(out.notes.end(), prepared->notes.begin(), prepared->notes.end());
-
-  // Apply each procedure at its own recovery node, deepest repair first (the order of the nodes).
+// Applies each procedure at its own recovery node, deepest repair first (the order of the nodes), each as one
+// transaction; a rejected procedure stops the recovery with its errors.
+std::expected<void, model::Error> apply_procedures(Prepared& prepared, const std::vector<Handling>& handlings,
+                                                   const procedure::ValidateOptions& validate, Recovery& out) {
   std::vector<std::size_t> order(handlings.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   auto rank = [&](std::size_t i) {
-    const auto& kids = prepared->cell.node(prepared->contingency_op).children;
-    return std::find(kids.begin(), kids.end(), prepared->planning_nodes[i]) - kids.begin();
+    const auto& kids = prepared.cell.node(prepared.contingency_op).children;
+    return std::find(kids.begin(), kids.end(), prepared.planning_nodes[i]) - kids.begin();
   };
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return rank(a) < rank(b); });
-  std::set<std::string> before;  // the original cell's ids: everything else was added by this recovery
-  for (const auto& n : cell.nodes) before.insert(n.name);
   for (std::size_t i : order) {
-    procedure::ValidateOptions vo = options.validate;
-    vo.planning_node = prepared->cell.node(prepared->planning_nodes[i]).name;
-    auto applied = procedure::apply(handlings[i].procedure, prepared->cell, prepared->state, vo);
+    procedure::ValidateOptions vo = validate;
+    vo.planning_node = prepared.cell.node(prepared.planning_nodes[i]).name;
+    auto applied = procedure::apply(handlings[i].procedure, prepared.cell, prepared.state, vo);
     if (!applied) {
       model::Error e = applied.error();
       e.message = "procedure '" + handlings[i].procedure.name + "' for contingency '" + handlings[i].contingency.name +
@@ -68,21 +59,25 @@ std::expected<Recovery, model::Error> recover(const model::Cell& cell, const mod
       return std::unexpected(e);
     }
     // apply() appends nodes, so the ids prepare() returned still name the same nodes.
-    prepared->cell = std::move(applied->cell);
-    prepared->state = std::move(applied->state);
+    prepared.cell = std::move(applied->cell);
+    prepared.state = std::move(applied->state);
     out.diffs.push_back(std::move(applied->diff));
     out.warnings.append(applied->warnings);
   }
-  std::set<std::string> derived;
-  for (const auto* list : {&prepared->parents, &prepared->undo, &prepared->redo})
-    for (model::NodeId id : *list) derived.insert(prepared->cell.node(id).name);
-  finish(*prepared);
+  return {};
+}
 
-  const model::Cell& result = prepared->cell;
-  for (model::NodeId id : prepared->undo) out.undo.push_back(result.path(id));
-  for (model::NodeId id : prepared->redo) out.redo.push_back(result.path(id));
-  for (model::NodeId id : prepared->undone_originals) out.undone_originals.push_back(result.node(id).name);
-  for (model::NodeId id : prepared->redone_originals) out.redone_originals.push_back(result.node(id).name);
+// The added nodes by role, as paths: what is not in the original cell is a parent (composite), a derived undo
+// or redo task, or one of the procedures' tasks.
+void record_added_nodes(const model::Cell& original, const Prepared& prepared, const std::set<std::string>& derived,
+                        Recovery& out) {
+  std::set<std::string> before;
+  for (const auto& n : original.nodes) before.insert(n.name);
+  const model::Cell& result = prepared.cell;
+  for (model::NodeId id : prepared.undo) out.undo.push_back(result.path(id));
+  for (model::NodeId id : prepared.redo) out.redo.push_back(result.path(id));
+  for (model::NodeId id : prepared.undone_originals) out.undone_originals.push_back(result.node(id).name);
+  for (model::NodeId id : prepared.redone_originals) out.redone_originals.push_back(result.node(id).name);
   for (model::NodeId id : result.preorder()) {
     const model::Node& n = result.node(id);
     if (before.contains(n.name)) continue;
@@ -92,14 +87,50 @@ std::expected<Recovery, model::Error> recover(const model::Cell& cell, const mod
     else if (!is_derived_task)
       out.recovery.push_back(result.path(id));
   }
-  out.derived_work_s = added_work(*prepared);
+}
+
+// The derived work when each contingency is prepared on its own, summed.
+std::expected<double, model::Error> separate_derived_work(const model::Cell& cell, const model::ExecutionState& state,
+                                                          const std::vector<Request>& requests) {
+  double total = 0;
   for (const Request& r : requests) {
     auto alone = prepare(cell, state, r);
     if (!alone) return std::unexpected(alone.error());
-    out.separate_derived_work_s += added_work(*alone);
+    total += added_work(*alone);
   }
+  return total;
+}
 
-  auto plan = schedule::plan(result, prepared->state, options.plan);
+}  // namespace
+
+std::expected<schedule::PlanResult, model::Error> plan_nominal(const model::Cell& cell,
+                                                               const schedule::PlanOptions& options) {
+  return schedule::plan(cell, model::ExecutionState{}, options);
+}
+
+std::expected<Recovery, model::Error> recover(const model::Cell& cell, const model::ExecutionState& state,
+                                              const std::vector<Handling>& handlings,
+                                              const RecoverOptions& options) {
+  if (handlings.empty()) return std::unexpected(invalid("no contingency given"));
+  Recovery out;
+  auto requests = requests_for(cell, handlings, out.notes);
+  if (!requests) return std::unexpected(requests.error());
+  auto prepared = prepare(cell, state, *requests);
+  if (!prepared) return std::unexpected(prepared.error());
+  out.notes.insert(out.notes.end(), prepared->notes.begin(), prepared->notes.end());
+  if (auto applied = apply_procedures(*prepared, handlings, options.validate, out); !applied)
+    return std::unexpected(applied.error());
+  std::set<std::string> derived;  // the names of what prepare() added, before finish() drops the empty nodes
+  for (const auto* list : {&prepared->parents, &prepared->undo, &prepared->redo})
+    for (model::NodeId id : *list) derived.insert(prepared->cell.node(id).name);
+  finish(*prepared);
+  record_added_nodes(cell, *prepared, derived, out);
+  out.derived_work_s = added_work(*prepared);
+  auto separate = separate_derived_work(cell, state, *requests);
+  if (!separate) return std::unexpected(separate.error());
+  out.separate_derived_work_s = *separate;
+
+  auto plan = schedule::plan(prepared->cell, prepared->state, options.plan);
   if (!plan) return std::unexpected(plan.error());
   out.plan = std::move(*plan);
   out.nominal_makespan = options.nominal_makespan;
