@@ -40,7 +40,7 @@ bool all_digits(std::string_view s) {
 void read_problem_agents(Reading& r, const Value& pd) {
   const Value* agents = pd.find("agents");
   if (!agents || agents->is_null()) {
-    r.diagnostics.error("missing-key", "the problem description has no 'agents'" + at_suffix(pd), pd.mark, {},
+    r.diagnostics.error("missing-key", "the problem description has no 'agents'", pd.mark, {},
                         "add 'agents: {id: available, ...}'");
     return;
   }
@@ -150,7 +150,7 @@ void apply_task_model(Reading& r, NodeId id, const Value* htn_node, std::unorder
   std::vector<std::pair<std::string, model::SourceMark>> capable;
   if (const Value* am = e.find("agent_model")) capable = id_list(r, *am, what + " 'agent_model'", path);
   else
-    r.diagnostics.error("missing-key", what + " has no 'agent_model'" + at_suffix(e), e.mark, path,
+    r.diagnostics.error("missing-key", what + " has no 'agent_model'", e.mark, path,
                         "add 'agent_model: [agent ids]'");
   const Value* dm = e.find("duration_model");
   if (dm && !dm->is_null() && !dm->is_map()) {
@@ -271,12 +271,7 @@ std::expected<Reading, model::Error> read_authors(const std::filesystem::path& h
   if (!tm->is_map()) {
     wrong_type(r, *tm, "the task model " + tm_path.string(), "a map task id: {agent_model, duration_model}");
   } else {
-    for (std::size_t i = 0; i < tm->keys.size(); ++i) {
-      if (entries.count(tm->keys[i])) {
-        r.diagnostics.error("duplicate-key", "the task model has the task '" + tm->keys[i] + "' twice",
-                            tm->key_marks[i], {}, "keep one entry per task");
-        continue;
-      }
+    for (std::size_t i = 0; i < tm->keys.size(); ++i) {  // keys are unique: the parser refuses repeats
       entries[tm->keys[i]] = {&tm->items[i], tm->key_marks[i], false};
       order.push_back(tm->keys[i]);
     }

@@ -25,12 +25,10 @@ struct Reading {
 };
 
 // ---- shared reading helpers (cell_reading.cpp) ----
-// " (at /htn/children/0)" when the value has no line (JSON), else "".
-std::string at_suffix(const Value& v);
 // Reports a value of the wrong type; marks the reading unreadable.
 void wrong_type(Reading& r, const Value& v, const std::string& what, const std::string& expected,
                 const std::string& node_path = {});
-// Warns about keys not in `allowed` and reports repeated keys (an error: which one is meant is a guess).
+// Warns about keys not in `allowed` (repeated keys never get here: the document parser refuses them).
 void check_keys(Reading& r, const Value& map, const std::vector<std::string_view>& allowed,
                 const std::string& what, const std::string& node_path = {});
 // A scalar as text; reports and returns nullopt otherwise.
@@ -44,7 +42,7 @@ std::optional<E> enum_of(Reading& r, const Value& v, const std::string& what, Pa
   auto t = text_of(r, v, what, node_path);
   if (!t) return std::nullopt;
   if (std::optional<E> e = parse(*t)) return e;
-  r.diagnostics.error(code, what + " is '" + *t + "', which is not one of " + allowed + at_suffix(v), v.mark,
+  r.diagnostics.error(code, what + " is '" + *t + "', which is not one of " + allowed, v.mark,
                       node_path, std::string("use ") + allowed);
   return std::nullopt;
 }

@@ -11,36 +11,26 @@ namespace mend::io::detail {
 using model::NodeId;
 using model::NodeKind;
 
-std::string at_suffix(const Value& v) { return v.mark.line > 0 ? std::string() : " (at " + v.where + ")"; }
-
 void wrong_type(Reading& r, const Value& v, const std::string& what, const std::string& expected,
                 const std::string& node_path) {
   r.unreadable = true;
   std::string got(v.kind_name());
   if (v.is_scalar()) got += " '" + v.text + "'";
-  r.diagnostics.error("wrong-type", what + " must be " + expected + ", not " + got + at_suffix(v), v.mark,
+  r.diagnostics.error("wrong-type", what + " must be " + expected + ", not " + got, v.mark,
                       node_path, "write " + what + " as " + expected);
 }
 
 void check_keys(Reading& r, const Value& map, const std::vector<std::string_view>& allowed,
                 const std::string& what, const std::string& node_path) {
-  std::unordered_map<std::string, std::size_t> seen;
   for (std::size_t i = 0; i < map.keys.size(); ++i) {
     const std::string& key = map.keys[i];
     const auto& mark = map.key_marks[i];
-    if (auto [it, fresh] = seen.try_emplace(key, i); !fresh) {
-      r.diagnostics.error("duplicate-key",
-                          what + " has the key '" + key + "' twice (first at " + map.key_marks[it->second].str() +
-                              ")" + at_suffix(map),
-                          mark, node_path, "keep one '" + key + "'");
-      continue;
-    }
     bool known = false;
     for (auto a : allowed) known = known || a == key;
     if (!known) {
       std::string list;
       for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      r.diagnostics.warning("unknown-key", what + " has an unknown key '" + key + "' (ignored)" + at_suffix(map),
+      r.diagnostics.warning("unknown-key", what + " has an unknown key '" + key + "' (ignored)",
                             mark, node_path, "the keys here are: " + list);
     }
   }
@@ -88,7 +78,7 @@ std::optional<model::Duration> duration_of(Reading& r, const Value& v, std::stri
   const std::string key(kind_key);
   const Value* kind_value = v.find(key);
   if (!kind_value) {
-    r.diagnostics.error("missing-key", what + " has no '" + key + "' (the distribution)" + at_suffix(v), v.mark,
+    r.diagnostics.error("missing-key", what + " has no '" + key + "' (the distribution)", v.mark,
                         node_path, "add '" + key + ": det' (or uniform, normal, lognormal)");
     return std::nullopt;
   }
@@ -97,8 +87,7 @@ std::optional<model::Duration> duration_of(Reading& r, const Value& v, std::stri
   std::optional<K> kind = *kind_text == "det" ? std::optional<K>(K::deterministic)
                                               : model::parse_duration_kind(*kind_text);
   if (!kind) {
-    r.diagnostics.error("unknown-distribution", what + ": unknown distribution '" + *kind_text + "'" +
-                                                    at_suffix(*kind_value),
+    r.diagnostics.error("unknown-distribution", what + ": unknown distribution '" + *kind_text + "'",
                         kind_value->mark, node_path, "use det, deterministic, uniform, normal or lognormal");
     return std::nullopt;
   }
@@ -106,7 +95,7 @@ std::optional<model::Duration> duration_of(Reading& r, const Value& v, std::stri
     const Value* f = v.find(name);
     if (!f) {
       r.diagnostics.error("missing-key",
-                          what + ": a " + *kind_text + " duration needs '" + name + "'" + at_suffix(v), v.mark,
+                          what + ": a " + *kind_text + " duration needs '" + name + "'", v.mark,
                           node_path, std::string("add '") + name + ": <seconds>'");
       return std::nullopt;
     }
@@ -153,14 +142,15 @@ void build_htn(Reading& r, const Value& root, std::initializer_list<std::string_
       return std::nullopt;
     }
     std::string name;
+    bool id_reported = true;  // a missing or unreadable id is reported here; an empty one by the validator
     if (const Value* id = v.find("id")) {
-      if (auto t = text_of(r, *id, "a node's id", parent_path)) name = *t;
+      if (auto t = text_of(r, *id, "a node's id", parent_path)) name = *t, id_reported = false;
     } else {
-      r.diagnostics.error("missing-id", "an HTN node (" + where_name + ") has no 'id'" + at_suffix(v), v.mark,
+      r.diagnostics.error("missing-id", "an HTN node (" + where_name + ") has no 'id'", v.mark,
                           parent_path, "add 'id: <unique name>'");
     }
     const std::string path = parent_path.empty() ? name : parent_path + "/" + name;
-    if (name.empty()) r.explained_paths.insert(path);
+    if (id_reported) r.explained_paths.insert(path);
     NodeKind kind = NodeKind::atomic;
     if (const Value* type = v.find("type")) {
       if (auto k = enum_of<NodeKind>(r, *type, "the type of node '" + name + "'", model::parse_node_kind,
@@ -170,7 +160,7 @@ void build_htn(Reading& r, const Value& root, std::initializer_list<std::string_
         r.explained_paths.insert(path);
     } else {
       r.explained_paths.insert(path);
-      r.diagnostics.error("missing-type", "node '" + name + "' has no 'type'" + at_suffix(v), v.mark, path,
+      r.diagnostics.error("missing-type", "node '" + name + "' has no 'type'", v.mark, path,
                           "add 'type: sequential|parallel|independent|atomic'");
     }
     NodeId id = cell.add_node(name, kind, parent);

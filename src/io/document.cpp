@@ -1,15 +1,16 @@
 #include <mend/io/document.hpp>
+#include <mend/model/text_input.hpp>
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <cmath>
 #include <iterator>
-#include <fstream>
 #include <sstream>
+#include <unordered_map>
 
 namespace mend::io {
 namespace {
@@ -26,48 +27,13 @@ Error unreadable(std::string message, SourceMark mark, std::string code, std::st
   return e;
 }
 
-// 1-based line and column of a byte offset.
-SourceMark mark_at(std::string_view text, std::size_t offset, const std::string& file) {
-  SourceMark m{file, 1, 1};
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++m.line;
-      m.column = 1;
-    } else {
-      ++m.column;
-    }
-  }
-  return m;
-}
-
-// Offset of the first byte that is not well-formed UTF-8, or npos.
-std::size_t first_invalid_utf8(std::string_view s) {
-  std::size_t i = 0;
-  while (i < s.size()) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-    if (len == 0 || i + len > s.size()) return i;
-    std::uint32_t cp = len == 1 ? c : len == 2 ? c & 0x1F : len == 3 ? c & 0x0F : c & 0x07;
-    for (std::size_t k = 1; k < len; ++k) {
-      const auto d = static_cast<unsigned char>(s[i + k]);
-      if ((d >> 6) != 0x2) return i;
-      cp = (cp << 6) | (d & 0x3F);
-    }
-    // Overlong forms, surrogates and values past U+10FFFF are not UTF-8.
-    if ((len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) || cp > 0x10FFFF ||
-        (cp >= 0xD800 && cp <= 0xDFFF))
-      return i;
-    i += len;
-  }
-  return std::string_view::npos;
-}
-
 struct Budget {
   const DocumentLimits& limits;
   std::size_t values = 0;
+  std::size_t from_aliases = 0;
 };
 
-// The limit errors are thrown inside the converters and caught at the parse boundary below.
+// The limit and structure errors are thrown inside the builders and caught at the parse boundary below.
 struct LimitExceeded {
   std::string code;
   std::string message;
@@ -80,53 +46,172 @@ SourceMark yaml_mark(const YAML::Mark& m, const std::string& file) {
   return {file, m.line + 1, m.column + 1};
 }
 
-void count(Budget& budget, std::size_t depth, const SourceMark& mark) {
+std::string too_many_values(const Budget& budget) {
+  std::string message = "the document has more than " + std::to_string(budget.limits.max_values) + " values";
+  if (budget.from_aliases > 0)
+    message += " (" + std::to_string(budget.from_aliases) + " of them copies made by expanding aliases)";
+  return message;
+}
+
+// Counts `added` values at `depth` (0 = the root) as they arrive, so limits hold before memory is spent.
+void count(Budget& budget, std::size_t depth, const SourceMark& mark, std::size_t added = 1) {
   if (depth > budget.limits.max_depth)
     throw LimitExceeded{"too-deep", "the document is nested more than " + std::to_string(budget.limits.max_depth) +
                             " levels deep",
                         mark, "flatten the structure"};
-  if (++budget.values > budget.limits.max_values)
-    throw LimitExceeded{"too-many-values", "the document has more than " + std::to_string(budget.limits.max_values) +
-                            " values (after expanding aliases)",
-                        mark, "split the file or remove repeated aliases"};
+  budget.values += added;
+  if (budget.values > budget.limits.max_values)
+    throw LimitExceeded{"too-many-values", too_many_values(budget), mark,
+                        budget.from_aliases > 0 ? "split the file or remove repeated aliases" : "split the file"};
 }
 
-Value from_yaml(const YAML::Node& node, const std::string& file, const std::string& where, std::size_t depth,
-                Budget& budget) {
-  Value v;
-  v.mark = yaml_mark(node.Mark(), file);
-  v.where = where.empty() ? "/" : where;
-  count(budget, depth, v.mark);
-  switch (node.Type()) {
-    case YAML::NodeType::Undefined:
-    case YAML::NodeType::Null: v.kind = Value::Kind::null; break;
-    case YAML::NodeType::Scalar:
-      v.kind = Value::Kind::scalar;
-      v.text = node.Scalar();
-      v.quoted = node.Tag() == "!";
-      break;
-    case YAML::NodeType::Sequence: {
-      v.kind = Value::Kind::sequence;
-      std::size_t i = 0;
-      for (const auto& item : node) {
-        v.items.push_back(from_yaml(item, file, where + "/" + std::to_string(i), depth + 1, budget));
-        ++i;
-      }
-      break;
-    }
-    case YAML::NodeType::Map:
-      v.kind = Value::Kind::map;
-      for (const auto& kv : node) {
-        // Complex keys (maps as keys) are not part of any format here; their text is empty.
-        std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
-        v.key_marks.push_back(yaml_mark(kv.first.Mark(), file));
-        v.items.push_back(from_yaml(kv.second, file, where + "/" + key, depth + 1, budget));
-        v.keys.push_back(std::move(key));
-      }
-      break;
-  }
-  return v;
+LimitExceeded duplicate_key(const Value& map, std::size_t first) {
+  const std::string& key = map.keys.back();
+  const std::string shown = key.size() > 60 ? key.substr(0, 60) + "..." : key;
+  return {"duplicate-key",
+          "the key '" + shown + "' appears twice in one map (first at " + map.key_marks[first].str() + ")",
+          map.key_marks.back(), "keep one of the two entries"};
 }
+
+// Builds the value tree straight from yaml-cpp's parser events: no YAML::Node tree is ever built, so the
+// memory used is the value tree's own, and limits are checked as each value arrives.
+class YamlBuilder : public YAML::EventHandler {
+ public:
+  YamlBuilder(const std::string& file, Budget& budget) : file_(file), budget_(budget) {}
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    Value v;
+    v.mark = yaml_mark(mark, file_);
+    add(std::move(v), anchor, 1);
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                const std::string& text) override {
+    // yaml-cpp tags plain scalars "?" and quoted ones "!".
+    add(model::scalar_value(text, tag == "!", yaml_mark(mark, file_)), anchor, 1);
+  }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    const SourceMark at = yaml_mark(mark, file_);
+    auto it = anchors_.find(anchor);
+    if (it == anchors_.end())
+      throw LimitExceeded{"alias-cycle", "this alias refers to a value that contains it", at,
+                          "an alias may only repeat a value that is complete before it"};
+    if (skip_.nodes > 0) return add(Value{}, 0, 0);
+    budget_.from_aliases += it->second.values;
+    if (!waiting_for_key()) count(budget_, frames_.size(), at, it->second.values);  // before the copy is made
+    add(Value(it->second.value), 0, 0);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    open(model::sequence_value(yaml_mark(mark, file_)), anchor);
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    open(model::map_value(yaml_mark(mark, file_)), anchor);
+  }
+  void OnMapEnd() override { close(); }
+
+  Value root;
+  std::optional<LimitExceeded> deferred;
+
+ private:
+  struct Frame {
+    Value* value;
+    YAML::anchor_t anchor;
+    std::size_t values_before;  // the budget's count when it opened: its size is the difference at the end
+    bool want_key = true;       // maps: the next node is a key
+    model::KeyIndex keys;
+  };
+  struct Anchored {
+    Value value;
+    std::size_t values;
+  };
+
+  // Places a complete value (a scalar, null or an alias's copy) where the parse is.
+  void add(Value v, YAML::anchor_t anchor, std::size_t values) {
+    if (skipping(false)) return;
+    if (anchor != 0) anchors_.insert_or_assign(anchor, Anchored{v, values});
+    if (took_as_key(v)) return;
+    count(budget_, frames_.size(), v.mark, values);
+    slot() = std::move(v);
+  }
+  void open(Value v, YAML::anchor_t anchor) {
+    if (skipping(true)) return;
+    if (waiting_for_key()) {
+      complex_key(v);
+      skip_ = {1, 2};  // this key (now open) and its value
+      return;
+    }
+    count(budget_, frames_.size(), v.mark);
+    const std::size_t before = budget_.values - 1;
+    Value& placed = slot();
+    placed = std::move(v);
+    frames_.push_back({&placed, anchor, before});
+  }
+  void close() {
+    if (skip_.nodes > 0) {
+      if (--skip_.depth == 0) --skip_.nodes;
+      return;
+    }
+    Frame& f = frames_.back();
+    if (f.anchor != 0) anchors_.insert_or_assign(f.anchor, Anchored{*f.value, budget_.values - f.values_before});
+    frames_.pop_back();
+  }
+  [[nodiscard]] bool waiting_for_key() const {
+    return !frames_.empty() && frames_.back().value->is_map() && frames_.back().want_key;
+  }
+  // In a map waiting for a key, `v` is that key: it is recorded and checked against the map's other keys.
+  bool took_as_key(const Value& v) {
+    if (!waiting_for_key()) return false;
+    if (!v.is_scalar()) {  // a null or an alias of a map or list
+      complex_key(v);
+      skip_ = {0, 1};  // its value
+      return true;
+    }
+    Frame& f = frames_.back();
+    Value& map = *f.value;
+    map.keys.push_back(v.text);
+    map.key_marks.push_back(v.mark);
+    if (auto first = f.keys.repeat_of(map)) throw duplicate_key(map, *first);
+    f.want_key = false;
+    return true;
+  }
+  // A key that is not a single value is reported once the parse has ended without a syntax error (a truncated
+  // file can look like one); its entry is skipped meanwhile.
+  void complex_key(const Value& key) {
+    if (!deferred)
+      deferred = LimitExceeded{"complex-key", "a map key must be a single value, not " + std::string(key.kind_name()),
+                               key.mark, "write the key as plain text"};
+  }
+  // While an entry is skipped: consumes one event (`opens`: a map or list starts) and says so.
+  bool skipping(bool opens) {
+    if (skip_.nodes == 0) return false;
+    if (opens) ++skip_.depth;
+    else if (skip_.depth == 0) --skip_.nodes;
+    return true;
+  }
+
+  // Where the next value goes: the root, a new sequence item, or the value of the map's last key.
+  Value& slot() {
+    if (frames_.empty()) return root;
+    Frame& f = frames_.back();
+    f.want_key = true;
+    f.value->items.emplace_back();  // a parent grows only after this child is complete: pointers stay valid
+    return f.value->items.back();
+  }
+
+  struct Skip {
+    std::size_t depth = 0;  // maps/lists open inside the skipped nodes
+    std::size_t nodes = 0;  // nodes still to skip at this level
+  };
+  const std::string& file_;
+  Budget& budget_;
+  Skip skip_;
+  std::vector<Frame> frames_;
+  std::unordered_map<YAML::anchor_t, Anchored> anchors_;
+};
 
 using Json = nlohmann::json;
 
@@ -175,8 +260,10 @@ class JsonBuilder {
   bool end_object() { return close(); }
   bool end_array() { return close(); }
   bool key(std::string& k) {
-    stack_.back()->keys.push_back(std::move(k));
-    stack_.back()->key_marks.push_back(here());
+    Value& map = *stack_.back();
+    map.keys.push_back(std::move(k));
+    map.key_marks.push_back(here());
+    if (auto first = key_index_.back().repeat_of(map)) throw duplicate_key(map, *first);
     return true;
   }
   bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) {
@@ -214,20 +301,14 @@ class JsonBuilder {
   }
 
   Value& place() {
-    Value* v = nullptr;
-    std::string where;
-    if (stack_.empty()) {
-      v = &root;
-    } else {
-      Value& parent = *stack_.back();
-      where = parent.where == "/" ? "" : parent.where;
-      where += "/" + (parent.is_map() ? parent.keys.back() : std::to_string(parent.items.size()));
-      parent.items.emplace_back();
-      v = &parent.items.back();
+    auto mark = here();
+    count(budget_, stack_.size(), mark);
+    Value* v = &root;
+    if (!stack_.empty()) {
+      stack_.back()->items.emplace_back();
+      v = &stack_.back()->items.back();
     }
-    v->mark = here();
-    v->where = where.empty() ? "/" : where;
-    count(budget_, stack_.size(), v->mark);
+    v->mark = std::move(mark);
     return *v;
   }
   bool scalar(Value::Kind kind, std::string text, bool quoted) {
@@ -241,10 +322,12 @@ class JsonBuilder {
     Value& v = place();
     v.kind = kind;
     stack_.push_back(&v);  // stays valid: siblings are only added after this value is closed
+    key_index_.emplace_back();
     return true;
   }
   bool close() {
     stack_.pop_back();
+    key_index_.pop_back();
     return true;
   }
 
@@ -254,6 +337,7 @@ class JsonBuilder {
   const char* const* cursor_;
   std::vector<std::size_t> line_starts_;
   std::vector<Value*> stack_;
+  std::vector<model::KeyIndex> key_index_;  // one per open container (unused for lists)
 };
 
 // Depth check on the raw JSON text before building anything: the Value tree's destructor is recursive.
@@ -278,52 +362,6 @@ std::optional<std::size_t> too_deep_json(std::string_view text, std::size_t max_
 
 }  // namespace
 
-const Value* Value::find(std::string_view key) const {
-  if (kind != Kind::map) return nullptr;
-  for (std::size_t i = 0; i < keys.size(); ++i)
-    if (keys[i] == key) return &items[i];
-  return nullptr;
-}
-
-std::optional<double> Value::number() const {
-  if (kind != Kind::scalar || text.empty()) return std::nullopt;
-  const std::string& t = text;
-  if (t == ".inf" || t == ".Inf" || t == "+.inf") return HUGE_VAL;
-  if (t == "-.inf" || t == "-.Inf") return -HUGE_VAL;
-  std::size_t used = 0;
-  double d = 0;
-  try {
-    d = std::stod(t, &used);
-  } catch (const std::exception&) {
-    return std::nullopt;  // not a number, or out of double's range
-  }
-  if (used != t.size() || std::isnan(d)) return std::nullopt;
-  // "0x10", "inf" and "nan" are accepted by stod but are not YAML/JSON numbers here.
-  for (char c : t)
-    if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-'))
-      return std::nullopt;
-  return d;
-}
-
-std::optional<bool> Value::boolean() const {
-  if (kind != Kind::scalar) return std::nullopt;
-  if (text == "true" || text == "True" || text == "TRUE" || text == "yes" || text == "on") return true;
-  if (text == "false" || text == "False" || text == "FALSE" || text == "no" || text == "off") return false;
-  return std::nullopt;
-}
-
-std::string_view Value::kind_name() const {
-  switch (kind) {
-    case Kind::null: return "nothing (null)";
-    case Kind::scalar: return "a single value";
-    case Kind::sequence: return "a list";
-    case Kind::map: return "a map";
-  }
-  return "?";
-}
-
-model::SourceMark mark_of(const Value& v) { return v.mark; }
-
 std::expected<Value, model::Error> parse_document(std::string_view text, Syntax syntax, const std::string& file,
                                                   const DocumentLimits& limits) {
   if (text.size() > limits.max_bytes)
@@ -331,15 +369,7 @@ std::expected<Value, model::Error> parse_document(std::string_view text, Syntax 
                                           " bytes",
                                       {file, 0, 0}, "too-large", "split it into smaller files"));
   if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // a UTF-8 byte-order mark is harmless
-  if (auto bad = first_invalid_utf8(text); bad != std::string_view::npos)
-    return std::unexpected(unreadable("the input is not UTF-8 text (byte 0x" +
-                                          [&] {
-                                            std::ostringstream os;
-                                            os << std::hex << static_cast<int>(static_cast<unsigned char>(text[bad]));
-                                            return os.str();
-                                          }() +
-                                          " at byte offset " + std::to_string(bad) + ")",
-                                      mark_at(text, bad, file), "not-utf8", "save the file as UTF-8"));
+  if (auto bad = model::utf8_error(text, file)) return std::unexpected(std::move(*bad));
   bool blank = true;
   for (char c : text)
     if (!std::isspace(static_cast<unsigned char>(c))) blank = false;
@@ -353,7 +383,7 @@ std::expected<Value, model::Error> parse_document(std::string_view text, Syntax 
       if (auto at = too_deep_json(text, limits.max_depth))
         return std::unexpected(unreadable("the document is nested more than " + std::to_string(limits.max_depth) +
                                               " levels deep",
-                                          mark_at(text, *at, file), "too-deep", "flatten the structure"));
+                                          model::mark_at(text, *at, file), "too-deep", "flatten the structure"));
       const char* cursor = text.data();
       JsonBuilder builder(text, file, budget, &cursor);
       const bool ok = Json::sax_parse(CountingIterator{text.data(), &cursor},
@@ -363,13 +393,17 @@ std::expected<Value, model::Error> parse_document(std::string_view text, Syntax 
         std::string what = builder.error_message.empty() ? "syntax error" : builder.error_message;
         if (auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
         const std::size_t at = builder.error_position > 0 ? builder.error_position - 1 : 0;
-        return std::unexpected(unreadable("JSON " + what, mark_at(text, at, file), "syntax",
+        return std::unexpected(unreadable("JSON " + what, model::mark_at(text, at, file), "syntax",
                                           "fix the JSON syntax at this position"));
       }
       return std::move(builder.root);
     }
-    YAML::Node root = YAML::Load(std::string(text));
-    return from_yaml(root, file, "", 0, budget);
+    std::istringstream in{std::string(text)};
+    YAML::Parser parser(in);
+    YamlBuilder builder(file, budget);
+    parser.HandleNextDocument(builder);
+    if (builder.deferred) throw *builder.deferred;
+    return std::move(builder.root);
   } catch (const YAML::DeepRecursion& e) {
     // yaml-cpp's own guard (2000 levels) fires while parsing, before ours can; its message says "bad file".
     return std::unexpected(unreadable("the document is nested too deeply for the YAML parser (its depth guard stopped here)",
@@ -390,30 +424,10 @@ std::expected<Value, model::Error> parse_document(std::string_view text, Syntax 
 
 std::expected<Value, model::Error> read_document(const std::filesystem::path& path, const DocumentLimits& limits) {
   const std::string file = path.string();
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status))
-    return std::unexpected(unreadable("cannot read '" + file + "': no such file", {file, 0, 0}, "missing-file",
-                                      "check the path"));
-  if (std::filesystem::is_directory(status))
-    return std::unexpected(unreadable("'" + file + "' is a directory, not a file", {file, 0, 0}, "not-a-file",
-                                      "name the cell file inside it"));
-  const auto size = std::filesystem::file_size(path, ec);
-  if (!ec && size > limits.max_bytes)
-    return std::unexpected(unreadable("'" + file + "' is " + std::to_string(size) + " bytes, more than the limit of " +
-                                          std::to_string(limits.max_bytes),
-                                      {file, 0, 0}, "too-large", "split it into smaller files"));
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    return std::unexpected(unreadable("cannot open '" + file + "' for reading", {file, 0, 0}, "unreadable-file",
-                                      "check the file's permissions"));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad())
-    return std::unexpected(
-        unreadable("error while reading '" + file + "'", {file, 0, 0}, "unreadable-file", "check the file"));
+  auto text = model::read_input_text(file, limits.max_bytes);
+  if (!text) return std::unexpected(std::move(text.error()));
   const Syntax syntax = path.extension() == ".json" ? Syntax::json : Syntax::yaml;
-  auto doc = parse_document(buffer.str(), syntax, file, limits);
+  auto doc = parse_document(*text, syntax, file, limits);
   if (!doc) doc.error().message = file + ": " + doc.error().message;
   return doc;
 }

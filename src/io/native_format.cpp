@@ -39,7 +39,7 @@ void each_item(Reading& r, const Value& doc, const char* key, const std::string&
 std::optional<std::string> entry_id(Reading& r, const Value& item, const std::string& what) {
   const Value* id = item.find("id");
   if (!id) {
-    r.diagnostics.error("missing-id", what + " has no 'id'" + at_suffix(item), item.mark, {}, "add 'id: <name>'");
+    r.diagnostics.error("missing-id", what + " has no 'id'", item.mark, {}, "add 'id: <name>'");
     return std::nullopt;
   }
   return text_of(r, *id, what + " id");
@@ -59,7 +59,7 @@ void read_agents(Reading& r, const Value& doc) {
                                                 "human, robot or mobile"))
         a.kind = *kind;
     } else {
-      r.diagnostics.error("missing-key", what + " has no 'kind'" + at_suffix(item), item.mark, {},
+      r.diagnostics.error("missing-key", what + " has no 'kind'", item.mark, {},
                           "add 'kind: human|robot|mobile'");
     }
     if (const Value* s = item.find("station"); s && !s->is_null())
@@ -141,7 +141,7 @@ void read_node_extras(Reading& r, const Value& v, NodeId id) {
         auto agent = r.cell.find_agent(who);
         if (!agent) {
           r.diagnostics.error("unknown-agent", "task '" + n.name + "' names agent '" + who +
-                                                   "', which 'agents' does not declare" + at_suffix(*agents),
+                                                   "', which 'agents' does not declare",
                               agents->key_marks[i], path, "declare agent '" + who + "' or correct the name");
           r.explained_paths.insert(path);
           continue;
@@ -169,7 +169,7 @@ void read_node_extras(Reading& r, const Value& v, NodeId id) {
       if (auto p = r.cell.find_part(*name)) r.cell.node(id).parts.push_back(*p);
       else
         r.diagnostics.error("unknown-part", "task '" + n.name + "' names part '" + *name +
-                                                "', which 'parts' does not declare" + at_suffix(pv),
+                                                "', which 'parts' does not declare",
                             pv.mark, path, "declare part '" + *name + "' or correct the name");
     }
   }
@@ -183,7 +183,7 @@ void read_precedences(Reading& r, const Value& doc) {
     for (auto [key, slot] : {std::pair{"before", &p.before}, std::pair{"after", &p.after}}) {
       const Value* v = item.find(key);
       if (!v) {
-        r.diagnostics.error("missing-key", std::string("a precedence has no '") + key + "'" + at_suffix(item),
+        r.diagnostics.error("missing-key", std::string("a precedence has no '") + key + "'",
                             item.mark, {}, "write {before: <task id>, after: <task id>}");
         ok = false;
         continue;
@@ -196,8 +196,7 @@ void read_precedences(Reading& r, const Value& doc) {
       if (auto id = r.cell.find_node(*name)) {
         *slot = *id;
       } else {
-        r.diagnostics.error("unknown-node", "a precedence names task '" + *name + "', which the HTN does not have" +
-                                                at_suffix(*v),
+        r.diagnostics.error("unknown-node", "a precedence names task '" + *name + "', which the HTN does not have",
                             v->mark, {}, "use the id of an atomic task of the HTN");
         ok = false;
       }
@@ -230,7 +229,7 @@ void read_disassembly(Reading& r, const Value& doc) {
       if (auto id = r.cell.find_agent(*t)) rules.agent = *id;
       else
         r.diagnostics.error("unknown-agent", "'disassembly.agent' names agent '" + *t +
-                                                 "', which 'agents' does not declare" + at_suffix(*a),
+                                                 "', which 'agents' does not declare",
                             a->mark, {}, "declare the agent or correct the name");
     }
   }
@@ -238,8 +237,7 @@ void read_disassembly(Reading& r, const Value& doc) {
     if (auto x = number_of(r, *f, "'disassembly.duration_factor'")) {
       if (*x > 0 && std::isfinite(*x)) rules.duration_factor = *x;
       else
-        r.diagnostics.error("non-positive-factor", "'disassembly.duration_factor' must be a positive number" +
-                                                       at_suffix(*f),
+        r.diagnostics.error("non-positive-factor", "'disassembly.duration_factor' must be a positive number",
                             f->mark, {}, "use e.g. 1.0 (disassembly takes as long as assembly)");
     }
   }
@@ -249,8 +247,7 @@ void read_disassembly(Reading& r, const Value& doc) {
     if (auto x = seconds_of(r, *t, "'disassembly.transfer_duration'")) {
       if (*x >= 0) rules.transfer_duration = *x;
       else
-        r.diagnostics.error("non-positive-duration", "'disassembly.transfer_duration' must be a number of seconds >= 0" +
-                                                         at_suffix(*t),
+        r.diagnostics.error("non-positive-duration", "'disassembly.transfer_duration' must be a number of seconds >= 0",
                             t->mark, {}, "write the mobile platform's trip time in seconds");
     }
   }
@@ -258,8 +255,7 @@ void read_disassembly(Reading& r, const Value& doc) {
     auto name = text_of(r, v, what);
     if (!name) return std::nullopt;
     if (auto p = r.cell.find_part(*name)) return p;
-    r.diagnostics.error("unknown-part", what + " names part '" + *name + "', which 'parts' does not declare" +
-                                            at_suffix(v),
+    r.diagnostics.error("unknown-part", what + " names part '" + *name + "', which 'parts' does not declare",
                         v.mark, {}, "declare part '" + *name + "' or correct the name");
     return std::nullopt;
   };
@@ -276,8 +272,7 @@ void read_disassembly(Reading& r, const Value& doc) {
         const Value* part = item.find("part");
         const Value* covers = item.find("covered_by");
         if (!part || !covers) {
-          r.diagnostics.error("missing-key", "an entry of 'disassembly.access' needs 'part' and 'covered_by'" +
-                                                 at_suffix(item),
+          r.diagnostics.error("missing-key", "an entry of 'disassembly.access' needs 'part' and 'covered_by'",
                               item.mark, {}, "write {part: <part id>, covered_by: [<part ids>]}");
           continue;
         }
@@ -397,8 +392,7 @@ Reading read_native(const Value& doc) {
   if (const Value* v = doc.find("mend")) {
     auto version = v->number();
     if (!version || *version != format_version)
-      r.diagnostics.error("unsupported-version", "format version 'mend: " + v->text + "' is not supported" +
-                                                     at_suffix(*v),
+      r.diagnostics.error("unsupported-version", "format version 'mend: " + v->text + "' is not supported",
                           v->mark, {}, "this mend reads 'mend: 1'");
   }
   if (const Value* v = doc.find("name"))

@@ -1,12 +1,12 @@
 #include <mend/io/schedule_io.hpp>
 
 #include <mend/model/number.hpp>
+#include <mend/model/text_input.hpp>
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -182,40 +182,65 @@ std::expected<LoadedSchedule, model::Error> from_document(const Value& doc, cons
   return loaded;
 }
 
-// Splits one CSV line (RFC 4180 quoting, no embedded newlines).
-std::vector<std::string> csv_split(const std::string& line) {
-  std::vector<std::string> fields(1);
+// One CSV record (RFC 4180: quoted fields may hold commas, doubled quotes and line breaks) and the line it
+// starts on.
+struct CsvRecord {
+  std::vector<std::string> fields;
+  int line = 0;
+};
+
+// Splits the text into records; a quote left open is an error at the line where its field starts.
+std::expected<std::vector<CsvRecord>, model::Error> csv_records(std::string_view text, const std::string& file) {
+  std::vector<CsvRecord> records;
+  CsvRecord record{{std::string()}, 1};
   bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    char c = line[i];
+  bool any = false;  // the record has a character (blank lines are skipped)
+  int line = 1;
+  int quote_line = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
     if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') fields.back() += '"', ++i;
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') record.fields.back() += '"', ++i;
       else if (c == '"') quoted = false;
-      else fields.back() += c;
-    } else if (c == '"') {
-      quoted = true;
+      else record.fields.back() += c;
+      if (c == '\n') ++line;
+      continue;
+    }
+    if (c == '"') {
+      quoted = any = true;
+      quote_line = line;
     } else if (c == ',') {
-      fields.emplace_back();
+      record.fields.emplace_back();
+      any = true;
+    } else if (c == '\n') {
+      if (any) records.push_back(std::move(record));
+      record = {{std::string()}, ++line};
+      any = false;
     } else if (c != '\r') {
-      fields.back() += c;
+      record.fields.back() += c;
+      any = true;
     }
   }
-  return fields;
+  if (quoted) {
+    model::Error e;
+    e.kind = model::ErrorKind::unreadable;
+    e.message = "the CSV schedule " + file + " has a quoted field that is never closed";
+    e.details.error("unclosed-quote", e.message, {file, quote_line, 0}, {}, "close the field with '\"'");
+    return std::unexpected(std::move(e));
+  }
+  if (any) records.push_back(std::move(record));
+  return records;
 }
 
 std::expected<LoadedSchedule, model::Error> from_csv(std::string_view text, const std::string& file,
                                                      const model::Cell& cell) {
+  auto records = csv_records(text, file);
+  if (!records) return std::unexpected(std::move(records.error()));
   Builder b{cell, {}};
   LoadedSchedule loaded;
   loaded.format = "csv";
-  std::istringstream in{std::string(text)};
-  std::string line;
   std::map<std::string, std::size_t> column;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.empty() || line == "\r") continue;
-    auto fields = csv_split(line);
+  for (const auto& [fields, line_no] : *records) {
     model::SourceMark mark{file, line_no, 1};
     if (column.empty()) {
       for (std::size_t i = 0; i < fields.size(); ++i) column[fields[i]] = i;
@@ -226,7 +251,7 @@ std::expected<LoadedSchedule, model::Error> from_csv(std::string_view text, cons
       if (b.out.has_errors()) break;
       continue;
     }
-    auto field = [&](const char* name) {
+  auto field = [&](const char* name) {
       auto it = column.find(name);
       return it != column.end() && it->second < fields.size() ? fields[it->second] : std::string();
     };
@@ -375,7 +400,10 @@ std::string write_authors_allocation(const model::Cell& cell, const Schedule& s)
 std::expected<LoadedSchedule, model::Error> parse_schedule(std::string_view text, const std::string& file,
                                                            const model::Cell& cell) {
   std::string_view head = text.substr(0, text.find('\n'));
-  if (file.ends_with(".csv") || head.starts_with("task,")) return from_csv(text, file, cell);
+  if (file.ends_with(".csv") || head.starts_with("task,")) {
+    if (auto bad = model::utf8_error(text, file)) return std::unexpected(std::move(*bad));
+    return from_csv(text, file, cell);
+  }
   auto first = text.find_first_not_of(" \t\r\n");
   Syntax syntax = first != std::string_view::npos && text[first] == '{' ? Syntax::json : Syntax::yaml;
   if (file.ends_with(".json")) syntax = Syntax::json;
@@ -385,17 +413,9 @@ std::expected<LoadedSchedule, model::Error> parse_schedule(std::string_view text
 }
 
 std::expected<LoadedSchedule, model::Error> read_schedule(const std::filesystem::path& path, const model::Cell& cell) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    model::Error e;
-    e.kind = model::ErrorKind::unreadable;
-    e.message = "cannot read the schedule file " + path.string();
-    e.details.error("unreadable", e.message, {path.string(), 0, 0}, {}, "check the path and its permissions");
-    return std::unexpected(std::move(e));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_schedule(text.str(), path.string(), cell);
+  auto text = model::read_input_text(path.string(), DocumentLimits{}.max_bytes);
+  if (!text) return std::unexpected(std::move(text.error()));
+  return parse_schedule(*text, path.string(), cell);
 }
 
 }  // namespace mend::io

@@ -21,15 +21,12 @@ struct Reader {
     out.error(std::move(code), std::move(message), mark_of(at), std::move(path), std::move(hint));
   }
 
-  // Reports keys outside `allowed` and repeated keys.
+  // Reports keys outside `allowed` (repeated keys never get here: the parser refuses them).
   void keys(const Value& map, const std::set<std::string>& allowed, const std::string& what) {
-    std::set<std::string> seen;
     for (std::size_t i = 0; i < map.keys.size(); ++i) {
       const auto& key = map.keys[i];
-      model::SourceMark mark = i < map.key_marks.size() ? map.key_marks[i] : mark_of(map.items[i]);
-      if (!seen.insert(key).second)
-        out.error("duplicate-key", "'" + key + "' appears twice in " + what, mark, {}, "keep one of them");
-      else if (!allowed.contains(key)) {
+      const model::SourceMark& mark = map.key_marks[i];
+      if (!allowed.contains(key)) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
         out.error("unknown-key", "unknown key '" + key + "' in " + what, mark, {}, "the keys here are: " + list);

@@ -1,10 +1,7 @@
 #include <mend/procedure/source.hpp>
 #include <mend/procedure/syntax.hpp>
+#include <mend/model/text_input.hpp>
 
-#include <filesystem>
-#include <fstream>
-#include <iostream>
-#include <sstream>
 
 namespace mend::procedure {
 namespace {
@@ -19,16 +16,7 @@ model::Error unreadable(std::string message) {
 }  // namespace
 
 std::expected<std::string, model::Error> read_source_text(const std::string& path) {
-  std::ostringstream text;
-  if (path == "-") {
-    text << std::cin.rdbuf();
-    return text.str();
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path))
-    return std::unexpected(unreadable(path + ": cannot read the file (check the path and permissions)"));
-  text << in.rdbuf();
-  return text.str();
+  return model::read_input_text(path, InputLimits::max_bytes);
 }
 
 std::expected<std::vector<Procedure>, model::Error> read_procedures(const std::string& path,

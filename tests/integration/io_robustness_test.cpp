@@ -2,8 +2,17 @@
 // exception), of kind `unreadable`, naming the file and, where there is one, the position.
 #include <mend/io/cell_io.hpp>
 
+#include <mend/io/document.hpp>
+#include <mend/io/schedule_io.hpp>
+#include <mend/io/state_io.hpp>
+
+#include <csignal>
+#include <cstdio>
 #include <fstream>
 #include <random>
+#include <thread>
+
+#include <sys/stat.h>
 
 #include "test_support.hpp"
 
@@ -135,13 +144,13 @@ TEST(IoRobustness, TenMegabyteFiles) {
 
 TEST(IoRobustness, DeepNesting) {
   TempDir dir;
-  // Ten thousand levels: yaml-cpp's own depth guard stops the parse; JSON is refused before parsing.
-  expect_unreadable(dir.file("deep.yaml", deep_flow_yaml(10'000)), {"deep.yaml:3:", "nested too deeply"});
-  expect_unreadable(dir.file("deep.json", deep_json(10'000)), {"deep.json:1:", "nested more than 1000 levels"});
+  // Past 480 nested maps/lists, YAML (any style) and JSON are refused alike, while parsing.
+  expect_unreadable(dir.file("deep.yaml", deep_flow_yaml(10'000)), {"deep.yaml:3:", "nested more than 480 levels"});
+  expect_unreadable(dir.file("deep.json", deep_json(10'000)), {"deep.json:1:", "nested more than 480 levels"});
   expect_unreadable(dir.file("brackets.yaml", "mend: 1\nhtn: " + std::string(10'000, '[') + std::string(10'000, ']') + "\n"),
-                    {"brackets.yaml:", "nested too deeply"});
-  expect_unreadable(dir.file("block.yaml", deep_yaml(400)), {"block.yaml:", "nested too deeply"});
-  expect_unreadable(dir.file("mid.json", deep_json(700)), {"mid.json:1:", "nested more than 1000 levels"});
+                    {"brackets.yaml:2:", "nested more than 480 levels"});
+  expect_unreadable(dir.file("block.yaml", deep_yaml(400)), {"block.yaml:", "nested more than 480 levels"});
+  expect_unreadable(dir.file("mid.json", deep_json(400)), {"mid.json:1:", "nested more than 480 levels"});
   // Deep but reasonable HTNs load, and the cell's own walks cope with them.
   auto check = [&](const char* name, const std::string& text, std::size_t levels) {
     auto loaded = io::load_cell(dir.file(name, text));
@@ -154,7 +163,26 @@ TEST(IoRobustness, DeepNesting) {
   };
   check("ok.yaml", deep_yaml(100), 100);
   check("ok_flow.yaml", deep_flow_yaml(150), 150);
-  check("ok.json", deep_json(450), 450);
+  check("ok.json", deep_json(230), 230);
+}
+
+// The readers' depth limit is the writers' too: the deepest JSON cell mend reads, written as native YAML (block
+// style) and as JSON, reads back (yaml-cpp cannot read past 500 levels, so JSON may not go further either).
+TEST(IoRobustness, DeepestReadableCellRoundTrips) {
+  TempDir dir;
+  int deepest = 0;
+  for (int levels = 200; levels < 300; ++levels)
+    if (io::load_cell(dir.file("probe.json", deep_json(levels)))) deepest = levels;
+  ASSERT_GT(deepest, 200);
+  auto original = io::load_cell(dir.file("deepest.json", deep_json(deepest)));
+  ASSERT_TRUE(original) << original.error().str();
+  for (auto syntax : {io::NativeSyntax::yaml, io::NativeSyntax::json}) {
+    auto back = io::load_cell(dir.file(syntax == io::NativeSyntax::yaml ? "back.yaml" : "back.json",
+                                       io::write_native(original->cell, syntax)));
+    ASSERT_TRUE(back) << deepest << " levels: " << back.error().str();
+    EXPECT_EQ(back->cell.nodes.size(), original->cell.nodes.size());
+  }
+  expect_unreadable(dir.file("deeper.json", deep_json(deepest + 1)), {"nested more than 480 levels"});
 }
 
 TEST(IoRobustness, AliasBombIsBounded) {
@@ -169,7 +197,7 @@ TEST(IoRobustness, AliasBombIsBounded) {
             }() +
             "]\n";
   bomb += "mend: 1\n";
-  expect_unreadable(dir.file("bomb.yaml", bomb), {"bomb.yaml", "more than 1000000 values"});
+  expect_unreadable(dir.file("bomb.yaml", bomb), {"bomb.yaml:", "more than 4000000 values", "expanding aliases"});
 }
 
 TEST(IoRobustness, NonUtf8EmptyDirectoryMissing) {
@@ -214,4 +242,107 @@ TEST(IoRobustness, RandomBytesNeverCrash) {
       ASSERT_NO_THROW((void)io::check_cell(path)) << round;
     }
   }
+}
+
+// Every reader stops at its limit while reading, whatever the file is, and names it.
+TEST(IoRobustness, DevicesPipesAndFifosAreReadUpToTheLimitOnly) {
+  TempDir dir;
+  expect_unreadable("/dev/zero", {"'/dev/zero' holds more than the limit of 67108864 bytes", "too-large"});
+  expect_unreadable("/dev/urandom", {"'/dev/urandom' holds more than the limit of"});
+  // A FIFO fed more than the limit by a writer that would go on for ever.
+  const auto fifo = dir.path / "cell.yaml";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  std::thread writer([&] {
+    std::FILE* out = std::fopen(fifo.c_str(), "w");
+    if (!out) return;
+    const std::string block(1 << 16, '#');
+    while (std::fwrite(block.data(), 1, block.size(), out) == block.size()) {
+    }
+    std::fclose(out);
+  });
+  std::signal(SIGPIPE, SIG_IGN);  // the writer's end closes when the reader gives up
+  expect_unreadable(fifo, {fifo.string(), "holds more than the limit of"});
+  writer.join();
+  // The other readers: state, schedule, contingency, overlay and the authors' task model.
+  auto cell = io::load_cell(dir.file("good.yaml", good_cell));
+  ASSERT_TRUE(cell);
+  auto state = io::read_state("/dev/zero", cell->cell);
+  ASSERT_FALSE(state);
+  EXPECT_NE(state.error().str().find("'/dev/zero' holds more than the limit"), std::string::npos) << state.error().str();
+  auto schedule = io::read_schedule("/dev/zero", cell->cell);
+  ASSERT_FALSE(schedule);
+  EXPECT_NE(schedule.error().str().find("'/dev/zero' holds more than the limit"), std::string::npos);
+  auto pd = dir.file("pd.yaml", "agents: [r1]\nhtn_model_id: htn.yaml\ntask_model_id: /dev/zero\n");
+  dir.file("htn.yaml", "id: a\n");
+  expect_unreadable(pd, {"'/dev/zero' holds more than the limit"});
+}
+
+TEST(IoRobustness, DuplicateKeysAtEveryLevelInEveryStyle) {
+  TempDir dir;
+  const std::string tail = "htn: {id: a, type: atomic, agents: {r1: 2}}\n";
+  expect_unreadable(dir.file("flow.yaml", "mend: 1\nagents: [{id: r1, kind: robot}]\n"
+                                          "htn: {id: a, type: atomic, agents: {r1: 4, r1: 9}}\n"),
+                    {"flow.yaml:3:44: error: the key 'r1' appears twice in one map (first at ", "flow.yaml:3:37)",
+                     "duplicate-key"});
+  expect_unreadable(dir.file("block.yaml", "mend: 1\nagents:\n  - id: r1\n    kind: robot\n    id: r2\n" + tail),
+                    {"block.yaml:5:5:", "the key 'id' appears twice", "block.yaml:3:5)"});
+  expect_unreadable(dir.file("top.yaml", "mend: 1\nagents: []\nmend: 1\n" + tail),
+                    {"top.yaml:3:1:", "the key 'mend' appears twice"});
+  expect_unreadable(dir.file("cell.json", R"({"mend": 1, "agents": [{"id": "r1", "kind": "robot"}],
+ "htn": {"id": "a", "type": "atomic", "agents": {"r1": 4, "r1": 9}}})"),
+                    {"cell.json:2:59:", "the key 'r1' appears twice in one map (first at ", "cell.json:2:50)"});
+  // A large map is checked as well as a small one.
+  std::string wide = "mend: 1\nagents: [{id: r1, kind: robot}]\nextra:\n";
+  for (int i = 0; i < 500; ++i) wide += "  k" + std::to_string(i) + ": 1\n";
+  wide += "  k17: 2\n" + tail;
+  expect_unreadable(dir.file("wide.yaml", wide), {"wide.yaml:504:3:", "'k17' appears twice", "wide.yaml:21:3)"});
+}
+
+TEST(IoRobustness, ValueLimitCountsWhileParsingAndNamesAliasesOnlyWhenThereAreSome) {
+  TempDir dir;
+  std::string list = "mend: 1\nagents:\n";
+  for (int i = 0; i < 1'000; ++i) list += "- 1\n";
+  // With a small limit the message says what was counted, without blaming aliases that are not there.
+  auto doc = io::parse_document(list, io::Syntax::yaml, "list.yaml", {.max_values = 500});
+  ASSERT_FALSE(doc);
+  const std::string text = doc.error().str();
+  EXPECT_NE(text.find("list.yaml:"), std::string::npos) << text;
+  EXPECT_NE(text.find("more than 500 values"), std::string::npos) << text;
+  EXPECT_EQ(text.find("alias"), std::string::npos) << text;
+}
+
+TEST(IoRobustness, IdsFollowOneRule) {
+  TempDir dir;
+  auto problems = [&](const std::string& name, const std::string& text) {
+    auto checked = io::check_cell(dir.file(name, text));
+    EXPECT_TRUE(checked) << name;
+    return checked ? checked->diagnostics.str() : std::string();
+  };
+  const std::string head = "mend: 1\nagents: [{id: r1, kind: robot}]\n";
+  EXPECT_NE(problems("nl.yaml", head + "htn: {id: \"a\\nb\", type: atomic, agents: {r1: 2}}\n")
+                .find("nl.yaml:3:6: error: node id 'a\\x0ab' holds the control character U+000A at byte 1"),
+            std::string::npos);
+  EXPECT_NE(problems("nul.json", R"({"mend": 1, "agents": [{"id": "r\u0000", "kind": "robot"}],
+ "htn": {"id": "a", "type": "atomic", "agents": {"r\u0000": 2}}})")
+                .find("agent id 'r\\x00' holds the control character U+0000"),
+            std::string::npos);
+  EXPECT_NE(problems("empty.yaml", head + "htn: {id: root, type: parallel, children: [{id: '', type: atomic, "
+                                          "agents: {r1: 2}}]}\n")
+                .find("empty.yaml:3:46: error: node id '' is empty"),
+            std::string::npos);
+  const std::string long_id(300, 'x');
+  EXPECT_NE(problems("long.yaml", head + "htn: {id: " + long_id + ", type: atomic, agents: {r1: 2}}\n")
+                .find("is 300 bytes long, more than the limit of 256"),
+            std::string::npos);
+  EXPECT_EQ(problems("fine.yaml", head + "htn: {id: 'a,b \"c\" ü', type: atomic, agents: {r1: 2}}\n"), "");
+}
+
+TEST(IoRobustness, KeysThatAreNotTextAndAliasCycles) {
+  TempDir dir;
+  expect_unreadable(dir.file("complex.yaml", "mend: 1\n? [a, b]\n: 1\n"),
+                    {"complex.yaml:2:3:", "a map key must be a single value, not a list", "complex-key"});
+  expect_unreadable(dir.file("cycle.yaml", "mend: 1\nloop: &x [1, *x]\n"),
+                    {"cycle.yaml:2:14:", "this alias refers to a value that contains it", "alias-cycle"});
+  // A truncated flow map reads as a syntax error, not as a strange key.
+  expect_unreadable(dir.file("cut.yaml", "mend: 1\nhtn: {id: a, agents: {r1: "), {"cut.yaml:", "YAML"});
 }

@@ -1,7 +1,11 @@
 // `mend procedure ...` end to end on the example cell and the paper's procedures.
 #include "cli_support.hpp"
 
+#include <cstdlib>
 #include <fstream>
+#include <iterator>
+
+#include <sys/wait.h>
 
 using namespace mend::test;
 
@@ -225,4 +229,17 @@ TEST(ProcedureCli, AuthorsPoliciesCheckInCompatMode) {
   }
   r = run_mend({"procedure", "check", policies, "--cell", cell, "--name", "ATV_trunk_missing"});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+}
+
+// Standard input without end (a device, here under a 1 GiB address-space cap) is read only up to the
+// procedure limit and refused naming it, for `procedure check -`, as every other input.
+TEST(ProcedureCli, EndlessStandardInputStopsAtTheLimit) {
+  const std::string command = "ulimit -v 1048576; '" + std::string(MEND_BINARY) + "' procedure check - --cell '" +
+                              example("screw_cell.yaml") + "' < /dev/zero > /dev/null 2> endless_stdin.txt";
+  const int status = std::system(("bash -c \"" + command + "\"").c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  std::ifstream in("endless_stdin.txt");
+  const std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(err.find("'standard input' holds more than the limit of 1048576 bytes"), std::string::npos) << err;
 }

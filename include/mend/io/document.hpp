@@ -1,8 +1,9 @@
 #pragma once
-// A parsed YAML or JSON document as a small tree that remembers where each value came from,
-// so every reader (cells, and anyone else's format) can report file:line:column. Reading guards
-// against what a hostile or broken file can do: size, depth, alias blow-up, bad UTF-8, syntax.
+// Reading a YAML or JSON document into the value tree, guarded against what a hostile or broken file can
+// do: size (checked while reading), depth and value count (checked while parsing, so memory stays in
+// proportion to the input), alias blow-up, duplicate keys, bad UTF-8, syntax.
 #include <mend/model/diagnostic.hpp>
+#include <mend/model/value.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -15,46 +16,30 @@
 
 namespace mend::io {
 
-struct Value {
-  enum class Kind { null, scalar, sequence, map };
-  Kind kind = Kind::null;
-  std::string text;               // scalar text (JSON numbers and booleans as written)
-  bool quoted = false;            // a quoted YAML scalar or a JSON string
-  std::vector<Value> items;       // sequence items, or map values
-  std::vector<std::string> keys;  // map keys (same order as items; repeats kept so readers can report them)
-  std::vector<model::SourceMark> key_marks;
-  model::SourceMark mark;
-  std::string where;  // JSON-pointer-like path inside the document ("/htn/children/0"), always set
-
-  [[nodiscard]] bool is_map() const { return kind == Kind::map; }
-  [[nodiscard]] bool is_sequence() const { return kind == Kind::sequence; }
-  [[nodiscard]] bool is_scalar() const { return kind == Kind::scalar; }
-  [[nodiscard]] bool is_null() const { return kind == Kind::null; }
-  // Map lookup (first key that matches); nullptr when absent or not a map.
-  [[nodiscard]] const Value* find(std::string_view key) const;
-  [[nodiscard]] bool has(std::string_view key) const { return find(key) != nullptr; }
-  [[nodiscard]] std::optional<double> number() const;  // scalar that is a finite or infinite number
-  [[nodiscard]] std::optional<bool> boolean() const;   // true/false (also yes/no, on/off)
-  [[nodiscard]] std::string_view kind_name() const;    // "a map", "a list", "a scalar", "nothing"
-};
+using Value = model::Value;  // the one source-positioned value tree (model/value.hpp)
 
 enum class Syntax { yaml, json };
 
 struct DocumentLimits {
   std::uintmax_t max_bytes = 64u << 20;  // 64 MiB
-  std::size_t max_depth = 1000;          // nesting of maps/lists
-  std::size_t max_values = 1'000'000;    // after alias expansion (a 10 MB cell has about 600 000)
+  // Nesting of maps/lists, the same for YAML and JSON so that what one reader takes the other takes too (a
+  // cell written as YAML reads back): yaml-cpp stops at 500 nested nodes whatever its style, so a little less.
+  // An HTN level is two (its map and its children's list): about 239 HTN levels; real HTNs are a few dozen.
+  std::size_t max_depth = 480;
+  std::size_t max_values = 4'000'000;    // aliases expanded (a 200 000-node cell has about 1.2 million)
 };
 
-// Parses text (file is used in marks). Errors are of kind `unreadable`, with the position when known.
+// Parses text (file is used in marks). Errors are of kind `unreadable`, with the position when known; a key
+// written twice in one map (at any level) is an error naming both places.
 std::expected<Value, model::Error> parse_document(std::string_view text, Syntax syntax, const std::string& file,
                                                   const DocumentLimits& limits = {});
-// Reads a file: .json is JSON, anything else YAML. Missing, directory, too large, empty, non-UTF-8 and
-// syntax errors are reported as `unreadable` errors naming the file.
+// Reads a file ("-" is standard input): .json is JSON, anything else YAML. Missing, directory, too large
+// (whatever the file is: device, pipe, FIFO), empty, non-UTF-8 and syntax errors are `unreadable` errors
+// naming the file.
 std::expected<Value, model::Error> read_document(const std::filesystem::path& path,
                                                  const DocumentLimits& limits = {});
 
-// Where a value is, for messages: its file:line:column when known, else file plus its path in the document.
-[[nodiscard]] model::SourceMark mark_of(const Value& v);
+// Where a value is, for messages: its file:line:column.
+[[nodiscard]] inline model::SourceMark mark_of(const Value& v) { return v.mark; }
 
 }  // namespace mend::io

@@ -1,0 +1,29 @@
+#pragma once
+// Input text as every reader takes it in: read with its size limit enforced while reading, whatever the file
+// is (regular file, device, pipe, FIFO, standard input), and checked to be UTF-8 before any parser sees it.
+#include <mend/model/diagnostic.hpp>
+
+#include <cstddef>
+#include <expected>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace mend::model {
+
+// Reads the whole of `path` ("-" is standard input), refusing it as soon as it holds more than `max_bytes`.
+// Errors are `unreadable` and name the file: missing (code missing-file), a directory (not-a-file), not
+// openable or failing while read (unreadable-file), over the limit (too-large).
+std::expected<std::string, Error> read_input_text(const std::string& path, std::size_t max_bytes);
+
+// Offset of the first byte that is not well-formed UTF-8 (overlong forms, surrogates and values past
+// U+10FFFF included), or npos when the whole text is UTF-8.
+[[nodiscard]] std::size_t first_invalid_utf8(std::string_view text);
+
+// The `not-utf8` error for `text` when it is not UTF-8 (mark: the offending byte's line and column in `file`).
+[[nodiscard]] std::optional<Error> utf8_error(std::string_view text, const std::string& file);
+
+// 1-based line and column of a byte offset of `text`, for messages.
+[[nodiscard]] SourceMark mark_at(std::string_view text, std::size_t offset, const std::string& file);
+
+}  // namespace mend::model

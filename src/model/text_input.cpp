@@ -1,0 +1,131 @@
+#include <mend/model/text_input.hpp>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace mend::model {
+namespace {
+
+Error unreadable(const std::string& file, std::string code, std::string message, std::string hint,
+                 SourceMark mark = {}) {
+  Error e;
+  e.kind = ErrorKind::unreadable;
+  e.message = message;
+  if (mark.file.empty()) mark.file = file;
+  e.details.error(std::move(code), std::move(message), std::move(mark), {}, std::move(hint));
+  return e;
+}
+
+std::string shown_name(const std::string& path) { return path == "-" ? std::string("standard input") : path; }
+
+// Closes a descriptor this module opened (never standard input).
+struct Descriptor {
+  int fd = -1;
+  bool owned = false;
+  ~Descriptor() {
+    if (owned && fd >= 0) ::close(fd);
+  }
+};
+
+}  // namespace
+
+std::expected<std::string, Error> read_input_text(const std::string& path, std::size_t max_bytes) {
+  const std::string name = shown_name(path);
+  Descriptor in;
+  if (path == "-") {
+    in.fd = STDIN_FILENO;
+  } else {
+    in.fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    in.owned = true;
+    if (in.fd < 0) {
+      if (errno == ENOENT || errno == ENOTDIR)
+        return std::unexpected(unreadable(path, "missing-file", "cannot read '" + name + "': no such file",
+                                          "check the path"));
+      return std::unexpected(unreadable(path, "unreadable-file",
+                                        "cannot open '" + name + "' for reading: " + std::strerror(errno),
+                                        "check the file's permissions"));
+    }
+  }
+  struct stat info{};
+  if (::fstat(in.fd, &info) == 0 && S_ISDIR(info.st_mode))
+    return std::unexpected(unreadable(path, "not-a-file", "'" + name + "' is a directory, not a file",
+                                      "name a file inside it"));
+  std::string text;
+  // A regular file's size is known up front; devices, pipes and FIFOs are measured as they are read.
+  if (S_ISREG(info.st_mode) && static_cast<std::uintmax_t>(info.st_size) <= max_bytes)
+    text.reserve(static_cast<std::size_t>(info.st_size));
+  char chunk[1 << 16];
+  while (true) {
+    const ssize_t got = ::read(in.fd, chunk, sizeof chunk);
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      return std::unexpected(unreadable(path, "unreadable-file",
+                                        "error while reading '" + name + "': " + std::strerror(errno),
+                                        "check the file"));
+    }
+    if (got == 0) break;
+    if (text.size() + static_cast<std::size_t>(got) > max_bytes)
+      return std::unexpected(unreadable(path, "too-large",
+                                        "'" + name + "' holds more than the limit of " + std::to_string(max_bytes) +
+                                            " bytes (reading stopped there)",
+                                        "split it into smaller files, or name a regular file"));
+    text.append(chunk, static_cast<std::size_t>(got));
+  }
+  return text;
+}
+
+std::size_t first_invalid_utf8(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c < 0x80) {  // the common case, kept fast for large files
+      ++i;
+      continue;
+    }
+    const std::size_t len = (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (len == 0 || i + len > s.size()) return i;
+    std::uint32_t cp = len == 2 ? c & 0x1F : len == 3 ? c & 0x0F : c & 0x07;
+    for (std::size_t k = 1; k < len; ++k) {
+      const auto d = static_cast<unsigned char>(s[i + k]);
+      if ((d >> 6) != 0x2) return i;
+      cp = (cp << 6) | (d & 0x3F);
+    }
+    // Overlong forms, surrogates and values past U+10FFFF are not UTF-8.
+    if ((len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) || cp > 0x10FFFF ||
+        (cp >= 0xD800 && cp <= 0xDFFF))
+      return i;
+    i += len;
+  }
+  return std::string_view::npos;
+}
+
+SourceMark mark_at(std::string_view text, std::size_t offset, const std::string& file) {
+  SourceMark m{file, 1, 1};
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++m.line;
+      m.column = 1;
+    } else {
+      ++m.column;
+    }
+  }
+  return m;
+}
+
+std::optional<Error> utf8_error(std::string_view text, const std::string& file) {
+  const std::size_t bad = first_invalid_utf8(text);
+  if (bad == std::string_view::npos) return std::nullopt;
+  char hex[8];
+  std::snprintf(hex, sizeof hex, "%02x", static_cast<unsigned>(static_cast<unsigned char>(text[bad])));
+  return unreadable(file, "not-utf8",
+                    "the text is not UTF-8 (byte 0x" + std::string(hex) + " at byte offset " + std::to_string(bad) +
+                        ")",
+                    "save the file as UTF-8", mark_at(text, bad, file));
+}
+
+}  // namespace mend::model
