@@ -5,6 +5,8 @@ find_program(MEND_CLANGXX NAMES clang++ clang++-14 REQUIRED)
 set(MEND_FUZZ_SOURCES
   ${PROJECT_SOURCE_DIR}/src/model/diagnostic.cpp
   ${PROJECT_SOURCE_DIR}/src/model/number.cpp
+  ${PROJECT_SOURCE_DIR}/src/model/text_input.cpp
+  ${PROJECT_SOURCE_DIR}/src/model/value.cpp
   ${PROJECT_SOURCE_DIR}/src/procedure/procedure.cpp
   ${PROJECT_SOURCE_DIR}/src/procedure/text.cpp
   ${PROJECT_SOURCE_DIR}/src/procedure/literal.cpp

@@ -1,4 +1,5 @@
 #include <mend/contingency/prepare.hpp>
+#include <mend/model/id_text.hpp>
 
 #include <mend/model/number.hpp>
 
@@ -83,18 +84,13 @@ struct Inverse {
 };
 Inverse invert_name(const Cell& cell, const std::string& name) {
   if (!cell.disassembly) return {name, false};
-  std::size_t start = 0;
-  while (start <= name.size()) {
-    std::size_t end = name.find_first_of("_-", start);
-    if (end == std::string::npos) end = name.size();
-    std::string token = name.substr(start, end - start);
+  for (const auto& word : model::id_words(name)) {
     for (const auto& [verb, inverse] : cell.disassembly->inverse_verbs) {
-      if (token == verb) {
+      if (word.text == verb) {
         if (inverse.empty()) return {std::nullopt, true};
-        return {name.substr(0, start) + inverse + name.substr(end), true};
+        return {name.substr(0, word.offset) + inverse + name.substr(word.offset + word.text.size()), true};
       }
     }
-    start = end + 1;
   }
   return {name, false};
 }

@@ -1,4 +1,5 @@
 #include <mend/model/validate.hpp>
+#include <mend/model/id_text.hpp>
 
 #include <mend/model/number.hpp>
 
@@ -35,6 +36,42 @@ void check_duplicates(const Cell& cell, Diagnostics& out) {
   }
 }
 
+// An id for a message: control characters escaped, cut to a readable length.
+std::string shown_id(std::string_view id) {
+  std::string out;
+  for (std::size_t i = 0; i < id.size() && out.size() < 60; ++i) {
+    const auto c = static_cast<unsigned char>(id[i]);
+    if (c < 0x20 || c == 0x7F) {
+      static constexpr char hex[] = "0123456789abcdef";
+      out += std::string("\\x") + hex[c >> 4] + hex[c & 0xF];
+    } else {
+      out += id[i];
+    }
+  }
+  // Not cut inside a UTF-8 sequence: messages stay UTF-8.
+  if (out.size() < id.size()) {
+    while (!out.empty() && (static_cast<unsigned char>(out.back()) & 0xC0) == 0x80) out.pop_back();
+    if (!out.empty() && static_cast<unsigned char>(out.back()) >= 0xC0) out.pop_back();
+    out += "...";
+  }
+  return out;
+}
+
+// Every id follows the one rule of model/id_text.hpp (the empty id keeps its own code).
+void check_ids(const Cell& cell, Diagnostics& out) {
+  auto check = [&](std::string_view what, const std::string& id, const SourceMark& mark, const std::string& path) {
+    if (auto problem = id_problem(id))
+      out.error(id.empty() ? "empty-id" : "bad-id",
+                std::string(what) + " id '" + shown_id(id) + "' " + *problem, mark, path,
+                "ids are 1 to " + std::to_string(max_id_bytes) +
+                    " bytes of UTF-8 text without control characters (no tabs or line breaks)");
+  };
+  for (NodeId id : cell.preorder()) check("node", cell.node(id).name, cell.node(id).mark, cell.path(id));
+  for (const Agent& a : cell.agents) check("agent", a.name, a.mark, {});
+  for (const Part& p : cell.parts) check("part", p.name, p.mark, {});
+  for (const Station& s : cell.stations) check("station", s.name, s.mark, {});
+}
+
 void check_duration(const Cell& cell, NodeId id, const Capability& c, const ValidationOptions& options,
                     Diagnostics& out) {
   const Node& n = cell.node(id);
@@ -69,10 +106,9 @@ Diagnostics validate(const Cell& cell, const ValidationOptions& options) {
     return out;
   }
   check_duplicates(cell, out);
+  check_ids(cell, out);
   for (NodeId id : cell.preorder()) {
     const Node& n = cell.node(id);
-    if (n.name.empty())
-      out.error("empty-id", "a node has an empty id", n.mark, cell.path(id), "give the node an id");
     if (n.kind == NodeKind::atomic) {
       if (!n.children.empty())
         out.error("atomic-with-children", "atomic task '" + n.name + "' has children", n.mark, cell.path(id),

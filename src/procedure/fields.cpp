@@ -21,44 +21,38 @@ Status only_keys(const Value& dict, std::initializer_list<std::string_view> allo
     return syntax_error(dict.key_marks[i], "unknown-key",
                         "unknown key " + shown(key) + " in " + std::string(what), "use only: " + list);
   }
-  for (std::size_t i = 0; i < dict.keys.size(); ++i)
-    for (std::size_t j = 0; j < i; ++j)
-      if (dict.keys[i] == dict.keys[j])
-        return syntax_error(dict.key_marks[i], "duplicate-key",
-                            "the key " + shown(dict.keys[i]) + " appears twice in " + std::string(what),
-                            "keep one of them");
   return std::nullopt;
 }
 
-Status want_kind(const Value& v, Value::Kind kind, std::string_view what) {
-  if (v.kind == kind) return std::nullopt;
+Status want_kind(const Value& v, Data kind, std::string_view what) {
+  if (data_kind(v) == kind) return std::nullopt;
   return field_error(v, "wrong-type",
                      std::string(what) + " must be " + std::string(kind_name(kind)) + ", not " +
-                         std::string(kind_name(v.kind)),
-                     kind == Value::Kind::string ? "write it in quotes" : "see docs/procedures.md for the shape");
+                         std::string(kind_name(data_kind(v))),
+                     kind == Data::string ? "write it in quotes" : "see docs/procedures.md for the shape");
 }
 
 Status get_string(const Value& dict, std::string_view key, std::string& out, bool required, std::string_view what) {
-  const Value* v = dict.get(key);
-  if (!v || v->kind == Value::Kind::null) {
+  const Value* v = dict.find(key);
+  if (!v || data_kind(*v) == Data::null) {
     if (!required) return std::nullopt;
     return field_error(dict, "missing-key", std::string(what) + " has no `" + std::string(key) + "`",
                        "add \"" + std::string(key) + "\": \"...\"");
   }
-  if (auto bad = want_kind(*v, Value::Kind::string, "`" + std::string(key) + "` of " + std::string(what))) return bad;
+  if (auto bad = want_kind(*v, Data::string, "`" + std::string(key) + "` of " + std::string(what))) return bad;
   out = v->text;
   return std::nullopt;
 }
 
 Status get_number(const Value& dict, std::string_view key, std::optional<double>& out, std::string_view what) {
-  const Value* v = dict.get(key);
-  if (!v || v->kind == Value::Kind::null) return std::nullopt;
-  if (v->kind != Value::Kind::number)
+  const Value* v = dict.find(key);
+  if (!v || data_kind(*v) == Data::null) return std::nullopt;
+  if (data_kind(*v) != Data::number)
     return field_error(*v, "wrong-type",
                        "`" + std::string(key) + "` of " + std::string(what) + " must be a number of seconds, not " +
-                           std::string(kind_name(v->kind)),
+                           std::string(kind_name(data_kind(*v))),
                        "write it without quotes, e.g. \"" + std::string(key) + "\": 8");
-  out = v->number;
+  out = v->number();
   return std::nullopt;
 }
 
@@ -66,15 +60,15 @@ Status get_position(const Value& dict, std::string_view key, std::optional<long 
   std::optional<double> d;
   if (auto bad = get_number(dict, key, d, what)) return bad;
   if (!d) return std::nullopt;
-  if (!dict.get(key)->integer || *d < 0 || *d > 1e9)
-    return field_error(*dict.get(key), "bad-position", "`position` must be a whole number >= 0",
+  if (!dict.find(key)->is_integer() || *d < 0 || *d > 1e9)
+    return field_error(*dict.find(key), "bad-position", "`position` must be a whole number >= 0",
                        "give the 0-based index among the parent's children, or omit it");
   out = static_cast<long long>(*d);
   return std::nullopt;
 }
 
 Status get_name(const Value& v, std::string& out) {
-  if (auto bad = want_kind(v, Value::Kind::string, "the procedure name")) return bad;
+  if (auto bad = want_kind(v, Data::string, "the procedure name")) return bad;
   if (!is_identifier(v.text))
     return field_error(v, "bad-name", "the procedure name " + shown(v.text) + " is not an identifier",
                        "use letters, digits and '_' (not first), at most 128 characters, e.g. recovery_screw_missing");
@@ -83,7 +77,7 @@ Status get_name(const Value& v, std::string& out) {
 }
 
 Status read_contingency(const Value& v, Contingency& out) {
-  if (auto bad = want_kind(v, Value::Kind::dict, "`contingency`")) return bad;
+  if (auto bad = want_kind(v, Data::dict, "`contingency`")) return bad;
   if (auto bad = only_keys(v, {"name", "category", "failed_node", "agent", "part", "description"}, "the contingency"))
     return bad;
   for (auto [key, field] : {std::pair{"name", &out.name}, std::pair{"failed_node", &out.failed_node},
@@ -95,14 +89,14 @@ Status read_contingency(const Value& v, Contingency& out) {
   if (!category.empty()) {
     out.category = parse_category(category);
     if (!out.category)
-      return field_error(*v.get("category"), "unknown-category", "unknown contingency category " + shown(category),
+      return field_error(*v.find("category"), "unknown-category", "unknown contingency category " + shown(category),
                          "use agent, task, motion, part or misc");
   }
   return std::nullopt;
 }
 
 Value contingency_value(const Contingency& c) {
-  Value v = dict_value();
+  Value v = model::map_value();
   if (!c.name.empty()) put(v, "name", string_value(c.name));
   if (c.category) put(v, "category", string_value(std::string(to_string(*c.category))));
   if (!c.failed_node.empty()) put(v, "failed_node", string_value(c.failed_node));
@@ -128,17 +122,17 @@ Status read_agent_state(const Value& v, SetAgentState& out) {
 
 namespace {
 
-bool scalar(const Value& v) { return v.kind != Value::Kind::list && v.kind != Value::Kind::dict; }
+bool scalar(const Value& v) { return !v.is_sequence() && !v.is_map(); }
 
 void write(const Value& v, int indent, int level, std::string& out) {
   const std::string pad(static_cast<std::size_t>(indent * (level + 1)), ' ');
   const std::string close_pad(static_cast<std::size_t>(indent * level), ' ');
-  switch (v.kind) {
-    case Value::Kind::null: out += "null"; return;
-    case Value::Kind::boolean: out += v.boolean ? "true" : "false"; return;
-    case Value::Kind::number: out += model::exact_number(v.number); return;
-    case Value::Kind::string: out += quote(v.text); return;
-    case Value::Kind::list: {
+  switch (data_kind(v)) {
+    case Data::null: out += "null"; return;
+    case Data::boolean: out += *v.boolean() ? "true" : "false"; return;
+    case Data::number: out += model::exact_number(*v.number()); return;
+    case Data::string: out += quote(v.text); return;
+    case Data::list: {
       if (v.items.empty()) {
         out += "[]";
         return;
@@ -154,19 +148,19 @@ void write(const Value& v, int indent, int level, std::string& out) {
       out += flat ? "]" : "\n" + close_pad + "]";
       return;
     }
-    case Value::Kind::dict: {
+    case Data::dict: {
       if (v.keys.empty()) {
         out += "{}";
         return;
       }
       bool flat = v.keys.size() <= 8;
-      for (const auto& e : v.values) flat = flat && scalar(e);
+      for (const auto& e : v.items) flat = flat && scalar(e);
       out += "{";
       for (std::size_t i = 0; i < v.keys.size(); ++i) {
         if (i) out += ",";
         out += flat ? (i ? " " : "") : "\n" + pad;
         out += quote(v.keys[i]) + ": ";
-        write(v.values[i], indent, level + 1, out);
+        write(v.items[i], indent, level + 1, out);
       }
       out += flat ? "}" : "\n" + close_pad + "}";
       return;
@@ -182,33 +176,7 @@ std::string to_json(const Value& v, int indent) {
   return out + "\n";
 }
 
-Value string_value(std::string s) {
-  Value v;
-  v.kind = Value::Kind::string;
-  v.text = std::move(s);
-  return v;
-}
-Value number_value(double d) {
-  Value v;
-  v.kind = Value::Kind::number;
-  v.number = d;
-  v.integer = std::floor(d) == d;
-  return v;
-}
-Value dict_value() {
-  Value v;
-  v.kind = Value::Kind::dict;
-  return v;
-}
-Value list_value() {
-  Value v;
-  v.kind = Value::Kind::list;
-  return v;
-}
-void put(Value& dict, std::string key, Value v) {
-  dict.keys.push_back(std::move(key));
-  dict.values.push_back(std::move(v));
-  dict.key_marks.emplace_back();
-}
+Value string_value(std::string s) { return model::scalar_value(std::move(s), true); }
+Value number_value(double d) { return model::scalar_value(model::exact_number(d), false); }
 
 }  // namespace mend::procedure::detail

@@ -14,7 +14,7 @@ model::Error field_error(const Value& at, std::string code, std::string message,
 
 // Every key of `dict` must be one of `allowed`; `what` names the object in the message.
 Status only_keys(const Value& dict, std::initializer_list<std::string_view> allowed, std::string_view what);
-Status want_kind(const Value& v, Value::Kind kind, std::string_view what);
+Status want_kind(const Value& v, Data kind, std::string_view what);
 Status get_string(const Value& dict, std::string_view key, std::string& out, bool required, std::string_view what);
 Status get_number(const Value& dict, std::string_view key, std::optional<double>& out, std::string_view what);
 Status get_position(const Value& dict, std::string_view key, std::optional<long long>& out, std::string_view what);
@@ -30,8 +30,6 @@ Status read_agent_state(const Value& v, SetAgentState& out);
 std::string to_json(const Value& v, int indent = 2);
 Value string_value(std::string s);
 Value number_value(double d);
-Value dict_value();
-Value list_value();
-void put(Value& dict, std::string key, Value v);
+using model::put;
 
 }  // namespace mend::procedure::detail

@@ -2,20 +2,27 @@
 
 namespace mend::procedure::detail {
 
-const Value* Value::get(std::string_view key) const {
-  for (std::size_t i = 0; i < keys.size(); ++i)
-    if (keys[i] == key) return &values[i];
-  return nullptr;
+Data data_kind(const Value& v) {
+  switch (v.kind) {
+    case Value::Kind::null: return Data::null;
+    case Value::Kind::sequence: return Data::list;
+    case Value::Kind::map: return Data::dict;
+    case Value::Kind::scalar: break;
+  }
+  if (v.quoted) return Data::string;
+  if (v.boolean()) return Data::boolean;
+  if (v.number()) return Data::number;
+  return Data::string;
 }
 
-std::string_view kind_name(Value::Kind kind) {
+std::string_view kind_name(Data kind) {
   switch (kind) {
-    case Value::Kind::null: return "null";
-    case Value::Kind::boolean: return "a boolean";
-    case Value::Kind::number: return "a number";
-    case Value::Kind::string: return "a string";
-    case Value::Kind::list: return "a list";
-    case Value::Kind::dict: return "a dictionary";
+    case Data::null: return "null";
+    case Data::boolean: return "a boolean";
+    case Data::number: return "a number";
+    case Data::string: return "a string";
+    case Data::list: return "a list";
+    case Data::dict: return "a dictionary";
   }
   return "a value";
 }
@@ -24,25 +31,22 @@ namespace {
 
 using Result = std::expected<Value, model::Error>;
 
-// A YAML plain scalar: null, boolean, number or string, as YAML 1.2 core reads it.
+// A YAML plain scalar: null, or text that data_kind reads as a boolean, number or string.
 Value plain_scalar(const std::string& word, const model::SourceMark& mark) {
-  Value v;
-  v.mark = mark;
-  std::size_t p = 0;
   if (word.empty() || word == "~" || word == "null" || word == "Null" || word == "NULL") {
-    v.kind = Value::Kind::null;
-  } else if (word == "true" || word == "True" || word == "false" || word == "False") {
-    v.kind = Value::Kind::boolean;
-    v.boolean = word[0] == 't' || word[0] == 'T';
-  } else if (auto n = read_number(word, p); n && p == word.size()) {
-    v.kind = Value::Kind::number;
-    v.number = n->value;
-    v.integer = n->integer;
-  } else {
-    v.kind = Value::Kind::string;
-    v.text = word;
+    Value v;
+    v.mark = mark;
+    return v;
   }
-  return v;
+  return model::scalar_value(word, false, mark);
+}
+
+// The dictionary's last key repeats the one at `first`: an error at the second, naming the first.
+model::Error duplicate(const Value& dict, std::size_t first) {
+  return syntax_error(dict.key_marks.back(), "duplicate-key",
+                      "the key " + shown(dict.keys.back()) + " appears twice in one dictionary (first at " +
+                          dict.key_marks[first].str() + ")",
+                      "keep one of them");
 }
 
 // Recursive descent over JSON / Python literals. `pos` moves through `text`.
@@ -68,23 +72,17 @@ class LiteralReader {
     if (c == '"' || c == '\'') {
       auto s = read_string(text_, pos_, positions_, false);
       if (!s) return std::unexpected(s.error());
-      v.kind = Value::Kind::string;
-      v.text = std::move(*s);
-      return v;
+      return model::scalar_value(std::move(*s), true, v.mark);
     }
     if (yaml_) return plain(std::move(v), false);
-    if (auto n = read_number(text_, pos_)) {
-      v.kind = Value::Kind::number;
-      v.number = n->value;
-      v.integer = n->integer;
-      return v;
-    }
+    const std::size_t start = pos_;
+    if (read_number(text_, pos_))
+      return model::scalar_value(std::string(text_.substr(start, pos_ - start)), false, v.mark);
     std::size_t end = pos_;
     while (end < text_.size() && is_name_char(text_[end])) ++end;
     const std::string_view word = text_.substr(pos_, end - pos_);
     if (word == "true" || word == "True" || word == "false" || word == "False") {
-      v.kind = Value::Kind::boolean;
-      v.boolean = word[0] == 't' || word[0] == 'T';
+      v = model::scalar_value(std::string(word), false, v.mark);
     } else if (word == "null" || word == "None") {
       v.kind = Value::Kind::null;
     } else {
@@ -136,16 +134,13 @@ class LiteralReader {
                   "write a value, or quote it");
     if (word.size() > InputLimits::max_string_length)
       return fail("string-too-long", "the value is too long", "shorten it");
-    if (key) {
-      v.kind = Value::Kind::string;
-      v.text = std::string(word);
-      return v;
-    }
+    if (key) return model::scalar_value(std::string(word), true, v.mark);
     return plain_scalar(std::string(word), v.mark);
   }
 
   Result dict(std::size_t depth, Value v) {
-    v.kind = Value::Kind::dict;
+    v.kind = Value::Kind::map;
+    model::KeyIndex keys;
     const std::size_t open = pos_++;
     while (true) {
       skip_blank();
@@ -173,16 +168,15 @@ class LiteralReader {
       ++pos_;
       auto item = value(depth + 1);
       if (!item) return item;
-      v.keys.push_back(std::move(*key));
-      v.values.push_back(std::move(*item));
-      v.key_marks.push_back(key_mark);
+      model::put(v, std::move(*key), std::move(*item), key_mark);
+      if (auto first = keys.repeat_of(v)) return std::unexpected(duplicate(v, *first));
       if (auto sep = separator('}', open); !sep) return std::unexpected(sep.error());
       else if (*sep) return v;
     }
   }
 
   Result list(std::size_t depth, Value v) {
-    v.kind = Value::Kind::list;
+    v.kind = Value::Kind::sequence;
     const std::size_t open = pos_++;
     while (true) {
       skip_blank();
@@ -276,9 +270,7 @@ class YamlReader {
   }
 
   Result sequence(std::size_t depth, std::size_t indent) {
-    Value v;
-    v.kind = Value::Kind::list;
-    v.mark = positions_.at(first_char(line_));
+    Value v = model::sequence_value(positions_.at(first_char(line_)));
     while (line_ < lines_.size() && indent_of(line_) == indent && is_item(first_char(line_))) {
       if (v.items.size() >= InputLimits::max_operations)
         return fail_at(first_char(line_), "too-many-items", "a list has too many items", "shorten it");
@@ -312,9 +304,8 @@ class YamlReader {
   Result mapping_from(std::size_t depth, std::size_t indent, std::size_t start) {
     if (depth > InputLimits::max_depth)
       return fail_at(start, "too-deep", "the data is nested too deeply", "flatten the tree");
-    Value v;
-    v.kind = Value::Kind::dict;
-    v.mark = positions_.at(start);
+    Value v = model::map_value(positions_.at(start));
+    model::KeyIndex keys;
     std::size_t at = start;
     while (true) {
       const auto key_mark = positions_.at(at);
@@ -331,9 +322,6 @@ class YamlReader {
       if (pos >= content_end(line_) || text_[pos] != ':')
         return fail_at(at, "expected-colon", "expected 'key: value' but found " + shown(line_text(at)),
                        "write one 'key: value' per line, or '- item' for list items");
-      if (v.get(key))
-        return fail_at(at, "duplicate-key", "the key " + shown(key) + " appears twice in one mapping",
-                       "keep one of them");
       ++pos;
       while (pos < content_end(line_) && text_[pos] == ' ') ++pos;
       Value child;
@@ -354,9 +342,8 @@ class YamlReader {
         child = std::move(*c);
         next_content(depth);
       }
-      v.keys.push_back(std::move(key));
-      v.values.push_back(std::move(child));
-      v.key_marks.push_back(key_mark);
+      model::put(v, std::move(key), std::move(child), key_mark);
+      if (auto first = keys.repeat_of(v)) return std::unexpected(duplicate(v, *first));
       if (line_ >= lines_.size() || indent_of(line_) != indent || is_item(first_char(line_))) return v;
       at = first_char(line_);
     }

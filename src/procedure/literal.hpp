@@ -1,9 +1,12 @@
 #pragma once
-// A data literal with positions: the common ground of the tree and ops syntaxes. Read from JSON, a Python
+// A data literal with positions (the value tree every reader shares): the common ground of the tree and ops
+// syntaxes. Read from JSON, a Python
 // literal (single quotes, True/False/None, trailing commas, # comments) or block YAML (the subset the
 // authors' contingency_policies.yaml uses: mappings, sequences, plain and quoted scalars, inline flow
 // collections). Hand-written: nothing is evaluated.
 #include "text.hpp"
+
+#include <mend/model/value.hpp>
 
 #include <expected>
 #include <string>
@@ -11,23 +14,13 @@
 
 namespace mend::procedure::detail {
 
-struct Value {
-  enum class Kind { null, boolean, number, string, list, dict };
-  Kind kind = Kind::null;
-  bool boolean = false;
-  double number = 0;
-  bool integer = false;
-  std::string text;  // string value
-  std::vector<Value> items;
-  std::vector<std::string> keys;  // dict keys, in written order
-  std::vector<Value> values;      // dict values, one per key
-  std::vector<model::SourceMark> key_marks;             // one per entry
-  model::SourceMark mark;
+using Value = model::Value;  // the one source-positioned value tree (model/value.hpp)
 
-  [[nodiscard]] const Value* get(std::string_view key) const;
-};
-
-[[nodiscard]] std::string_view kind_name(Value::Kind);
+// What a procedure's data value is, as the tree and ops syntaxes read it: a quoted scalar is a string, an
+// unquoted one a number or a boolean when it reads as one (true/false, also yes/no and on/off, as in cells).
+enum class Data { null, boolean, number, string, list, dict };
+[[nodiscard]] Data data_kind(const Value& v);
+[[nodiscard]] std::string_view kind_name(Data);
 
 // Chooses the reader: text starting with `{` or `[` (after blanks and comments) is a literal, anything
 // else block YAML.

@@ -12,15 +12,15 @@ using namespace detail;
 
 Status operation(const Value& v, std::size_t index, Operation& out) {
   const std::string what = "operation " + std::to_string(index + 1);
-  if (auto bad = want_kind(v, Value::Kind::dict, what)) return bad;
+  if (auto bad = want_kind(v, Data::dict, what)) return bad;
   std::string method;
   if (auto bad = get_string(v, "op", method, true, what)) return bad;
   out.mark = v.mark;
   if (method == "add_node") {
     if (auto bad = only_keys(v, {"op", "parent", "id", "type", "agent", "duration", "position"}, what)) return bad;
     AddNode a;
-    if (const Value* p = v.get("parent"); p && p->kind != Value::Kind::null) {
-      if (auto bad = want_kind(*p, Value::Kind::string, "`parent` of " + what)) return bad;
+    if (const Value* p = v.find("parent"); p && data_kind(*p) != Data::null) {
+      if (auto bad = want_kind(*p, Data::string, "`parent` of " + what)) return bad;
       a.parent.name = p->text;
     } else {
       a.parent.planning_node = true;  // absent or null: the planning node
@@ -29,7 +29,7 @@ Status operation(const Value& v, std::size_t index, Operation& out) {
     if (auto bad = get_string(v, "type", a.type, true, what)) return bad;
     std::string agent;
     if (auto bad = get_string(v, "agent", agent, false, what)) return bad;
-    if (const Value* ag = v.get("agent"); ag && ag->kind != Value::Kind::null) a.agent = agent;
+    if (const Value* ag = v.find("agent"); ag && data_kind(*ag) != Data::null) a.agent = agent;
     if (auto bad = get_number(v, "duration", a.duration, what)) return bad;
     if (auto bad = get_position(v, "position", a.position, what)) return bad;
     out.op = std::move(a);
@@ -42,14 +42,14 @@ Status operation(const Value& v, std::size_t index, Operation& out) {
     if (auto bad = read_agent_state(v, a)) return bad;
     out.op = std::move(a);
   } else {
-    return field_error(*v.get("op"), "unknown-method", "unknown operation " + shown(method) + " in " + what,
+    return field_error(*v.find("op"), "unknown-method", "unknown operation " + shown(method) + " in " + what,
                        "use add_node, add_agent_model or set_agent_state");
   }
   return std::nullopt;
 }
 
 Status operations(const Value& list, Procedure& p) {
-  if (auto bad = want_kind(list, Value::Kind::list, "`operations`")) return bad;
+  if (auto bad = want_kind(list, Data::list, "`operations`")) return bad;
   for (std::size_t i = 0; i < list.items.size(); ++i) {
     Operation op;
     if (auto bad = operation(list.items[i], i, op)) return bad;
@@ -59,15 +59,15 @@ Status operations(const Value& list, Procedure& p) {
 }
 
 Status procedure(const Value& v, Procedure& p) {
-  if (auto bad = want_kind(v, Value::Kind::dict, "a procedure")) return bad;
+  if (auto bad = want_kind(v, Data::dict, "a procedure")) return bad;
   if (auto bad = only_keys(v, {"name", "contingency", "operations"}, "a procedure")) return bad;
   p.mark = v.mark;
   p.name = "recovery";
-  if (const Value* n = v.get("name"); n && n->kind != Value::Kind::null)
+  if (const Value* n = v.find("name"); n && data_kind(*n) != Data::null)
     if (auto bad = get_name(*n, p.name)) return bad;
-  if (const Value* c = v.get("contingency"); c && c->kind != Value::Kind::null)
+  if (const Value* c = v.find("contingency"); c && data_kind(*c) != Data::null)
     if (auto bad = read_contingency(*c, p.contingency)) return bad;
-  const Value* ops = v.get("operations");
+  const Value* ops = v.find("operations");
   if (!ops)
     return field_error(v, "missing-key", "the procedure has no `operations`",
                        "add \"operations\": [{\"op\": \"add_node\", ...}]");
@@ -75,7 +75,7 @@ Status procedure(const Value& v, Procedure& p) {
 }
 
 Value operation_value(const Operation& op) {
-  Value v = dict_value();
+  Value v = model::map_value();
   put(v, "op", string_value(std::string(op.method())));
   if (const auto* a = std::get_if<AddNode>(&op.op)) {
     if (!a->parent.planning_node) put(v, "parent", string_value(a->parent.name));
@@ -102,12 +102,12 @@ std::expected<std::vector<Procedure>, model::Error> parse_ops(std::string_view t
   auto data = parse_data(text, source);
   if (!data) return std::unexpected(data.error());
   std::vector<Procedure> out;
-  if (data->kind == Value::Kind::dict) {
+  if (data_kind(*data) == Data::dict) {
     Procedure p;
     if (auto bad = procedure(*data, p)) return std::unexpected(*bad);
     out.push_back(std::move(p));
-  } else if (data->kind == Value::Kind::list && !data->items.empty() && data->items[0].kind == Value::Kind::dict &&
-             data->items[0].get("operations")) {
+  } else if (data_kind(*data) == Data::list && !data->items.empty() && data_kind(data->items[0]) == Data::dict &&
+             data->items[0].find("operations")) {
     for (const auto& item : data->items) {
       Procedure p;
       if (auto bad = procedure(item, p)) return std::unexpected(*bad);
@@ -117,7 +117,7 @@ std::expected<std::vector<Procedure>, model::Error> parse_ops(std::string_view t
                                              "give each procedure its own name"));
       out.push_back(std::move(p));
     }
-  } else if (data->kind == Value::Kind::list) {
+  } else if (data_kind(*data) == Data::list) {
     Procedure p;
     p.name = "recovery";
     p.mark = data->mark;
@@ -125,19 +125,19 @@ std::expected<std::vector<Procedure>, model::Error> parse_ops(std::string_view t
     out.push_back(std::move(p));
   } else {
     return std::unexpected(field_error(*data, "wrong-type", "ops must be a JSON object or list, not " +
-                                                                std::string(kind_name(data->kind)),
+                                                                std::string(kind_name(data_kind(*data))),
                                        "write {\"name\": ..., \"operations\": [...]}"));
   }
   return out;
 }
 
 std::string print_ops(const std::vector<Procedure>& procedures) {
-  Value list = list_value();
+  Value list = model::sequence_value();
   for (const auto& p : procedures) {
-    Value v = dict_value();
+    Value v = model::map_value();
     put(v, "name", string_value(p.name));
     if (!p.contingency.empty()) put(v, "contingency", contingency_value(p.contingency));
-    Value ops = list_value();
+    Value ops = model::sequence_value();
     for (const auto& op : p.operations) ops.items.push_back(operation_value(op));
     put(v, "operations", std::move(ops));
     list.items.push_back(std::move(v));

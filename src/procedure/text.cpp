@@ -1,8 +1,11 @@
 #include "text.hpp"
 
+#include <mend/model/text_input.hpp>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace mend::procedure::detail {
 
@@ -35,6 +38,12 @@ std::optional<model::Error> check_input(std::string_view text, const Positions& 
                         "the procedure text has " + std::to_string(text.size()) + " bytes, more than the limit of " +
                             std::to_string(InputLimits::max_bytes),
                         "a procedure is a short list of edits; split it or remove what is not a procedure");
+  if (const std::size_t bad = model::first_invalid_utf8(text); bad != std::string_view::npos) {
+    char hex[4];
+    std::snprintf(hex, sizeof hex, "%02x", static_cast<unsigned>(static_cast<unsigned char>(text[bad])));
+    return syntax_error(positions.at(bad), "not-utf8", "the text is not UTF-8 (byte 0x" + std::string(hex) + ")",
+                        "save the procedure as UTF-8");
+  }
   std::size_t line_start = 0;
   for (std::size_t i = 0; i <= text.size(); ++i) {
     if (i < text.size() && text[i] == '\0')
@@ -134,6 +143,11 @@ std::expected<std::string, model::Error> read_string(std::string_view text, std:
         if (code == 0)
           return std::unexpected(syntax_error(positions.at(pos - 6), "nul-byte", "the string contains \\u0000",
                                               "remove the NUL character"));
+        // A lone UTF-16 surrogate is no character: its UTF-8 form would be invalid text.
+        if (code >= 0xD800 && code <= 0xDFFF)
+          return std::unexpected(syntax_error(positions.at(pos - 6), "not-utf8",
+                                              "\\u escapes of UTF-16 surrogates (D800-DFFF) are not characters",
+                                              "write the character itself (the text is UTF-8)"));
         append_utf8(out, code);
         break;
       }

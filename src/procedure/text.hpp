@@ -27,7 +27,7 @@ class Positions {
 // A parse error (ErrorKind::unreadable) with one diagnostic.
 model::Error syntax_error(const model::SourceMark& mark, std::string code, std::string message, std::string hint);
 
-// Size, NUL bytes and line length, checked before any parser looks at the text.
+// Size, UTF-8, NUL bytes and line length, checked before any parser looks at the text.
 std::optional<model::Error> check_input(std::string_view text, const Positions& positions);
 
 // Reads a quoted string starting at text[pos] (' or ", or a triple-quoted form when allow_triple);

@@ -1,5 +1,6 @@
 #include "transaction.hpp"
 
+#include <mend/model/id_text.hpp>
 #include <mend/model/number.hpp>
 #include <mend/model/validate.hpp>
 
@@ -148,6 +149,10 @@ class Run {
   bool check_id(const AddNode& a, const Operation& op) {
     if (a.id.empty()) {
       error(op, a.id, "empty-id", "the new node has an empty id", "give it an id such as recovery-pick_new_part");
+      return false;
+    }
+    if (auto problem = model::id_problem(a.id)) {  // the cell's rule, which every format carries
+      error(op, a.id, "bad-id", "the id " + *problem, "use letters, digits and - _ . only");
       return false;
     }
     if (a.id.size() > options_.max_id_length) {
@@ -500,16 +505,11 @@ namespace {
 // The words of a task id after the "recovery" prefix, lower case.
 std::vector<std::string> words(std::string_view id) {
   std::vector<std::string> out;
-  std::string word;
-  for (char c : id) {
-    if (c == '-' || c == '_' || c == '.' || c == ' ') {
-      if (!word.empty()) out.push_back(std::move(word));
-      word.clear();
-    } else {
-      word += (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
-    }
+  for (const auto& word : model::id_words(id)) {
+    std::string lower(word.text);
+    for (char& c : lower) c = (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
+    out.push_back(std::move(lower));
   }
-  if (!word.empty()) out.push_back(std::move(word));
   if (!out.empty() && out.front() == "recovery") out.erase(out.begin());
   return out;
 }

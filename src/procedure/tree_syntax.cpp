@@ -21,18 +21,18 @@ struct TreeReader {
   Status node(const Value& v, const NodeRef& parent, bool root, std::size_t depth) {
     if (depth > InputLimits::max_depth)
       return field_error(v, "too-deep", "the tree is nested too deeply", "flatten the procedure");
-    if (auto bad = want_kind(v, Value::Kind::dict, "a tree node")) return bad;
+    if (auto bad = want_kind(v, Data::dict, "a tree node")) return bad;
     if (auto bad = only_keys(v, {"id", "type", "agent", "duration", "position", "parent", "children"}, "a tree node"))
       return bad;
     if (nodes.size() + extra_models.size() >= InputLimits::max_operations)
       return field_error(v, "too-many-operations", "the tree has too many nodes", "split the procedure");
     AddNode a;
     a.parent = parent;
-    if (const Value* p = v.get("parent"); p && p->kind != Value::Kind::null) {
+    if (const Value* p = v.find("parent"); p && data_kind(*p) != Data::null) {
       if (!root)
         return field_error(*p, "misplaced-parent", "only a top node of the policy may name its `parent`",
                            "remove `parent`: a nested node's parent is the node it is written in");
-      if (auto bad = want_kind(*p, Value::Kind::string, "`parent`")) return bad;
+      if (auto bad = want_kind(*p, Data::string, "`parent`")) return bad;
       a.parent = NodeRef{p->text, false};
     }
     if (auto bad = get_string(v, "id", a.id, true, "a tree node")) return bad;
@@ -40,12 +40,12 @@ struct TreeReader {
     if (auto bad = get_number(v, "duration", a.duration, "the tree node " + shown(a.id))) return bad;
     if (auto bad = get_position(v, "position", a.position, "the tree node " + shown(a.id))) return bad;
     std::vector<std::string> agents;
-    if (const Value* ag = v.get("agent"); ag && ag->kind != Value::Kind::null) {
-      if (ag->kind == Value::Kind::string) {
+    if (const Value* ag = v.find("agent"); ag && data_kind(*ag) != Data::null) {
+      if (data_kind(*ag) == Data::string) {
         agents.push_back(ag->text);
-      } else if (ag->kind == Value::Kind::list && !ag->items.empty()) {
+      } else if (data_kind(*ag) == Data::list && !ag->items.empty()) {
         for (const auto& item : ag->items) {
-          if (auto bad = want_kind(item, Value::Kind::string, "an agent of " + shown(a.id))) return bad;
+          if (auto bad = want_kind(item, Data::string, "an agent of " + shown(a.id))) return bad;
           agents.push_back(item.text);
         }
       } else {
@@ -57,9 +57,9 @@ struct TreeReader {
     Operation op{a, v.mark};
     nodes.push_back(std::move(op));
     for (std::size_t k = 1; k < agents.size(); ++k)
-      extra_models.push_back({AddAgentModel{a.id, agents[k], a.duration}, v.get("agent")->items[k].mark});
-    if (const Value* children = v.get("children"); children && children->kind != Value::Kind::null) {
-      if (auto bad = want_kind(*children, Value::Kind::list, "`children` of " + shown(a.id))) return bad;
+      extra_models.push_back({AddAgentModel{a.id, agents[k], a.duration}, v.find("agent")->items[k].mark});
+    if (const Value* children = v.find("children"); children && data_kind(*children) != Data::null) {
+      if (auto bad = want_kind(*children, Data::list, "`children` of " + shown(a.id))) return bad;
       for (const auto& child : children->items)
         if (auto bad = node(child, NodeRef{a.id, false}, false, depth + 1)) return bad;
     }
@@ -80,21 +80,21 @@ Status entry(const std::string& name, const model::SourceMark& key_mark, const V
   if (!is_identifier(name))
     return syntax_error(key_mark, "bad-name", "the procedure name " + shown(name) + " is not an identifier",
                         "use letters, digits and '_' (not first), at most 128 characters");
-  if (auto bad = want_kind(v, Value::Kind::dict, "the procedure " + shown(name))) return bad;
+  if (auto bad = want_kind(v, Data::dict, "the procedure " + shown(name))) return bad;
   const Value* policy = &v;
-  if (!v.get("id")) {  // {policy: ..., contingency: ...}; a bare node is accepted as the policy itself
+  if (!v.find("id")) {  // {policy: ..., contingency: ...}; a bare node is accepted as the policy itself
     if (auto bad = only_keys(v, {"policy", "contingency", "agent_models", "agent_states"}, "the procedure " + shown(name)))
       return bad;
-    policy = v.get("policy");
+    policy = v.find("policy");
     if (!policy)
       return field_error(v, "missing-key", "the procedure " + shown(name) + " has no `policy`",
                          "add policy: {id: ..., type: ..., children: [...]}");
-    if (const Value* c = v.get("contingency"); c && c->kind != Value::Kind::null)
+    if (const Value* c = v.find("contingency"); c && data_kind(*c) != Data::null)
       if (auto bad = read_contingency(*c, p.contingency)) return bad;
   }
   TreeReader reader;
   const NodeRef planning{{}, true};
-  if (policy->kind == Value::Kind::list) {
+  if (data_kind(*policy) == Data::list) {
     for (const auto& root : policy->items)
       if (auto bad = reader.node(root, planning, true, 0)) return bad;
   } else if (auto bad = reader.node(*policy, planning, true, 0)) {
@@ -103,19 +103,19 @@ Status entry(const std::string& name, const model::SourceMark& key_mark, const V
   p.operations = std::move(reader.nodes);
   p.operations.insert(p.operations.end(), reader.extra_models.begin(), reader.extra_models.end());
   if (policy == &v) return std::nullopt;
-  if (const Value* models = v.get("agent_models"); models && models->kind != Value::Kind::null) {
-    if (auto bad = want_kind(*models, Value::Kind::list, "`agent_models`")) return bad;
+  if (const Value* models = v.find("agent_models"); models && data_kind(*models) != Data::null) {
+    if (auto bad = want_kind(*models, Data::list, "`agent_models`")) return bad;
     for (const auto& m : models->items) {
-      if (auto bad = want_kind(m, Value::Kind::dict, "an agent model")) return bad;
+      if (auto bad = want_kind(m, Data::dict, "an agent model")) return bad;
       AddAgentModel a;
       if (auto bad = read_agent_model(m, a)) return bad;
       p.operations.push_back({a, m.mark});
     }
   }
-  if (const Value* states = v.get("agent_states"); states && states->kind != Value::Kind::null) {
-    if (auto bad = want_kind(*states, Value::Kind::list, "`agent_states`")) return bad;
+  if (const Value* states = v.find("agent_states"); states && data_kind(*states) != Data::null) {
+    if (auto bad = want_kind(*states, Data::list, "`agent_states`")) return bad;
     for (const auto& s : states->items) {
-      if (auto bad = want_kind(s, Value::Kind::dict, "an agent state")) return bad;
+      if (auto bad = want_kind(s, Data::dict, "an agent state")) return bad;
       SetAgentState a;
       if (auto bad = read_agent_state(s, a)) return bad;
       p.operations.push_back({a, s.mark});
@@ -127,7 +127,7 @@ Status entry(const std::string& name, const model::SourceMark& key_mark, const V
 }
 
 Value node_value(const AddNode& a) {
-  Value v = dict_value();
+  Value v = model::map_value();
   put(v, "id", string_value(a.id));
   put(v, "type", string_value(a.type));
   if (a.agent) put(v, "agent", string_value(*a.agent));
@@ -142,7 +142,7 @@ Value procedure_value(const Procedure& p) {
   std::vector<std::vector<std::size_t>> children;
   std::vector<std::size_t> roots;
   std::map<std::string, std::size_t> latest;
-  Value models = list_value(), states = list_value();
+  Value models = model::sequence_value(), states = model::sequence_value();
   for (const auto& op : p.operations) {
     if (const auto* a = std::get_if<AddNode>(&op.op)) {
       const std::size_t index = values.size();
@@ -157,13 +157,13 @@ Value procedure_value(const Procedure& p) {
       }
       latest[a->id] = index;
     } else if (const auto* m = std::get_if<AddAgentModel>(&op.op)) {
-      Value v = dict_value();
+      Value v = model::map_value();
       put(v, "task", string_value(m->task));
       put(v, "agent", string_value(m->agent));
       if (m->duration) put(v, "duration", number_value(*m->duration));
       models.items.push_back(std::move(v));
     } else if (const auto* s = std::get_if<SetAgentState>(&op.op)) {
-      Value v = dict_value();
+      Value v = model::map_value();
       put(v, "agent", string_value(s->agent));
       put(v, "state", string_value(s->state));
       if (s->until) put(v, "until", number_value(*s->until));
@@ -173,17 +173,17 @@ Value procedure_value(const Procedure& p) {
   // Build bottom-up: a child always comes after its parent in `values`.
   for (std::size_t i = values.size(); i-- > 0;) {
     if (children[i].empty()) continue;
-    Value list = list_value();
+    Value list = model::sequence_value();
     for (std::size_t c : children[i]) list.items.push_back(std::move(values[c]));
     put(values[i], "children", std::move(list));
   }
-  Value entry = dict_value();
+  Value entry = model::map_value();
   if (!p.contingency.empty()) put(entry, "contingency", contingency_value(p.contingency));
-  const bool single = roots.size() == 1 && !values[roots[0]].get("parent");
+  const bool single = roots.size() == 1 && !values[roots[0]].find("parent");
   if (single) {
     put(entry, "policy", std::move(values[roots[0]]));
   } else {
-    Value list = list_value();
+    Value list = model::sequence_value();
     for (std::size_t r : roots) list.items.push_back(std::move(values[r]));
     put(entry, "policy", std::move(list));
   }
@@ -198,14 +198,14 @@ std::expected<std::vector<Procedure>, model::Error> parse_tree(std::string_view 
   auto data = parse_data(text, source);
   if (!data) return std::unexpected(data.error());
   std::vector<Procedure> out;
-  if (data->kind != Value::Kind::dict)
+  if (data_kind(*data) != Data::dict)
     return std::unexpected(field_error(*data, "wrong-type", "a procedure tree must be a dictionary, not " +
-                                                                std::string(kind_name(data->kind)),
+                                                                std::string(kind_name(data_kind(*data))),
                                        "write {name: {policy: {id, type, children}}} or a single node {id, type, ...}"));
-  if (data->get("id")) {  // a single bare node
+  if (data->find("id")) {  // a single bare node
     Procedure p;
-    const Value* id = data->get("id");
-    if (auto bad = entry(name_from_id(id->kind == Value::Kind::string ? id->text : ""), data->mark, *data, p))
+    const Value* id = data->find("id");
+    if (auto bad = entry(name_from_id(data_kind(*id) == Data::string ? id->text : ""), data->mark, *data, p))
       return std::unexpected(*bad);
     out.push_back(std::move(p));
     return out;
@@ -213,14 +213,9 @@ std::expected<std::vector<Procedure>, model::Error> parse_tree(std::string_view 
   if (data->keys.empty())
     return std::unexpected(field_error(*data, "no-procedure", "the tree holds no procedure",
                                        "write {name: {policy: {id, type, children}}}"));
-  for (std::size_t i = 0; i < data->keys.size(); ++i) {
-    for (std::size_t j = 0; j < i; ++j)
-      if (data->keys[j] == data->keys[i])
-        return std::unexpected(syntax_error(data->key_marks[i], "duplicate-key",
-                                            "the procedure " + shown(data->keys[i]) + " appears twice",
-                                            "rename one of them"));
+  for (std::size_t i = 0; i < data->keys.size(); ++i) {  // keys are unique: parse_data refuses repeats
     Procedure p;
-    if (auto bad = entry(data->keys[i], data->key_marks[i], data->values[i], p))
+    if (auto bad = entry(data->keys[i], data->key_marks[i], data->items[i], p))
       return std::unexpected(*bad);
     out.push_back(std::move(p));
   }
@@ -228,7 +223,7 @@ std::expected<std::vector<Procedure>, model::Error> parse_tree(std::string_view 
 }
 
 std::string print_tree(const std::vector<Procedure>& procedures) {
-  Value top = dict_value();
+  Value top = model::map_value();
   for (const auto& p : procedures) put(top, p.name, procedure_value(p));
   return to_json(top);
 }

@@ -113,6 +113,10 @@ std::vector<Bad> table() {
       {"ops: not identifier name", Syntax::ops, R"({"name": "r; rm", "operations": []})", "is not an identifier", 1},
       {"ops: NaN", Syntax::ops, R"([{"op": "add_agent_model", "task": "t", "agent": "H", "duration": NaN}])",
        "expected a value", 1},
+      {"code: string that is not UTF-8", Syntax::code,
+       def("toolset.add_node(planning_node, 'recovery_\xff\xfe', 'atomic')"), "not UTF-8 (byte 0xff)", 2},
+      {"ops: string that is not UTF-8", Syntax::ops, "[{\"op\": \"add_node\", \"id\": \"a\xc3\"}]", "not UTF-8", 1},
+      {"ops: lone surrogate escape", Syntax::ops, R"([{"op": "add_node", "id": "a\ud800"}])", "surrogates", 1},
       {"ops: duplicate procedure", Syntax::ops,
        R"([{"name": "r", "operations": []}, {"name": "r", "operations": []}])", "appears twice", 1},
   };
