@@ -72,33 +72,36 @@ struct Figures {
   std::size_t nodes = 0;
 };
 
+// Runs one step, recording its wall time and the peak memory so far.
+template <class Step>
+auto timed(double& seconds, double& mib, Step step) {
+  const auto t = Clock::now();
+  auto result = step();
+  seconds = seconds_since(t);
+  mib = peak_rss_mib();
+  return result;
+}
+
 Figures run_cell(const std::filesystem::path& path) {
   Figures f;
-  auto t = Clock::now();
-  auto loaded = io::load_cell(path);
-  f.load_s = seconds_since(t);
-  f.load_mib = peak_rss_mib();
+  auto loaded = timed(f.load_s, f.load_mib, [&] { return io::load_cell(path); });
   if (!loaded) {
     std::snprintf(f.status, sizeof f.status, "load failed: %.140s", loaded.error().message.c_str());
     return f;
   }
   f.nodes = loaded->cell.nodes.size();
-  t = Clock::now();
-  auto problems = model::validate(loaded->cell);
-  f.validate_s = seconds_since(t);
-  f.validate_mib = peak_rss_mib();
+  auto problems = timed(f.validate_s, f.validate_mib, [&] { return model::validate(loaded->cell); });
   if (problems.has_errors()) {
     std::snprintf(f.status, sizeof f.status, "invalid: %zu errors", problems.error_count());
     return f;
   }
   // The first complete schedule: the planner is stopped as soon as it has one.
   std::atomic<bool> stop{false};
-  t = Clock::now();
-  auto result = schedule::plan(loaded->cell, {},
-                               {.time_limit_s = 600, .cancel = &stop,
-                                .on_improvement = [&](const schedule::Schedule&) { stop = true; }});
-  f.first_s = seconds_since(t);
-  f.first_mib = peak_rss_mib();
+  auto result = timed(f.first_s, f.first_mib, [&] {
+    return schedule::plan(loaded->cell, {},
+                          {.time_limit_s = 600, .cancel = &stop,
+                           .on_improvement = [&](const schedule::Schedule&) { stop = true; }});
+  });
   if (!result) {
     std::snprintf(f.status, sizeof f.status, "plan failed: %.140s", result.error().message.c_str());
     return f;
@@ -110,10 +113,7 @@ Figures run_cell(const std::filesystem::path& path) {
 
 Figures run_list(const std::filesystem::path& path) {
   Figures f;
-  auto t = Clock::now();
-  auto doc = io::read_document(path);
-  f.load_s = seconds_since(t);
-  f.load_mib = peak_rss_mib();
+  auto doc = timed(f.load_s, f.load_mib, [&] { return io::read_document(path); });
   const std::string what = doc ? std::string("read") : doc.error().details.items.empty()
                                                            ? doc.error().message
                                                            : "refused [" + doc.error().details.items[0].code + "]";

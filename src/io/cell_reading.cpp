@@ -56,7 +56,7 @@ std::optional<double> seconds_of(Reading& r, const Value& v, const std::string& 
   if (!s) return std::nullopt;
   if (auto problem = model::time_range_problem(*s)) {
     r.unreadable = true;
-    r.diagnostics.error("time-out-of-range", what + " is " + v.text + " s: " + *problem + at_suffix(v), v.mark,
+    r.diagnostics.error("time-out-of-range", what + " is " + v.text + " s: " + *problem, v.mark,
                         node_path, model::time_range_hint());
     return std::nullopt;
   }

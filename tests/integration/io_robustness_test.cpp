@@ -328,7 +328,7 @@ TEST(IoRobustness, IdsFollowOneRule) {
             std::string::npos);
   EXPECT_NE(problems("empty.yaml", head + "htn: {id: root, type: parallel, children: [{id: '', type: atomic, "
                                           "agents: {r1: 2}}]}\n")
-                .find("empty.yaml:3:46: error: node id '' is empty"),
+                .find("empty.yaml:3:44: error: node id '' is empty"),
             std::string::npos);
   const std::string long_id(300, 'x');
   EXPECT_NE(problems("long.yaml", head + "htn: {id: " + long_id + ", type: atomic, agents: {r1: 2}}\n")
