@@ -235,7 +235,7 @@ TEST(ProcedureCli, AuthorsPoliciesCheckInCompatMode) {
 // procedure limit and refused naming it, for `procedure check -`, as every other input.
 TEST(ProcedureCli, EndlessStandardInputStopsAtTheLimit) {
   const std::string command = "ulimit -v 1048576; '" + std::string(MEND_BINARY) + "' procedure check - --cell '" +
-                              example("screw_cell.yaml") + "' < /dev/zero > /dev/null 2> endless_stdin.txt";
+                              procedure_example("screw_cell.yaml") + "' < /dev/zero > /dev/null 2> endless_stdin.txt";
   const int status = std::system(("bash -c \"" + command + "\"").c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 2);
