@@ -1,8 +1,10 @@
 #pragma once
 // Problems found in data (files, procedures, LLM answers) are reported as diagnostics:
 // each names where it is (file:line:column and/or node path) and how to fix it.
+#include <cstddef>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace mend::model {
@@ -25,7 +27,9 @@ struct Diagnostic {
   SourceMark mark;        // where, in the file
   std::string node_path;  // where, in the HTN ("root/sub/task"), empty if not about a node
   std::string hint;       // how to fix it
-  [[nodiscard]] std::string str() const;  // one readable line: "file:3:5: error: ... [path] (hint: ...)"
+  std::size_t count = 1;  // how many findings saying the same this one stands for (Diagnostics::summarised)
+  // One readable line: "file:3:5: error: ... [at path] (fix: ...) [code]", then "(N times)" when count > 1.
+  [[nodiscard]] std::string str() const;
 };
 
 struct Diagnostics {
@@ -37,15 +41,25 @@ struct Diagnostics {
                std::string hint = {});
   void append(const Diagnostics& other);
   [[nodiscard]] bool has_errors() const;
-  [[nodiscard]] std::size_t error_count() const;
+  [[nodiscard]] std::size_t error_count() const;  // findings, each counted `count` times
   [[nodiscard]] std::size_t warning_count() const;
-  [[nodiscard]] std::string str() const;  // one line per diagnostic
+  // What to show a reader: findings that say the same (severity, code, message and hint; only the place
+  // differs, as for the copies of an aliased subtree) become the first of them with their count, and after
+  // `per_code` lines of one code the rest of that code become one line counting them.
+  [[nodiscard]] Diagnostics summarised(std::size_t per_code = 50) const;
+  [[nodiscard]] std::string str() const;  // one line per diagnostic of summarised()
 };
+
+// A piece of input quoted in a message, kept to one short line whatever the input holds: at most
+// `max_bytes` of it (cut at a UTF-8 character boundary, then "..." and the full size), control characters
+// written as escapes (\n, \t, \0, \x1b).
+[[nodiscard]] std::string excerpt(std::string_view text, std::size_t max_bytes = 60);
 
 // The error type carried by std::expected across the library: a summary plus the details.
 // `unreadable` = the input could not be read as data at all (missing file, syntax error, wrong types, limits);
-// `invalid` = it was read but its content is wrong. The CLI maps them to exit codes 2 and 1.
-enum class ErrorKind { invalid, unreadable };
+// `invalid` = it was read but its content is wrong; `unwritable` = an output could not be written (or would
+// replace an input). The CLI maps them to exit codes 1 (invalid) and 2.
+enum class ErrorKind { invalid, unreadable, unwritable };
 
 struct Error {
   std::string message;
