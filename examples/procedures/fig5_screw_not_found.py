@@ -1,7 +1,7 @@
 # The paper's Fig. 5 (code-to-code generation), re-typed; the PDF's line break inside the last id is joined.
 # contingency.name: "screw not found"
 # contingency.category: part
-# contingency.failed_node: "insert_screw1"
+# contingency.failed: "insert_screw1"
 # contingency.part: "screw1"
 def recovery_screw_not_found():
     # Add a node to the planning node

@@ -19,12 +19,12 @@ std::expected<std::vector<Request>, model::Error> requests_for(const model::Cell
   std::vector<Request> requests;
   for (const Handling& h : handlings) {
     const auto& c = h.contingency;
-    auto failed = cell.find_node(c.failed_node);
+    auto failed = cell.find_node(c.failed);
     if (!failed)
-      return std::unexpected(invalid("contingency '" + c.name + "': failed node '" + c.failed_node +
+      return std::unexpected(invalid("contingency '" + c.name + "': failed node '" + c.failed +
                                          "' is not in the cell",
                                      "name the task or subtree where the contingency was detected"));
-    Request r{.failed = *failed, .access = {}, .name = c.name.empty() ? c.failed_node : c.name};
+    Request r{.failed = *failed, .access = {}, .name = c.name.empty() ? c.failed : c.name};
     if (!c.part.empty()) {
       if (auto part = cell.find_part(c.part))
         r.access.push_back(*part);

@@ -31,7 +31,7 @@ void read_entry(const Value& v, const model::Cell& cell, std::vector<Contingency
   ContingencyEntry e;
   e.mark = mark_of(v);
   e.contingency.name = text("name");
-  e.contingency.failed_node = text("failed");
+  e.contingency.failed = text("failed");
   e.contingency.agent = text("agent");
   e.contingency.part = text("part");
   e.contingency.description = text("description");
@@ -39,16 +39,16 @@ void read_entry(const Value& v, const model::Cell& cell, std::vector<Contingency
   if (e.contingency.name.empty())
     problems.error("missing-name", "a contingency has no name", e.mark, {}, "add name: <what happened>");
   if (std::string category = text("category"); !category.empty()) {
-    e.contingency.category = procedure::parse_category(category);
+    e.contingency.category = model::parse_category(category);
     if (!e.contingency.category)
       problems.error("unknown-category", "category '" + category + "' is not one of agent, task, motion, part, misc",
                      mark_of(*v.find("category")), {}, "use agent, task, motion, part or misc");
   }
-  if (e.contingency.failed_node.empty())
+  if (e.contingency.failed.empty())
     problems.error("missing-failed", "contingency '" + e.contingency.name + "' names no failed node", e.mark, {},
                    "add failed: <the task or subtree where it was detected>");
-  else if (!cell.find_node(e.contingency.failed_node))
-    problems.error("unknown-node", "failed node '" + e.contingency.failed_node + "' is not in the cell",
+  else if (!cell.find_node(e.contingency.failed))
+    problems.error("unknown-node", "failed node '" + e.contingency.failed + "' is not in the cell",
                    mark_of(*v.find("failed")), {}, "use an id from `mend show`");
   if (!e.contingency.agent.empty() && !cell.find_agent(e.contingency.agent))
     problems.error("unknown-agent", "agent '" + e.contingency.agent + "' is not in the cell",

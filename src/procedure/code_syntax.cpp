@@ -206,7 +206,7 @@ class Parser {
 
   std::expected<std::vector<Procedure>, model::Error> file() {
     std::vector<Procedure> out;
-    Contingency pending;  // from `# contingency.<field>: value` lines before a def
+    model::Contingency pending;  // from `# contingency.<field>: value` lines before a def
     while (peek().kind != Token::Kind::end) {
       const Token& tok = peek();
       if (tok.kind == Token::Kind::newline) {
@@ -241,7 +241,7 @@ class Parser {
 
  private:
   // `# contingency.category: part` and friends describe the contingency of the next function.
-  std::optional<model::Error> pragma(const Token& tok, Contingency& c) {
+  std::optional<model::Error> pragma(const Token& tok, model::Contingency& c) {
     std::string_view body = tok.text;
     while (!body.empty() && body.front() == ' ') body.remove_prefix(1);
     if (!body.starts_with(pragma_prefix)) return std::nullopt;
@@ -264,12 +264,15 @@ class Parser {
       value = std::move(*s);
     }
     if (field == "name") c.name = value;
-    else if (field == "failed_node") c.failed_node = value;
+    else if (field == "failed") c.failed = value;
+    else if (field == "failed_node")  // the earlier name; contingency files have always said `failed`
+      return syntax_error(positions_.at(tok.begin), "renamed-key", "`contingency.failed_node` is now `contingency.failed`",
+                          "write `# contingency.failed: <node id>`, the key contingency files use");
     else if (field == "agent") c.agent = value;
     else if (field == "part") c.part = value;
     else if (field == "description") c.description = value;
     else if (field == "category") {
-      auto cat = parse_category(value);
+      auto cat = model::parse_category(value);
       if (!cat)
         return syntax_error(positions_.at(tok.begin), "unknown-category",
                             "unknown contingency category " + detail::shown(value),
@@ -281,7 +284,7 @@ class Parser {
     return std::nullopt;
   }
 
-  std::expected<Procedure, model::Error> function(Contingency contingency) {
+  std::expected<Procedure, model::Error> function(model::Contingency contingency) {
     const Token& def = t_[i_++];
     Procedure p;
     p.contingency = std::move(contingency);
@@ -588,13 +591,13 @@ std::string print_code(const std::vector<Procedure>& procedures) {
   std::string out;
   for (const auto& p : procedures) {
     if (!out.empty()) out += "\n";
-    const Contingency& c = p.contingency;
+    const model::Contingency& c = p.contingency;
     auto field = [&](std::string_view key, const std::string& value) {
       if (!value.empty()) out += "# contingency." + std::string(key) + ": " + quote(value) + "\n";
     };
     field("name", c.name);
-    if (c.category) out += "# contingency.category: " + std::string(to_string(*c.category)) + "\n";
-    field("failed_node", c.failed_node);
+    if (c.category) out += "# contingency.category: " + std::string(model::to_string(*c.category)) + "\n";
+    field("failed", c.failed);
     field("agent", c.agent);
     field("part", c.part);
     field("description", c.description);

@@ -76,18 +76,18 @@ Status get_name(const Value& v, std::string& out) {
   return std::nullopt;
 }
 
-Status read_contingency(const Value& v, Contingency& out) {
+Status read_contingency(const Value& v, model::Contingency& out) {
   if (auto bad = want_kind(v, Data::dict, "`contingency`")) return bad;
-  if (auto bad = only_keys(v, {"name", "category", "failed_node", "agent", "part", "description"}, "the contingency"))
+  if (auto bad = only_keys(v, {"name", "category", "failed", "agent", "part", "description"}, "the contingency"))
     return bad;
-  for (auto [key, field] : {std::pair{"name", &out.name}, std::pair{"failed_node", &out.failed_node},
+  for (auto [key, field] : {std::pair{"name", &out.name}, std::pair{"failed", &out.failed},
                             std::pair{"agent", &out.agent}, std::pair{"part", &out.part},
                             std::pair{"description", &out.description}})
     if (auto bad = get_string(v, key, *field, false, "the contingency")) return bad;
   std::string category;
   if (auto bad = get_string(v, "category", category, false, "the contingency")) return bad;
   if (!category.empty()) {
-    out.category = parse_category(category);
+    out.category = model::parse_category(category);
     if (!out.category)
       return field_error(*v.find("category"), "unknown-category", "unknown contingency category " + shown(category),
                          "use agent, task, motion, part or misc");
@@ -95,11 +95,11 @@ Status read_contingency(const Value& v, Contingency& out) {
   return std::nullopt;
 }
 
-Value contingency_value(const Contingency& c) {
+Value contingency_value(const model::Contingency& c) {
   Value v = model::map_value();
   if (!c.name.empty()) put(v, "name", string_value(c.name));
-  if (c.category) put(v, "category", string_value(std::string(to_string(*c.category))));
-  if (!c.failed_node.empty()) put(v, "failed_node", string_value(c.failed_node));
+  if (c.category) put(v, "category", string_value(std::string(model::to_string(*c.category))));
+  if (!c.failed.empty()) put(v, "failed", string_value(c.failed));
   if (!c.agent.empty()) put(v, "agent", string_value(c.agent));
   if (!c.part.empty()) put(v, "part", string_value(c.part));
   if (!c.description.empty()) put(v, "description", string_value(c.description));

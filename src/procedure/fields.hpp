@@ -20,8 +20,8 @@ Status get_number(const Value& dict, std::string_view key, std::optional<double>
 Status get_position(const Value& dict, std::string_view key, std::optional<long long>& out, std::string_view what);
 Status get_name(const Value& v, std::string& out);  // a procedure name (identifier)
 
-Status read_contingency(const Value& v, Contingency& out);
-Value contingency_value(const Contingency& c);  // empty dict when nothing is known
+Status read_contingency(const Value& v, model::Contingency& out);
+Value contingency_value(const model::Contingency& c);  // empty dict when nothing is known
 
 Status read_agent_model(const Value& v, AddAgentModel& out);
 Status read_agent_state(const Value& v, SetAgentState& out);

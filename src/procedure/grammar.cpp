@@ -72,7 +72,7 @@ std::string ops_json_schema() {
           {"properties",
            {{"name", text},
             {"category", {{"enum", {"agent", "task", "motion", "part", "misc"}}}},
-            {"failed_node", text},
+            {"failed", text},
             {"agent", text},
             {"part", text},
             {"description", text}}},

@@ -5,18 +5,8 @@
 
 namespace mend::procedure {
 namespace {
-constexpr std::array<std::string_view, 5> category_names{"agent", "task", "motion", "part", "misc"};
 constexpr std::array<std::string_view, 3> syntax_names{"code", "tree", "ops"};
 }  // namespace
-
-std::string_view to_string(Category c) { return category_names.at(static_cast<std::size_t>(c)); }
-
-std::optional<Category> parse_category(std::string_view text) {
-  if (text == "miscellaneous") return Category::misc;
-  for (std::size_t i = 0; i < category_names.size(); ++i)
-    if (category_names[i] == text) return static_cast<Category>(i);
-  return std::nullopt;
-}
 
 std::string_view to_string(Syntax s) { return syntax_names.at(static_cast<std::size_t>(s)); }
 

@@ -543,12 +543,12 @@ std::expected<model::NodeId, model::Error> resolve_planning_node(const Procedure
     if (auto id = cell.find_node(options.planning_node)) return *id;
     return fail("the planning node '" + options.planning_node + "' is not in the cell");
   }
-  if (!p.contingency.failed_node.empty()) {
-    if (auto failed = cell.find_node(p.contingency.failed_node)) {
+  if (!p.contingency.failed.empty()) {
+    if (auto failed = cell.find_node(p.contingency.failed)) {
       const model::NodeId parent = cell.node(*failed).parent;
       return parent.valid() ? parent : *failed;
     }
-    return fail("the contingency's failed node '" + p.contingency.failed_node +
+    return fail("the contingency's failed node '" + p.contingency.failed +
                 "' is not in the cell, so planning_node has no meaning");
   }
   if (!cell.root.valid()) return fail("the cell has no root node");

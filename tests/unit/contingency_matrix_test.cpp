@@ -61,7 +61,7 @@ TEST_P(SplitMatrix, KeepsEveryOrderingAndPassesTheChecker) {
   s.now = start + 2;
   s.tasks[c[k.failed]] = {TaskStatus::failed, r2, start, s.now};
 
-  Handling h{.contingency = {.name = "fault", .failed_node = "c" + std::to_string(k.failed)},
+  Handling h{.contingency = {.name = "fault", .failed = "c" + std::to_string(k.failed)},
              .procedure = repair("fault", "r1")};
   mend::contingency::RecoverOptions options;
   options.plan.time_limit_s = 0.5;  // ample: the exact search proves these in milliseconds
@@ -106,7 +106,7 @@ TEST(Recover, ThreeContingenciesAtOnceUndoEachTaskOnce) {
   Line l = make_line();
   ExecutionState s = at_leak(l);
   auto hand = [&](const std::string& name, const std::string& part) {
-    return Handling{.contingency = {.name = name, .failed_node = "fasten_cover3", .part = part},
+    return Handling{.contingency = {.name = name, .failed = "fasten_cover3", .part = part},
                     .procedure = repair(name, "fix_H")};
   };
   auto r = mend::contingency::recover(l.cell, s,
@@ -124,7 +124,7 @@ TEST(Recover, ThreeContingenciesAtOnceUndoEachTaskOnce) {
 
 TEST(Recover, TheSameContingencyTwiceInARun) {
   Line l = make_line();
-  Handling h{.contingency = {.name = "jam", .failed_node = "pick_cover"}, .procedure = repair("jam", "fix_H")};
+  Handling h{.contingency = {.name = "jam", .failed = "pick_cover"}, .procedure = repair("jam", "fix_H")};
   ExecutionState s;
   s.now = 5;
   mark_done(s, l.insert_engine, l.robot, 0);
@@ -141,7 +141,7 @@ TEST(Recover, TheSameContingencyTwiceInARun) {
   for (const auto& [task, progress] : first->state.tasks)
     if (progress.status == TaskStatus::done) again.tasks[task] = progress;
   again.tasks[redo] = {TaskStatus::failed, l.robot, redo_start, redo_start + 1};
-  Handling h2{.contingency = {.name = "jam", .failed_node = "redo-pick_cover"}, .procedure = repair("jam_again", "fix_H")};
+  Handling h2{.contingency = {.name = "jam", .failed = "redo-pick_cover"}, .procedure = repair("jam_again", "fix_H")};
   auto second = mend::contingency::recover(first->cell, again, {h2});
   ASSERT_TRUE(second) << second.error().str();
   expect_checked(*second);

@@ -40,8 +40,8 @@ const char* engine_repair = R"(def recovery_engine_leak():
 TEST(Recover, EngineLeakUnderTheCoverReplansEverythingLeftAndPassesTheChecker) {
   Line l = make_line();
   ExecutionState s = at_leak(l);
-  Handling h{.contingency = {.name = "engine_leak", .category = mend::procedure::Category::part,
-                             .failed_node = "fasten_cover3", .agent = "r1", .part = "engine"},
+  Handling h{.contingency = {.name = "engine_leak", .category = mend::model::Category::part,
+                             .failed = "fasten_cover3", .agent = "r1", .part = "engine"},
              .procedure = code(engine_repair)};
   mend::contingency::RecoverOptions options;
   options.plan.time_limit_s = 5;
@@ -68,8 +68,8 @@ TEST(Recover, AgentUnavailableWithoutReturnBlocksOnlyItsWorkAndWhatFollows) {
   AgentId r2 = l.cell.add_agent({.name = "r2", .kind = AgentKind::robot});
   l.cell.node(l.wheel).capabilities.push_back({r2, Duration::fixed(7), {}});
   ExecutionState s = insert_failed(l);
-  Handling h{.contingency = {.name = "robot_down", .category = mend::procedure::Category::agent,
-                             .failed_node = "insert_cover", .agent = "r1"},
+  Handling h{.contingency = {.name = "robot_down", .category = mend::model::Category::agent,
+                             .failed = "insert_cover", .agent = "r1"},
              .procedure = code(R"(def recovery_robot_down():
     toolset.set_agent_state("r1", "unavailable")
     toolset.add_node(planning_node, "recovery-call_maintenance", "atomic", agent='fix_H', duration=4)
@@ -88,7 +88,7 @@ TEST(Recover, AgentUnavailableWithoutReturnBlocksOnlyItsWorkAndWhatFollows) {
 
 TEST(Recover, UnknownFailedNodeIsRejectedWithTheFix) {
   Line l = make_line();
-  Handling h{.contingency = {.name = "x", .failed_node = "no_such_task"}, .procedure = code(engine_repair)};
+  Handling h{.contingency = {.name = "x", .failed = "no_such_task"}, .procedure = code(engine_repair)};
   auto r = recover(l.cell, {}, {h});
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().message.find("'no_such_task' is not in the cell"), std::string::npos);
@@ -97,8 +97,8 @@ TEST(Recover, UnknownFailedNodeIsRejectedWithTheFix) {
 TEST(Recover, AgentAwayUntilAKnownTimeGetsItsWorkAfterThatTime) {
   Line l = make_line();
   ExecutionState s = insert_failed(l);
-  Handling h{.contingency = {.name = "robot_service", .category = mend::procedure::Category::agent,
-                             .failed_node = "insert_cover", .agent = "r1"},
+  Handling h{.contingency = {.name = "robot_service", .category = mend::model::Category::agent,
+                             .failed = "insert_cover", .agent = "r1"},
              .procedure = code(R"(def recovery_robot_service():
     toolset.set_agent_state("r1", "unavailable", until=100)
     toolset.add_node(planning_node, "recovery-call_maintenance", "atomic", agent='fix_H', duration=4)
@@ -120,8 +120,8 @@ TEST(Recover, AgentAvailableAgainUnblocksItsWork) {
   Line l = make_line();
   ExecutionState s = insert_failed(l);
   s.unavailable.push_back({l.robot, 10.0, std::nullopt});  // r1 went away with no return time
-  Handling h{.contingency = {.name = "robot_back", .category = mend::procedure::Category::agent,
-                             .failed_node = "insert_cover", .agent = "r1"},
+  Handling h{.contingency = {.name = "robot_back", .category = mend::model::Category::agent,
+                             .failed = "insert_cover", .agent = "r1"},
              .procedure = code(R"(def recovery_robot_back():
     toolset.add_node(planning_node, "recovery-recalibrate_r1", "atomic", agent='fix_H', duration=6)
     toolset.set_agent_state("r1", "available")

@@ -35,8 +35,8 @@ TEST(ProcedureSyntax, Fig5ParsesWithKeywordsCommentsAndContinuationLines) {
   EXPECT_EQ(node_op(p, 4).id, "recovery-pick_new_screw");
   EXPECT_EQ(node_op(p, 4).agent, "r1");
   EXPECT_EQ(node_op(p, 4).duration, 8.0);
-  EXPECT_EQ(p.contingency.failed_node, "insert_screw1");
-  EXPECT_EQ(p.contingency.category, Category::part);
+  EXPECT_EQ(p.contingency.failed, "insert_screw1");
+  EXPECT_EQ(p.contingency.category, mend::model::Category::part);
   // Marks point at the call: line 11, column 5 for the third add_node.
   EXPECT_EQ(p.operations[2].mark.line, 11);
   EXPECT_EQ(p.operations[2].mark.column, 5);
@@ -64,17 +64,42 @@ TEST(ProcedureSyntax, ExportNewHtnIsANoOpAndPositionalOrKeywordArgumentsAgree) {
 
 TEST(ProcedureSyntax, ContingencyCommentsDescribeTheNextFunction) {
   auto ps = must_parse(
-      "# contingency.name: \"screw not found\"\n# contingency.category: part\n# contingency.failed_node: insert_screw1\n"
+      "# contingency.name: \"screw not found\"\n# contingency.category: part\n# contingency.failed: insert_screw1\n"
       "# an ordinary comment\ndef r():\n    toolset.set_agent_state('r1', 'unavailable', until=90)\n"
       "def s():\n    toolset.add_agent_model('t', 'H', 3)\n",
       Syntax::code);
   ASSERT_EQ(ps.size(), 2u);
   EXPECT_EQ(ps[0].contingency.name, "screw not found");
-  EXPECT_EQ(ps[0].contingency.category, Category::part);
-  EXPECT_EQ(ps[0].contingency.failed_node, "insert_screw1");
+  EXPECT_EQ(ps[0].contingency.category, mend::model::Category::part);
+  EXPECT_EQ(ps[0].contingency.failed, "insert_screw1");
   EXPECT_TRUE(ps[1].contingency.empty());
   EXPECT_EQ(std::get<SetAgentState>(ps[0].operations[0].op).until, 90.0);
   EXPECT_EQ(std::get<AddAgentModel>(ps[1].operations[0].op).duration, 3.0);
+}
+
+TEST(ProcedureSyntax, TheFailedNodeHasTheSameKeyInEverySyntaxAndTheOldKeyIsNamed) {
+  const std::string body = "    toolset.add_agent_model('t', 'H', 3)\n";
+  auto code = must_parse("# contingency.failed: insert_screw1\ndef r():\n" + body, Syntax::code);
+  auto tree = must_parse("r:\n  contingency: {failed: insert_screw1}\n  policy: {id: recovery-x, type: atomic, agent: H, duration: 3}\n",
+                         Syntax::tree);
+  auto ops = must_parse(R"({"name": "r", "contingency": {"failed": "insert_screw1"},
+                           "operations": [{"op": "add_agent_model", "task": "t", "agent": "H", "duration": 3}]})",
+                        Syntax::ops);
+  for (const auto* ps : {&code, &tree, &ops}) {
+    ASSERT_EQ(ps->size(), 1u);
+    EXPECT_EQ(ps->front().contingency.failed, "insert_screw1");
+  }
+
+  // The key's earlier name in procedure headers is an error that names the new one, not an ignored comment.
+  auto old = parse("# contingency.failed_node: insert_screw1\ndef r():\n" + body, Syntax::code, {"test"});
+  ASSERT_FALSE(old.has_value());
+  ASSERT_FALSE(old.error().details.items.empty());
+  EXPECT_EQ(old.error().details.items.front().code, "renamed-key");
+  EXPECT_NE(old.error().str().find("contingency.failed"), std::string::npos) << old.error().str();
+  auto old_tree = parse("r:\n  contingency: {failed_node: x}\n  policy: {id: recovery-x, type: atomic, agent: H, duration: 3}\n",
+                        Syntax::tree, {"test"});
+  ASSERT_FALSE(old_tree.has_value());
+  EXPECT_NE(old_tree.error().str().find("category, failed, agent"), std::string::npos) << old_tree.error().str();
 }
 
 TEST(ProcedureSyntax, ReadsEveryEntryOfTheAuthorsPolicyFile) {
@@ -129,7 +154,7 @@ TEST(ProcedureSyntax, TreeFromPythonDictJsonAndYamlAgree) {
 TEST(ProcedureSyntax, RoundTripsAcrossAllSyntaxes) {
   auto ps = must_parse(mend::test::fig5() + "\n" + mend::test::fig6(), Syntax::code);
   ASSERT_EQ(ps.size(), 2u);
-  ps[0].contingency = {"screw \"not\" found", Category::part, "insert_screw1", "r1", "screw1", "line one\nline two"};
+  ps[0].contingency = {"screw \"not\" found", mend::model::Category::part, "insert_screw1", "r1", "screw1", "line one\nline two"};
   std::get<AddNode>(ps[1].operations[1].op).position = 0;
   ps[1].operations.push_back({AddAgentModel{"recovery-check_damage", "r1", 4.25}, {}});
   ps[1].operations.push_back({SetAgentState{"r2", "unavailable", 1e3}, {}});

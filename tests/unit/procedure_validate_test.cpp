@@ -144,7 +144,7 @@ TEST(ProcedureApply, Fig5AttachesUnderTheFailedTasksParent) {
   const auto cell = mend::test::screw_cell();
   const auto state = mend::test::screw_state(cell);
   auto p = parse_code(mend::test::fig5())->front();
-  ASSERT_EQ(p.contingency.failed_node, "insert_screw1");
+  ASSERT_EQ(p.contingency.failed, "insert_screw1");
   auto r = apply(p, cell, state);
   ASSERT_TRUE(r) << r.error().str();
   EXPECT_EQ(r->planning_node, "assembly/fasten_cover");
@@ -162,7 +162,7 @@ TEST(ProcedureApply, Fig5AttachesUnderTheFailedTasksParent) {
 TEST(ProcedureApply, Fig6AppliesAtTheRootByDefaultAndPositionIsHonoured) {
   const auto cell = mend::test::screw_cell();
   auto p = parse_code(mend::test::fig6())->front();
-  p.contingency.failed_node.clear();  // no failed node: planning_node is the root
+  p.contingency.failed.clear();  // no failed node: planning_node is the root
   std::get<AddNode>(p.operations[0].op).position = 1;  // between bring_plate and fasten_cover
   std::get<AddNode>(p.operations[3].op).position = 0;  // reattempt first among the recovery's children
   auto r = apply(p, cell, {});

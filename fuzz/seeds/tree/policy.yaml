@@ -1,5 +1,5 @@
 ATV_shorted_battery:
-  contingency: {category: part, failed_node: "insert_battery"}
+  contingency: {category: part, failed: "insert_battery"}
   policy:
     id: recovery-shorted_battery
     type: sequential

@@ -14,7 +14,7 @@ namespace mend::contingency {
 
 // One contingency and the procedure approved for it.
 struct Handling {
-  procedure::Contingency contingency;  // failed_node must name a cell node; part, when set, a cell part
+  model::Contingency contingency;  // failed must name a cell node; part, when set, a cell part
   procedure::Procedure procedure;
 };
 

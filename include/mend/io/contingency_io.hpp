@@ -3,7 +3,7 @@
 // One contingency as a map, or several under `contingencies:` (detected together, handled together).
 #include <mend/io/document.hpp>
 #include <mend/model/cell.hpp>
-#include <mend/procedure/procedure.hpp>
+#include <mend/model/contingency.hpp>
 
 #include <expected>
 #include <filesystem>
@@ -13,7 +13,7 @@
 namespace mend::io {
 
 struct ContingencyEntry {
-  procedure::Contingency contingency;
+  model::Contingency contingency;
   std::string procedure;  // the name of the procedure that handles it; empty = the one at the same position
   model::SourceMark mark;
 };

@@ -2,6 +2,7 @@
 // A contingency handling procedure (the paper's alpha; docs/procedures.md): a named, ordered list of HTN
 // edits plus the contingency it answers. Plain data; the three surface syntaxes (code, tree, ops) parse into it and
 // print from it. Every operation keeps the place it was written so validation can point back at it.
+#include <mend/model/contingency.hpp>
 #include <mend/model/diagnostic.hpp>
 
 #include <optional>
@@ -11,22 +12,6 @@
 #include <vector>
 
 namespace mend::procedure {
-
-enum class Category { agent, task, motion, part, misc };
-[[nodiscard]] std::string_view to_string(Category);
-// Accepts the five names and "miscellaneous".
-[[nodiscard]] std::optional<Category> parse_category(std::string_view);
-
-struct Contingency {
-  std::string name;  // e.g. "screw not found"
-  std::optional<Category> category;
-  std::string failed_node;
-  std::string agent;
-  std::string part;
-  std::string description;
-  bool operator==(const Contingency&) const = default;
-  [[nodiscard]] bool empty() const { return *this == Contingency{}; }
-};
 
 // The parent of an added node: a node name, or the placeholder `planning_node` (where the recovery attaches;
 // the caller decides which node that is).
@@ -73,7 +58,7 @@ struct Operation {
 
 struct Procedure {
   std::string name;  // an identifier: [A-Za-z_][A-Za-z0-9_]*
-  Contingency contingency;
+  model::Contingency contingency;
   std::vector<Operation> operations;
   model::SourceMark mark;  // not part of equality
   bool operator==(const Procedure& other) const {
