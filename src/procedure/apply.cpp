@@ -1,25 +1,24 @@
 #include "transaction.hpp"
 
+#include <mend/model/blocking.hpp>
 #include <mend/procedure/apply.hpp>
-#include <mend/schedule/planner.hpp>
 
 #include <algorithm>
 #include <set>
 
 namespace mend::procedure {
 
-std::vector<std::string> blocked_task_paths(const model::Cell& cell, const model::ExecutionState& state) {
-  // The planner decides what is blocked; one cheap construction is enough to get its list.
-  schedule::PlanOptions options;
-  options.time_limit_s = 1;
-  options.node_limit = 1;
+namespace {
+
+// The paths of the blocked tasks, sorted so that two cells' lists can be compared.
+std::vector<std::string> blocked_paths(const model::Cell& cell, const model::ExecutionState& state) {
   std::vector<std::string> out;
-  auto planned = schedule::plan(cell, state, options);
-  if (!planned) return out;
-  for (const auto& b : planned->schedule.blocked) out.push_back(cell.path(b.task));
+  for (const auto& b : model::blocked_tasks(cell, state)) out.push_back(cell.path(b.task));
   std::sort(out.begin(), out.end());
   return out;
 }
+
+}  // namespace
 
 std::expected<ApplyResult, model::Error> apply(const Procedure& p, const model::Cell& cell,
                                                const model::ExecutionState& state, const ValidateOptions& options) {
@@ -38,8 +37,8 @@ std::expected<ApplyResult, model::Error> apply(const Procedure& p, const model::
   result.diff = std::move(outcome.diff);
   result.planning_node = std::move(outcome.planning_node);
   result.warnings = std::move(outcome.diagnostics);
-  const auto before = blocked_task_paths(cell, state);
-  const auto after = blocked_task_paths(result.cell, result.state);
+  const auto before = blocked_paths(cell, state);
+  const auto after = blocked_paths(result.cell, result.state);
   std::set_difference(after.begin(), after.end(), before.begin(), before.end(), std::back_inserter(result.newly_blocked));
   std::set_difference(before.begin(), before.end(), after.begin(), after.end(),
                       std::back_inserter(result.newly_unblocked));

@@ -119,16 +119,13 @@ std::expected<Problem, model::Error> compile(const model::Cell& cell, const mode
   p.agent_count = cell.agents.size();
   p.job_of_node.assign(cell.nodes.size(), no_job);
 
-  // Agents away for good (no return time) get no new work; known windows are holes in their time.
-  std::vector<bool> gone(cell.agents.size(), false);
+  // Agents away for good get no new work; known windows are holes in their time.
+  const std::vector<bool> gone = model::away_for_good(cell, state);
   for (const auto& window : state.unavailable) {
     if (!window.agent.valid() || window.agent.index() >= cell.agents.size()) continue;
-    if (!window.until) {
-      gone[window.agent.index()] = true;
-    } else if (*window.until > window.from) {
+    if (window.until && *window.until > window.from)
       p.windows.push_back({window.agent.value, static_cast<Time>(std::floor(window.from / res + 1e-6)),
                            ticks_up(*window.until)});
-    }
   }
 
   const auto tasks = cell.atomic_tasks();
@@ -184,8 +181,7 @@ std::expected<Problem, model::Error> compile(const model::Cell& cell, const mode
       std::stable_sort(job.options.begin(), job.options.end(),
                        [](const Option& a, const Option& b) { return a.duration < b.duration; });
       job.release = p.now;
-      job.blocked = job.options.empty();
-      if (!job.blocked) ++p.task_count;
+      ++p.task_count;
     }
     p.job_of_node[id.index()] = static_cast<std::uint32_t>(p.jobs.size());
     p.jobs.push_back(std::move(job));
@@ -261,37 +257,17 @@ std::expected<Problem, model::Error> compile(const model::Cell& cell, const mode
     return std::unexpected(error);
   }
 
-  // Blocked tasks and everything ordered after them.
-  std::vector<std::uint32_t> cause(p.jobs.size(), no_job);
+  // The model's blocking rule decides the tasks; a milestone is blocked when a task before it is, so that
+  // everything after a blocked job is blocked too.
+  p.blocked = model::blocked_tasks(cell, state);
+  for (const auto& b : p.blocked) {
+    p.jobs[p.job_of_node[b.task.index()]].blocked = true;
+    --p.task_count;
+  }
   for (auto j : p.topo) {
     Job& job = p.jobs[j];
-    if (job.kind == JobKind::fixed) continue;
-    if (job.blocked) {
-      cause[j] = j;
-      continue;
-    }
-    for (auto q : job.pred)
-      if (p.jobs[q].blocked) {
-        job.blocked = true;
-        cause[j] = cause[q];
-        break;
-      }
-    if (job.blocked && job.kind == JobKind::task) --p.task_count;
-  }
-  for (auto node : tasks) {
-    const auto j = p.job_of_node[node.index()];
-    if (!p.jobs[j].blocked) continue;
-    std::string reason;
-    if (cause[j] == j) {
-      std::string agents;
-      for (const auto& cap : cell.node(node).capabilities)
-        if (cap.agent.valid() && cap.agent.index() < cell.agents.size())
-          agents += (agents.empty() ? "" : ", ") + cell.agent(cap.agent).name;
-      reason = "every capable agent (" + agents + ") is unavailable with no return time";
-    } else {
-      reason = "must follow blocked task " + cell.path(p.jobs[cause[j]].node);
-    }
-    p.blocked.push_back({node, std::move(reason)});
+    if (job.kind != JobKind::milestone) continue;
+    job.blocked = std::any_of(job.pred.begin(), job.pred.end(), [&p](std::uint32_t q) { return p.jobs[q].blocked; });
   }
   return p;
 }

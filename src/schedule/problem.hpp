@@ -74,7 +74,7 @@ struct Problem {
   std::vector<std::uint32_t> topo;          // a topological order of all jobs
   std::vector<std::uint32_t> job_of_node;   // node index -> job, no_job if none (composite, blocked)
   std::vector<AgentWindow> windows;         // known unavailability, agents cannot work inside
-  std::vector<BlockedTask> blocked;
+  std::vector<model::BlockedTask> blocked;
   std::size_t task_count = 0;               // jobs of kind task
 
   // Divides by the ticks per second when that is a whole number (the usual 1, 10, 100, 1000), so that

@@ -46,7 +46,7 @@ struct ApplyResult {
   model::Cell cell;
   model::ExecutionState state;
   Diff diff;
-  std::vector<std::string> newly_blocked;    // task paths, blocked after but not before
+  std::vector<std::string> newly_blocked;    // task paths, blocked after but not before (model/blocking.hpp)
   std::vector<std::string> newly_unblocked;  // blocked before, not after
   std::string planning_node;                 // the node planning_node stood for
   model::Diagnostics warnings;
@@ -55,9 +55,5 @@ struct ApplyResult {
 // Errors: Error.kind = invalid, details = every validation error (and warnings).
 std::expected<ApplyResult, model::Error> apply(const Procedure&, const model::Cell&, const model::ExecutionState&,
                                                const ValidateOptions& = {});
-
-// Tasks of the cell that cannot be scheduled now (every capable agent away with no known return, or ordered
-// after such a task), as paths; computed by the planner's own rules.
-std::vector<std::string> blocked_task_paths(const model::Cell&, const model::ExecutionState&);
 
 }  // namespace mend::procedure

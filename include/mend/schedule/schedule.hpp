@@ -1,6 +1,7 @@
 #pragma once
 // A schedule: who does each atomic task and when, with the lower bound that judges it.
 // Shared by the planner (src/schedule), the independent checker (src/check) and the writers (src/io).
+#include <mend/model/blocking.hpp>
 #include <mend/model/cell.hpp>
 #include <mend/model/state.hpp>
 
@@ -26,15 +27,9 @@ struct Assignment {
   model::TaskStatus origin = model::TaskStatus::pending;  // done/running: taken from the execution state
 };
 
-// A task that cannot be scheduled now, and why (e.g. its only capable agent is away with no return time).
-struct BlockedTask {
-  model::NodeId task;
-  std::string reason;
-};
-
 struct Schedule {
   std::vector<Assignment> assignments;  // done and running history first is not required; any order
-  std::vector<BlockedTask> blocked;
+  std::vector<model::BlockedTask> blocked;  // tasks that cannot be scheduled now (model/blocking.hpp)
   double makespan = 0;
   double lower_bound = 0;
   Status status = Status::none;
