@@ -2,7 +2,6 @@
 // failure, a small cell only the exact search proves, and seeded generated cells; one table with makespan, bound, status, time to first and
 // to best schedule (medians of several runs) beside the reference figures.
 // Usage: bench_schedule [--quick] [--runs N] [--no-minizinc]
-#include <mend/contingency/prepare.hpp>
 #include <mend/export/model_export.hpp>
 #include <mend/io/cell_io.hpp>
 #include <mend/schedule/bounds.hpp>
@@ -164,7 +163,7 @@ std::optional<model::ExecutionState> thirty_done_two_running(const model::Cell& 
   for (const auto& a : s.assignments) order.push_back(&a);
   std::sort(order.begin(), order.end(), [](auto* x, auto* y) { return x->start < y->start; });
   auto before = [&](const schedule::Assignment* x, const schedule::Assignment* y) {
-    return contingency::precedes(cell, x->task, y->task);
+    return cell.precedes(x->task, y->task);
   };
   for (std::size_t i = 0; i < order.size(); ++i)
     for (std::size_t j = i + 1; j < order.size(); ++j) {

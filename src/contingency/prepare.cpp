@@ -24,35 +24,11 @@ std::string fresh_name(const Cell& cell, const std::string& base) {
   }
 }
 
-std::vector<NodeId> ancestors_root_first(const Cell& cell, NodeId id) {
-  std::vector<NodeId> chain;
-  for (NodeId at = id; at.valid(); at = cell.node(at).parent) chain.push_back(at);
-  std::reverse(chain.begin(), chain.end());
-  return chain;
-}
-
-bool is_under(const Cell& cell, NodeId node, NodeId ancestor) {
-  for (NodeId at = node; at.valid(); at = cell.node(at).parent)
-    if (at == ancestor) return true;
-  return false;
-}
-
-NodeId lowest_common_ancestor(const Cell& cell, const std::vector<NodeId>& nodes) {
-  std::vector<NodeId> common = ancestors_root_first(cell, nodes.front());
-  for (NodeId n : nodes) {
-    auto chain = ancestors_root_first(cell, n);
-    std::size_t k = 0;
-    while (k < common.size() && k < chain.size() && common[k] == chain[k]) ++k;
-    common.resize(k);
-  }
-  return common.back();
-}
-
 // The bound of the search for work done after an installation step: the rules' named node, or by
 // default the subassembly the step belongs to (the installation task's grandparent).
 NodeId scope_of(const Cell& cell, NodeId installer) {
   if (cell.disassembly && cell.disassembly->scope && *cell.disassembly->scope != "subassembly")
-    if (auto named = cell.find_node(*cell.disassembly->scope); named && is_under(cell, installer, *named))
+    if (auto named = cell.find_node(*cell.disassembly->scope); named && cell.is_under(installer, *named))
       return *named;
   NodeId step = cell.node(installer).parent;
   if (!step.valid()) return installer;
@@ -261,7 +237,7 @@ Undo work_to_undo(const Cell& cell, const model::ExecutionState& state, const st
   auto add_after = [&](NodeId installer) {
     NodeId scope = scope_of(cell, installer);
     for (NodeId y : cell.atomic_tasks(scope))
-      if (state.status(y) == TaskStatus::done && precedes(cell, installer, y)) undo.tasks.insert(y);
+      if (state.status(y) == TaskStatus::done && cell.precedes(installer, y)) undo.tasks.insert(y);
   };
   undo.depth.resize(requests.size());
   for (std::size_t i = 0; i < requests.size(); ++i) {
@@ -318,9 +294,9 @@ Redo work_to_redo(const Cell& cell, const model::ExecutionState& state, const st
       if (s == TaskStatus::pending) redo.moved_pending.push_back(t);
     }
   }
-  redo.root = lowest_common_ancestor(cell, span);
+  redo.root = cell.lowest_common_ancestor(span);
   auto in_a_failed_node = [&](NodeId t) {
-    return std::any_of(requests.begin(), requests.end(), [&](const Request& r) { return is_under(cell, t, r.failed); });
+    return std::any_of(requests.begin(), requests.end(), [&](const Request& r) { return cell.is_under(t, r.failed); });
   };
   if (!undone.empty()) {
     bool after_first = false;
@@ -429,19 +405,6 @@ void record_failed_attempts(Prepared& p, const std::vector<Request>& requests, s
 }
 
 }  // namespace
-
-bool precedes(const Cell& cell, NodeId a, NodeId b) {
-  if (a == b) return false;
-  auto chain_a = ancestors_root_first(cell, a);
-  auto chain_b = ancestors_root_first(cell, b);
-  std::size_t k = 0;
-  while (k < chain_a.size() && k < chain_b.size() && chain_a[k] == chain_b[k]) ++k;
-  if (k == 0 || k >= chain_a.size() || k >= chain_b.size()) return false;  // different trees, or nested
-  const model::Node& lca = cell.node(chain_a[k - 1]);
-  if (lca.kind != NodeKind::sequential) return false;
-  auto pos = [&](NodeId child) { return std::find(lca.children.begin(), lca.children.end(), child); };
-  return pos(chain_a[k]) < pos(chain_b[k]);
-}
 
 std::expected<Prepared, model::Error> prepare(const Cell& input, const model::ExecutionState& state,
                                               const Request& request) {

@@ -1,6 +1,7 @@
 #include <mend/model/cell.hpp>
 #include <mend/model/state.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -169,6 +170,52 @@ const Capability* Cell::capability(NodeId task, AgentId agent) const {
   for (const auto& c : node(task).capabilities)
     if (c.agent == agent) return &c;
   return nullptr;
+}
+
+std::vector<NodeId> Cell::ancestors(NodeId id) const {
+  std::vector<NodeId> chain;
+  for (NodeId at = node(id).parent; at.valid() && chain.size() < nodes.size(); at = node(at).parent)
+    chain.push_back(at);
+  return chain;
+}
+
+bool Cell::is_under(NodeId n, NodeId ancestor) const {
+  if (n == ancestor) return true;
+  const auto chain = ancestors(n);
+  return std::find(chain.begin(), chain.end(), ancestor) != chain.end();
+}
+
+namespace {
+std::vector<NodeId> root_first_chain(const Cell& cell, NodeId id) {
+  std::vector<NodeId> chain = cell.ancestors(id);
+  std::reverse(chain.begin(), chain.end());
+  chain.push_back(id);
+  return chain;
+}
+}  // namespace
+
+NodeId Cell::lowest_common_ancestor(std::span<const NodeId> of) const {
+  if (of.empty()) return {};
+  std::vector<NodeId> common = root_first_chain(*this, of.front());
+  for (NodeId n : of.subspan(1)) {
+    const auto chain = root_first_chain(*this, n);
+    const auto diverge = std::mismatch(common.begin(), common.end(), chain.begin(), chain.end()).first;
+    common.erase(diverge, common.end());
+  }
+  return common.empty() ? NodeId{} : common.back();
+}
+
+bool Cell::precedes(NodeId a, NodeId b) const {
+  if (a == b) return false;
+  const auto chain_a = root_first_chain(*this, a);
+  const auto chain_b = root_first_chain(*this, b);
+  const auto [at_a, at_b] = std::mismatch(chain_a.begin(), chain_a.end(), chain_b.begin(), chain_b.end());
+  // Different trees (nothing in common) or nested (one chain ends inside the other): no order.
+  if (at_a == chain_a.begin() || at_a == chain_a.end() || at_b == chain_b.end()) return false;
+  const Node& lca = node(*std::prev(at_a));
+  if (lca.kind != NodeKind::sequential) return false;
+  auto position = [&](NodeId child) { return std::find(lca.children.begin(), lca.children.end(), child); };
+  return position(*at_a) < position(*at_b);
 }
 
 }  // namespace mend::model

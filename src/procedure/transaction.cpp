@@ -219,18 +219,18 @@ class Run {
       }
       return std::nullopt;
     };
-    model::NodeId at = parent;
-    std::size_t from = position;
-    for (std::size_t guard = 0; at.valid() && guard <= cell.nodes.size(); ++guard) {
-      const auto& node = cell.node(at);
-      if (node.kind == model::NodeKind::sequential)
-        for (std::size_t k = from; k < node.children.size(); ++k)
-          if (auto t = started(node.children[k])) return t;
-      const model::NodeId up = node.parent;
-      if (!up.valid()) break;
-      const auto& siblings = cell.node(up).children;
-      from = static_cast<std::size_t>(std::find(siblings.begin(), siblings.end(), at) - siblings.begin()) + 1;
-      at = up;
+    // Later children of the parent, then of every sequential ancestor, come after the new node.
+    std::vector<model::NodeId> chain{parent};
+    for (model::NodeId up : cell.ancestors(parent)) chain.push_back(up);
+    for (std::size_t i = 0; i < chain.size(); ++i) {
+      const auto& node = cell.node(chain[i]);
+      if (node.kind != model::NodeKind::sequential) continue;
+      const auto& children = node.children;
+      const std::size_t from =
+          i == 0 ? position
+                 : static_cast<std::size_t>(std::find(children.begin(), children.end(), chain[i - 1]) - children.begin()) + 1;
+      for (std::size_t k = from; k < children.size(); ++k)
+        if (auto t = started(children[k])) return t;
     }
     return std::nullopt;
   }

@@ -12,7 +12,6 @@
 
 using namespace mend::test;
 using mend::contingency::Handling;
-using mend::contingency::precedes;
 
 namespace {
 
@@ -72,19 +71,19 @@ TEST_P(SplitMatrix, KeepsEveryOrderingAndPassesTheChecker) {
   const Cell& out = r->cell;
   NodeId redo = *out.find_node("redo-c" + std::to_string(k.failed));
   NodeId fix = *out.find_node("recovery-fault");
-  EXPECT_TRUE(precedes(out, fix, redo));
-  EXPECT_TRUE(precedes(out, *out.find_node("before"), fix));
-  EXPECT_TRUE(precedes(out, redo, *out.find_node("after")));
+  EXPECT_TRUE(out.precedes(fix, redo));
+  EXPECT_TRUE(out.precedes(*out.find_node("before"), fix));
+  EXPECT_TRUE(out.precedes(redo, *out.find_node("after")));
   EXPECT_EQ(out.node(out.node(*out.find_node("contingency-c" + std::to_string(k.failed))).parent).kind, k.kind);
   for (int i = 0; i < 3; ++i) {
     if (i == k.failed) continue;
     NodeId sibling = *out.find_node("c" + std::to_string(i));
     if (k.kind == NodeKind::sequential) {  // siblings keep their side of the failed node
-      EXPECT_EQ(precedes(out, sibling, fix), i < k.failed) << "c" << i;
-      EXPECT_EQ(precedes(out, redo, sibling), i > k.failed) << "c" << i;
+      EXPECT_EQ(out.precedes(sibling, fix), i < k.failed) << "c" << i;
+      EXPECT_EQ(out.precedes(redo, sibling), i > k.failed) << "c" << i;
     } else {
-      EXPECT_FALSE(precedes(out, sibling, fix));
-      EXPECT_FALSE(precedes(out, redo, sibling));
+      EXPECT_FALSE(out.precedes(sibling, fix));
+      EXPECT_FALSE(out.precedes(redo, sibling));
     }
   }
 }

@@ -9,20 +9,10 @@
 
 using namespace mend::model;
 using mend::contingency::added_work;
-using mend::contingency::precedes;
 using mend::contingency::prepare;
 using mend::contingency::Prepared;
 
 using namespace mend::test;
-
-TEST(Precedes, FollowsSequentialAncestorsOnly) {
-  Line l = make_line();
-  EXPECT_TRUE(precedes(l.cell, l.insert_engine, l.f1));
-  EXPECT_TRUE(precedes(l.cell, l.insert_cover, l.f3));
-  EXPECT_FALSE(precedes(l.cell, l.f1, l.f2));  // independent siblings
-  EXPECT_FALSE(precedes(l.cell, l.f1, l.insert_cover));
-  EXPECT_FALSE(precedes(l.cell, l.fasten, l.f1));  // nested: an ancestor does not precede its own task
-}
 
 TEST(Prepare, EngineDefectUnderTheCoverUndoesAndRedoesTheCoverWork) {
   Line l = make_line();
@@ -52,8 +42,8 @@ TEST(Prepare, EngineDefectUnderTheCoverUndoesAndRedoesTheCoverWork) {
   ASSERT_TRUE(f3);
   EXPECT_EQ(r->state.status(*f3), TaskStatus::done);
   EXPECT_EQ(c.path(*f3), "line/cover_step/fasten_cover/contingency-fasten_cover3/fasten_cover3");
-  EXPECT_TRUE(precedes(c, r->redo.back(), *c.find_node("mount_wheel")));
-  EXPECT_TRUE(precedes(c, *c.find_node("insert_cover"), r->undo.front()));
+  EXPECT_TRUE(c.precedes(r->redo.back(), *c.find_node("mount_wheel")));
+  EXPECT_TRUE(c.precedes(*c.find_node("insert_cover"), r->undo.front()));
   EXPECT_EQ(c.path(r->planning_node), "line/cover_step/fasten_cover/contingency-fasten_cover3/handling-fasten_cover3");
 }
 
@@ -69,9 +59,9 @@ TEST(Prepare, FailedFirstChildOfSequentialKeepsLaterSiblingsAfter) {
   EXPECT_TRUE(r->undo.empty());
   EXPECT_EQ(names(c, r->redo), (std::vector<std::string>{"redo-pick_cover"}));
   // The regular siblings keep their place: insert and fasten still follow the whole contingency operation.
-  EXPECT_TRUE(precedes(c, r->redo.front(), *c.find_node("insert_cover")));
-  EXPECT_TRUE(precedes(c, r->redo.front(), *c.find_node("fasten_cover1")));
-  EXPECT_TRUE(precedes(c, *c.find_node("insert_engine"), r->redo.front()));
+  EXPECT_TRUE(c.precedes(r->redo.front(), *c.find_node("insert_cover")));
+  EXPECT_TRUE(c.precedes(r->redo.front(), *c.find_node("fasten_cover1")));
+  EXPECT_TRUE(c.precedes(*c.find_node("insert_engine"), r->redo.front()));
   EXPECT_EQ(c.node(c.node(r->contingency_op).parent).name, "cover_step");
 }
 

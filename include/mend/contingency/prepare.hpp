@@ -62,7 +62,4 @@ void finish(Prepared& prepared);
 // recovery time, comparable between combined and one-by-one handling.
 [[nodiscard]] double added_work(const Prepared& prepared);
 
-// True when the HTN orders a before b: some sequential ancestor holds a in an earlier child than b.
-[[nodiscard]] bool precedes(const model::Cell& cell, model::NodeId a, model::NodeId b);
-
 }  // namespace mend::contingency

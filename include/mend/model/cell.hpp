@@ -6,6 +6,7 @@
 #include <mend/model/ids.hpp>
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -145,6 +146,17 @@ struct Cell {
   // Nodes reachable from the root in depth-first pre-order.
   [[nodiscard]] std::vector<NodeId> preorder() const;
   [[nodiscard]] const Capability* capability(NodeId task, AgentId agent) const;
+
+  // HTN queries. Parent chains end at the root (or after nodes.size() steps on hand-made data with a cycle).
+  // The ancestors of a node, its parent first and the root last.
+  [[nodiscard]] std::vector<NodeId> ancestors(NodeId id) const;
+  // True when `node` is `ancestor` or lies in its subtree.
+  [[nodiscard]] bool is_under(NodeId node, NodeId ancestor) const;
+  // The deepest node every one of `nodes` is under; invalid when the list is empty or spans two trees.
+  [[nodiscard]] NodeId lowest_common_ancestor(std::span<const NodeId> nodes) const;
+  // True when the HTN orders a before b: their lowest common ancestor is sequential and holds a in an earlier
+  // child than b. A node neither precedes nor follows its own ancestors.
+  [[nodiscard]] bool precedes(NodeId a, NodeId b) const;
 
  private:
   std::unordered_map<std::string, NodeId> node_index_;
