@@ -363,7 +363,7 @@ void add_disassembly(Prepared& p, Builder& build, const std::string& failed_name
   }
 }
 
-// handling-<name>: one recovery node per contingency, deepest repair first.
+// handling-<name>: one planning node per contingency, deepest repair first.
 void add_recovery_nodes(Prepared& p, Builder& build, const Cell& input, const std::vector<Request>& requests,
                         const std::vector<std::size_t>& depth) {
   std::vector<std::size_t> order(requests.size());

@@ -37,7 +37,7 @@ std::expected<std::vector<Request>, model::Error> requests_for(const model::Cell
   return requests;
 }
 
-// Applies each procedure at its own recovery node, deepest repair first (the order of the nodes), each as one
+// Applies each procedure at its own planning node, deepest repair first (the order of the nodes), each as one
 // transaction; a rejected procedure stops the recovery with its errors.
 std::expected<void, model::Error> apply_procedures(Prepared& prepared, const std::vector<Handling>& handlings,
                                                    const procedure::ValidateOptions& validate, Recovery& out) {

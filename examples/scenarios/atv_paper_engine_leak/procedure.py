@@ -1,4 +1,4 @@
-# The paper's handling of the engine leak, attached where the contingency manager put its handling node.
+# The paper's handling of the engine leak, attached where the contingency manager put its planning node.
 # These are the paper's α's own tasks as the authors stored them (revert to normal operation, then notify
 # the monitor); mend derives the undo (trip, unscrews, cover off) and the redo (trip back, cover re-fit).
 def recovery_engine_leak():

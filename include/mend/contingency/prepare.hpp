@@ -1,13 +1,13 @@
 #pragma once
 // The contingency manager's structural step (paper §IV-B, Fig. 3; docs/contingency.md): split the failed node's
 // parent, derive the disassembly that a repair needs and the redo of what it undoes, and return the
-// restructured cell and state with the node where the recovery procedure attaches (`planning_node`).
+// restructured cell and state with the planning node, where the procedure attaches.
 //
 // Shape of the result, at the failed node's old place (its parent keeps its kind and every other child):
 //   contingency-<F>   sequential
 //     <F>             the failed node: its history (done/running tasks; the failed attempt becomes history)
 //     disassemble-<F> sequential: trip to the contingency cell, then inverse tasks in reverse completion order
-//     handling-<F>    sequential: where the procedure's operations attach (planning_node)
+//     handling-<F>    sequential: the planning node: the procedure's operations attach here
 //     reassemble-<F>  sequential: trip back, then copies of the undone and failed tasks in their HTN structure
 // Replacing F in place keeps every ordering the original HTN implied: siblings before F stay before the
 // whole contingency operation, those after stay after (the authors' split moved F before earlier siblings).
@@ -24,7 +24,7 @@ namespace mend::contingency {
 struct Request {
   model::NodeId failed;                // atomic or composite
   std::vector<model::PartId> access;   // parts the repair must reach (e.g. the defective part); may be empty
-  std::string name;                    // names the recovery node (default: the failed node's id)
+  std::string name;                    // names the planning node handling-<name> (default: the failed node's id)
 };
 
 struct Prepared {
@@ -32,7 +32,7 @@ struct Prepared {
   model::ExecutionState state;
   model::NodeId contingency_op;
   model::NodeId planning_node;  // handling-<F>: attach the procedure here; removed by finish() if left empty
-  // With several requests: one recovery node per request (same order as the requests); they run in the
+  // With several requests: one planning node per request (same order as the requests); they run in the
   // order of depth, the repair of the part installed earliest first. planning_node is planning_nodes[0].
   std::vector<model::NodeId> planning_nodes;
   // Nodes this step added, by role (ids in `cell`).

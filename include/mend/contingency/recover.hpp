@@ -1,6 +1,6 @@
 #pragma once
 // The whole recovery (docs/contingency.md): split + derived disassembly/redo (prepare.hpp), the procedures
-// applied at their recovery nodes as one transaction each, and a re-plan from now of everything that is left.
+// applied at their planning nodes as one transaction each, and a re-plan from now of everything that is left.
 #include <mend/contingency/prepare.hpp>
 #include <mend/procedure/apply.hpp>
 #include <mend/procedure/procedure.hpp>

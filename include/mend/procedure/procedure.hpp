@@ -13,8 +13,8 @@
 
 namespace mend::procedure {
 
-// The parent of an added node: a node name, or the placeholder `planning_node` (where the recovery attaches;
-// the caller decides which node that is).
+// The parent of an added node: a node name, or the placeholder `planning_node` for the planning node (the node
+// the procedure attaches to, docs/procedures.md; the caller decides which node that is).
 struct NodeRef {
   std::string name;
   bool planning_node = false;
