@@ -25,17 +25,71 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
-# One library: every module's sources under src/<module>/ (globbed so modules can grow independently).
-file(GLOB_RECURSE MEND_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-add_library(mendlib STATIC ${MEND_LIB_SOURCES})
-target_include_directories(mendlib PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(mendlib PUBLIC yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
-target_compile_definitions(mendlib PUBLIC MEND_VERSION="${PROJECT_VERSION}")
+# The library: one static target per module under src/<module>/, linked in dependency order. A module compiles
+# against its own include root and those of the modules it links, nothing else: each root is
+# build/layers/<module>/, holding only the link mend/<module> -> include/mend/<module>. So an include that runs
+# the wrong way (say <mend/schedule/planner.hpp> in the procedure module) fails with "No such file or directory"
+# (tests/layers/ checks that it does). Third-party libraries are linked only where they are used.
+set(MEND_LAYERS_DIR ${PROJECT_BINARY_DIR}/layers)
+function(mend_module name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "DEPENDS;USES")
+  set(target mend_${name})
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  add_library(${target} STATIC ${sources})
+  set(root ${MEND_LAYERS_DIR}/${name})
+  file(MAKE_DIRECTORY ${root}/mend)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/include/mend/${name} ${root}/mend/${name} SYMBOLIC)
+  target_include_directories(${target} PUBLIC ${root})
+  list(TRANSFORM arg_DEPENDS PREPEND mend_ OUTPUT_VARIABLE module_deps)
+  target_link_libraries(${target} PUBLIC ${module_deps} PRIVATE ${arg_USES})
+  # For builds outside CMake's compiler (the fuzz targets): the module's own sources, include root and
+  # libraries, and the modules it needs, itself last.
+  set(closure)
+  foreach(dep IN LISTS arg_DEPENDS)
+    get_property(known GLOBAL PROPERTY MEND_MODULES)
+    if(NOT dep IN_LIST known)
+      message(FATAL_ERROR "module ${name} depends on ${dep}, which is not declared before it")
+    endif()
+    get_property(dep_closure GLOBAL PROPERTY MEND_MODULE_${dep}_CLOSURE)
+    list(APPEND closure ${dep_closure})
+  endforeach()
+  list(APPEND closure ${name})
+  list(REMOVE_DUPLICATES closure)
+  set_property(GLOBAL APPEND PROPERTY MEND_MODULES ${name})
+  set_property(GLOBAL PROPERTY MEND_MODULE_${name}_SOURCES ${sources})
+  set_property(GLOBAL PROPERTY MEND_MODULE_${name}_ROOT ${root})
+  set_property(GLOBAL PROPERTY MEND_MODULE_${name}_USES ${arg_USES})
+  set_property(GLOBAL PROPERTY MEND_MODULE_${name}_CLOSURE ${closure})
+endfunction()
+
+mend_module(model)
+mend_module(schedule    DEPENDS model)
+mend_module(procedure   DEPENDS model USES nlohmann_json::nlohmann_json)
+mend_module(io          DEPENDS model schedule USES yaml-cpp nlohmann_json::nlohmann_json)
+mend_module(check       DEPENDS model schedule)
+mend_module(export      DEPENDS model)
+mend_module(viz         DEPENDS model schedule)
+mend_module(contingency DEPENDS model procedure schedule)
+
+# Every folder under src/ is a module declared above, so none is left out of the layering.
+get_property(MEND_MODULES GLOBAL PROPERTY MEND_MODULES)
+file(GLOB MEND_SOURCE_FOLDERS LIST_DIRECTORIES true RELATIVE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/src/*)
+foreach(folder IN LISTS MEND_SOURCE_FOLDERS)
+  if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/src/${folder} AND NOT folder IN_LIST MEND_MODULES)
+    message(FATAL_ERROR "src/${folder} is not a module: declare it with mend_module(${folder} DEPENDS ...) in CMakeLists.txt")
+  endif()
+endforeach()
+
+# Convenience for the front ends, tests and benchmarks, which use every module.
+add_library(mendlib INTERFACE)
+list(TRANSFORM MEND_MODULES PREPEND mend_ OUTPUT_VARIABLE MEND_MODULE_TARGETS)
+target_link_libraries(mendlib INTERFACE ${MEND_MODULE_TARGETS} Threads::Threads)
 
 # The command-line tool: one binary, sub-commands self-register from apps/mend/cmd_*.cpp.
 file(GLOB MEND_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/mend/*.cpp)
 add_executable(mend ${MEND_APP_SOURCES})
-target_link_libraries(mend PRIVATE mendlib CLI11::CLI11)
+target_link_libraries(mend PRIVATE mendlib CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(mend PRIVATE MEND_VERSION="${PROJECT_VERSION}")
 
 if(MEND_BUILD_TESTS)
   enable_testing()

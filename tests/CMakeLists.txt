@@ -17,7 +17,7 @@ function(mend_test_suite label)
   set(target mend_${label}_tests)
   add_executable(${target} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  target_link_libraries(${target} PRIVATE mendlib GTest::gtest GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE mendlib nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE ${MEND_TEST_DEFINITIONS})
   if(NOT label STREQUAL "unit")
     add_dependencies(${target} mend)  # these suites run the binary
@@ -32,3 +32,15 @@ mend_test_suite(unit)
 mend_test_suite(integration)
 mend_test_suite(scenario)
 mend_test_suite(slow)
+
+# The build enforces the layers: the same include of the planner compiles in the contingency module, which
+# depends on the schedule module, and fails in the procedure module, which does not.
+foreach(module IN ITEMS contingency procedure)
+  add_library(mend_layer_probe_${module} OBJECT EXCLUDE_FROM_ALL layers/includes_planner.cpp)
+  target_link_libraries(mend_layer_probe_${module} PRIVATE mend_${module})
+  add_test(NAME layers.${module}_includes_planner
+    COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target mend_layer_probe_${module})
+  set_tests_properties(layers.${module}_includes_planner PROPERTIES LABELS layers RESOURCE_LOCK mend_build_tree)
+endforeach()
+set_tests_properties(layers.procedure_includes_planner PROPERTIES
+  PASS_REGULAR_EXPRESSION "mend/schedule/planner.hpp: No such file or directory")
