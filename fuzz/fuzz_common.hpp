@@ -1,19 +1,13 @@
 #pragma once
-// Shared by the fuzz targets: the round-trip oracle. A parse that succeeds must print in every syntax, and
-// each print must parse back to an equal procedure list (tree: to the same canonical print).
+// Shared by the procedure fuzz targets: the round-trip oracle. A parse that succeeds must print in every
+// syntax, and each print must parse back to an equal procedure list (tree: to the same canonical print).
+#include "fuzz_require.hpp"
+
 #include <mend/procedure/syntax.hpp>
 
-#include <cstdio>
-#include <cstdlib>
 #include <string_view>
 
 namespace mend::fuzz {
-
-inline void require(bool ok, const char* what) {
-  if (ok) return;
-  std::fprintf(stderr, "fuzz oracle failed: %s\n", what);
-  std::abort();
-}
 
 inline void round_trip(const std::vector<procedure::Procedure>& procedures) {
   using namespace procedure;
