@@ -176,8 +176,8 @@ TEST(IoRobustness, DeepestReadableCellRoundTrips) {
   ASSERT_GT(deepest, 200);
   auto original = io::load_cell(dir.file("deepest.json", deep_json(deepest)));
   ASSERT_TRUE(original) << original.error().str();
-  for (auto syntax : {io::NativeSyntax::yaml, io::NativeSyntax::json}) {
-    auto back = io::load_cell(dir.file(syntax == io::NativeSyntax::yaml ? "back.yaml" : "back.json",
+  for (auto syntax : {io::Syntax::yaml, io::Syntax::json}) {
+    auto back = io::load_cell(dir.file(syntax == io::Syntax::yaml ? "back.yaml" : "back.json",
                                        io::write_native(original->cell, syntax)));
     ASSERT_TRUE(back) << deepest << " levels: " << back.error().str();
     EXPECT_EQ(back->cell.nodes.size(), original->cell.nodes.size());

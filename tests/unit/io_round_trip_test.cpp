@@ -61,8 +61,8 @@ TEST(IoRoundTrip, WhatMendWritesMendReads) {
     const model::Cell cell = awkward_cell(seed);
     ASSERT_FALSE(model::validate(cell).has_errors()) << model::validate(cell).str();
 
-    for (auto syntax : {io::NativeSyntax::yaml, io::NativeSyntax::json}) {
-      const std::string name = syntax == io::NativeSyntax::yaml ? "cell.yaml" : "cell.json";
+    for (auto syntax : {io::Syntax::yaml, io::Syntax::json}) {
+      const std::string name = syntax == io::Syntax::yaml ? "cell.yaml" : "cell.json";
       auto back = io::load_cell(dir.file(name, io::write_native(cell, syntax)));
       ASSERT_TRUE(back) << name << ": " << back.error().str();
       EXPECT_EQ(test::cell_difference(cell, back->cell), "") << name;
