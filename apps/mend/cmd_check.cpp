@@ -55,7 +55,8 @@ int run_check(CheckArgs args, const GlobalOptions& global) {
     viz::GanttOptions g;
     g.title = cell.name + " (" + args.schedule + ")";
     g.state = &state;
-    if (auto written = write_file(args.gantt, viz::gantt_html(cell, s, g)); !written)
+    if (auto written = write_files({{args.gantt, viz::gantt_html(cell, s, g)}}, loaded->files, {args.schedule, args.state});
+        !written)
       return report_error(args.gantt, written.error(), args.json);
   }
   if (args.json) return print_json(report::schedule_check(files.label(), args.schedule, *file, found), code);

@@ -19,11 +19,14 @@ struct ConvertOptions {
   bool json = false;
 };
 
-// The authors' files are named after the cell: an explicit --stem, else the cell's name, else the input's stem.
+// The authors' files are named after the cell: an explicit --stem (the writer refuses one that is not a plain
+// file name), else the cell's name, else the input's stem, made safe so that no cell chooses where files go.
 std::string authors_stem(const ConvertOptions& o, const model::Cell& cell, const frontend::CellFiles& files) {
   if (!o.stem.empty()) return o.stem;
-  if (!cell.name.empty()) return cell.name;
-  return std::filesystem::path(files.label()).stem().string();
+  if (std::string stem = io::file_stem_of(cell.name); !stem.empty()) return stem;
+  if (std::string stem = io::file_stem_of(std::filesystem::path(files.label()).stem().string()); !stem.empty())
+    return stem;
+  return "cell";
 }
 
 int run(const ConvertOptions& o, const GlobalOptions& global) {
@@ -55,7 +58,7 @@ int run(const ConvertOptions& o, const GlobalOptions& global) {
                                        {},
                                        model::ErrorKind::unreadable},
                           o.json);
-    auto lost = io::write_authors(loaded->cell, o.out, stem);
+    auto lost = io::write_authors(loaded->cell, o.out, stem, loaded->files);
     if (!lost) return report_error(o.out, lost.error(), o.json);
     warnings.append(*lost);
     for (const char* suffix : {"_htn.yaml", "_task_model.yaml", "_problem_description.yaml"})
@@ -66,7 +69,7 @@ int run(const ConvertOptions& o, const GlobalOptions& global) {
     if (o.out.empty()) {
       std::cout << text;
     } else {
-      auto w = write_file(o.out, text);
+      auto w = write_files({{o.out, text}}, loaded->files, {});
       if (!w) return report_error(o.out, w.error(), o.json);
       written.push_back(o.out);
     }

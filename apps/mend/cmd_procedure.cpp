@@ -52,6 +52,7 @@ struct Context {
   bool has_state = false;
   procedure::ValidateOptions options;
   model::Diagnostics cell_warnings;
+  std::vector<std::filesystem::path> cell_files;
 };
 
 // The cell (in any of its forms) and the state; on failure the input it concerns and the error.
@@ -66,6 +67,7 @@ std::expected<Context, std::pair<std::string, model::Error>> read_context(const 
   if (!loaded) return std::unexpected(std::pair{c.label, loaded.error()});
   c.cell = std::move(loaded->cell);
   c.cell_warnings = std::move(loaded->diagnostics);
+  c.cell_files = std::move(loaded->files);
   if (!args.state.empty()) {
     auto s = io::read_state(args.state, c.cell);
     if (!s) return std::unexpected(std::pair{args.state, s.error()});
@@ -114,17 +116,18 @@ int run_apply(const ProcedureArgs& args, const GlobalOptions& global) {
   const Procedure& p = procedures->front();
   auto applied = procedure::apply(p, context->cell, context->state, context->options);
   if (!applied) return report_error(args.file, applied.error(), args.json);
+  std::vector<io::OutputFile> files;
   if (!args.out.empty()) {
     const auto format = *choose_format({}, args.out, cell_formats(), CellFormat::native_yaml);
     const auto syntax = format == CellFormat::native_json ? io::Syntax::json : io::Syntax::yaml;
-    if (auto written = write_file(args.out, io::write_native(applied->cell, syntax)); !written)
-      return report_error(args.out, written.error(), args.json);
+    files.push_back({args.out, io::write_native(applied->cell, syntax)});
   }
   if (!args.state_out.empty()) {
     const auto syntax = *choose_format({}, args.state_out, state_formats(), io::Syntax::yaml);
-    if (auto written = write_file(args.state_out, io::write_state(applied->cell, applied->state, syntax)); !written)
-      return report_error(args.state_out, written.error(), args.json);
+    files.push_back({args.state_out, io::write_state(applied->cell, applied->state, syntax)});
   }
+  if (auto written = write_files(files, context->cell_files, {args.file, args.state}); !written)
+    return report_error(args.file, written.error(), args.json);
   if (args.json) return print_json(report::application(args.file, p, *applied), Exit::ok);
   const auto& d = applied->diff;
   std::cout << applied->warnings.str();
@@ -147,12 +150,13 @@ int run_apply(const ProcedureArgs& args, const GlobalOptions& global) {
   return Exit::ok;
 }
 
-int write_or_print(const std::string& out, const std::string& text) {
+// Prints text, or writes it to `out` unless that is the input file.
+int write_or_print(const std::string& out, const std::string& text, const std::string& input) {
   if (out.empty()) {
     std::cout << text;
     return Exit::ok;
   }
-  if (auto written = write_file(out, text); !written) return report_error(out, written.error(), false);
+  if (auto written = write_files({{out, text}}, {}, {input}); !written) return report_error(out, written.error(), false);
   return Exit::ok;
 }
 
@@ -161,7 +165,7 @@ int run_convert(const ProcedureArgs& args) {
   if (!syntax) return report_usage("procedure convert", syntax.error(), false);
   auto procedures = read_procedures(args);
   if (!procedures) return report_error(args.file, procedures.error(), false);
-  return write_or_print(args.out, procedure::print(*procedures, *syntax));
+  return write_or_print(args.out, procedure::print(*procedures, *syntax), args.file);
 }
 
 int run_extract(const ProcedureArgs& args) {
@@ -229,7 +233,7 @@ const Registration registration{Command{
         if (convert->parsed()) return run_convert(*args);
         if (extract->parsed()) return run_extract(*args);
         if (grammar->parsed())
-          return write_or_print({}, args->format == "gbnf" ? procedure::gbnf_grammar() : procedure::ops_json_schema());
+          return write_or_print({}, args->format == "gbnf" ? procedure::gbnf_grammar() : procedure::ops_json_schema(), {});
         return Exit::bad_input;
       };
     },

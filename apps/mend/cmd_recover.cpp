@@ -93,8 +93,13 @@ std::expected<void, std::pair<std::string, model::Error>> write_outputs(const Re
     files.emplace_back(a.schedule_out,
                        schedule_text(*choose_format({}, a.schedule_out, schedule_formats(), ScheduleFormat::json),
                                      r.cell, r.plan.schedule, {}, {.title = title, .state = &r.state}));
-  for (const auto& [path, text] : files)
-    if (auto w = write_file(path, text); !w) return std::unexpected(std::pair{path, w.error()});
+  std::vector<io::OutputFile> outputs;
+  for (auto& [path, text] : files) outputs.push_back({path, std::move(text)});
+  const auto& cell = a.input;
+  std::vector<std::filesystem::path> cell_files(cell.paths.begin(), cell.paths.end());
+  for (const auto* f : {&cell.htn, &cell.task_model, &cell.problem}) cell_files.emplace_back(*f);
+  if (auto w = write_files(outputs, cell_files, {a.state, a.nominal, a.contingency, a.procedure, a.rules}); !w)
+    return std::unexpected(std::pair{outputs.front().path.string(), w.error()});
   return {};
 }
 
@@ -125,7 +130,8 @@ int run(const RecoverArgs& a, const GlobalOptions& global) {
   if (auto written = write_outputs(a, *r, title); !written)
     return report_error(written.error().first, written.error().second, a.json);
 
-  const int code = checked.has_errors() ? Exit::problems : Exit::ok;
+  // As `mend schedule` on the new cell and state: work left unplanned is a problem, not a success.
+  const int code = report::complete(r->plan.schedule, checked) ? Exit::ok : Exit::problems;
   if (a.json) return print_json(report::recovery(*r, checked, interrupt.interrupted()), code);
   print_recovery(*r, inputs->handlings.size(), checked, interrupt.interrupted());
   return code;
@@ -140,7 +146,9 @@ const Registration registration{Command{
           "its `procedure:` key names, or the one at its position. Prints the new makespan, the delta against the\n"
           "nominal plan, the added nodes by role and the blocked tasks; every schedule is checked independently.\n"
           "Ctrl-C stops the planning early: the best plan so far is reported, marked as interrupted.\n"
-          "Exit codes: 0 ok, 1 a procedure was rejected or the check failed, 2 unreadable input or bad usage.");
+          "Exit codes (as `mend schedule`): 0 every remaining task is planned and the check passes; 1 a procedure\n"
+          "was rejected, some work is not planned (blocked tasks, infeasible, no schedule within the limit) or the\n"
+          "check failed; the files are still written; 2 unreadable input or bad usage.");
       auto a = std::make_shared<RecoverArgs>();
       add_cell_arguments(app, a->input, frontend::CellCount::one);
       app.add_option("--state", a->state, "Execution state at detection (docs/state-format.md)");

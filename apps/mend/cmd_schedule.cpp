@@ -115,9 +115,10 @@ int run_schedule(const ScheduleArgs& args, const GlobalOptions& global) {
   if (!args.csv.empty()) files_out.emplace_back(args.csv, ScheduleFormat::csv);
   if (!args.allocation.empty()) files_out.emplace_back(args.allocation, ScheduleFormat::allocation);
   if (!args.gantt.empty()) files_out.emplace_back(args.gantt, ScheduleFormat::gantt);
-  for (const auto& [path, format] : files_out)
-    if (auto written = write_file(path, schedule_text(format, cell, s, facts, gantt)); !written)
-      return report_error(path, written.error(), args.json);
+  std::vector<io::OutputFile> outputs;
+  for (const auto& [path, format] : files_out) outputs.push_back({path, schedule_text(format, cell, s, facts, gantt)});
+  if (auto written = write_files(outputs, loaded->files, {args.state}); !written)
+    return report_error(files.label(), written.error(), args.json);
 
   const int code = report::complete(s, checked) ? Exit::ok : Exit::problems;
   if (args.json) return print_json(report::plan(cell, plan), code);

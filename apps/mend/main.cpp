@@ -2,10 +2,14 @@
 #include "command.hpp"
 
 #include <mend/frontend/cell_input.hpp>
+#include <mend/io/output.hpp>
+#include <mend/model/diagnostic.hpp>
 
 #include <algorithm>
+#include <csignal>
 #include <iostream>
 #include <map>
+#include <optional>
 
 namespace mend::cli {
 std::vector<Command>& registry() {
@@ -14,8 +18,38 @@ std::vector<Command>& registry() {
 }
 }  // namespace mend::cli
 
-int main(int argc, char** argv) {
-  using namespace mend::cli;
+namespace {
+using namespace mend::cli;
+
+// The command word of the arguments (the first that is not an option or --compat's value), if any.
+std::optional<std::string> command_word(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "--compat") ++i;
+    else if (arg == "--") return i + 1 < argc ? std::optional<std::string>(argv[i + 1]) : std::nullopt;
+    else if (!arg.starts_with("-")) return std::string(arg);
+  }
+  return std::nullopt;
+}
+
+bool asks_for_help(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    for (std::string_view flag : {"-h", "--help", "--version"})
+      if (argv[i] == flag) return true;
+  return false;
+}
+
+// Says what is missing or unknown and lists the commands, instead of CLI11's bare "A subcommand is required".
+int report_command_word(const std::optional<std::string>& word, const std::vector<Command>& commands) {
+  std::string known;
+  for (const auto& c : commands) known += (known.empty() ? "" : ", ") + c.name;
+  std::cerr << "mend: "
+            << (word ? "unknown command '" + mend::model::excerpt(*word) + "'" : std::string("no command given"))
+            << "; the commands are: " << known << " (see `mend --help`)\n";
+  return bad_input;
+}
+
+int dispatch(int argc, char** argv) {
   CLI::App app{"mend: plans human-robot assembly cells and recovers them from contingencies"};
   app.set_version_flag("--version", std::string("mend ") + MEND_VERSION);
   app.require_subcommand(1);
@@ -43,6 +77,11 @@ int main(int argc, char** argv) {
 
   auto commands = registry();
   std::stable_sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.order < b.order; });
+  if (const auto word = command_word(argc, argv); !asks_for_help(argc, argv)) {
+    const bool known = word && std::any_of(commands.begin(), commands.end(),
+                                           [&](const Command& c) { return c.name == *word; });
+    if (!known) return report_command_word(word, commands);
+  }
   std::map<CLI::App*, std::function<int()>> runners;
   for (const auto& command : commands) {
     CLI::App* sub = app.add_subcommand(command.name);
@@ -67,4 +106,17 @@ int main(int argc, char** argv) {
     }
   }
   return bad_input;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // A write past the file-size limit then fails, and is reported, instead of killing mend half-way.
+  std::signal(SIGXFSZ, SIG_IGN);
+  const int code = dispatch(argc, argv);
+  if (auto flushed = mend::io::flush_stdout(); !flushed) {
+    std::cerr << "mend: " << flushed.error().message << "\n";
+    return mend::cli::bad_input;
+  }
+  return code;
 }

@@ -2,13 +2,12 @@
 
 #include "interrupt.hpp"
 
-#include <fstream>
 #include <iostream>
 
 namespace mend::cli {
 
 int exit_code(const model::Error& error) {
-  return error.kind == model::ErrorKind::unreadable ? bad_input : problems;
+  return error.kind == model::ErrorKind::invalid ? problems : bad_input;
 }
 
 void print_diagnostics(std::ostream& out, const model::Diagnostics& diagnostics) { out << diagnostics.str(); }
@@ -28,7 +27,10 @@ int report_error(const std::string& input, const model::Error& error, bool json)
     std::cerr << prefix << ": " << error.message << "\n";
   else
     print_diagnostics(std::cerr, error.details);
-  std::cerr << prefix << ": " << (code == bad_input ? "cannot be read" : "has problems") << " (exit " << code << ")\n";
+  const char* outcome = error.kind == model::ErrorKind::unwritable ? "output not written"
+                        : code == bad_input                            ? "cannot be read"
+                                                                       : "has problems";
+  std::cerr << prefix << ": " << outcome << " (exit " << code << ")\n";
   return code;
 }
 
@@ -38,18 +40,13 @@ int report_usage(const std::string& command, const std::string& message, bool js
   return bad_input;
 }
 
-std::expected<void, model::Error> write_file(const std::string& path, const std::string& text) {
+std::expected<void, model::Error> write_files(const std::vector<io::OutputFile>& files,
+                                              const std::vector<std::filesystem::path>& cell_files,
+                                              std::initializer_list<std::string> other_inputs) {
   const HoldInterrupt hold;
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (out) out << text;
-  if (out) out.flush();
-  if (!out)
-    return std::unexpected(model::Error{"cannot write '" + path +
-                                            "' (check that its directory exists and is writable, and that it is "
-                                            "not a directory)",
-                                        {},
-                                        model::ErrorKind::unreadable});
-  return {};
+  std::vector<std::filesystem::path> inputs = cell_files;
+  inputs.insert(inputs.end(), other_inputs.begin(), other_inputs.end());
+  return io::write_outputs(files, inputs);
 }
 
 }  // namespace mend::cli

@@ -2,10 +2,10 @@
 // (see ../shared/lockheed/README.md and docs/cell-format.md, "The authors' format").
 #include "cell_formats.hpp"
 
+#include <mend/io/output.hpp>
 #include <mend/model/validate.hpp>
 
 #include <algorithm>
-#include <fstream>
 #include <map>
 #include <unordered_map>
 
@@ -254,6 +254,8 @@ std::expected<Reading, model::Error> read_authors(const std::filesystem::path& h
   auto htn = load(htn_path, "HTN");
   auto tm = load(tm_path, "task model");
   if (!failure.message.empty()) return std::unexpected(failure);
+  r.files = {htn_path, tm_path};
+  if (!pd_path.empty()) r.files.push_back(pd_path);
 
   if (pd) {
     if (!pd->is_map()) {
@@ -374,8 +376,15 @@ struct Losses {
 
 std::expected<model::Diagnostics, model::Error> write_authors(const model::Cell& cell,
                                                               const std::filesystem::path& dir,
-                                                              const std::string& stem) {
+                                                              const std::string& stem,
+                                                              const std::vector<std::filesystem::path>& inputs) {
   model::Error failure;
+  if (const std::string why = unsafe_stem(stem); !why.empty()) {
+    failure.kind = model::ErrorKind::unwritable;
+    failure.message = "the file stem '" + model::excerpt(stem) + "' cannot name files inside '" + dir.string() +
+                      "': " + why + "; choose a stem of letters, digits, '-', '_' and '.'";
+    return std::unexpected(failure);
+  }
   failure.details = model::validate(cell, {.allow_zero_durations = true});
   for (const auto& a : cell.agents)
     if (a.name.empty() || a.name.find_first_of(" \t\n") != std::string::npos)
@@ -440,17 +449,11 @@ std::expected<model::Diagnostics, model::Error> write_authors(const model::Cell&
     failure.message = "cannot create the directory '" + dir.string() + "': " + ec.message();
     return std::unexpected(failure);
   }
-  const std::pair<std::string, Json> files[] = {
-      {htn_file, authors_node(cell, cell.root)}, {tm_file, task_model}, {pd_file, problem}};
-  for (const auto& [name, data] : files) {
-    std::ofstream out(dir / name, std::ios::binary | std::ios::trunc);
-    out << detail::emit_yaml(data);
-    if (!out) {
-      failure.kind = model::ErrorKind::unreadable;
-      failure.message = "cannot write '" + (dir / name).string() + "'";
-      return std::unexpected(failure);
-    }
-  }
+  auto written = write_outputs({{dir / htn_file, detail::emit_yaml(authors_node(cell, cell.root))},
+                                 {dir / tm_file, detail::emit_yaml(task_model)},
+                                 {dir / pd_file, detail::emit_yaml(problem)}},
+                                inputs);
+  if (!written) return std::unexpected(written.error());
   model::Diagnostics warnings;
   losses.report(warnings);
   return warnings;

@@ -22,6 +22,7 @@ struct Reading {
   // Nodes whose shape problems the reader already explained (an unknown type, no task-model entry):
   // model::validate's generic shape messages for them would only repeat it.
   std::set<std::string> explained_paths;
+  std::vector<std::filesystem::path> files;  // every file read
 };
 
 // ---- shared reading helpers (cell_reading.cpp) ----

@@ -75,7 +75,11 @@ std::expected<Reading, Error> read_any(const std::filesystem::path& path, const 
   auto doc = read_document(path);
   if (!doc) return std::unexpected(doc.error());
   switch (classify(*doc)) {
-    case What::native: return detail::read_native(*doc);
+    case What::native: {
+      Reading r = detail::read_native(*doc);
+      r.files = {path};
+      return r;
+    }
     case What::problem_description: {
       Reading bad;
       std::filesystem::path files[2];
@@ -161,7 +165,7 @@ LoadedCell finish(Reading&& r, const LoadOptions& options) {
                      return std::tie(a.mark.file, a.mark.line, a.mark.column) <
                             std::tie(b.mark.file, b.mark.line, b.mark.column);
                    });
-  return {std::move(r.cell), std::move(r.diagnostics)};
+  return {std::move(r.cell), std::move(r.diagnostics), std::move(r.files)};
 }
 
 std::expected<LoadedCell, Error> fail_on_errors(LoadedCell&& loaded, bool unreadable, const std::string& source) {

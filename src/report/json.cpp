@@ -95,12 +95,13 @@ Json diagnostic(const model::Diagnostic& d) {
   if (d.mark.column > 0) j["column"] = d.mark.column;
   if (!d.node_path.empty()) j["node_path"] = d.node_path;
   if (!d.hint.empty()) j["hint"] = d.hint;
+  if (d.count > 1) j["count"] = d.count;
   return j;
 }
 
 Json diagnostics(const model::Diagnostics& found) {
   Json list = Json::array();
-  for (const auto& d : found.items) list.push_back(diagnostic(d));
+  for (const auto& d : found.summarised().items) list.push_back(diagnostic(d));
   return list;
 }
 

@@ -1,9 +1,11 @@
 #include "test_support.hpp"
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <fstream>
 #include <random>
@@ -31,7 +33,7 @@ std::string read_all(int fd) {
 }
 }  // namespace
 
-RunResult run_mend(const std::vector<std::string>& args, const std::string& stdin_text) {
+RunResult run_mend(const std::vector<std::string>& args, const std::string& stdin_text, const RunSetup& setup) {
   TempDir tmp;
   auto in_path = tmp.file("stdin", stdin_text);
   auto out_path = tmp.path / "stdout";
@@ -46,11 +48,16 @@ RunResult run_mend(const std::vector<std::string>& args, const std::string& stdi
   if (pid < 0) throw std::runtime_error("fork failed");
   if (pid == 0) {
     int in = ::open(in_path.c_str(), O_RDONLY);
-    int out = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    int out = setup.stdout_file.empty() ? ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600)
+                                        : ::open(setup.stdout_file.c_str(), O_WRONLY);
     int err = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
     ::dup2(in, 0);
     ::dup2(out, 1);
     ::dup2(err, 2);
+    if (setup.file_size_limit > 0) {
+      const rlimit limit{setup.file_size_limit, setup.file_size_limit};
+      ::setrlimit(RLIMIT_FSIZE, &limit);
+    }
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
@@ -65,6 +72,19 @@ RunResult run_mend(const std::vector<std::string>& args, const std::string& stdi
   result.err = read_all(fd);
   ::close(fd);
   return result;
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+std::vector<std::string> files_below(const std::filesystem::path& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    if (!e.is_directory()) out.push_back(e.path().lexically_relative(dir).string());
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 TempDir::TempDir() {

@@ -2,6 +2,7 @@
 // Shared helpers for mend's test suites: where the data is, and running the `mend` binary.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -18,8 +19,20 @@ struct RunResult {
   std::string out;
   std::string err;
 };
+// How the child runs beyond the defaults: a file-size limit (RLIMIT_FSIZE, so writes past it fail), and
+// standard output sent to a file such as /dev/full instead of captured in RunResult::out.
+struct RunSetup {
+  std::uintmax_t file_size_limit = 0;  // bytes; 0 = none
+  std::string stdout_file;
+};
 // Runs the built `mend` binary with the arguments (no shell involved) and captures its output.
-RunResult run_mend(const std::vector<std::string>& args, const std::string& stdin_text = {});
+RunResult run_mend(const std::vector<std::string>& args, const std::string& stdin_text = {},
+                   const RunSetup& setup = {});
+
+// The bytes of a file ("" when it cannot be read).
+std::string read_file(const std::filesystem::path& path);
+// Every file below dir (links included, folders not), relative to it, sorted.
+std::vector<std::string> files_below(const std::filesystem::path& dir);
 
 // A fresh temporary directory removed at destruction.
 struct TempDir {

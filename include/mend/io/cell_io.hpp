@@ -8,6 +8,7 @@
 #include <expected>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace mend::io {
 
@@ -22,6 +23,7 @@ struct LoadOptions {
 struct LoadedCell {
   model::Cell cell;
   model::Diagnostics diagnostics;  // warnings (and in compat mode: each deviation)
+  std::vector<std::filesystem::path> files;  // every file read for it (what an output must not replace)
 };
 
 // Loads a cell from: a native file (.yaml/.yml/.json whose top level has the key `mend`), an authors'
@@ -42,10 +44,12 @@ std::expected<LoadedCell, model::Error> check_cell(const std::filesystem::path& 
 
 std::string write_native(const model::Cell&, Syntax);
 
-// Writes <dir>/<stem>_htn.yaml, <stem>_task_model.yaml, <stem>_problem_description.yaml; error if the cell
-// holds content the authors' format cannot express; what is lost (non-deterministic durations, parts,
-// stations, agent kinds) is listed as warnings in the returned Diagnostics.
+// Writes <dir>/<stem>_htn.yaml, <stem>_task_model.yaml, <stem>_problem_description.yaml through
+// write_outputs (none of them may replace one of `inputs`); error if the cell holds content the authors'
+// format cannot express, or if the stem is not a plain file name (io::unsafe_stem); what is lost
+// (non-deterministic durations, parts, stations, agent kinds) is listed as warnings in the returned Diagnostics.
 std::expected<model::Diagnostics, model::Error> write_authors(const model::Cell&, const std::filesystem::path& dir,
-                                                              const std::string& stem);
+                                                              const std::string& stem,
+                                                              const std::vector<std::filesystem::path>& inputs = {});
 
 }  // namespace mend::io

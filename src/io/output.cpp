@@ -1,0 +1,224 @@
+#include <mend/io/output.hpp>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <iostream>
+#include <random>
+#include <string_view>
+#include <system_error>
+
+namespace mend::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+// What went wrong with an output, as a diagnostic; `code` empty when nothing did.
+struct Problem {
+  std::string code;
+  std::string message;
+  std::string hint;
+  [[nodiscard]] bool found() const { return !code.empty(); }
+};
+
+model::Error failure(const Problem& p) {
+  model::Error e{p.message, {}, model::ErrorKind::unwritable};
+  e.details.error(p.code, p.message, {}, {}, p.hint);
+  return e;
+}
+
+std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+
+std::string cause(int error) { return std::generic_category().message(error); }
+
+bool names_a_file(const fs::path& p) { return !p.empty() && p != "-"; }
+
+// One file: the same inode (hard and symbolic links included), or the same canonical path.
+bool same_file(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  if (fs::equivalent(a, b, ec)) return true;
+  const fs::path ca = fs::weakly_canonical(a, ec);
+  if (ec) return false;
+  const fs::path cb = fs::weakly_canonical(b, ec);
+  return !ec && ca == cb;
+}
+
+// Writes all of text, resuming after short writes and signals; 0 or the errno of the failure.
+int write_all(int fd, std::string_view text) {
+  while (!text.empty()) {
+    const ssize_t n = ::write(fd, text.data(), text.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return errno;
+    }
+    text.remove_prefix(static_cast<std::size_t>(n));
+  }
+  return 0;
+}
+
+// Closes fd and returns 0, or the first errno of fsync (when asked) and close.
+int finish(int fd, bool sync) {
+  int error = sync && ::fsync(fd) != 0 ? errno : 0;
+  if (::close(fd) != 0 && error == 0) error = errno;
+  return error;
+}
+
+// A target written through a temporary beside it; `temporary` stays empty for one written in place.
+struct Pending {
+  fs::path target;
+  fs::path temporary;
+};
+
+void remove_temporaries(const std::vector<Pending>& pending) {
+  for (const auto& p : pending)
+    if (!p.temporary.empty()) ::unlink(p.temporary.c_str());
+}
+
+// What makes an output unacceptable before anything is written.
+Problem refusal(const std::vector<OutputFile>& files, std::size_t i, const std::vector<fs::path>& inputs) {
+  const fs::path& out = files[i].path;
+  if (!names_a_file(out)) return {"output-path-empty", "an output path is empty", "name a file"};
+  std::error_code ec;
+  const fs::file_status status = fs::status(out, ec);
+  if (fs::is_directory(status))
+    return {"output-is-directory", "cannot write " + quoted(out) + ": it is a directory", "name a file"};
+  for (std::size_t j = 0; j < i; ++j)
+    if (same_file(files[j].path, out))
+      return {"outputs-collide",
+              "refusing to write " + quoted(out) + ": " +
+                  (files[j].path == out ? "it is named as two outputs"
+                                        : "it is the same file as the output " + quoted(files[j].path)),
+              "give each output its own path"};
+  // Devices and pipes (/dev/stdout, a terminal) may well be inputs too: only files can be replaced.
+  if (fs::exists(status) && !fs::is_regular_file(status)) return {};
+  for (const auto& in : inputs)
+    if (names_a_file(in) && same_file(in, out))
+      return {"output-is-input",
+              "refusing to write " + quoted(out) + ": it is the input " + quoted(in) +
+                  " of this command, which would be replaced",
+              "choose another output path"};
+  return {};
+}
+
+// Writes one file: in place for a device or pipe, else into a new temporary beside the (link-resolved)
+// target, synced and carrying the target's permissions.
+Problem write_one(const OutputFile& file, Pending& pending) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(file.path, ec);
+  if (fs::exists(status) && !fs::is_regular_file(status)) {
+    pending.target = file.path;
+    const int fd = ::open(file.path.c_str(), O_WRONLY | O_CLOEXEC);
+    int error = fd < 0 ? errno : write_all(fd, file.text);
+    if (fd >= 0)
+      if (const int closed = finish(fd, false); error == 0) error = closed;
+    if (error == 0) return {};
+    return {"output-failed", "cannot write " + quoted(file.path) + " (" + cause(error) + ")",
+            "check the device, or write to a file"};
+  }
+  // Through a symbolic link the file it points to is replaced, not the link.
+  pending.target = fs::is_symlink(fs::symlink_status(file.path, ec)) ? fs::canonical(file.path, ec) : file.path;
+  if (ec) pending.target = file.path;
+  const fs::path folder = pending.target.has_parent_path() ? pending.target.parent_path() : fs::path(".");
+  struct stat existing {};
+  const bool replaces = ::stat(pending.target.c_str(), &existing) == 0;
+
+  std::random_device random;
+  int fd = -1;
+  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
+    pending.temporary = folder / ("." + pending.target.filename().string() + ".mend-" +
+                                  std::to_string(random() % 1000000) + ".tmp");
+    fd = ::open(pending.temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0 && errno != EEXIST) break;
+  }
+  if (fd < 0) {
+    const int error = errno;
+    pending.temporary.clear();
+    return {"output-failed",
+            "cannot write " + quoted(file.path) + ": cannot create a file in " + quoted(folder) + " (" + cause(error) +
+                ")",
+            "check that the folder exists and is writable"};
+  }
+  int error = replaces && ::fchmod(fd, existing.st_mode & 07777) != 0 ? errno : 0;
+  if (error == 0) error = write_all(fd, file.text);
+  if (const int closed = finish(fd, true); error == 0) error = closed;
+  if (error == 0) return {};
+  return {"output-failed", "cannot write " + quoted(file.path) + " (" + cause(error) + "); no output file was changed",
+          "free space on the disk, or write elsewhere"};
+}
+
+// Makes the renames in a folder durable; a filesystem that cannot sync folders is not an error.
+void sync_folder(const fs::path& target) {
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
+std::expected<void, model::Error> write_outputs(const std::vector<OutputFile>& files,
+                                                const std::vector<fs::path>& inputs) {
+  for (std::size_t i = 0; i < files.size(); ++i)
+    if (Problem refused = refusal(files, i, inputs); refused.found()) return std::unexpected(failure(refused));
+
+  std::vector<Pending> pending(files.size());
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (Problem failed = write_one(files[i], pending[i]); failed.found()) {
+      remove_temporaries(pending);
+      return std::unexpected(failure(failed));
+    }
+  }
+  for (std::size_t i = 0; i < pending.size(); ++i) {
+    if (pending[i].temporary.empty()) continue;
+    if (::rename(pending[i].temporary.c_str(), pending[i].target.c_str()) != 0) {
+      const int error = errno;
+      remove_temporaries(pending);
+      return std::unexpected(failure({"output-failed", "cannot replace " + quoted(files[i].path) + " (" + cause(error) + ")",
+                                      "check that the folder is writable"}));
+    }
+    pending[i].temporary.clear();
+    sync_folder(pending[i].target);
+  }
+  return {};
+}
+
+std::string file_stem_of(std::string_view name) {
+  std::string out;
+  for (const char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    const bool kept = u >= 0x80 || (u >= '0' && u <= '9') || (u >= 'a' && u <= 'z') || (u >= 'A' && u <= 'Z') ||
+                      c == '-' || c == '_' || c == '.';
+    out += kept ? c : '_';
+  }
+  out.erase(0, out.find_first_not_of('.'));
+  return out;
+}
+
+std::string unsafe_stem(std::string_view stem) {
+  if (stem.empty()) return "it is empty";
+  if (stem == "." || stem == "..") return "it names a folder";
+  if (stem.find_first_of("/\\") != std::string_view::npos) return "it holds a path separator";
+  if (std::any_of(stem.begin(), stem.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; }))
+    return "it holds NUL or a control character";
+  return {};
+}
+
+std::expected<void, model::Error> flush_stdout() {
+  errno = 0;
+  std::cout.flush();
+  const bool stream_failed = !std::cout;
+  const bool flush_failed = std::fflush(stdout) != 0 || std::ferror(stdout);
+  const int error = errno;
+  if (!stream_failed && !flush_failed) return {};
+  return std::unexpected(failure({"output-failed",
+                                  "cannot write to standard output" +
+                                      (error ? " (" + cause(error) + ")" : std::string()) + "; the output is incomplete",
+                                  "free space on the disk, or send the output elsewhere"}));
+}
+
+}  // namespace mend::io
