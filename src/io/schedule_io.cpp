@@ -26,8 +26,13 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
+// A file that is not a schedule at all (the wrong shape, no CSV header) is unreadable, like any input that
+// cannot be read as what it should be; wrong tasks or times in a schedule are content problems.
 model::Error invalid(const std::string& file, model::Diagnostics details) {
   model::Error e;
+  for (const auto& d : details.items)
+    if (d.code == "bad-schedule" || d.code == "bad-assignments" || d.code == "bad-entry" || d.code == "missing-column")
+      e.kind = model::ErrorKind::unreadable;
   e.message = "the schedule " + file + " has " + std::to_string(details.error_count()) + " problem(s)";
   e.details = std::move(details);
   return e;

@@ -6,6 +6,11 @@
 namespace mend::procedure {
 namespace {
 constexpr std::array<std::string_view, 3> syntax_names{"code", "tree", "ops"};
+
+// Editors on some systems start UTF-8 files with a byte-order mark; it is not part of the procedure.
+std::string_view without_byte_order_mark(std::string_view text) {
+  return text.starts_with("\xEF\xBB\xBF") ? text.substr(3) : text;
+}
 }  // namespace
 
 std::string_view to_string(Syntax s) { return syntax_names.at(static_cast<std::size_t>(s)); }
@@ -33,6 +38,7 @@ bool is_identifier(std::string_view name) {
 
 std::expected<std::vector<Procedure>, model::Error> parse(std::string_view text, Syntax syntax,
                                                           const SourceInfo& source) {
+  text = without_byte_order_mark(text);
   switch (syntax) {
     case Syntax::code: return parse_code(text, source);
     case Syntax::tree: return parse_tree(text, source);
@@ -51,6 +57,7 @@ std::string print(const std::vector<Procedure>& procedures, Syntax syntax) {
 }
 
 Syntax detect_syntax(std::string_view text) {
+  text = without_byte_order_mark(text);
   std::size_t i = 0;
   while (i < text.size()) {
     const char c = text[i];
