@@ -15,7 +15,7 @@ void wrong_type(Reading& r, const Value& v, const std::string& what, const std::
                 const std::string& node_path) {
   r.unreadable = true;
   std::string got(v.kind_name());
-  if (v.is_scalar()) got += " '" + v.text + "'";
+  if (v.is_scalar()) got += " '" + model::excerpt(v.text) + "'";
   r.diagnostics.error("wrong-type", what + " must be " + expected + ", not " + got, v.mark,
                       node_path, "write " + what + " as " + expected);
 }
