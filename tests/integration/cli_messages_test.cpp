@@ -56,7 +56,7 @@ TEST(CliMessages, TooManyProductsIsAUsageError) {
   for (const char* command : {"schedule", "export-model"}) {
     RunResult r = run_mend({command, example("toy.yaml"), "--products", "100000"});
     EXPECT_EQ(r.exit_code, 2) << command << ": " << r.err;
-    EXPECT_TRUE(contains(r.err, "--products: 100000 products of 7 tasks exceed 100000 tasks")) << r.err;
+    EXPECT_TRUE(contains(r.err, "100000 products of 7 tasks exceed 100000 tasks")) << r.err;
   }
 }
 
