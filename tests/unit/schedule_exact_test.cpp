@@ -72,9 +72,10 @@ TEST(ExactSearch, SmallRandomCellsAreAllProvenOptimal) {
   for (std::uint64_t seed = 1; seed <= 60; ++seed) {
     const auto cell = schedule::generate_cell(
         {.tasks = 2 + seed % 11, .agents = 2 + seed % 3, .max_capable = 2, .max_children = 4, .seed = seed});
-    // The hardest of these takes 0.3 s (1.3 M nodes) in a release build; the limit leaves room for
-    // sanitizer builds and busy machines, it is not what the test measures.
-    const auto result = plan_checked(cell, {}, {.time_limit_s = 60, .seed = seed});
+    // The hardest of these takes 1.3 M nodes. The search is bounded by nodes, not by the clock (60 s
+    // were too few for seed 32 under the sanitizers on a busy machine), so the result is the same
+    // everywhere; the hour is only a safety net.
+    const auto result = plan_checked(cell, {}, {.time_limit_s = 3600, .seed = seed, .node_limit = 20'000'000});
     EXPECT_EQ(result.schedule.status, schedule::Status::optimal) << "seed " << seed;
     EXPECT_DOUBLE_EQ(result.schedule.lower_bound, result.schedule.makespan) << "seed " << seed;
     by_search += result.stats.exhaustive;
