@@ -43,7 +43,7 @@ std::optional<E> enum_of(Reading& r, const Value& v, const std::string& what, Pa
   auto t = text_of(r, v, what, node_path);
   if (!t) return std::nullopt;
   if (std::optional<E> e = parse(*t)) return e;
-  r.diagnostics.error(code, what + " is '" + *t + "', which is not one of " + allowed, v.mark,
+  r.diagnostics.error(code, what + " is '" + model::excerpt(*t) + "', which is not one of " + allowed, v.mark,
                       node_path, std::string("use ") + allowed);
   return std::nullopt;
 }

@@ -272,7 +272,7 @@ Json recovery(const contingency::Recovery& r, const model::Diagnostics& checked,
   for (const auto& d : r.diffs) procedures.push_back(diff(d));
   model::Diagnostics found = r.warnings;
   found.append(checked);
-  return {{"ok", !checked.has_errors()},
+  return {{"ok", complete(s, checked)},  // as the exit code: blocked or unplanned work is not ok
           {"interrupted", interrupted},
           {"now", r.state.now},
           {"nominal_makespan", r.nominal_makespan},

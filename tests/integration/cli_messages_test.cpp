@@ -34,7 +34,7 @@ TEST(CliMessages, RecoverExitsAsScheduleDoesOnBlockedWork) {
                                   "--time-limit", "1", "--json", "--out", cell.string(), "--state-out",
                                   state.string()});
   EXPECT_EQ(recovered.exit_code, 1) << recovered.err;
-  const auto j = parse_json(recovered);
+  MEND_ASSERT_JSON(j, parse_json(recovered));
   ASSERT_TRUE(j.contains("blocked")) << recovered.out;
   EXPECT_GT(j["blocked"].size(), 40u);
   EXPECT_EQ(j.value("exit_code", -1), 1);
@@ -87,7 +87,7 @@ TEST(CliMessages, AHugeValueIsQuotedAsAnExcerpt) {
   const fs::path cell = dir.file(
       "huge.yaml", "mend: 1\nname: x\nagents: [{id: r1, kind: " + huge + "}]\nhtn: {id: a, type: atomic, agents: {r1: 1}}\n");
   RunResult r = run_mend({"validate", cell.string()});
-  EXPECT_EQ(r.exit_code, 2) << r.err.substr(0, 2000);
+  EXPECT_EQ(r.exit_code, 1) << r.err.substr(0, 2000);
   EXPECT_TRUE(contains(r.out + r.err, "... (10485760 bytes)")) << r.out.substr(0, 2000);
   EXPECT_LT(r.out.size() + r.err.size(), 2000u);
 }
@@ -121,7 +121,8 @@ TEST(CliMessages, AnAliasedSubtreeIsReportedOnceWithItsCount) {
   EXPECT_LE(lines_of(r.out), 8u) << r.out;
   // JSON carries the same summary: one entry with its count; the error total is every finding.
   RunResult j = run_mend({"validate", "--json", dir.file("alias.yaml", yaml).string()});
-  const auto cells = parse_json(j).value("cells", nlohmann::json::array());
+  MEND_ASSERT_JSON(validated, parse_json(j));
+  const auto cells = validated.value("cells", nlohmann::json::array());
   ASSERT_EQ(cells.size(), 1u) << j.out;
   EXPECT_LE(cells[0]["diagnostics"].size(), 6u);
   int counted = 0;
