@@ -2,7 +2,6 @@
 // never a crash.
 #include "cli_support.hpp"
 
-#include <chrono>
 #include <fstream>
 
 namespace {
@@ -92,10 +91,7 @@ void expect_clean_refusal(const std::vector<std::string>& args, const std::strin
   std::string joined;
   for (const auto& a : args) joined += " " + a.substr(0, 80);
   SCOPED_TRACE("mend" + joined);
-  const auto start = std::chrono::steady_clock::now();
-  RunResult r = run_mend(args);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_LT(seconds, 60.0);
+  RunResult r = run_mend(args);  // a hang is caught by the suite's timeout, not by a clock here
   EXPECT_EQ(r.exit_code, 2) << r.out.substr(0, 2000) << r.err.substr(0, 2000);
   EXPECT_FALSE(contains(r.err, "internal error")) << r.err.substr(0, 2000);
   const bool json = std::find(args.begin(), args.end(), "--json") != args.end();

@@ -164,7 +164,7 @@ TEST(SchedulePlanner, SameSeedSameScheduleAndCancellationReturnsTheBestSoFar) {
   std::atomic<bool> cancel{true};
   const auto cancelled = plan_checked(cell, {}, {.time_limit_s = 30, .cancel = &cancel});
   EXPECT_EQ(cancelled.schedule.assignments.size(), 300u);
-  EXPECT_LT(cancelled.stats.total_s, 1.0);
+  EXPECT_LT(cancelled.stats.nodes, options.node_limit);  // stopped before any search round, not by the clock
 }
 
 TEST(SchedulePlanner, AnytimeCallbackSeesStrictlyBetterSchedules) {
