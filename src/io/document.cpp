@@ -369,7 +369,7 @@ std::expected<Value, model::Error> parse_document(std::string_view text, Syntax 
                                           " bytes",
                                       {file, 0, 0}, "too-large", "split it into smaller files"));
   if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // a UTF-8 byte-order mark is harmless
-  if (auto bad = model::utf8_error(text, file)) return std::unexpected(std::move(*bad));
+  if (auto bad = model::plain_text_error(text, file)) return std::unexpected(std::move(*bad));
   bool blank = true;
   for (char c : text)
     if (!std::isspace(static_cast<unsigned char>(c))) blank = false;

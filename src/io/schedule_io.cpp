@@ -406,7 +406,7 @@ std::expected<LoadedSchedule, model::Error> parse_schedule(std::string_view text
                                                            const model::Cell& cell) {
   std::string_view head = text.substr(0, text.find('\n'));
   if (file.ends_with(".csv") || head.starts_with("task,")) {
-    if (auto bad = model::utf8_error(text, file)) return std::unexpected(std::move(*bad));
+    if (auto bad = model::plain_text_error(text, file)) return std::unexpected(std::move(*bad));
     return from_csv(text, file, cell);
   }
   auto first = text.find_first_not_of(" \t\r\n");

@@ -117,15 +117,20 @@ SourceMark mark_at(std::string_view text, std::size_t offset, const std::string&
   return m;
 }
 
-std::optional<Error> utf8_error(std::string_view text, const std::string& file) {
-  const std::size_t bad = first_invalid_utf8(text);
-  if (bad == std::string_view::npos) return std::nullopt;
-  char hex[8];
-  std::snprintf(hex, sizeof hex, "%02x", static_cast<unsigned>(static_cast<unsigned char>(text[bad])));
-  return unreadable(file, "not-utf8",
-                    "the text is not UTF-8 (byte 0x" + std::string(hex) + " at byte offset " + std::to_string(bad) +
-                        ")",
-                    "save the file as UTF-8", mark_at(text, bad, file));
+std::optional<Error> plain_text_error(std::string_view text, const std::string& file) {
+  if (const std::size_t bad = first_invalid_utf8(text); bad != std::string_view::npos) {
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "%02x", static_cast<unsigned>(static_cast<unsigned char>(text[bad])));
+    return unreadable(file, "not-utf8",
+                      "the text is not UTF-8 (byte 0x" + std::string(hex) + " at byte offset " + std::to_string(bad) +
+                          ")",
+                      "save the file as UTF-8", mark_at(text, bad, file));
+  }
+  // yaml-cpp stops at a NUL as if the text ended there and then reports a wrong place: refuse it first.
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos)
+    return unreadable(file, "nul-byte", "the text holds a NUL byte (byte offset " + std::to_string(nul) + ")",
+                      "remove the NUL byte; the file must be plain UTF-8 text", mark_at(text, nul, file));
+  return std::nullopt;
 }
 
 }  // namespace mend::model

@@ -204,6 +204,9 @@ TEST(IoRobustness, NonUtf8EmptyDirectoryMissing) {
   TempDir dir;
   expect_unreadable(dir.file("latin1.yaml", "mend: 1\nname: caf\xe9\n"), {"latin1.yaml:2:10:", "not UTF-8", "0xe9"});
   expect_unreadable(dir.file("utf16.json", std::string("\xff\xfe{\0\"\0", 6)), {"utf16.json:1:1:", "not UTF-8"});
+  // yaml-cpp ends the text at a NUL and then blames another place: one message, at the NUL itself.
+  expect_unreadable(dir.file("nul.yaml", std::string("mend: 1\nname: x\0y\n", 18)), {"nul.yaml:2:8:", "NUL byte"});
+  expect_unreadable(dir.file("nul.json", std::string("{\"mend\": 1,\0}", 13)), {"nul.json:1:12:", "NUL byte"});
   expect_unreadable(dir.file("empty.yaml", ""), {"empty.yaml", "the input is empty"});
   expect_unreadable(dir.file("blank.yaml", "  \n\n\t\n"), {"blank.yaml", "the input is empty"});
   expect_unreadable(dir.file("null.yaml", "~\n"), {"null.yaml", "not a cell file"});

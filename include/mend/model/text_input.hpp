@@ -20,8 +20,9 @@ std::expected<std::string, Error> read_input_text(const std::string& path, std::
 // U+10FFFF included), or npos when the whole text is UTF-8.
 [[nodiscard]] std::size_t first_invalid_utf8(std::string_view text);
 
-// The `not-utf8` error for `text` when it is not UTF-8 (mark: the offending byte's line and column in `file`).
-[[nodiscard]] std::optional<Error> utf8_error(std::string_view text, const std::string& file);
+// The error for `text` when it is not plain text: `not-utf8` when it is not UTF-8, `nul-byte` when it holds a
+// NUL (mark: the offending byte's line and column in `file`).
+[[nodiscard]] std::optional<Error> plain_text_error(std::string_view text, const std::string& file);
 
 // 1-based line and column of a byte offset of `text`, for messages.
 [[nodiscard]] SourceMark mark_at(std::string_view text, std::size_t offset, const std::string& file);
