@@ -6,6 +6,7 @@
 #include <mend/procedure/syntax.hpp>
 
 #include <array>
+#include <map>
 
 namespace mend::procedure {
 namespace {
@@ -108,17 +109,20 @@ std::expected<Tokens, model::Error> lex(std::string_view text, const Positions& 
       t.number = n->value;
       t.integer = n->integer;
       push(std::move(t));
-    } else if (c == '(' || c == ')' || c == ',' || c == '=' || c == '.' || c == ':' || c == '-' || c == '+') {
-      if (c == '(') {
+    } else if (c == '(' || c == ')' || c == '[' || c == ']' || c == ',' || c == '=' || c == '.' || c == ':' ||
+               c == '-' || c == '+') {
+      if (c == '(' || c == '[') {  // brackets: a list of agents
         if (opens.size() >= InputLimits::max_depth)
           return std::unexpected(syntax_error(positions.at(pos), "too-deep", "too many nested parentheses",
                                               "a call takes plain values as arguments"));
         opens.push_back(pos);
         ++depth;
-      } else if (c == ')') {
-        if (depth == 0)
+      } else if (c == ')' || c == ']') {
+        const char open = c == ')' ? '(' : '[';
+        if (depth == 0 || text[opens.back()] != open)
           return std::unexpected(syntax_error(positions.at(pos), "unbalanced-bracket",
-                                              "')' has no matching '('", "remove it or add the missing '('"));
+                                              std::string("'") + c + "' has no matching '" + open + "'",
+                                              std::string("remove it or add the missing '") + open + "'"));
         opens.pop_back();
         --depth;
       }
@@ -134,7 +138,7 @@ std::expected<Tokens, model::Error> lex(std::string_view text, const Positions& 
       std::string what = (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f)
                              ? "byte " + std::to_string(static_cast<unsigned char>(c))
                              : std::string("'") + c + "'";
-      std::string hint = c == '[' || c == '{' ? "lists and dictionaries are not procedure values"
+      std::string hint = c == '{' ? "dictionaries are not procedure values"
                          : c == ';'           ? "write one call per line"
                                               : "procedures hold only toolset.<method>(...) calls with quoted "
                                                 "strings and numbers as arguments";
@@ -152,9 +156,10 @@ std::expected<Tokens, model::Error> lex(std::string_view text, const Positions& 
 
 // One argument value as written.
 struct Arg {
-  enum class Kind { string, number, planning_node, none };
+  enum class Kind { string, number, planning_node, none, list };
   Kind kind = Kind::none;
-  std::string text;
+  std::string text;                 // a string; a list's first string
+  std::vector<std::string> others;  // a list's further strings
   double number = 0;
   bool integer = false;
   std::size_t at = 0;
@@ -202,7 +207,8 @@ const std::string_view pragma_prefix = "contingency.";
 
 class Parser {
  public:
-  Parser(const Tokens& tokens, const Positions& positions) : t_(tokens), positions_(positions) {}
+  Parser(const Tokens& tokens, const Positions& positions, const model::Contingency& context)
+      : t_(tokens), positions_(positions), context_(context) {}
 
   std::expected<std::vector<Procedure>, model::Error> file() {
     std::vector<Procedure> out;
@@ -296,9 +302,9 @@ class Parser {
       return fail(name, "bad-name", "the function name is longer than 128 characters", "use a shorter name");
     p.name = name.text;
     ++i_;
-    if (!expect("(") || !expect(")"))
-      return fail(peek(), "expected-parameters", "a procedure function takes no parameters: expected `()`",
-                  "write `def " + p.name + "():`");
+    if (!expect("("))
+      return fail(peek(), "expected-parameters", "expected `()` after the function name", "write `def " + p.name + "():`");
+    if (auto bad = parameters(p)) return std::unexpected(*bad);
     if (!expect(":")) return fail(peek(), "expected-colon", "expected ':' after `def " + p.name + "()`",
                                   "write `def " + p.name + "():`");
     while (peek().kind == Token::Kind::comment) ++i_;
@@ -340,15 +346,54 @@ class Parser {
         continue;
       }
       first_statement = false;
-      auto op = statement(p.operations.size());
-      if (!op) return std::unexpected(op.error());
-      if (*op) p.operations.push_back(std::move(**op));
+      auto ops = statement(p.operations.size());
+      if (!ops) return std::unexpected(ops.error());
+      for (auto& op : *ops) p.operations.push_back(std::move(op));
     }
     return p;
   }
 
-  // One `toolset.<method>(...)` line; empty for the no-op export_new_htn().
-  std::expected<std::optional<Operation>, model::Error> statement(std::size_t count) {
+  // `(PARAM, ...):` after a function's name. A parameter names a field of the contingency (agent, part, failed)
+  // and is bound to its value, from the function's `# contingency.` lines or else from the caller's context.
+  std::optional<model::Error> parameters(const Procedure& p) {
+    bindings_.clear();
+    while (!at(")")) {
+      const Token& tok = peek();
+      if (tok.kind != Token::Kind::name)
+        return syntax_error(positions_.at(tok.begin), "expected-parameters",
+                            "expected `)` or a parameter name after `def " + p.name + "(`",
+                            "write `def " + p.name + "():`");
+      const std::string* value = nullptr;
+      const model::Contingency& own = p.contingency;
+      if (tok.text == "agent") value = !own.agent.empty() ? &own.agent : &context_.agent;
+      else if (tok.text == "part") value = !own.part.empty() ? &own.part : &context_.part;
+      else if (tok.text == "failed" || tok.text == "task") value = !own.failed.empty() ? &own.failed : &context_.failed;
+      else
+        return syntax_error(positions_.at(tok.begin), "unknown-parameter",
+                            "the function's parameter `" + tok.text +
+                                "` is not a contingency field (agent, part, failed), so it cannot be bound",
+                            "write `def " + p.name + "():` and put the value in quotes where `" + tok.text +
+                                "` is used");
+      if (value->empty())
+        return syntax_error(positions_.at(tok.begin), "unbound-parameter",
+                            "the parameter `" + tok.text + "` is bound from the contingency, which names no " +
+                                (tok.text == "task" ? std::string("failed") : tok.text),
+                            "add `# contingency." + std::string(tok.text == "task" ? "failed" : tok.text) +
+                                ": <id>` above the def, or write `def " + p.name + "():` with the value in quotes");
+      bindings_[tok.text] = *value;
+      ++i_;
+      if (!expect(",") && !at(")"))
+        return syntax_error(positions_.at(peek().begin), "expected-parameters",
+                            "expected ',' or ')' in the parameter list, found " + describe(peek()),
+                            "write `def " + p.name + "():`");
+    }
+    ++i_;  // ')'
+    return std::nullopt;
+  }
+
+  // One `toolset.<method>(...)` line as its operations: none for the no-op export_new_htn(), several when a list
+  // of agents is given (the first agent on the call itself, one add_agent_model per further agent).
+  std::expected<std::vector<Operation>, model::Error> statement(std::size_t count) {
     const Token& head = peek();
     if (count >= InputLimits::max_operations)
       return fail(head, "too-many-operations", "the procedure has too many operations", "split it");
@@ -380,6 +425,12 @@ class Parser {
       std::string key;
       if (start.kind == Token::Kind::name && t_[i_ + 1].kind == Token::Kind::punct && t_[i_ + 1].text == "=") {
         key = canonical_keyword(sig->method, start.text);
+        if (key == "order_number")
+          return fail(start, "unsupported-argument",
+                      "toolset." + std::string(sig->method) + "'s `order_number` is not supported: where it counts "
+                      "from is not defined",
+                      "write position=N (the 0-based index among the parent's children), or leave it out to add the "
+                      "node last");
         i_ += 2;
         keyword_seen = true;
       } else if (keyword_seen) {
@@ -405,7 +456,7 @@ class Parser {
       if (args[slot])
         return fail(start, "duplicate-argument", "the argument `" + std::string(sig->params[slot]) + "` is given twice",
                     "give each argument once");
-      auto value = argument();
+      auto value = argument(sig->params[slot] == "agent");
       if (!value) return std::unexpected(value.error());
       args[slot] = std::move(*value);
       if (at(",")) {
@@ -430,7 +481,9 @@ class Parser {
                     "call it as " + signature_text(*sig));
     Operation op;
     op.mark = positions_.at(head.begin);
-    if (sig->method == "export_new_htn") return std::optional<Operation>{};
+    std::vector<Operation> out;
+    if (sig->method == "export_new_htn") return out;
+    std::vector<std::string> other_agents;
     if (sig->method == "add_node") {
       AddNode a;
       if (args[0]->kind == Arg::Kind::planning_node) {
@@ -445,8 +498,9 @@ class Parser {
       a.id = args[1]->text;
       a.type = args[2]->text;
       if (args[3] && args[3]->kind != Arg::Kind::none) {
-        if (auto bad = want_string(args[3], "agent", "add_node")) return std::unexpected(*bad);
+        if (auto bad = want_string(args[3], "agent", "add_node", false, true)) return std::unexpected(*bad);
         a.agent = args[3]->text;
+        other_agents = args[3]->others;
       }
       if (auto bad = want_number(args[4], "duration", a.duration)) return std::unexpected(*bad);
       std::optional<double> position;
@@ -458,31 +512,75 @@ class Parser {
                                               "give the 0-based index among the parent's children, or omit it"));
         a.position = static_cast<long long>(*position);
       }
+      const std::string task = a.id;
+      const std::optional<double> duration = a.duration;
       op.op = std::move(a);
+      out.push_back(op);
+      for (const auto& agent : other_agents) out.push_back({AddAgentModel{task, agent, duration}, op.mark});
     } else if (sig->method == "add_agent_model") {
       AddAgentModel a;
       if (auto bad = want_string(args[0], "task", "add_agent_model")) return std::unexpected(*bad);
-      if (auto bad = want_string(args[1], "agent", "add_agent_model")) return std::unexpected(*bad);
+      if (auto bad = want_string(args[1], "agent", "add_agent_model", false, true)) return std::unexpected(*bad);
       a.task = args[0]->text;
-      a.agent = args[1]->text;
       if (auto bad = want_number(args[2], "duration", a.duration)) return std::unexpected(*bad);
-      op.op = std::move(a);
+      for (const auto& agent : with_others(*args[1])) {
+        a.agent = agent;
+        op.op = a;
+        out.push_back(op);
+      }
     } else {
       SetAgentState a;
-      if (auto bad = want_string(args[0], "agent", "set_agent_state")) return std::unexpected(*bad);
+      if (auto bad = want_string(args[0], "agent", "set_agent_state", false, true)) return std::unexpected(*bad);
       if (auto bad = want_string(args[1], "state", "set_agent_state")) return std::unexpected(*bad);
-      a.agent = args[0]->text;
       a.state = args[1]->text;
       if (auto bad = want_number(args[2], "until", a.until)) return std::unexpected(*bad);
-      op.op = std::move(a);
+      for (const auto& agent : with_others(*args[0])) {
+        a.agent = agent;
+        op.op = a;
+        out.push_back(op);
+      }
     }
-    return std::optional<Operation>(std::move(op));
+    return out;
   }
 
-  std::expected<Arg, model::Error> argument() {
+  static std::vector<std::string> with_others(const Arg& a) {
+    std::vector<std::string> all{a.text};
+    all.insert(all.end(), a.others.begin(), a.others.end());
+    return all;
+  }
+
+  // One argument; `agents` allows a list of quoted agent ids, `['r1', 'H']`.
+  std::expected<Arg, model::Error> argument(bool agents) {
     const Token& tok = peek();
     Arg a;
     a.at = tok.begin;
+    if (agents && tok.kind == Token::Kind::punct && tok.text == "[") {
+      ++i_;
+      a.kind = Arg::Kind::list;
+      std::vector<std::string> ids;
+      while (!at("]")) {
+        if (peek().kind != Token::Kind::string)
+          return fail(peek(), "bad-argument", "a list of agents holds quoted agent ids, found " + describe(peek()),
+                      "write agent=['r1', 'H']");
+        ids.push_back(peek().text);
+        ++i_;
+        if (!expect(",") && !at("]"))
+          return fail(peek(), "expected-separator", "expected ',' or ']' in the list of agents, found " + describe(peek()),
+                      "write agent=['r1', 'H']");
+      }
+      ++i_;  // ']'
+      if (ids.empty())
+        return fail(tok, "bad-argument", "the list of agents is empty", "name at least one agent: agent=['r1']");
+      a.text = ids.front();
+      a.others.assign(ids.begin() + 1, ids.end());
+      return a;
+    }
+    if (tok.kind == Token::Kind::name && bindings_.count(tok.text)) {  // a bound parameter
+      a.kind = Arg::Kind::string;
+      a.text = bindings_.at(tok.text);
+      ++i_;
+      return a;
+    }
     if (tok.kind == Token::Kind::string) {
       a.kind = Arg::Kind::string;
       a.text = tok.text;
@@ -513,8 +611,8 @@ class Parser {
   }
 
   std::optional<model::Error> want_string(const std::optional<Arg>& a, std::string_view param, std::string_view method,
-                                          bool parent = false) const {
-    if (a->kind == Arg::Kind::string) return std::nullopt;
+                                          bool parent = false, bool list = false) const {
+    if (a->kind == Arg::Kind::string || (list && a->kind == Arg::Kind::list)) return std::nullopt;
     if (a->kind == Arg::Kind::planning_node)
       return syntax_error(positions_.at(a->at), "misplaced-planning-node",
                           "planning_node can only be the parent (first argument) of add_node",
@@ -572,17 +670,20 @@ class Parser {
 
   const Tokens& t_;
   const Positions& positions_;
+  const model::Contingency& context_;                  // binds parameters a function's own lines do not
+  std::map<std::string, std::string> bindings_;        // the current function's parameters and their values
   std::size_t i_ = 0;
 };
 
 }  // namespace
 
-std::expected<std::vector<Procedure>, model::Error> parse_code(std::string_view text, const SourceInfo& source) {
+std::expected<std::vector<Procedure>, model::Error> parse_code(std::string_view text, const SourceInfo& source,
+                                                               const model::Contingency& context) {
   Positions positions(text, source);
   if (auto bad = detail::check_input(text, positions)) return std::unexpected(*bad);
   auto tokens = lex(text, positions);
   if (!tokens) return std::unexpected(tokens.error());
-  return Parser(*tokens, positions).file();
+  return Parser(*tokens, positions, context).file();
 }
 
 std::string print_code(const std::vector<Procedure>& procedures) {

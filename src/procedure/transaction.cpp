@@ -252,7 +252,14 @@ class Run {
             model::time_range_hint());
       return false;
     }
-    if (*duration <= 0) {
+    if (*duration == 0) {  // how answers write "not known" (a wait for a person, say): review sets it
+      warning(op, subject, "unknown-duration",
+              "a duration of 0 s means it is not known: the task counts 0 s until it is estimated or set in review",
+              "give the task's expected duration in seconds");
+      unknown_durations_ = true;
+      return true;
+    }
+    if (*duration < 0) {
       error(op, subject, "bad-duration", "the duration " + model::format_number(*duration) + " s is not greater than 0",
             "give the expected time in seconds, a number > 0");
       return false;
@@ -468,7 +475,7 @@ class Run {
     if (!out_.diagnostics.has_errors()) {
       std::set<std::string> old;
       for (const auto& d : before_.items) old.insert(d.code + d.message);
-      for (const auto& d : model::validate(cell, {options_.allow_missing_durations}).items)
+      for (const auto& d : model::validate(cell, {options_.allow_missing_durations || unknown_durations_}).items)
         if (d.severity == model::Severity::error && !old.count(d.code + d.message))
           out_.diagnostics.items.push_back(d);
     }
@@ -497,6 +504,7 @@ class Run {
   std::unordered_map<std::string, std::size_t> added_;  // id -> operation index
   std::vector<model::NodeId> added_ids_;
   std::set<std::string> failed_;  // ids of rejected add_node operations
+  bool unknown_durations_ = false;  // a task was given 0 s: not known yet (a warning, not an error)
 };
 
 }  // namespace

@@ -61,8 +61,6 @@ TEST(ProcedureValidate, EveryProblemNamesTheOperationAndTheFix) {
       {"unknown agent", seq + line("add_node('rec', 'pick_x', 'atomic', agent='r9', duration=3)"),
        "agent 'r9' is not in the cell", 3},
       {"missing duration", seq + line("add_node('rec', 'pick_x', 'atomic', agent='H')"), "needs a duration", 3},
-      {"zero duration", seq + line("add_node('rec', 'pick_x', 'atomic', agent='H', duration=0)"),
-       "is not greater than 0", 3},
       {"negative duration", seq + line("add_node('rec', 'pick_x', 'atomic', agent='H', duration=-4)"),
        "is not greater than 0", 3},
       {"absurd duration", seq + line("add_node('rec', 'pick_x', 'atomic', agent='H', duration=99999)"),
@@ -95,6 +93,8 @@ TEST(ProcedureValidate, EveryProblemNamesTheOperationAndTheFix) {
       {"short wait warns", seq + line("add_node('rec', 'wait_for_part', 'atomic', agent='H', duration=0.5)"),
        "waits for almost nothing", 3, true},
       {"already available warns", line("set_agent_state('r2', 'available')"), "already available", 2, true},
+      {"zero duration is an unknown one", seq + line("add_node('rec', 'wait_for_human', 'atomic', agent='H', duration=0)"),
+       "0 s means it is not known", 3, true},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.what);
@@ -157,6 +157,18 @@ TEST(ProcedureApply, Fig5AttachesUnderTheFailedTasksParent) {
   EXPECT_EQ(r->cell.nodes.size(), cell.nodes.size() + 5);
   EXPECT_EQ(r->cell.atomic_tasks().size(), cell.atomic_tasks().size() + 3);
   EXPECT_EQ(cell.nodes.size(), 7u);  // the input is untouched
+}
+
+TEST(ProcedureApply, AZeroDurationAppliesWithAWarningToSettleInReview) {
+  const auto cell = mend::test::screw_cell();
+  const auto state = mend::test::screw_state(cell);
+  auto p = parse_code(mend::test::fig5())->front();
+  for (auto& op : p.operations)
+    if (auto* a = std::get_if<AddNode>(&op.op); a && a->id == "recovery-notify_monitor") a->duration = 0;
+  auto r = apply(p, cell, state);
+  ASSERT_TRUE(r) << r.error().str();
+  ASSERT_EQ(r->warnings.warning_count(), 1u) << r->warnings.str();
+  EXPECT_EQ(r->warnings.items[0].code, "unknown-duration");
 }
 
 TEST(ProcedureApply, Fig6AppliesAtTheRootByDefaultAndPositionIsHonoured) {

@@ -38,7 +38,11 @@ struct InputLimits {
 
 // Each returns every procedure in the text (a code file may hold several functions, a tree file several
 // entries). Errors are ErrorKind::unreadable and name line:column and the fix.
-std::expected<std::vector<Procedure>, model::Error> parse_code(std::string_view text, const SourceInfo& = {});
+// A code function may take parameters named after contingency fields (`def r3_down(agent):`); each is bound to
+// that field's value from the function's `# contingency.` lines, else from `context`, and is an error if neither
+// names it.
+std::expected<std::vector<Procedure>, model::Error> parse_code(std::string_view text, const SourceInfo& = {},
+                                                               const model::Contingency& context = {});
 std::expected<std::vector<Procedure>, model::Error> parse_tree(std::string_view text, const SourceInfo& = {});
 std::expected<std::vector<Procedure>, model::Error> parse_ops(std::string_view text, const SourceInfo& = {});
 std::expected<std::vector<Procedure>, model::Error> parse(std::string_view text, Syntax, const SourceInfo& = {});
