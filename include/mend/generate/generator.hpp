@@ -1,0 +1,75 @@
+#pragma once
+// What every procedure generator takes and gives (docs/generation.md): the cell and the contingency in, a
+// ranked list of validated candidates out, or "no confident procedure" with the reason. Generators differ in
+// how they produce candidates (adapting examples, reading an expert's instruction, asking a model); all of
+// them validate with the procedure module's validator against the cell, so a candidate's diagnostics are
+// those `mend procedure check` would print.
+#include <mend/generate/example.hpp>
+#include <mend/model/cell.hpp>
+#include <mend/model/contingency.hpp>
+#include <mend/model/diagnostic.hpp>
+#include <mend/model/state.hpp>
+#include <mend/procedure/procedure.hpp>
+#include <mend/procedure/validate.hpp>
+
+#include <expected>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mend::generate {
+
+struct Request {
+  const model::Cell* cell = nullptr;              // required: the cell the procedure is for
+  const model::ExecutionState* state = nullptr;   // the state at detection, if known (done history is checked)
+  model::Contingency contingency;                 // `failed`, when set, names a node of the cell
+  std::vector<Example> examples;                  // the k nearest examples, best first (as retrieval ranks them)
+  std::string instruction;                        // an expert's instruction, for generators that read one
+  procedure::ValidateOptions validate;            // how candidates are validated (planning node, rules)
+  // The cell an example was written for, by its name; null when unknown. The request's own cell is always
+  // known. Lets a generator see the kinds and stations of an example's agents.
+  std::function<const model::Cell*(std::string_view cell_name)> example_cell;
+  std::size_t max_candidates = 3;
+};
+
+struct Candidate {
+  procedure::Procedure procedure;
+  std::string code;                  // its canonical code text (procedure::print_code), contingency header included
+  model::Diagnostics diagnostics;    // validation against the cell (warnings only for a ranked candidate)
+  double score = 0;                  // confidence in [0, 1]; candidates are ranked by it, highest first
+  std::vector<std::string> notes;    // how it was made: the example adapted, renames, durations estimated
+  std::string example_id;            // the example it was adapted from; empty when none
+  [[nodiscard]] bool valid() const { return !diagnostics.has_errors(); }
+};
+
+struct Proposal {
+  std::string generator;              // "case-based", "instruction", ...
+  std::vector<Candidate> candidates;  // best first; empty = no confident procedure
+  std::string no_confident_reason;    // why there is no candidate, when there is none
+  std::vector<std::string> notes;     // about the attempt as a whole, e.g. examples skipped and why
+  [[nodiscard]] bool confident() const { return !candidates.empty(); }
+};
+
+class Generator {
+ public:
+  virtual ~Generator() = default;
+  [[nodiscard]] virtual std::string_view name() const = 0;
+  // Errors (kind invalid) are reserved for a request that cannot be answered at all: no cell, or a contingency
+  // naming a node or agent the cell does not have. Everything else is a Proposal, possibly not confident.
+  [[nodiscard]] virtual std::expected<Proposal, model::Error> generate(const Request& request) const = 0;
+};
+
+// Checks what every generator needs of a request (see Generator::generate).
+[[nodiscard]] std::expected<void, model::Error> check_request(const Request& request);
+
+// The candidate for a procedure: canonical code, validation against the request's cell and state.
+[[nodiscard]] Candidate make_candidate(procedure::Procedure procedure, const Request& request, double score,
+                                       std::vector<std::string> notes, std::string example_id = {});
+
+// Orders candidates best first (valid before invalid, then score, then name, so the order is deterministic),
+// drops later ones with the same operations as an earlier one, keeps at most `max`.
+void rank(std::vector<Candidate>& candidates, std::size_t max);
+
+}  // namespace mend::generate
