@@ -1,0 +1,184 @@
+// The offline instruction reader: plain structured instructions to procedures, and what it cannot read.
+#include "generate_fixtures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <mend/generate/instruction.hpp>
+#include <mend/procedure/syntax.hpp>
+
+using namespace mend;
+using model::Category;
+
+namespace {
+
+generate::Proposal instruct(const model::Cell& cell, const model::Contingency& c, const std::string& text,
+                            std::vector<generate::Example> examples = {}) {
+  auto r = test::request_for(cell, c, std::move(examples));
+  r.instruction = text;
+  auto p = generate::instruct(r);
+  EXPECT_TRUE(p) << (p ? "" : p.error().str());
+  return p ? *p : generate::Proposal{};
+}
+
+
+const model::Contingency collision{.name = "part collision", .category = Category::motion, .failed = "place_cover",
+                                   .agent = "r1"};
+
+}  // namespace
+
+TEST(GenerateInstruction, ThePapersInstructionReadsAsItsProcedure) {
+  const auto& cell = test::example_cell("screw_cell");
+  const auto proposal =
+      instruct(cell, collision,
+               "r1 slowly moves away from the platform (10 s). Then a human checks for damage, 6 s. Then r1 "
+               "re-attempts the motion with a new plan.");
+  ASSERT_TRUE(proposal.confident()) << test::notes_of(proposal);
+  const auto& c = proposal.candidates.front();
+  EXPECT_EQ(procedure::print_code({c.procedure}), c.code);
+  const std::string body = c.code.substr(c.code.find("def "));
+  EXPECT_EQ(body,
+            "def recovery_part_collision():\n"
+            "    toolset.add_node(planning_node, \"recovery-part_collision\", \"sequential\")\n"
+            "    toolset.add_node(\"recovery-part_collision\", \"recovery-move_away\", \"atomic\", agent=\"r1\", duration=10)\n"
+            "    toolset.add_node(\"recovery-part_collision\", \"recovery-check_damage\", \"atomic\", agent=\"H\", duration=6)\n"
+            "    toolset.add_node(\"recovery-part_collision\", \"recovery-reattempt_motion\", \"atomic\", agent=\"r1\", duration=6)\n")
+      << c.code;
+  // The third step's time is r1's for the failed task, and the reader says so.
+  EXPECT_NE(test::notes_of(proposal).find("step 3: no duration given; 6 s estimated from r1's time for the failed task place_cover"),
+            std::string::npos)
+      << test::notes_of(proposal);
+  EXPECT_LT(c.score, 1.0);
+}
+
+TEST(GenerateInstruction, ConcurrencyWordsMakeAParallelGroup) {
+  const auto& cell = test::example_cell("screw_cell");
+  for (const std::string text : {"r1 moves away (10 s). While r1 waits for clearance (5 s), the human checks for damage (6 s). "
+                                 "Finally r1 re-attempts the motion (7 s).",
+                                 "r1 moves away (10 s). r1 waits for clearance (5 s) while the human checks for damage (6 s). "
+                                 "Finally r1 re-attempts the motion (7 s).",
+                                 "r1 moves away (10 s). Then r1 waits for clearance (5 s). At the same time the human checks "
+                                 "for damage (6 s). After that r1 re-attempts the motion (7 s)."}) {
+    const auto proposal = instruct(cell, collision, text);
+    ASSERT_TRUE(proposal.confident()) << text << "\n" << test::notes_of(proposal);
+    const auto& p = proposal.candidates.front().procedure;
+    ASSERT_EQ(p.operations.size(), 6u) << proposal.candidates.front().code;
+    const auto& group = std::get<procedure::AddNode>(p.operations[2].op);
+    EXPECT_EQ(group.type, "parallel");
+    EXPECT_EQ(std::get<procedure::AddNode>(p.operations[3].op).parent.name, group.id);
+    EXPECT_EQ(std::get<procedure::AddNode>(p.operations[4].op).parent.name, group.id);
+    EXPECT_EQ(std::get<procedure::AddNode>(p.operations[5].op).id, "recovery-reattempt_motion");
+    EXPECT_EQ(std::get<procedure::AddNode>(p.operations[5].op).parent.name, "recovery-part_collision");
+  }
+}
+
+TEST(GenerateInstruction, AfterAndBeforeReorderTheirClauses) {
+  const auto& cell = test::example_cell("screw_cell");
+  const auto proposal = instruct(cell, collision,
+                                 "After r1 moves away (10 s), the human checks for damage (6 s). r1 re-attempts the motion "
+                                 "(7 s) after the human clears the workspace (3 s).");
+  ASSERT_TRUE(proposal.confident()) << test::notes_of(proposal);
+  const auto tasks = test::atomic_tasks(proposal.candidates.front().procedure);
+  ASSERT_EQ(tasks.size(), 4u);
+  EXPECT_EQ(tasks[0].id, "recovery-move_away");
+  EXPECT_EQ(tasks[1].id, "recovery-check_damage");
+  EXPECT_EQ(tasks[2].id, "recovery-clear_workspace");
+  EXPECT_EQ(tasks[3].id, "recovery-reattempt_motion");
+}
+
+TEST(GenerateInstruction, RolesResolveToTheCellsAgents) {
+  const auto& atv = test::example_cell("atv_line");
+  const model::Contingency stop{.name = "emergency stop at G", .category = Category::misc, .failed = "G_route_brake_lines",
+                                .agent = "arm_G1"};
+  const auto proposal = instruct(atv, stop,
+                                 "The robot at station G waits for the reset (30 s). Meanwhile the technician at station H "
+                                 "inspects the brake lines, 20 s. Then the other robot at station G checks the lines "
+                                 "(5 s). Finally the robot restarts the routing.");
+  ASSERT_TRUE(proposal.confident()) << test::notes_of(proposal);
+  const auto tasks = test::atomic_tasks(proposal.candidates.front().procedure);
+  ASSERT_EQ(tasks.size(), 4u);
+  EXPECT_EQ(tasks[0].agent, "arm_G1");  // two robots at G: the one the contingency concerns
+  EXPECT_EQ(tasks[1].agent, "tech_H");
+  EXPECT_EQ(tasks[2].agent, "arm_G2");
+  EXPECT_EQ(tasks[3].agent, "arm_G1");
+  EXPECT_EQ(tasks[3].duration, 16);  // arm_G1's time for G_route_brake_lines
+  EXPECT_EQ(tasks[1].duration, 20);
+}
+
+TEST(GenerateInstruction, AgentStatesAndTakeovers) {
+  const auto& cell = test::example_cell("screw_cell");
+  const model::Contingency fault{.name = "r2 down", .category = Category::agent, .agent = "r2"};
+  const auto proposal = instruct(cell, fault, "r2 is down. The human takes over the tasks of r2.");
+  ASSERT_TRUE(proposal.confident()) << test::notes_of(proposal);
+  const auto& p = proposal.candidates.front().procedure;
+  // In the order written; the takeover without a time takes r2's.
+  ASSERT_EQ(p.operations.size(), 2u) << proposal.candidates.front().code;
+  ASSERT_TRUE(std::holds_alternative<procedure::SetAgentState>(p.operations[0].op)) << proposal.candidates.front().code;
+  EXPECT_EQ(std::get<procedure::SetAgentState>(p.operations[0].op).agent, "r2");
+  EXPECT_EQ(std::get<procedure::SetAgentState>(p.operations[0].op).state, "unavailable");
+  ASSERT_TRUE(std::holds_alternative<procedure::AddAgentModel>(p.operations[1].op));
+  EXPECT_EQ(std::get<procedure::AddAgentModel>(p.operations[1].op),
+            (procedure::AddAgentModel{"screw_screw1", "H", 7.0}));
+  const auto timed = instruct(cell, fault, "r2 is unavailable for 2 min. H takes over screw_screw1 (12 s).");
+  ASSERT_TRUE(timed.confident()) << test::notes_of(timed);
+  const auto& q = timed.candidates.front().procedure;
+  ASSERT_EQ(q.operations.size(), 2u);
+  EXPECT_EQ(std::get<procedure::SetAgentState>(q.operations[0].op).until, 120);
+  EXPECT_EQ(std::get<procedure::AddAgentModel>(q.operations[1].op).duration, 12);
+}
+
+TEST(GenerateInstruction, MissingDurationsAreEstimatedFromExamplesAndSaidSo) {
+  const auto& cell = test::example_cell("screw_cell");
+  const model::Contingency lost{.name = "screw lost", .category = Category::part, .failed = "insert_screw1"};
+  const auto proposal = instruct(cell, lost, "The human scans the workspace. Then r1 picks a new screw.", test::generate_examples());
+  ASSERT_TRUE(proposal.confident()) << test::notes_of(proposal);
+  const auto tasks = test::atomic_tasks(proposal.candidates.front().procedure);
+  ASSERT_EQ(tasks.size(), 2u);
+  EXPECT_EQ(tasks[0].duration, 6);
+  EXPECT_EQ(tasks[1].id, "recovery-pick_new_screw");
+  EXPECT_EQ(tasks[1].duration, 8);
+  EXPECT_NE(test::notes_of(proposal).find("from the example screw_cell_examples/recovery_screw_not_found (recovery-pick_new_screw)"),
+            std::string::npos)
+      << test::notes_of(proposal);
+}
+
+TEST(GenerateInstruction, WhatItCannotReadIsNamed) {
+  const auto& cell = test::example_cell("screw_cell");
+  struct Case {
+    std::string text;
+    std::string reason;
+  };
+  for (const auto& c : std::vector<Case>{
+           {"The welder fixes the cover (5 s).", "'welder' is neither an agent of the cell (H, r1, r2, m1)"},
+           {"r1 frobnicates the cover (5 s).", "'frobnicates' is not a verb mend knows"},
+           {"r1 re-attempts the motion 3 times.", "'3 times' is a number but not a duration"},
+           {"r1 moves away. Then H files a report (3 s).", "'files' is not a verb mend knows"},
+           {"r1 waits (5 s) (6 s).", "two durations"},
+           {"r1 moves away (5 s). Then r1 scans the cover.", "step 2 (\"r1 scans the cover\"): no duration given and no like task"},
+           {"", "the instruction holds no step"}}) {
+    const auto proposal = instruct(cell, collision, c.text);
+    EXPECT_FALSE(proposal.confident()) << c.text;
+    EXPECT_EQ(proposal.no_confident_reason.rfind("could not read: ", 0), 0u) << proposal.no_confident_reason;
+    EXPECT_NE(proposal.no_confident_reason.find(c.reason), std::string::npos) << c.text << "\n" << proposal.no_confident_reason;
+  }
+}
+
+TEST(GenerateInstruction, ARoleThatFitsSeveralAgentsIsNamedWithThem) {
+  const auto& atv = test::example_cell("atv_line");
+  const model::Contingency stuck{.name = "engine stuck", .category = Category::motion, .failed = "B_insert_engine",
+                                 .agent = "arm_B1"};
+  const auto proposal = instruct(atv, stuck, "The robot moves away (5 s). Then the human inspects the engine (8 s).");
+  EXPECT_FALSE(proposal.confident());
+  EXPECT_NE(proposal.no_confident_reason.find("step 2 (\"the human inspects the engine (8 s)\"): could not tell who: 'the human' "
+                                              "fits 8 agents (tech_A, tech_C, tech_E, tech_H, tech_I, tech_K, tech_L, tech_X); name one"),
+            std::string::npos)
+      << proposal.no_confident_reason;
+  EXPECT_EQ(proposal.no_confident_reason.find("step 1"), std::string::npos) << "the robot is arm_B1, the one concerned";
+}
+
+TEST(GenerateInstruction, AReadingThatDoesNotValidateIsNotProposed) {
+  const auto& cell = test::example_cell("screw_cell");
+  // The mobile platform carries parts, r1 may not: the cell's transport rule refuses it.
+  const auto proposal = instruct(cell, collision, "r1 carries the cover to station C (20 s).");
+  EXPECT_FALSE(proposal.confident());
+  EXPECT_NE(proposal.no_confident_reason.find("does not validate"), std::string::npos) << proposal.no_confident_reason;
+}
