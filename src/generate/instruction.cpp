@@ -1,4 +1,5 @@
 #include <mend/generate/instruction.hpp>
+#include <mend/model/diagnostic.hpp>
 #include <mend/model/number.hpp>
 #include <mend/procedure/validate.hpp>
 
@@ -135,6 +136,11 @@ std::optional<After> strip_marker(Tokens& t) {
   return std::nullopt;
 }
 
+// Instructions are a few sentences: longer input is refused before it is read, so that hostile input stays cheap
+// (a sentence is split recursively at its order words).
+constexpr std::size_t max_instruction_bytes = 16 * 1024;
+constexpr std::size_t max_sentence_words = 120;
+
 class Reader {
  public:
   explicit Reader(const Request& request) : req_(request), cell_(*request.cell) {
@@ -145,12 +151,23 @@ class Reader {
 
   Reading read() {
     Reading reading;
+    if (req_.instruction.size() > max_instruction_bytes) {
+      reading.not_read.push_back("the instruction is " + std::to_string(req_.instruction.size()) +
+                                 " bytes; an instruction is a few sentences (at most " +
+                                 std::to_string(max_instruction_bytes) + " bytes)");
+      return reading;
+    }
     const Tokens all = tokenize(req_.instruction);
     // Sentences end at . ! ? ; (a decimal point is part of its number).
     std::vector<Clause> clauses;
     Tokens sentence;
     auto flush = [&] {
-      if (!sentence.empty()) split_sentence(sentence, After::previous, clauses);
+      if (sentence.size() > max_sentence_words)
+        not_read_.push_back("a sentence of " + std::to_string(sentence.size()) + " words (\"" + model::excerpt(join(sentence), 60) +
+                            "\"); write one step, or a few joined by 'then', per sentence (at most " +
+                            std::to_string(max_sentence_words) + " words)");
+      else if (!sentence.empty())
+        split_sentence(sentence, After::previous, clauses);
       sentence.clear();
     };
     for (const auto& t : all) {
@@ -371,7 +388,7 @@ class Reader {
   };
 
   void fail(std::size_t number, const std::string& text, const std::string& what) {
-    not_read_.push_back("step " + std::to_string(number) + " (\"" + text + "\"): " + what);
+    not_read_.push_back("step " + std::to_string(number) + " (\"" + model::excerpt(text, 80) + "\"): " + what);
   }
 
   // Removes the one duration of a step ("(10 s)", ", 6 s", "for 2 min", "takes about 5 seconds"); a number that

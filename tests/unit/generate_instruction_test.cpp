@@ -147,6 +147,8 @@ TEST(GenerateInstruction, WhatItCannotReadIsNamed) {
     std::string text;
     std::string reason;
   };
+  std::string many_steps = "r1 moves away (1 s)";  // one sentence of 100 steps
+  for (int i = 0; i < 100; ++i) many_steps += " then r1 waits (1 s)";
   for (const auto& c : std::vector<Case>{
            {"The welder fixes the cover (5 s).", "'welder' is neither an agent of the cell (H, r1, r2, m1)"},
            {"r1 frobnicates the cover (5 s).", "'frobnicates' is not a verb mend knows"},
@@ -154,7 +156,9 @@ TEST(GenerateInstruction, WhatItCannotReadIsNamed) {
            {"r1 moves away. Then H files a report (3 s).", "'files' is not a verb mend knows"},
            {"r1 waits (5 s) (6 s).", "two durations"},
            {"r1 moves away (5 s). Then r1 scans the cover.", "step 2 (\"r1 scans the cover\"): no duration given and no like task"},
-           {"", "the instruction holds no step"}}) {
+           {"", "the instruction holds no step"},
+           {std::string(20000, 'x'), "the instruction is 20000 bytes"},
+           {many_steps, "write one step, or a few joined by 'then', per sentence"}}) {
     const auto proposal = instruct(cell, collision, c.text);
     EXPECT_FALSE(proposal.confident()) << c.text;
     EXPECT_EQ(proposal.no_confident_reason.rfind("could not read: ", 0), 0u) << proposal.no_confident_reason;
