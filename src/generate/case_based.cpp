@@ -196,8 +196,9 @@ class Adapter {
         used_.insert(*same);
         return;
       }
-      failure_ = "its agent '" + name + "' is not in cell '" + cell_.name + "', and the cell it was written for ('" +
-                 example_.cell + "') is not known here";
+      failure_ = ec_ ? "its agent '" + name + "' is not in the cell it was written for ('" + example_.cell + "')"
+                     : "its agent '" + name + "' is not in cell '" + cell_.name + "', and the cell it was written for ('" +
+                           example_.cell + "') is not known here";
       return;
     }
     const auto original_id = *ec_->find_agent(name);

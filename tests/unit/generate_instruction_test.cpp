@@ -83,6 +83,16 @@ TEST(GenerateInstruction, AfterAndBeforeReorderTheirClauses) {
   EXPECT_EQ(tasks[1].id, "recovery-check_damage");
   EXPECT_EQ(tasks[2].id, "recovery-clear_workspace");
   EXPECT_EQ(tasks[3].id, "recovery-reattempt_motion");
+  const auto before = instruct(cell, collision,
+                               "Before r1 re-attempts the motion (7 s), the human checks for damage (6 s). r1 moves away "
+                               "(2 s) before the human clears the workspace (3 s).");
+  ASSERT_TRUE(before.confident()) << test::notes_of(before);
+  const auto order = test::atomic_tasks(before.candidates.front().procedure);
+  ASSERT_EQ(order.size(), 4u);
+  EXPECT_EQ(order[0].id, "recovery-check_damage");
+  EXPECT_EQ(order[1].id, "recovery-reattempt_motion");
+  EXPECT_EQ(order[2].id, "recovery-move_away");
+  EXPECT_EQ(order[3].id, "recovery-clear_workspace");
 }
 
 TEST(GenerateInstruction, RolesResolveToTheCellsAgents) {
