@@ -41,7 +41,7 @@ struct LimitExceeded {
   std::string hint;
 };
 
-SourceMark yaml_mark(const YAML::Mark& m, const std::string& file) {
+SourceMark yaml_mark(const YAML::Mark& m, const model::FileName& file) {
   if (m.is_null() || m.line < 0) return {file, 0, 0};
   return {file, m.line + 1, m.column + 1};
 }
@@ -77,7 +77,7 @@ LimitExceeded duplicate_key(const Value& map, std::size_t first) {
 // memory used is the value tree's own, and limits are checked as each value arrives.
 class YamlBuilder : public YAML::EventHandler {
  public:
-  YamlBuilder(const std::string& file, Budget& budget) : file_(file), budget_(budget) {}
+  YamlBuilder(const std::string& file, Budget& budget) : file_(file), budget_(budget) {}  // one shared name
 
   void OnDocumentStart(const YAML::Mark&) override {}
   void OnDocumentEnd() override {}
@@ -156,6 +156,7 @@ class YamlBuilder : public YAML::EventHandler {
       return;
     }
     Frame& f = frames_.back();
+    model::fit(*f.value);
     if (f.anchor != 0) anchors_.insert_or_assign(f.anchor, Anchored{*f.value, budget_.values - f.values_before});
     frames_.pop_back();
   }
@@ -206,7 +207,7 @@ class YamlBuilder : public YAML::EventHandler {
     std::size_t depth = 0;  // maps/lists open inside the skipped nodes
     std::size_t nodes = 0;  // nodes still to skip at this level
   };
-  const std::string& file_;
+  const model::FileName file_;
   Budget& budget_;
   Skip skip_;
   std::vector<Frame> frames_;
@@ -326,13 +327,14 @@ class JsonBuilder {
     return true;
   }
   bool close() {
+    model::fit(*stack_.back());
     stack_.pop_back();
     key_index_.pop_back();
     return true;
   }
 
   std::string_view text_;
-  const std::string& file_;
+  const model::FileName file_;
   Budget& budget_;
   const char* const* cursor_;
   std::vector<std::size_t> line_starts_;

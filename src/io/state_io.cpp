@@ -237,7 +237,7 @@ std::expected<model::ExecutionState, model::Error> state_from_document(const Val
   }
   if (r.out.has_errors()) {
     model::Error e;
-    e.message = "the execution state " + mark_of(doc).file + " has " + std::to_string(r.out.error_count()) +
+    e.message = "the execution state " + mark_of(doc).file.str() + " has " + std::to_string(r.out.error_count()) +
                 " problem(s)";
     e.details = std::move(r.out);
     return std::unexpected(std::move(e));

@@ -8,7 +8,7 @@
 namespace mend::model {
 
 std::string SourceMark::str() const {
-  std::string out = file;
+  std::string out = file.str();
   if (line > 0) {
     out += (out.empty() ? "line " : ":") + std::to_string(line);
     if (column > 0) out += ":" + std::to_string(column);

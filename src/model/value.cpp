@@ -91,6 +91,12 @@ Value sequence_value(SourceMark mark) {
   return v;
 }
 
+void fit(Value& container) {
+  container.items.shrink_to_fit();
+  container.keys.shrink_to_fit();
+  container.key_marks.shrink_to_fit();
+}
+
 void put(Value& map, std::string key, Value v, SourceMark key_mark) {
   map.keys.push_back(std::move(key));
   map.key_marks.push_back(std::move(key_mark));

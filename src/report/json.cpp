@@ -90,7 +90,7 @@ Json diagnostic(const model::Diagnostic& d) {
   Json j{{"severity", d.severity == model::Severity::error ? "error" : "warning"},
          {"code", d.code},
          {"message", d.message}};
-  if (!d.mark.file.empty()) j["file"] = d.mark.file;
+  if (!d.mark.file.empty()) j["file"] = d.mark.file.str();
   if (d.mark.line > 0) j["line"] = d.mark.line;
   if (d.mark.column > 0) j["column"] = d.mark.column;
   if (!d.node_path.empty()) j["node_path"] = d.node_path;

@@ -60,14 +60,14 @@ TEST(IoAuthors, AtvPaperStrictReportsTheDefectsByPathAndLine) {
   ASSERT_TRUE(dup) << d.str();
   EXPECT_EQ(dup->node_path, "ATV_assembly/chassis_assembly/stationC_suspension_assembly/stationC_suspension_assembly");
   EXPECT_EQ(dup->mark.line, 85);
-  EXPECT_NE(dup->mark.file.find("ATV_Assembly_Problem.yaml"), std::string::npos);
+  EXPECT_NE(dup->mark.file.str().find("ATV_Assembly_Problem.yaml"), std::string::npos);
   EXPECT_NE(dup->message.find("ATV_Assembly_Problem.yaml:73:"), std::string::npos) << dup->message;
 
   const auto* missing = find(d, "missing-duration", "'stationI_fasten_wheel44': agent 'I_r12' is capable but has no duration");
   ASSERT_TRUE(missing) << d.str();
   EXPECT_TRUE(missing->node_path.ends_with("/stationI_wheel_assembly4/stationI_fasten_wheel44")) << missing->node_path;
   EXPECT_EQ(missing->mark.line, 549);
-  EXPECT_NE(missing->mark.file.find("task_model_ATV.yaml"), std::string::npos);
+  EXPECT_NE(missing->mark.file.str().find("task_model_ATV.yaml"), std::string::npos);
   const auto* stray = find(d, "duration-without-agent", "entry for agent 'r3'");
   ASSERT_TRUE(stray) << d.str();
   EXPECT_EQ(stray->mark.line, 551);

@@ -1,7 +1,9 @@
 #pragma once
 // Problems found in data (files, procedures, LLM answers) are reported as diagnostics:
 // each names where it is (file:line:column and/or node path) and how to fix it.
+#include <compare>
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -9,9 +11,29 @@
 
 namespace mend::model {
 
+// A file's name as marks hold it: shared, so that the million marks of a large document hold one copy of it.
+class FileName {
+ public:
+  FileName() = default;
+  FileName(std::string name)
+      : name_(name.empty() ? nullptr : std::make_shared<const std::string>(std::move(name))) {}
+  FileName(const char* name) : FileName(std::string(name)) {}
+  [[nodiscard]] const std::string& str() const {
+    static const std::string none;
+    return name_ ? *name_ : none;
+  }
+  operator const std::string&() const { return str(); }
+  [[nodiscard]] bool empty() const { return !name_; }
+  friend bool operator==(const FileName& a, const FileName& b) { return a.str() == b.str(); }
+  friend std::strong_ordering operator<=>(const FileName& a, const FileName& b) { return a.str() <=> b.str(); }
+
+ private:
+  std::shared_ptr<const std::string> name_;
+};
+
 // A place in a source file; line and column are 1-based, 0 when unknown.
 struct SourceMark {
-  std::string file;
+  FileName file;
   int line = 0;
   int column = 0;
   [[nodiscard]] bool known() const { return !file.empty() || line > 0; }

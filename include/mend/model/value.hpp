@@ -56,6 +56,8 @@ class KeyIndex {
 Value scalar_value(std::string text, bool quoted, SourceMark mark = {});
 Value map_value(SourceMark mark = {});
 Value sequence_value(SourceMark mark = {});
+// Gives back what a complete map or list reserved beyond its entries (up to half of a large tree's memory).
+void fit(Value& container);
 void put(Value& map, std::string key, Value v, SourceMark key_mark = {});
 
 }  // namespace mend::model
