@@ -44,3 +44,10 @@ foreach(module IN ITEMS contingency procedure)
 endforeach()
 set_tests_properties(layers.procedure_includes_planner PROPERTIES
   PASS_REGULAR_EXPRESSION "mend/schedule/planner.hpp: No such file or directory")
+
+# docs/robustness.md is a table of commands with their exit codes and messages: every row is run.
+add_test(NAME docs.robustness_table
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check-robustness-table $<TARGET_FILE:mend>
+          ${PROJECT_SOURCE_DIR}/docs/robustness.md ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.robustness_table PROPERTIES LABELS docs TIMEOUT 900
+  PASS_REGULAR_EXPRESSION "robustness table: [1-9][0-9]* passed, 0 failed")

@@ -16,6 +16,14 @@ bool skipped(const Extraction& x, const std::string& reason, int line) {
     if (s.reason.find(reason) != std::string::npos && s.first_line <= line && line <= s.last_line) return true;
   return false;
 }
+bool noted(const Extraction& x, const std::string& what) {
+  return std::any_of(x.notes.begin(), x.notes.end(), [&](const std::string& n) { return n.find(what) != std::string::npos; });
+}
+std::string all_notes(const Extraction& x) {
+  std::string s;
+  for (const auto& n : x.notes) s += n + "\n";
+  return s;
+}
 }  // namespace
 
 TEST(ProcedureExtract, ProseFencesGluedFunctionsAndTrailingCalls) {
@@ -84,16 +92,6 @@ TEST(ProcedureExtract, NothingFound) {
 }
 
 // Answers as models really write them, beyond the procedure language: each form is read, with a note.
-namespace {
-bool noted(const Extraction& x, const std::string& what) {
-  return std::any_of(x.notes.begin(), x.notes.end(), [&](const std::string& n) { return n.find(what) != std::string::npos; });
-}
-std::string all_notes(const Extraction& x) {
-  std::string s;
-  for (const auto& n : x.notes) s += n + "\n";
-  return s;
-}
-}  // namespace
 
 TEST(ProcedureExtractModelForms, ToolsetCallsWithoutADefAreOneProcedureNamedAfterItsFirstNode) {
   const std::string answer =
