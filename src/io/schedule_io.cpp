@@ -245,8 +245,9 @@ std::expected<LoadedSchedule, model::Error> from_csv(std::string_view text, cons
   LoadedSchedule loaded;
   loaded.format = "csv";
   std::map<std::string, std::size_t> column;
-  for (const auto& [fields, line_no] : *records) {
-    model::SourceMark mark{file, line_no, 1};
+  for (const auto& record : *records) {
+    const auto& fields = record.fields;  // not a structured binding: clang 14 cannot capture one in a lambda
+    model::SourceMark mark{file, record.line, 1};
     if (column.empty()) {
       for (std::size_t i = 0; i < fields.size(); ++i) column[fields[i]] = i;
       for (const char* need : {"task", "agent", "start", "end"})
@@ -256,7 +257,7 @@ std::expected<LoadedSchedule, model::Error> from_csv(std::string_view text, cons
       if (b.out.has_errors()) break;
       continue;
     }
-  auto field = [&](const char* name) {
+    auto field = [&](const char* name) {
       auto it = column.find(name);
       return it != column.end() && it->second < fields.size() ? fields[it->second] : std::string();
     };

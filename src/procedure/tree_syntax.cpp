@@ -223,9 +223,17 @@ std::expected<std::vector<Procedure>, model::Error> parse_tree(std::string_view 
 }
 
 std::string print_tree(const std::vector<Procedure>& procedures) {
-  Value top = model::map_value();
-  for (const auto& p : procedures) put(top, p.name, procedure_value(p));
-  return to_json(top);
+  auto print_once = [](const std::vector<Procedure>& list) {
+    Value top = model::map_value();
+    for (const auto& p : list) put(top, p.name, procedure_value(p));
+    return to_json(top);
+  };
+  std::string once = print_once(procedures);
+  // A node added before its parent is printed apart and reads back nested under it, in tree order: printing
+  // what reading gives makes the print canonical (only procedures that validation refuses are affected).
+  auto back = parse_tree(once);
+  if (back && *back != procedures) return print_once(*back);
+  return once;
 }
 
 }  // namespace mend::procedure

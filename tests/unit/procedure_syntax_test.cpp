@@ -194,3 +194,19 @@ TEST(ProcedureSyntax, OpsBareListAndPlanningNodeAsMissingParent) {
   EXPECT_EQ(node_op(ps[0], 1).position, 0);
   EXPECT_EQ(ps[0].operations[1].mark.line, 2);
 }
+
+// Found by fuzz_code: a node added before its parent is printed apart in the tree form and reads back nested
+// under it; the tree print is still canonical (printing what it reads back gives the same text).
+TEST(ProcedureSyntax, TreePrintIsCanonicalWhenANodeComesBeforeItsParent) {
+  auto p = parse_code(
+      "def recovery_x():\n"
+      "    toolset.add_node(planning_node, 'recovery-x', 'sequential')\n"
+      "    toolset.add_node('recovery-search', 'recovery-scan', 'atomic', agent='H', duration=6)\n"
+      "    toolset.add_node('recovery-x', 'recovery-search', 'sequential')\n"
+      "    toolset.add_node('recovery-search', 'recovery-notify', 'atomic', agent='H', duration=6)\n");
+  ASSERT_TRUE(p) << p.error().str();
+  const std::string tree = print_tree(*p);
+  auto back = parse_tree(tree);
+  ASSERT_TRUE(back) << back.error().str();
+  EXPECT_EQ(print_tree(*back), tree);
+}
