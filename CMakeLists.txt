@@ -24,6 +24,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(SQLite3 REQUIRED)
 
 # The library: one static target per module under src/<module>/, linked in dependency order. A module compiles
 # against its own include root and those of the modules it links, nothing else: each root is
@@ -70,7 +71,8 @@ mend_module(check       DEPENDS model schedule)
 mend_module(export      DEPENDS model)
 mend_module(viz         DEPENDS model schedule)
 mend_module(contingency DEPENDS model procedure schedule)
-mend_module(report      DEPENDS model schedule procedure io contingency)
+mend_module(repository  DEPENDS model procedure USES SQLite::SQLite3)
+mend_module(report      DEPENDS model schedule procedure io contingency repository)
 target_link_libraries(mend_report PUBLIC nlohmann_json::nlohmann_json)  # its header hands out nlohmann::json
 mend_module(frontend    DEPENDS model schedule procedure io contingency)
 mend_module(generate    DEPENDS model procedure schedule)

@@ -51,3 +51,6 @@ add_test(NAME docs.robustness_table
           ${PROJECT_SOURCE_DIR}/docs/robustness.md ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.robustness_table PROPERTIES LABELS docs TIMEOUT 900
   PASS_REGULAR_EXPRESSION "robustness table: [1-9][0-9]* passed, 0 failed")
+
+# The repository tests read and write the SQLite file directly too (an older schema, rows the API refuses).
+target_link_libraries(mend_unit_tests PRIVATE SQLite::SQLite3)

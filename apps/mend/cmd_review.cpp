@@ -1,0 +1,205 @@
+// mend review list|show|approve|reject|edit: the review step, so that nothing reaches a cell unapproved
+// (docs/review.md).
+#include "output.hpp"
+#include "repository_arguments.hpp"
+
+#include <mend/procedure/source.hpp>
+#include <mend/procedure/validate.hpp>
+#include <mend/report/repository.hpp>
+
+#include <iostream>
+#include <memory>
+
+namespace mend::cli {
+namespace {
+
+using repository::Repository;
+
+struct ReviewArgs {
+  std::string repo;
+  std::string status = "proposed";
+  std::string cell_name;
+  long long id = 0;
+  std::vector<std::string> cells;  // approve, edit: the entry's cell file
+  std::string reviewer;
+  std::string reason;
+  std::string file;  // edit: the changed procedure
+  std::string name;  // edit: which procedure of the file
+  bool texts = false;
+  bool json = false;
+};
+
+int run_list(const ReviewArgs& a) {
+  auto repo = open_repository(a.repo, Repository::Open::existing);
+  if (!repo) return report_error(repository_file(a.repo), repo.error(), a.json);
+  repository::Filter filter{.cell = a.cell_name};
+  if (a.status != "all") filter.status = repository::parse_status(a.status);
+  auto entries = repo->list(filter);
+  if (!entries) return report_error(repository_file(a.repo), entries.error(), a.json);
+  if (a.json) {
+    report::Json list = report::Json::array();
+    for (const auto& e : *entries) list.push_back(report::entry(e));
+    return print_json({{"repository", repository_file(a.repo)}, {"ok", true}, {"status", a.status},
+                       {"entries", list}, {"diagnostics", report::Json::array()}},
+                      Exit::ok);
+  }
+  for (const auto& e : *entries) print_entry_line(std::cout, e);
+  std::cout << entries->size() << " " << (a.status == "all" ? std::string("") : a.status + " ") << "entr"
+            << (entries->size() == 1 ? "y" : "ies") << " in " << repository_file(a.repo) << "\n";
+  return Exit::ok;
+}
+
+// The one cell file of approve and edit, loaded; the error as the command reports it.
+std::expected<CheckedCell, int> one_cell(const ReviewArgs& a, const GlobalOptions& global, const char* command) {
+  if (a.cells.size() != 1)
+    return std::unexpected(report_usage(command, "give the entry's cell with --cell FILE (it is checked against it)", a.json));
+  auto cells = load_cells(a.cells, global.compat);
+  if (!cells) return std::unexpected(report_error(cells.error().first, cells.error().second, a.json));
+  return std::move(cells->front());
+}
+
+int run_approve(const ReviewArgs& a, const GlobalOptions& global) {
+  const std::string reviewer = reviewer_name(a.reviewer);
+  if (reviewer.empty())
+    return report_usage("review approve", "an approval names its reviewer: give --reviewer NAME ($USER is not set)", a.json);
+  auto cell = one_cell(a, global, "review approve");
+  if (!cell) return cell.error();
+  auto repo = open_repository(a.repo, Repository::Open::existing);
+  if (!repo) return report_error(repository_file(a.repo), repo.error(), a.json);
+  auto warnings = repo->approve(
+      a.id, {{reviewer, a.reason, {}}, &cell->loaded.cell, frontend::validate_options(global.compat)});
+  if (!warnings) return report_error(repository_file(a.repo), warnings.error(), a.json);
+  auto e = repo->get(a.id);
+  if (!e) return report_error(repository_file(a.repo), e.error(), a.json);
+  if (a.json)
+    return print_json({{"repository", repository_file(a.repo)}, {"ok", true}, {"entry", report::entry(*e)},
+                       {"diagnostics", report::diagnostics(*warnings)}},
+                      Exit::ok);
+  print_diagnostics(std::cout, *warnings);
+  std::cout << "entry " << a.id << " (" << e->procedure.name << ") approved by " << reviewer << " at "
+            << e->review->time << (e->edits ? "; it supersedes entry " + std::to_string(*e->edits) : std::string())
+            << "\n";
+  return Exit::ok;
+}
+
+int run_reject(const ReviewArgs& a) {
+  const std::string reviewer = reviewer_name(a.reviewer);
+  if (reviewer.empty())
+    return report_usage("review reject", "a rejection names its reviewer: give --reviewer NAME ($USER is not set)", a.json);
+  auto repo = open_repository(a.repo, Repository::Open::existing);
+  if (!repo) return report_error(repository_file(a.repo), repo.error(), a.json);
+  if (auto rejected = repo->reject(a.id, {reviewer, a.reason, {}}); !rejected)
+    return report_error(repository_file(a.repo), rejected.error(), a.json);
+  auto e = repo->get(a.id);
+  if (!e) return report_error(repository_file(a.repo), e.error(), a.json);
+  if (a.json)
+    return print_json({{"repository", repository_file(a.repo)}, {"ok", true}, {"entry", report::entry(*e)},
+                       {"diagnostics", report::Json::array()}},
+                      Exit::ok);
+  std::cout << "entry " << a.id << " (" << e->procedure.name << ") rejected by " << reviewer << " at "
+            << e->review->time << ": " << a.reason << "\n";
+  return Exit::ok;
+}
+
+int run_edit(const ReviewArgs& a, const GlobalOptions& global) {
+  auto procedures = procedure::read_procedures(a.file, {"auto", a.name});
+  if (!procedures) return report_error(a.file, procedures.error(), a.json);
+  if (procedures->size() != 1)
+    return report_usage("review edit",
+                        a.file + " holds " + std::to_string(procedures->size()) + " procedures; choose one with --name NAME",
+                        a.json);
+  auto repo = open_repository(a.repo, Repository::Open::existing);
+  if (!repo) return report_error(repository_file(a.repo), repo.error(), a.json);
+  auto edited = repo->get(a.id);
+  if (!edited) return report_error(repository_file(a.repo), edited.error(), a.json);
+  repository::Proposal proposal{procedures->front(), edited->cell, repository::Source::human, edited->signals, a.id};
+  model::Diagnostics warnings;
+  if (!a.cells.empty()) {
+    auto cell = one_cell(a, global, "review edit");
+    if (!cell) return cell.error();
+    if (cell->loaded.cell.name != edited->cell)
+      return report_usage("review edit",
+                          "entry " + std::to_string(a.id) + " is for cell '" + edited->cell + "', not '" +
+                              cell->loaded.cell.name + "'",
+                          a.json);
+    auto found = procedure::validate(proposal.procedure, cell->loaded.cell, nullptr,
+                                     frontend::validate_options(global.compat));
+    if (found.has_errors())
+      return report_error(a.file, {a.file + ": the edit does not validate against cell '" + edited->cell +
+                                       "'; nothing was stored",
+                                   found, model::ErrorKind::invalid},
+                          a.json);
+    warnings = std::move(found);
+    proposal.signals = repository::signals(proposal.procedure.contingency, cell->loaded.cell);
+  }
+  auto id = repo->propose(proposal);
+  if (!id) return report_error(repository_file(a.repo), id.error(), a.json);
+  auto e = repo->get(*id);
+  if (!e) return report_error(repository_file(a.repo), e.error(), a.json);
+  if (a.json)
+    return print_json({{"repository", repository_file(a.repo)}, {"ok", true}, {"entry", report::entry(*e)},
+                       {"diagnostics", report::diagnostics(warnings)}},
+                      Exit::ok);
+  print_diagnostics(std::cout, warnings);
+  std::cout << "entry " << *id << " (" << e->procedure.name << ") proposed as an edit of entry " << a.id
+            << "; approving it supersedes entry " << a.id << ": mend review approve " << *id << " --cell CELL\n";
+  return Exit::ok;
+}
+
+const Registration registration{Command{
+    "review",
+    [](CLI::App& app, const GlobalOptions& global) -> std::function<int()> {
+      app.description("Review proposed procedures: list, show, approve, reject, edit");
+      app.footer("Only approved procedures are retrieved and applied. An approval checks the procedure against its "
+                 "cell;\nan approved procedure is never changed: an edit is a new proposal, and approving it "
+                 "supersedes the old one\n(docs/review.md).");
+      app.require_subcommand(1);
+      auto a = std::make_shared<ReviewArgs>();
+      const auto statuses = CLI::IsMember({"proposed", "approved", "rejected", "superseded", "all"});
+
+      auto* list = app.add_subcommand("list", "Entries waiting for review (or in another status)");
+      list->add_option("--status", a->status, "Entries in this status, or all")->check(statuses)->capture_default_str();
+      list->add_option("--cell", a->cell_name, "Only entries for the cell of this name");
+      list->add_flag("--json", a->json, "Machine-readable output on stdout");
+
+      auto* show = app.add_subcommand("show", "One entry: its contingency, review, attempts and code");
+      show->add_option("ID", a->id, "The entry's id")->required();
+      show->add_flag("--texts", a->texts, "Also print each attempt's prompt and raw answer");
+      show->add_flag("--json", a->json, "Machine-readable output on stdout");
+
+      auto* approve = app.add_subcommand("approve", "Approve a proposed entry after checking it against its cell");
+      approve->add_option("ID", a->id, "The entry's id")->required();
+      approve->add_option("--cell", a->cells, "The cell file the entry is for")->expected(1);
+      add_reviewer_option(*approve, a->reviewer);
+      approve->add_option("--reason", a->reason, "Why it is approved (recorded)");
+      approve->add_flag("--json", a->json, "Machine-readable output on stdout");
+
+      auto* reject = app.add_subcommand("reject", "Reject a proposed entry, saying why");
+      reject->add_option("ID", a->id, "The entry's id")->required();
+      add_reviewer_option(*reject, a->reviewer);
+      reject->add_option("--reason", a->reason, "Why it is rejected (recorded)")->required();
+      reject->add_flag("--json", a->json, "Machine-readable output on stdout");
+
+      auto* edit = app.add_subcommand("edit", "Propose a changed version of an entry (from a procedure file)");
+      edit->add_option("ID", a->id, "The entry's id")->required();
+      edit->add_option("FILE", a->file, "The changed procedure (any syntax; `mend repo export --id ID` gives the "
+                                        "current one to start from)")
+          ->required();
+      edit->add_option("--name", a->name, "The procedure of FILE, when it holds several");
+      edit->add_option("--cell", a->cells, "Check the edit against the entry's cell before storing it")->expected(1);
+      edit->add_flag("--json", a->json, "Machine-readable output on stdout");
+
+      for (auto* sub : {list, show, approve, reject, edit}) add_repository_option(*sub, a->repo);
+      return [a, &global, list, show, approve, reject, edit]() -> int {
+        if (list->parsed()) return run_list(*a);
+        if (show->parsed()) return show_entry(a->repo, a->id, a->texts, a->json);
+        if (approve->parsed()) return run_approve(*a, global);
+        if (reject->parsed()) return run_reject(*a);
+        if (edit->parsed()) return run_edit(*a, global);
+        return Exit::bad_input;
+      };
+    },
+    71}};
+
+}  // namespace
+}  // namespace mend::cli

@@ -1,0 +1,52 @@
+#pragma once
+// What the repository commands (repo, review, and those that store proposals) share: which file is the
+// repository (--repo FILE, else $MEND_REPO, else ./mend.db), who reviews (--reviewer, else $USER), the cells
+// procedures are checked against, and how an entry is shown.
+#include "command.hpp"
+
+#include <mend/frontend/cell_input.hpp>
+#include <mend/repository/repository.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <expected>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace mend::cli {
+
+inline constexpr const char* default_repository = "mend.db";
+
+// Adds --repo FILE to a command.
+void add_repository_option(CLI::App& app, std::string& file);
+// The repository file: the option, else $MEND_REPO, else ./mend.db.
+[[nodiscard]] std::string repository_file(const std::string& option);
+[[nodiscard]] std::expected<repository::Repository, model::Error> open_repository(const std::string& option,
+                                                                                repository::Repository::Open mode);
+
+// Adds --reviewer NAME to a command.
+void add_reviewer_option(CLI::App& app, std::string& reviewer);
+// The reviewer: the option, else $USER; empty when neither says.
+[[nodiscard]] std::string reviewer_name(const std::string& option);
+
+// A cell read for checking procedures, with the file it came from.
+struct CheckedCell {
+  std::string file;
+  io::LoadedCell loaded;
+};
+// Loads each cell file strictly (as `mend validate` would accept it); the error names the file.
+[[nodiscard]] std::expected<std::vector<CheckedCell>, std::pair<std::string, model::Error>> load_cells(
+    const std::vector<std::string>& files, io::Compat compat);
+// The cell named `name` among them, or null.
+[[nodiscard]] const CheckedCell* cell_named(const std::vector<CheckedCell>& cells, const std::string& name);
+
+// One line: "entry 3  approved  recovery_x  (cell atv_line, seed) contingency name".
+void print_entry_line(std::ostream& out, const repository::Entry& entry);
+// The entry with its review and its attempts (the prompts and answers too when `texts`), then its code.
+void print_entry(std::ostream& out, const repository::Entry& entry,
+                 const std::vector<repository::StoredAttempt>& attempts, bool texts);
+// `repo show` and `review show`: the entry as text (print_entry) or JSON; returns the exit code.
+int show_entry(const std::string& repo, repository::EntryId id, bool texts, bool json);
+
+}  // namespace mend::cli

@@ -1,0 +1,13 @@
+# The VIN label does not scan: the technician removes it and applies a new one, then checks it.
+# repository.cell: atv_line
+# repository.source: seed
+# contingency.name: "VIN label unreadable"
+# contingency.category: misc
+# contingency.failed: "L_label_vin"
+# contingency.agent: "tech_L"
+# contingency.description: "the scanner cannot read the VIN label: the print is smudged"
+def recovery_vin_label_unreadable():
+    toolset.add_node(planning_node, "recovery-vin_label_unreadable", "sequential")
+    toolset.add_node("recovery-vin_label_unreadable", "recovery-remove_vin_label", "atomic", agent="tech_L", duration=3)
+    toolset.add_node("recovery-vin_label_unreadable", "recovery-apply_new_vin_label", "atomic", agent="tech_L", duration=5)
+    toolset.add_node("recovery-vin_label_unreadable", "recovery-scan_vin_label", "atomic", agent="tech_L", duration=2)

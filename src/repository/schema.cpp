@@ -1,0 +1,156 @@
+#include "schema.hpp"
+
+#include <mend/procedure/syntax.hpp>
+#include <mend/repository/repository.hpp>
+
+#include <array>
+
+namespace mend::repository::detail {
+namespace {
+
+using model::ErrorKind;
+
+// PRAGMA application_id of a mend repository ("mend" in ASCII): tells our files from other SQLite files.
+constexpr long long application_id = 0x6d656e64;
+
+// Version 1: procedures with their contingency, source and review. Nothing is ever deleted, approved rows
+// are never rewritten, and a status only moves forward; the triggers hold that even against a buggy writer.
+constexpr std::string_view version_1 = R"sql(
+CREATE TABLE procedures (
+  id INTEGER PRIMARY KEY,
+  cell TEXT NOT NULL,
+  name TEXT NOT NULL,
+  code TEXT NOT NULL,
+  contingency_name TEXT NOT NULL,
+  category TEXT CHECK (category IN ('agent', 'task', 'motion', 'part', 'misc')),
+  failed TEXT NOT NULL,
+  agent TEXT NOT NULL,
+  part TEXT NOT NULL,
+  description TEXT NOT NULL,
+  source TEXT NOT NULL CHECK (source IN ('seed', 'case-based', 'llm-code', 'llm-tree', 'llm-language', 'human')),
+  status TEXT NOT NULL CHECK (status IN ('proposed', 'approved', 'rejected', 'superseded')),
+  reviewer TEXT,
+  reason TEXT,
+  reviewed_at TEXT,
+  edits INTEGER REFERENCES procedures (id),
+  superseded_by INTEGER REFERENCES procedures (id),
+  created_at TEXT NOT NULL,
+  CHECK (status NOT IN ('approved', 'rejected') OR (reviewer IS NOT NULL AND reviewed_at IS NOT NULL))
+);
+CREATE INDEX procedures_by_status ON procedures (status, cell);
+CREATE TRIGGER procedures_are_kept BEFORE DELETE ON procedures
+BEGIN SELECT RAISE(ABORT, 'a stored procedure is never deleted'); END;
+CREATE TRIGGER reviewed_procedures_stay BEFORE UPDATE OF
+  cell, name, code, contingency_name, category, failed, agent, part, description, source, reviewer, reason,
+  reviewed_at, edits, created_at ON procedures
+WHEN old.status <> 'proposed'
+BEGIN SELECT RAISE(ABORT, 'a reviewed procedure is never rewritten: store an edit as a new proposal'); END;
+CREATE TRIGGER status_moves_forward BEFORE UPDATE OF status ON procedures
+WHEN NOT (new.status = old.status
+          OR (old.status = 'proposed' AND new.status IN ('approved', 'rejected', 'superseded'))
+          OR (old.status = 'approved' AND new.status = 'superseded'))
+BEGIN SELECT RAISE(ABORT, 'a review status only moves forward'); END;
+)sql";
+
+// Version 2: retrieval (the signals and a full-text index) and the generation attempts.
+constexpr std::string_view version_2 = R"sql(
+ALTER TABLE procedures ADD COLUMN agent_kind TEXT NOT NULL DEFAULT '';
+ALTER TABLE procedures ADD COLUMN station TEXT NOT NULL DEFAULT '';
+CREATE VIRTUAL TABLE procedure_words USING fts5 (name, description, failed, part, tokenize = 'porter unicode61');
+CREATE TABLE attempts (
+  id INTEGER PRIMARY KEY,
+  procedure INTEGER REFERENCES procedures (id),
+  cell TEXT NOT NULL,
+  contingency_name TEXT NOT NULL,
+  category TEXT,
+  failed TEXT NOT NULL,
+  agent TEXT NOT NULL,
+  part TEXT NOT NULL,
+  description TEXT NOT NULL,
+  generator TEXT NOT NULL,
+  model TEXT NOT NULL,
+  prompt TEXT NOT NULL,
+  raw_answer TEXT NOT NULL,
+  prompt_tokens INTEGER,
+  completion_tokens INTEGER,
+  total_tokens INTEGER,
+  latency_s REAL,
+  validation TEXT NOT NULL,
+  repair_round INTEGER NOT NULL,
+  outcome TEXT NOT NULL
+    CHECK (outcome IN ('valid', 'invalid', 'unparsable', 'truncated', 'failed', 'no-candidate')),
+  detail TEXT NOT NULL,
+  created_at TEXT NOT NULL
+);
+CREATE INDEX attempts_by_procedure ON attempts (procedure);
+CREATE TRIGGER attempts_are_kept BEFORE DELETE ON attempts
+BEGIN SELECT RAISE(ABORT, 'a generation attempt is never deleted'); END;
+CREATE TRIGGER attempts_stay BEFORE UPDATE ON attempts
+BEGIN SELECT RAISE(ABORT, 'a generation attempt is never rewritten'); END;
+)sql";
+
+std::expected<long long, model::Error> pragma_value(const Connection& db, std::string_view pragma) {
+  auto s = db.prepare("PRAGMA " + std::string(pragma), ErrorKind::unreadable);
+  if (!s) return std::unexpected(s.error());
+  auto row = s->step();
+  if (!row) return std::unexpected(row.error());
+  return *row ? s->integer(0) : 0;
+}
+
+std::expected<bool, model::Error> has_tables(const Connection& db) {
+  auto s = db.prepare("SELECT count(*) FROM sqlite_schema", ErrorKind::unreadable);
+  if (!s) return std::unexpected(s.error());
+  auto row = s->step();
+  if (!row) return std::unexpected(row.error());
+  return s->integer(0) > 0;
+}
+
+model::Error unreadable(const Connection& db, std::string message) {
+  return file_error(db.file(), ErrorKind::unreadable, std::move(message));
+}
+
+// Version 2 indexes the words of the procedures version 1 stored.
+std::expected<void, model::Error> index_stored_procedures(const Connection& db) {
+  auto s = db.prepare("SELECT id, code FROM procedures", ErrorKind::unreadable);
+  if (!s) return std::unexpected(s.error());
+  for (;;) {
+    auto row = s->step();
+    if (!row) return std::unexpected(row.error());
+    if (!*row) return {};
+    const long long id = s->integer(0);
+    auto parsed = procedure::parse_code(s->text(1));
+    if (!parsed || parsed->size() != 1)
+      return std::unexpected(unreadable(db, "entry " + std::to_string(id) + " holds no readable procedure (" +
+                                                (parsed ? "several functions" : parsed.error().message) + ")"));
+    if (auto indexed = index_words(db, id, parsed->front()); !indexed) return indexed;
+  }
+}
+
+}  // namespace
+
+std::expected<void, model::Error> migrate(const Connection& db) {
+  auto app = pragma_value(db, "application_id");
+  if (!app) return std::unexpected(app.error());
+  auto version = pragma_value(db, "user_version");
+  if (!version) return std::unexpected(version.error());
+  auto tables = has_tables(db);
+  if (!tables) return std::unexpected(tables.error());
+  if (*app != application_id && (*app != 0 || *tables))
+    return std::unexpected(unreadable(db, "is an SQLite file of another program, not a mend repository"));
+  if (*version > Repository::schema_version)
+    return std::unexpected(unreadable(db, "has schema version " + std::to_string(*version) + "; this mend reads up to " +
+                                              std::to_string(Repository::schema_version) + ": use a newer mend"));
+  const std::array<std::string_view, 2> steps{version_1, version_2};
+  for (long long v = *version; v < Repository::schema_version; ++v) {
+    if (auto done = db.exec(steps.at(static_cast<std::size_t>(v)), ErrorKind::unwritable); !done) return done;
+    if (v + 1 == 2)
+      if (auto indexed = index_stored_procedures(db); !indexed) return indexed;
+  }
+  if (*version != Repository::schema_version || *app != application_id)
+    return db.exec("PRAGMA application_id = " + std::to_string(application_id) + "; PRAGMA user_version = " +
+                       std::to_string(Repository::schema_version),
+                   ErrorKind::unwritable);
+  return {};
+}
+
+}  // namespace mend::repository::detail
