@@ -71,11 +71,11 @@ mend_module(check       DEPENDS model schedule)
 mend_module(export      DEPENDS model)
 mend_module(viz         DEPENDS model schedule)
 mend_module(contingency DEPENDS model procedure schedule)
-mend_module(repository  DEPENDS model procedure USES SQLite::SQLite3)
+mend_module(generate    DEPENDS model procedure schedule)
+mend_module(repository  DEPENDS model procedure generate USES SQLite::SQLite3)
 mend_module(report      DEPENDS model schedule procedure io contingency repository)
 target_link_libraries(mend_report PUBLIC nlohmann_json::nlohmann_json)  # its header hands out nlohmann::json
 mend_module(frontend    DEPENDS model schedule procedure io contingency)
-mend_module(generate    DEPENDS model procedure schedule)
 
 # Every folder under src/ is a module declared above, so none is left out of the layering.
 get_property(MEND_MODULES GLOBAL PROPERTY MEND_MODULES)

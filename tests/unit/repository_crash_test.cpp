@@ -80,7 +80,9 @@ TEST(RepositoryCrash, SurvivesKillNineInTheMiddleOfWrites) {
     }
     for (const auto& e : *all) {
       EXPECT_EQ(e.procedure, parsed(collision)) << e.id;
-      if (e.status == repository::Status::approved) EXPECT_TRUE(e.review && e.review->reviewer == "alice") << e.id;
+      if (e.status == repository::Status::approved) {
+        EXPECT_TRUE(e.review && e.review->reviewer == "alice") << e.id;
+      }
     }
     EXPECT_EQ(sql_value(file, "SELECT count(*) FROM procedures p WHERE NOT EXISTS "
                               "(SELECT 1 FROM attempts a WHERE a.procedure = p.id)"),

@@ -2,6 +2,7 @@
 // schema (docs/repository.md).
 #include "repository_fixtures.hpp"
 
+#include <mend/repository/examples.hpp>
 #include <mend/repository/files.hpp>
 
 #include <map>
@@ -408,4 +409,36 @@ PRAGMA user_version = 1;
   ASSERT_TRUE(id) << id.error().str();
   EXPECT_EQ(*id, 8);
   EXPECT_EQ(repo.attempts(*id)->size(), 1u);
+}
+
+TEST(Repository, EntriesBecomeExamplesAndExamplesProposals) {
+  test::TempDir dir;
+  auto repo = open_repo(dir.path / "mend.db");
+  auto id = *repo.propose(proposal(r2_down, repository::Source::seed));
+  ASSERT_TRUE(repo.approve(id, approval()));
+  model::Contingency c{.name = "r2 stopped", .category = model::Category::agent, .agent = "r2"};
+  auto found = repo.search({c, "screw_cell", repository::signals(c, example_screw_cell()), 3});
+  ASSERT_TRUE(found);
+  const auto examples = repository::to_examples(*found);
+  ASSERT_EQ(examples.size(), 1u);
+  const auto& e = examples.front();
+  EXPECT_EQ(e.id, "entry " + std::to_string(id));
+  EXPECT_EQ(e.cell, "screw_cell");
+  EXPECT_EQ(e.source, "seed");
+  EXPECT_EQ(e.contingency, parsed(r2_down).contingency);
+  auto back = generate::parse_example(e);
+  ASSERT_TRUE(back) << back.error().str();
+  EXPECT_EQ(*back, parsed(r2_down));
+
+  // A generated example is stored as a proposal of its source.
+  auto generated = generate::make_example(parsed(collision), "screw_cell", "case-based", "candidate 1");
+  auto p = repository::to_proposal(generated, {"robot", "A"});
+  ASSERT_TRUE(p) << p.error().str();
+  EXPECT_EQ(p->source, repository::Source::case_based);
+  EXPECT_EQ(p->procedure, parsed(collision));
+  EXPECT_EQ(p->cell, "screw_cell");
+  generated.source = "oracle";
+  auto refused = repository::to_proposal(generated, {});
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("candidate 1: unknown source 'oracle'"), std::string::npos);
 }
