@@ -182,7 +182,7 @@ TEST(RepositoryCli, BadInputLeavesTheRepositoryAsItWas) {
   r = run_repo(repo, {"repo", "import", (folder / "a.py").string()});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "a.py:6: error: procedure 'recovery_screw_not_found' names no cell")) << r.err;
-  r = run_repo(repo, {"repo", "import", (folder / "b.py").string(), "--approve", "--cell", atv()});
+  r = run_repo(repo, {"repo", "import", (folder / "b.py").string(), "--approve", "--reviewer", "x", "--cell", atv()});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "is for cell 'screw_cell', which no --cell names")) << r.err;
   EXPECT_EQ(entry_count(repo, "all"), 16u);

@@ -13,6 +13,7 @@
 
 using namespace mend;
 using namespace mend::test;
+using namespace mend::test::repo;
 
 namespace {
 

@@ -11,7 +11,8 @@
 #include <stdexcept>
 #include <string>
 
-namespace mend::test {
+// A namespace of their own: other suites' fixtures use the same short names.
+namespace mend::test::repo {
 
 inline model::Cell example_cell(const std::string& relative) {
   auto loaded = io::load_cell(test::source_dir() / "examples" / relative);
@@ -93,4 +94,4 @@ inline std::string sql_exec(const std::filesystem::path& file, const std::string
   return out;
 }
 
-}  // namespace mend::test
+}  // namespace mend::test::repo

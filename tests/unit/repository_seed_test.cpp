@@ -10,6 +10,7 @@
 
 using namespace mend;
 using namespace mend::test;
+using namespace mend::test::repo;
 
 TEST(RepositorySeed, EveryProcedureIsValidOnItsCell) {
   const std::map<std::string, model::Cell> cells{{"atv_line", example_cell("cells/atv.yaml")},
@@ -33,8 +34,8 @@ TEST(RepositorySeed, EveryProcedureIsValidOnItsCell) {
     EXPECT_FALSE(c.name.empty()) << e.path();
     EXPECT_FALSE(c.description.empty()) << e.path();
     EXPECT_TRUE(cell.find_node(c.failed)) << e.path() << ": failed node '" << c.failed << "'";
-    if (!c.agent.empty()) EXPECT_TRUE(cell.find_agent(c.agent)) << e.path() << ": agent '" << c.agent << "'";
-    if (!c.part.empty()) EXPECT_TRUE(cell.find_part(c.part)) << e.path() << ": part '" << c.part << "'";
+    EXPECT_TRUE(c.agent.empty() || cell.find_agent(c.agent)) << e.path() << ": agent '" << c.agent << "'";
+    EXPECT_TRUE(c.part.empty() || cell.find_part(c.part)) << e.path() << ": part '" << c.part << "'";
     EXPECT_TRUE(names.insert(fp.procedure.name).second) << "two seeds named " << fp.procedure.name;
     ++per_category[*c.category];
     ++procedures;

@@ -9,6 +9,7 @@
 
 using namespace mend;
 using namespace mend::test;
+using namespace mend::test::repo;
 using repository::Repository;
 using repository::Status;
 
