@@ -13,6 +13,7 @@
 #include <mend/procedure/source.hpp>
 #include <mend/procedure/syntax.hpp>
 #include <mend/procedure/validate.hpp>
+#include <mend/report/text.hpp>
 
 #include <iostream>
 
@@ -134,16 +135,7 @@ int run_apply(const ProcedureArgs& args, const GlobalOptions& global) {
   std::cout << "applied '" << p.name << "' at " << applied->planning_node << ": " << d.added_nodes.size()
             << " node(s) added, " << d.agent_models.size() << " agent model(s), " << d.agent_states.size()
             << " agent state change(s)\n";
-  for (const auto& n : d.added_nodes) {
-    std::cout << "+ " << n.path << " (" << n.kind << ", position " << n.position;
-    if (n.agent) std::cout << ", " << *n.agent << " " << model::format_number(n.duration.value_or(0)) << " s";
-    std::cout << ")\n";
-  }
-  for (const auto& m : d.agent_models)
-    std::cout << "+ model " << m.task << ": " << m.agent << " " << model::format_number(m.duration) << " s\n";
-  for (const auto& s : d.agent_states)
-    std::cout << "~ agent " << s.agent << ": " << s.from << " -> " << s.to
-              << (s.until ? " until " + model::format_number(*s.until) : std::string()) << "\n";
+  for (const auto& line : report::diff_lines(d)) std::cout << line << "\n";
   for (const auto& b : applied->newly_blocked) std::cout << "blocked: " << b << "\n";
   for (const auto& b : applied->newly_unblocked) std::cout << "unblocked: " << b << "\n";
   if (!args.out.empty()) std::cout << "new cell written to " << args.out << "\n";

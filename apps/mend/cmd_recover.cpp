@@ -1,9 +1,11 @@
-// mend recover CELL --contingency C --procedure FILE (--state S | --at T): split, derived disassembly and redo,
-// the procedures applied, and a re-plan of everything left from now (docs/contingency.md).
+// mend recover CELL --contingency C (--procedure FILE | --from-repo | --entry ID) (--state S | --at T): split,
+// derived disassembly and redo, the procedures applied, and a re-plan of everything left from now
+// (docs/contingency.md). From the repository only approved procedures are taken.
 #include "cell_arguments.hpp"
 #include "formats.hpp"
 #include "interrupt.hpp"
 #include "output.hpp"
+#include "repository_arguments.hpp"
 #include "seconds_option.hpp"
 
 #include <mend/check/check.hpp>
@@ -12,6 +14,7 @@
 #include <mend/io/state_io.hpp>
 #include <mend/model/number.hpp>
 #include <mend/report/text.hpp>
+#include <mend/procedure/validate.hpp>
 
 #include <iostream>
 #include <memory>
@@ -34,8 +37,58 @@ struct RecoverArgs {
   std::string out;
   std::string state_out;
   std::string schedule_out;
+  std::string repo;
+  bool from_repo = false;
+  std::vector<long long> entries;
   bool json = false;
 };
+
+// The approved entry each contingency takes: the one named with --entry (in contingency order), else the
+// best approved match for the same cell and category that validates in the state at detection.
+std::expected<std::vector<repository::Entry>, frontend::InputFailure> approved_entries(
+    const RecoverArgs& a, const frontend::DetectionInputs& in) {
+  const std::string file = repository_file(a.repo);
+  auto fail = [&](std::string message) {
+    return std::unexpected(frontend::InputFailure{file, {file + ": " + message, {}, model::ErrorKind::invalid}});
+  };
+  auto repo = open_repository(a.repo, repository::Repository::Open::existing);
+  if (!repo) return std::unexpected(frontend::InputFailure{file, repo.error()});
+  if (!a.entries.empty() && a.entries.size() != in.contingencies.size())
+    return fail(std::to_string(a.entries.size()) + " --entry for " + std::to_string(in.contingencies.size()) +
+                " contingencies: give one per contingency, in the contingency file's order");
+  std::vector<repository::Entry> out;
+  for (std::size_t i = 0; i < in.contingencies.size(); ++i) {
+    const auto& c = in.contingencies[i].contingency;
+    const std::string which = "contingency '" + (c.name.empty() ? c.failed : c.name) + "'";
+    if (!a.entries.empty()) {
+      auto e = repo->get(a.entries[i]);
+      if (!e) return std::unexpected(frontend::InputFailure{file, e.error()});
+      if (e->status != repository::Status::approved)
+        return fail("entry " + std::to_string(e->id) + " is " + std::string(repository::to_string(e->status)) +
+                    ": only approved procedures are applied (mend review approve " + std::to_string(e->id) + ")");
+      if (e->cell != in.cell.name)
+        return fail("entry " + std::to_string(e->id) + " was approved for cell '" + e->cell + "', not '" +
+                    in.cell.name + "'");
+      out.push_back(std::move(*e));
+      continue;
+    }
+    auto found = repo->search({c, in.cell.name, repository::signals(c, in.cell), 20});
+    if (!found) return std::unexpected(frontend::InputFailure{file, found.error()});
+    const repository::Entry* chosen = nullptr;
+    for (const auto& m : *found)
+      if (m.same_cell && m.text > 0 && (!c.category || m.same_category) &&
+          !procedure::validate(m.entry.procedure, in.cell, &in.state, in.options.validate).has_errors()) {
+        chosen = &m.entry;
+        break;
+      }
+    if (!chosen)
+      return fail("no approved procedure for " + which + " fits cell '" + in.cell.name +
+                  "' (same cell and category, shared words, valid now): propose one with mend propose and "
+                  "approve it, or name one with --entry ID");
+    out.push_back(*chosen);
+  }
+  return out;
+}
 
 void print_list(const char* title, const std::vector<std::string>& items) {
   std::cout << "  " << title << " (" << items.size() << ")" << (items.empty() ? "" : ":") << "\n";
@@ -120,11 +173,35 @@ int run(const RecoverArgs& a, const GlobalOptions& global) {
       .plan = {.time_limit_s = a.time_limit, .seed = a.seed, .cancel = interrupt.flag()}};
   if (auto usable = frontend::check(request.detection); !usable)
     return report_usage("recover", usable.error().message, a.json);
-  auto inputs = frontend::read_recovery_inputs(request);
+  const bool from_repo = a.from_repo || !a.entries.empty();
+  if (from_repo == !a.procedure.empty())
+    return report_usage("recover", "give the procedure with --procedure FILE, or take it from the repository with "
+                                   "--from-repo or --entry ID", a.json);
+  std::expected<frontend::RecoveryInputs, frontend::InputFailure> inputs;
+  std::vector<std::string> chosen;  // which entries the procedures came from
+  if (from_repo) {
+    auto detected = frontend::read_detection_inputs(request);
+    if (!detected) return report_error(detected.error().input, detected.error().error, a.json);
+    auto entries = approved_entries(a, *detected);
+    if (!entries) return report_error(entries.error().input, entries.error().error, a.json);
+    frontend::RecoveryInputs in{.cell = std::move(detected->cell),
+                                .state = std::move(detected->state),
+                                .options = std::move(detected->options)};
+    for (std::size_t i = 0; i < entries->size(); ++i) {
+      const auto& e = (*entries)[i];
+      in.handlings.push_back({detected->contingencies[i].contingency, e.procedure});
+      chosen.push_back("procedure from entry " + std::to_string(e.id) + " (" + e.procedure.name + "), approved by " +
+                       e.review->reviewer + " at " + e.review->time);
+    }
+    inputs = std::move(in);
+  } else {
+    inputs = frontend::read_recovery_inputs(request);
+  }
   if (!inputs) return report_error(inputs.error().input, inputs.error().error, a.json);
 
   auto r = contingency::recover(inputs->cell, inputs->state, inputs->handlings, inputs->options);
-  if (!r) return report_error(a.procedure, r.error(), a.json);
+  if (!r) return report_error(from_repo ? repository_file(a.repo) : a.procedure, r.error(), a.json);
+  r->notes.insert(r->notes.begin(), chosen.begin(), chosen.end());
   const model::Diagnostics checked = check::check_schedule(r->cell, r->state, r->plan.schedule);
   const std::string title = inputs->cell.name + " after " + inputs->handlings.front().contingency.name;
   if (auto written = write_outputs(a, *r, title); !written)
@@ -158,7 +235,13 @@ const Registration registration{Command{
                      "With --at: the nominal schedule (mend JSON, CSV or the authors' allocation YAML) to read "
                      "the state off; default: mend plans the cell");
       app.add_option("--contingency", a->contingency, "Contingency file (docs/contingency.md)")->required();
-      app.add_option("--procedure", a->procedure, "Procedure file ('-' = standard input)")->required();
+      app.add_option("--procedure", a->procedure, "Procedure file ('-' = standard input)");
+      app.add_flag("--from-repo", a->from_repo,
+                   "Take each contingency's procedure from the repository: the best approved match for the same "
+                   "cell and category that is valid now (docs/repository.md)");
+      app.add_option("--entry", a->entries, "Take the procedures from these approved repository entries, one per "
+                                            "contingency in order (repeatable)");
+      add_repository_option(app, a->repo);
       app.add_option("--from", a->from, "Procedure syntax")
           ->check(CLI::IsMember({"auto", "code", "tree", "ops", "raw"}))
           ->capture_default_str();

@@ -75,14 +75,14 @@ std::expected<std::vector<contingency::Handling>, model::Error> pair_procedures(
   return out;
 }
 
-std::expected<RecoveryInputs, InputFailure> read_recovery_inputs(const RecoveryRequest& request) {
+std::expected<DetectionInputs, InputFailure> read_detection_inputs(const RecoveryRequest& request) {
   auto fail = [](const std::string& input, model::Error error) {
     return std::unexpected(InputFailure{input, std::move(error)});
   };
   if (auto usable = check(request.detection); !usable) return fail("", usable.error());
   auto loaded = load(request.cell, request.compat);
   if (!loaded) return fail(request.cell.label(), loaded.error());
-  RecoveryInputs in{.cell = std::move(loaded->cell)};
+  DetectionInputs in{.cell = std::move(loaded->cell)};
   if (!request.rules.empty())
     if (auto applied = io::apply_rules(in.cell, request.rules); !applied) return fail(request.rules, applied.error());
 
@@ -99,12 +99,24 @@ std::expected<RecoveryInputs, InputFailure> read_recovery_inputs(const RecoveryR
 
   auto entries = io::read_contingencies(request.contingency_file, in.cell);
   if (!entries) return fail(request.contingency_file, entries.error());
+  in.contingencies = std::move(*entries);
+  return in;
+}
+
+std::expected<RecoveryInputs, InputFailure> read_recovery_inputs(const RecoveryRequest& request) {
+  auto detected = read_detection_inputs(request);
+  if (!detected) return std::unexpected(detected.error());
+  auto fail = [](const std::string& input, model::Error error) {
+    return std::unexpected(InputFailure{input, std::move(error)});
+  };
   auto procedures = procedure::read_procedures(request.procedure_file, {.from = request.procedure_syntax});
   if (!procedures) return fail(request.procedure_file, procedures.error());
-  auto handlings = pair_procedures(*entries, *procedures, request.procedure_file);
+  auto handlings = pair_procedures(detected->contingencies, *procedures, request.procedure_file);
   if (!handlings) return fail(request.procedure_file, handlings.error());
-  in.handlings = std::move(*handlings);
-  return in;
+  return RecoveryInputs{.cell = std::move(detected->cell),
+                        .state = std::move(detected->state),
+                        .handlings = std::move(*handlings),
+                        .options = std::move(detected->options)};
 }
 
 }  // namespace mend::frontend

@@ -44,4 +44,19 @@ std::vector<std::string> blocked_text(const model::Cell& cell, const schedule::S
   return out;
 }
 
+std::vector<std::string> diff_lines(const procedure::Diff& d) {
+  std::vector<std::string> out;
+  for (const auto& n : d.added_nodes) {
+    std::string line = "+ " + n.path + " (" + n.kind + ", position " + std::to_string(n.position);
+    if (n.agent) line += ", " + *n.agent + " " + model::format_number(n.duration.value_or(0)) + " s";
+    out.push_back(line + ")");
+  }
+  for (const auto& m : d.agent_models)
+    out.push_back("+ model " + m.task + ": " + m.agent + " " + model::format_number(m.duration) + " s");
+  for (const auto& s : d.agent_states)
+    out.push_back("~ agent " + s.agent + ": " + s.from + " -> " + s.to +
+                  (s.until ? " until " + model::format_number(*s.until) : std::string()));
+  return out;
+}
+
 }  // namespace mend::report

@@ -69,8 +69,20 @@ struct RecoveryInputs {
   contingency::RecoverOptions options;  // the plan options, the validation the reading implies, the nominal makespan
 };
 
-// Everything contingency::recover needs, read and checked in order: the detection (usage), the cell, the
-// rules, the state at detection, the contingencies, the procedures and their pairing.
+// What a recovery needs before its procedures: the cell with its rules, the state at detection and the
+// contingencies (for front ends that take the procedures from elsewhere, such as the repository).
+struct DetectionInputs {
+  model::Cell cell;  // with the rules applied
+  model::ExecutionState state;
+  std::vector<io::ContingencyEntry> contingencies;
+  contingency::RecoverOptions options;  // the plan options, the validation the reading implies, the nominal makespan
+};
+
+// Read and checked in order: the detection (usage), the cell, the rules, the state at detection, the
+// contingencies. The request's procedure file is not read.
+[[nodiscard]] std::expected<DetectionInputs, InputFailure> read_detection_inputs(const RecoveryRequest& request);
+
+// Everything contingency::recover needs: read_detection_inputs, then the procedures and their pairing.
 [[nodiscard]] std::expected<RecoveryInputs, InputFailure> read_recovery_inputs(const RecoveryRequest& request);
 
 }  // namespace mend::frontend

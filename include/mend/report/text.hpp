@@ -2,6 +2,7 @@
 // Short descriptions that text and JSON reports share, so every front end words them alike.
 #include <mend/model/cell.hpp>
 #include <mend/model/state.hpp>
+#include <mend/procedure/apply.hpp>
 #include <mend/schedule/schedule.hpp>
 
 #include <string>
@@ -16,6 +17,9 @@ namespace mend::report {
 [[nodiscard]] std::string task_counts_text(const model::Cell& cell, const model::ExecutionState& state);
 // Depth of each node (root = 0), indexed by node id, from the cell's pre-order (a parent precedes its children).
 [[nodiscard]] std::vector<int> node_depths(const model::Cell& cell, const std::vector<model::NodeId>& preorder);
+// One line per change of an applied procedure: "+ path (kind, position N, agent D s)", "+ model task: agent D s",
+// "~ agent a: available -> unavailable until T".
+[[nodiscard]] std::vector<std::string> diff_lines(const procedure::Diff& diff);
 // One line per blocked task: "path: reason".
 [[nodiscard]] std::vector<std::string> blocked_text(const model::Cell& cell, const schedule::Schedule& schedule);
 

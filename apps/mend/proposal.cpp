@@ -1,0 +1,252 @@
+#include "proposal.hpp"
+
+#include "cell_arguments.hpp"
+#include "output.hpp"
+#include "repository_arguments.hpp"
+#include "seconds_option.hpp"
+
+#include <mend/contingency/recover.hpp>
+#include <mend/frontend/recovery_input.hpp>
+#include <mend/model/number.hpp>
+#include <mend/report/repository.hpp>
+#include <mend/report/text.hpp>
+#include <mend/repository/examples.hpp>
+
+#include <iostream>
+
+namespace mend::cli {
+namespace {
+
+using repository::Repository;
+
+// What re-planning with a candidate gives, or why it could not be re-planned.
+struct Outcome {
+  std::optional<contingency::Recovery> recovery;
+  std::string error;
+};
+
+struct Offer {
+  const generate::Candidate* candidate = nullptr;
+  Outcome outcome;
+  std::optional<repository::EntryId> entry;  // stored as proposed (valid candidates only)
+};
+
+model::Attempt attempt_of(const std::string& generator, const ProposalArgs& a, const generate::Candidate& c) {
+  std::string notes;
+  for (const auto& n : c.notes) notes += (notes.empty() ? "" : "; ") + n;
+  return {.generator = generator,
+          .prompt = a.instruction,
+          .raw_answer = c.code,
+          .validation = c.diagnostics.has_errors() ? c.diagnostics.str() : std::string(),
+          .outcome = c.valid() ? model::AttemptOutcome::valid : model::AttemptOutcome::invalid,
+          .detail = notes};
+}
+
+void print_offer(std::size_t rank, const Offer& o) {
+  const auto& c = *o.candidate;
+  std::cout << rank << ". " << (o.entry ? "entry " + std::to_string(*o.entry) + " (proposed)" : std::string("not stored"))
+            << "  " << c.procedure.name << "  score " << model::format_number(c.score, 2)
+            << (c.example_id.empty() ? std::string() : "  adapted from " + c.example_id) << "\n";
+  for (const auto& n : c.notes) std::cout << "   note: " << n << "\n";
+  std::cout << c.diagnostics.str();
+  if (!o.outcome.recovery) {
+    std::cout << "   not re-planned: " << o.outcome.error << "\n";
+    return;
+  }
+  const auto& r = *o.outcome.recovery;
+  for (const auto& line : report::diff_lines(r.diffs.front())) std::cout << "   " << line << "\n";
+  std::cout << "   re-planned makespan " << model::format_number(r.plan.schedule.makespan) << " s (nominal "
+            << model::format_number(r.nominal_makespan) << " s, delta " << (r.delta() >= 0 ? "+" : "")
+            << model::format_number(r.delta()) << " s), " << schedule::to_string(r.plan.schedule.status) << "; "
+            << r.undo.size() << " undo, " << r.redo.size() << " redo tasks derived\n";
+}
+
+report::Json offer_json(std::size_t rank, const Offer& o) {
+  const auto& c = *o.candidate;
+  report::Json out{{"rank", rank},
+                   {"entry", o.entry ? report::Json(*o.entry) : report::Json(nullptr)},
+                   {"name", c.procedure.name},
+                   {"score", c.score},
+                   {"valid", c.valid()},
+                   {"example", c.example_id},
+                   {"notes", c.notes},
+                   {"code", c.code},
+                   {"diagnostics", report::diagnostics(c.diagnostics)}};
+  if (o.outcome.recovery) {
+    const auto& r = *o.outcome.recovery;
+    out["diff"] = report::diff(r.diffs.front());
+    out["makespan"] = r.plan.schedule.makespan;
+    out["delta"] = r.delta();
+    out["status"] = std::string(schedule::to_string(r.plan.schedule.status));
+    out["undo"] = r.undo.size();
+    out["redo"] = r.redo.size();
+  } else {
+    out["replan_error"] = o.outcome.error;
+  }
+  return out;
+}
+
+}  // namespace
+
+void add_proposal_options(CLI::App& app, ProposalArgs& a) {
+  add_cell_arguments(app, a.input, frontend::CellCount::one);
+  app.add_option("--contingency", a.contingency, "Contingency file (docs/contingency.md), one contingency")->required();
+  app.add_option("--state", a.state, "Execution state at detection (docs/state-format.md)");
+  app.add_option("--at", a.at, "Instead of --state: the detection time; the state is read off the nominal plan")
+      ->check(seconds_option(0));
+  app.add_option("--nominal", a.nominal, "With --at: the nominal schedule to read the state off");
+  app.add_option("--rules", a.rules, "Rules file for cells in the authors' format (docs/contingency.md)");
+  add_repository_option(app, a.repo);
+  app.add_option("-k", a.k, "How many approved procedures to retrieve as examples")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  app.add_option("--candidates", a.candidates, "How many candidates to offer at most")
+      ->check(CLI::Range(1, 20))
+      ->capture_default_str();
+  app.add_option("--example-cell", a.example_cells,
+                 "The cell file of examples written for another cell (their agents are mapped by kind and station)");
+  app.add_flag("--auto-approve", a.auto_approve,
+               "Policy for simulation: approve the best candidate whose re-plan is complete (off by default: "
+               "everything stays proposed for review)");
+  add_reviewer_option(app, a.reviewer);
+  app.add_option("--time-limit", a.time_limit, "Planner time limit per candidate, seconds")
+      ->check(seconds_option(0, 1e6))
+      ->capture_default_str();
+  app.add_option("--seed", a.seed, "Planner seed")->capture_default_str();
+  app.add_flag("--json", a.json, "Print the result as one JSON object");
+}
+
+int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::string& command,
+                 const GenerateFunction& generate) {
+  auto cells = frontend::cells(a.input, frontend::CellCount::one);
+  if (!cells) return report_usage(command, cells.error().message, a.json);
+  frontend::RecoveryRequest request{
+      .cell = cells->front(),
+      .compat = global.compat,
+      .rules = a.rules,
+      .detection = {.state_file = a.state,
+                    .at = a.at >= 0 ? std::optional(a.at) : std::nullopt,
+                    .nominal_file = a.nominal},
+      .contingency_file = a.contingency,
+      .plan = {.time_limit_s = a.time_limit, .seed = a.seed}};
+  auto inputs = frontend::read_detection_inputs(request);
+  if (!inputs) return report_error(inputs.error().input, inputs.error().error, a.json);
+  if (inputs->contingencies.size() != 1)
+    return report_usage(command,
+                        a.contingency + " holds " + std::to_string(inputs->contingencies.size()) +
+                            " contingencies; propose for one at a time",
+                        a.json);
+  const model::Cell& cell = inputs->cell;
+  const model::Contingency& wanted = inputs->contingencies.front().contingency;
+  auto example_cells = load_cells(a.example_cells, global.compat);
+  if (!example_cells) return report_error(example_cells.error().first, example_cells.error().second, a.json);
+  const std::string reviewer = a.reviewer.empty() ? "auto-approve policy" : a.reviewer;
+
+  auto repo = open_repository(a.repo, Repository::Open::existing);
+  if (!repo) return report_error(repository_file(a.repo), repo.error(), a.json);
+  const auto signals = repository::signals(wanted, cell);
+  auto matches = repo->search({wanted, cell.name, signals, a.k});
+  if (!matches) return report_error(repository_file(a.repo), matches.error(), a.json);
+
+  generate::Request req{.cell = &cell,
+                        .state = &inputs->state,
+                        .contingency = wanted,
+                        .examples = repository::to_examples(*matches),
+                        .instruction = a.instruction,
+                        .validate = inputs->options.validate,
+                        .example_cell = [&](std::string_view name) -> const model::Cell* {
+                          if (name == cell.name) return &cell;
+                          const auto* c = cell_named(*example_cells, std::string(name));
+                          return c ? &c->loaded.cell : nullptr;
+                        },
+                        .max_candidates = a.candidates};
+  auto proposal = generate(req);
+  if (!proposal) return report_error(a.contingency, proposal.error(), a.json);
+
+  // Each candidate re-planned as `mend recover` would (against one nominal plan), then all stored in one
+  // transaction.
+  contingency::RecoverOptions options = inputs->options;
+  if (options.nominal_makespan <= 0 && !proposal->candidates.empty()) {
+    auto nominal = contingency::plan_nominal(cell, options.plan);
+    if (!nominal) return report_error(request.cell.label(), nominal.error(), a.json);
+    options.nominal_makespan = nominal->schedule.makespan;
+  }
+  std::vector<Offer> offers;
+  for (const auto& c : proposal->candidates) {
+    Offer o{&c, {}, {}};
+    if (c.valid()) {
+      auto r = contingency::recover(cell, inputs->state, {{wanted, c.procedure}}, options);
+      if (r) o.outcome.recovery = std::move(*r);
+      else o.outcome.error = r.error().message;
+    } else {
+      o.outcome.error = "the candidate does not validate";
+    }
+    offers.push_back(std::move(o));
+  }
+  const auto source = repository::parse_source(proposal->generator).value_or(repository::Source::human);
+  std::optional<repository::EntryId> approved;
+  auto stored = repo->transaction([&]() -> std::expected<void, model::Error> {
+    if (offers.empty())
+      return repo->record_attempts(cell.name, wanted,
+                                   {{.generator = proposal->generator,
+                                     .prompt = a.instruction,
+                                     .outcome = model::AttemptOutcome::no_candidate,
+                                     .detail = proposal->no_confident_reason}});
+    for (auto& o : offers) {
+      const auto attempt = attempt_of(proposal->generator, a, *o.candidate);
+      if (!o.candidate->valid()) {
+        if (auto kept = repo->record_attempts(cell.name, wanted, {attempt}); !kept) return kept;
+        continue;
+      }
+      auto id = repo->propose({o.candidate->procedure, cell.name, source, signals, {}}, {attempt});
+      if (!id) return std::unexpected(id.error());
+      o.entry = *id;
+      const bool complete = o.outcome.recovery && report::complete(o.outcome.recovery->plan.schedule, {});
+      if (a.auto_approve && !approved && complete) {
+        const std::string reason = "auto-approve policy (simulation): best of " + std::to_string(offers.size()) +
+                                   " candidate(s), re-planned makespan " +
+                                   model::format_number(o.outcome.recovery->plan.schedule.makespan) + " s";
+        auto ok = repo->approve(*id, {{reviewer, reason, {}}, &cell, inputs->options.validate});
+        if (!ok) return std::unexpected(ok.error());
+        approved = *id;
+      }
+    }
+    return {};
+  });
+  if (!stored) return report_error(repository_file(a.repo), stored.error(), a.json);
+
+  const int code = proposal->confident() ? Exit::ok : Exit::problems;
+  if (a.json) {
+    report::Json list = report::Json::array();
+    for (std::size_t i = 0; i < offers.size(); ++i) list.push_back(offer_json(i + 1, offers[i]));
+    report::Json examples = report::Json::array();
+    for (const auto& m : *matches) examples.push_back(report::match(examples.size() + 1, m));
+    return print_json({{"repository", repository_file(a.repo)},
+                       {"ok", proposal->confident()},
+                       {"generator", proposal->generator},
+                       {"contingency", report::contingency(wanted)},
+                       {"nominal_makespan", options.nominal_makespan},
+                       {"examples", examples},
+                       {"confident", proposal->confident()},
+                       {"reason", proposal->no_confident_reason},
+                       {"notes", proposal->notes},
+                       {"candidates", list},
+                       {"auto_approved", approved ? report::Json(*approved) : report::Json(nullptr)},
+                       {"diagnostics", report::Json::array()}},
+                      code);
+  }
+  std::cout << proposal->generator << ": " << offers.size() << " candidate(s) for contingency '"
+            << (wanted.name.empty() ? wanted.failed : wanted.name) << "' from " << matches->size()
+            << " approved example(s) of " << repository_file(a.repo) << "\n";
+  for (const auto& n : proposal->notes) std::cout << "  note: " << n << "\n";
+  if (!proposal->confident()) std::cout << "no confident procedure: " << proposal->no_confident_reason << "\n";
+  for (std::size_t i = 0; i < offers.size(); ++i) print_offer(i + 1, offers[i]);
+  if (approved)
+    std::cout << "auto-approved entry " << *approved << " (policy for simulation, reviewer '" << reviewer << "')\n";
+  else if (proposal->confident())
+    std::cout << "nothing is applied until approved: mend review approve ID --cell CELL, then mend recover ... "
+                 "--from-repo\n";
+  return code;
+}
+
+}  // namespace mend::cli

@@ -1,0 +1,49 @@
+#pragma once
+// What `mend propose` and `mend instruct` share: the contingency and the state at detection read like
+// `mend recover` reads them, the nearest approved procedures retrieved from the repository as examples, a
+// generator run on them, each candidate re-planned to show the makespan it would give, and every candidate
+// stored as proposed with its attempt. Nothing is applied; an explicit auto-approve policy (for simulation,
+// off by default) approves the best candidate.
+#include "command.hpp"
+
+#include <mend/frontend/cell_input.hpp>
+#include <mend/generate/generator.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <expected>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace mend::cli {
+
+struct ProposalArgs {
+  frontend::CellInput input;
+  std::string state;
+  double at = -1;  // < 0: not given
+  std::string nominal;
+  std::string contingency;
+  std::string rules;
+  std::string repo;
+  std::size_t k = 3;
+  std::size_t candidates = 3;
+  std::vector<std::string> example_cells;
+  bool auto_approve = false;
+  std::string reviewer;
+  double time_limit = 10;
+  std::uint64_t seed = 1;
+  std::string instruction;
+  bool json = false;
+};
+
+void add_proposal_options(CLI::App& app, ProposalArgs& args);
+
+using GenerateFunction = std::function<std::expected<generate::Proposal, model::Error>(const generate::Request&)>;
+
+// Runs the whole proposal; `command` names it in messages ("propose", "instruct").
+int run_proposal(const ProposalArgs& args, const GlobalOptions& global, const std::string& command,
+                 const GenerateFunction& generate);
+
+}  // namespace mend::cli
