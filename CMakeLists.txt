@@ -25,6 +25,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(CURL REQUIRED)
 
 # The library: one static target per module under src/<module>/, linked in dependency order. A module compiles
 # against its own include root and those of the modules it links, nothing else: each root is
@@ -65,6 +66,7 @@ endfunction()
 
 mend_module(model)
 mend_module(schedule    DEPENDS model)
+mend_module(llm         DEPENDS model USES CURL::libcurl nlohmann_json::nlohmann_json)
 mend_module(procedure   DEPENDS model USES nlohmann_json::nlohmann_json)
 mend_module(io          DEPENDS model schedule USES yaml-cpp nlohmann_json::nlohmann_json)
 mend_module(check       DEPENDS model schedule)

@@ -28,7 +28,20 @@ function(mend_test_suite label)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
+# The loopback Chat Completions server of the LLM tests (cpp-httplib), compiled once: httplib.h is slow to build.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(BROTLI REQUIRED IMPORTED_TARGET libbrotlidec libbrotlienc)
+find_package(ZLIB REQUIRED)
+find_package(OpenSSL REQUIRED)
+add_library(mend_test_chat_server STATIC support/chat_server.cpp)
+target_include_directories(mend_test_chat_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(mend_test_chat_server
+  PUBLIC nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE PkgConfig::HTTPLIB PkgConfig::BROTLI ZLIB::ZLIB OpenSSL::SSL OpenSSL::Crypto)
+
 mend_test_suite(unit)
+target_link_libraries(mend_unit_tests PRIVATE mend_test_chat_server)
 mend_test_suite(integration)
 mend_test_suite(scenario)
 mend_test_suite(slow)
