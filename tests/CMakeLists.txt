@@ -42,6 +42,7 @@ target_link_libraries(mend_test_chat_server
 
 mend_test_suite(unit)
 target_link_libraries(mend_unit_tests PRIVATE mend_test_chat_server)
+target_sources(mend_unit_tests PRIVATE support/grammar_samples.cpp)
 mend_test_suite(integration)
 mend_test_suite(scenario)
 mend_test_suite(slow)

@@ -13,7 +13,7 @@ namespace mend::procedure {
 namespace {
 
 // Verbs of assembly-cell recovery tasks; a task whose id starts with none of these gets a warning.
-constexpr std::array<std::string_view, 97> known_verbs{
+constexpr std::array<std::string_view, 97> verbs{
     "adjust",   "align",      "apply",     "assemble",   "attach",     "bring",     "calibrate",   "call",
     "carry",    "check",      "clean",     "clear",      "close",      "confirm",   "connect",     "deliver",
     "detach",   "disassemble", "discard",  "disconnect", "dispose",    "drill",     "drop",        "fasten",
@@ -536,8 +536,10 @@ std::string task_verb(std::string_view id) {
 }
 
 bool is_known_verb(std::string_view verb) {
-  return std::find(known_verbs.begin(), known_verbs.end(), verb) != known_verbs.end();
+  return std::find(verbs.begin(), verbs.end(), verb) != verbs.end();
 }
+
+std::span<const std::string_view> known_verbs() { return verbs; }
 
 
 std::expected<model::NodeId, model::Error> resolve_planning_node(const Procedure& p, const model::Cell& cell,

@@ -8,6 +8,7 @@
 #include <mend/procedure/procedure.hpp>
 
 #include <expected>
+#include <span>
 #include <string>
 
 namespace mend::procedure {
@@ -37,6 +38,8 @@ model::Diagnostics validate(const Procedure&, const model::Cell&, const model::E
 // The verb of a task id ("recovery-pick_new_screw" -> "pick"), lower case; empty when there is none.
 std::string task_verb(std::string_view id);
 [[nodiscard]] bool is_known_verb(std::string_view verb);
+// Every verb is_known_verb accepts.
+[[nodiscard]] std::span<const std::string_view> known_verbs();
 // A task that takes a part from one place to another: its verb is transport, carry, bring, deliver or fetch,
 // or it reads "move_to..." / "return_to..." ("move_away" is an arm's motion, not a trip).
 [[nodiscard]] bool is_transport_task(std::string_view id);
