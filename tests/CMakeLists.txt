@@ -44,6 +44,21 @@ mend_test_suite(unit)
 target_link_libraries(mend_unit_tests PRIVATE mend_test_chat_server)
 target_sources(mend_unit_tests PRIVATE support/grammar_samples.cpp)
 mend_test_suite(integration)
+
+# A real inference engine once (tests/engine/): CTest installs node-llama-cpp from npm first (a fixture), then
+# runs the test against it; without Node.js both say so and the test is reported skipped.
+add_executable(mend_engine_tests engine/llm_engine_test.cpp support/test_support.cpp)
+target_include_directories(mend_engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(mend_engine_tests PRIVATE mendlib GTest::gtest GTest::gtest_main)
+target_compile_definitions(mend_engine_tests PRIVATE ${MEND_TEST_DEFINITIONS})
+set(MEND_LLAMA_ENGINE_DIR ${CMAKE_CURRENT_BINARY_DIR}/llama-engine)
+add_test(NAME engine.setup COMMAND ${PROJECT_SOURCE_DIR}/scripts/setup-llama-engine ${MEND_LLAMA_ENGINE_DIR})
+set_tests_properties(engine.setup PROPERTIES FIXTURES_SETUP llama_engine LABELS engine TIMEOUT 900)
+add_test(NAME engine.real_llama_cpp COMMAND mend_engine_tests)
+set_tests_properties(engine.real_llama_cpp PROPERTIES
+  FIXTURES_REQUIRED llama_engine LABELS engine TIMEOUT 900
+  ENVIRONMENT MEND_LLAMA_ENGINE_DIR=${MEND_LLAMA_ENGINE_DIR}
+  SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 mend_test_suite(scenario)
 mend_test_suite(slow)
 
