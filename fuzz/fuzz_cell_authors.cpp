@@ -17,6 +17,6 @@ extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, std::size_t siz
   using mend::fuzz::put;
   auto loaded = mend::io::load_authors_cell(put("htn.yaml", parts[0]), put("task_model.yaml", parts[1]),
                                             put("problem_description.yaml", parts[2]));
-  if (loaded) mend::fuzz::native_round_trip(loaded->cell, mend::io::NativeSyntax::yaml);
+  if (loaded) mend::fuzz::native_round_trip(loaded->cell, mend::io::Syntax::yaml);
   return 0;
 }
