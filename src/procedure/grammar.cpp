@@ -13,7 +13,7 @@ std::string gbnf_grammar() {
   return R"gbnf(# mend contingency handling procedure, code syntax (docs/procedures.md)
 root            ::= "def " name "():\n" stmt{1,64}
 stmt            ::= "    " (call | comment) "\n"
-comment         ::= "# " [^\n\x00]{0,120}
+comment         ::= "# " [ -~]{0,120}
 call            ::= add-node | add-agent-model | set-agent-state | export
 add-node        ::= "toolset.add_node(" parent ", " ref ", " (atomic | composite) position? ")"
 atomic          ::= "\"atomic\", agent=" ref ", duration=" seconds
