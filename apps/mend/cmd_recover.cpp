@@ -2,6 +2,7 @@
 // derived disassembly and redo, the procedures applied, and a re-plan of everything left from now
 // (docs/contingency.md). From the repository only approved procedures are taken.
 #include "cell_arguments.hpp"
+#include "detection_request.hpp"
 #include "formats.hpp"
 #include "interrupt.hpp"
 #include "output.hpp"
@@ -160,17 +161,10 @@ int run(const RecoverArgs& a, const GlobalOptions& global) {
   const StopOnInterrupt interrupt;
   auto cells = frontend::cells(a.input, frontend::CellCount::one);
   if (!cells) return report_usage("recover", cells.error().message, a.json);
-  frontend::RecoveryRequest request{
-      .cell = cells->front(),
-      .compat = global.compat,
-      .rules = a.rules,
-      .detection = {.state_file = a.state,
-                    .at = a.at >= 0 ? std::optional(a.at) : std::nullopt,
-                    .nominal_file = a.nominal},
-      .contingency_file = a.contingency,
-      .procedure_file = a.procedure,
-      .procedure_syntax = a.from,
-      .plan = {.time_limit_s = a.time_limit, .seed = a.seed, .cancel = interrupt.flag()}};
+  frontend::RecoveryRequest request = detection_request(a, cells->front(), global.compat);
+  request.procedure_file = a.procedure;
+  request.procedure_syntax = a.from;
+  request.plan.cancel = interrupt.flag();
   if (auto usable = frontend::check(request.detection); !usable)
     return report_usage("recover", usable.error().message, a.json);
   const bool from_repo = a.from_repo || !a.entries.empty();

@@ -1,5 +1,7 @@
 #include "proposal.hpp"
 
+#include "detection_request.hpp"
+
 #include "cell_arguments.hpp"
 #include "output.hpp"
 #include "repository_arguments.hpp"
@@ -120,15 +122,7 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
                  const GenerateFunction& generate) {
   auto cells = frontend::cells(a.input, frontend::CellCount::one);
   if (!cells) return report_usage(command, cells.error().message, a.json);
-  frontend::RecoveryRequest request{
-      .cell = cells->front(),
-      .compat = global.compat,
-      .rules = a.rules,
-      .detection = {.state_file = a.state,
-                    .at = a.at >= 0 ? std::optional(a.at) : std::nullopt,
-                    .nominal_file = a.nominal},
-      .contingency_file = a.contingency,
-      .plan = {.time_limit_s = a.time_limit, .seed = a.seed}};
+  const frontend::RecoveryRequest request = detection_request(a, cells->front(), global.compat);
   auto inputs = frontend::read_detection_inputs(request);
   if (!inputs) return report_error(inputs.error().input, inputs.error().error, a.json);
   if (inputs->contingencies.size() != 1)
