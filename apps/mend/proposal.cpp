@@ -8,6 +8,8 @@
 #include "seconds_option.hpp"
 
 #include <mend/contingency/recover.hpp>
+#include <mend/generate/llm_generator.hpp>
+#include <mend/llm/config.hpp>
 #include <mend/frontend/recovery_input.hpp>
 #include <mend/model/number.hpp>
 #include <mend/report/repository.hpp>
@@ -63,6 +65,38 @@ void print_offer(std::size_t rank, const Offer& o) {
             << r.undo.size() << " undo, " << r.redo.size() << " redo tasks derived\n";
 }
 
+// One line per LLM request: what it gave, in how long, for how many tokens.
+void print_attempts(const std::vector<model::Attempt>& attempts) {
+  for (const auto& t : attempts) {
+    std::cout << "  " << t.generator << " request " << t.repair_round + 1
+              << (t.repair_round == 0 ? std::string() : " (repair round " + std::to_string(t.repair_round) + ")")
+              << ": " << model::to_string(t.outcome);
+    if (t.latency_s) std::cout << ", " << model::format_number(*t.latency_s, 2) << " s";
+    if (t.tokens.prompt || t.tokens.completion)
+      std::cout << ", tokens " << (t.tokens.prompt ? std::to_string(*t.tokens.prompt) : "?") << " prompt + "
+                << (t.tokens.completion ? std::to_string(*t.tokens.completion) : "?") << " answer";
+    std::cout << "\n";
+    const std::string& why = t.validation.empty() ? t.detail : t.validation;
+    if (t.outcome != model::AttemptOutcome::valid && !why.empty())
+      std::cout << "    " << why.substr(0, why.find('\n')) << "\n";
+  }
+}
+
+int print_prompt(const generate::Prompt& p, bool json) {
+  if (json)
+    return print_json({{"ok", true},
+                       {"function", p.function_name},
+                       {"characters", p.characters()},
+                       {"prompt", p.text()},
+                       {"grammar", p.grammar},
+                       {"json_schema", p.json_schema},
+                       {"diagnostics", report::Json::array()}},
+                      Exit::ok);
+  std::cout << p.text() << "--- " << p.characters() << " characters in " << p.messages.size()
+            << " messages (the paper's prompt: about 30 000); grammar " << p.grammar.size() << " characters\n";
+  return Exit::ok;
+}
+
 report::Json offer_json(std::size_t rank, const Offer& o) {
   const auto& c = *o.candidate;
   report::Json out{{"rank", rank},
@@ -116,10 +150,23 @@ void add_proposal_options(CLI::App& app, ProposalArgs& a) {
       ->capture_default_str();
   app.add_option("--seed", a.seed, "Planner seed")->capture_default_str();
   app.add_flag("--json", a.json, "Print the result as one JSON object");
+  app.add_option("--llm-url", a.llm_url, "Chat Completions base URL (overrides OPENAI_BASE_URL), e.g. http://127.0.0.1:8080/v1");
+  app.add_option("--llm-model", a.llm_model, "Model name (overrides MEND_LLM_MODEL)");
+  app.add_flag("--offline", a.offline, "Do not ask an LLM even when one is configured");
+  app.add_option("--repair-rounds", a.repair_rounds,
+                 "LLM requests after the first, each sent the problems of the last answer")
+      ->check(CLI::Range(0, 10))
+      ->capture_default_str();
+  app.add_option("--temperature", a.temperature, "LLM sampling temperature")
+      ->check(CLI::Range(0.0, 2.0))
+      ->capture_default_str();
+  app.add_option("--llm-seed", a.llm_seed, "LLM sampling seed, for servers that honour one");
+  app.add_flag("--show-prompt", a.show_prompt,
+               "Print the LLM prompt this contingency gives, with its size, and stop (no request is sent)");
 }
 
 int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::string& command,
-                 const GenerateFunction& generate) {
+                 const generate::Generator& offline) {
   auto cells = frontend::cells(a.input, frontend::CellCount::one);
   if (!cells) return report_usage(command, cells.error().message, a.json);
   const frontend::RecoveryRequest request = detection_request(a, cells->front(), global.compat);
@@ -154,7 +201,24 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
                           return c ? &c->loaded.cell : nullptr;
                         },
                         .max_candidates = a.candidates};
-  auto proposal = generate(req);
+  if (a.show_prompt) return print_prompt(generate::build_prompt(req, a.format), a.json);
+
+  auto llm_config = llm::configure({a.llm_url, a.llm_model});
+  if (!llm_config) return report_usage(command, llm_config.error().str(), a.json);
+  std::optional<llm::Client> client;
+  std::optional<generate::LlmGenerator> llm_generator;
+  if (*llm_config && !a.offline) {
+    client.emplace(**llm_config);
+    llm_generator.emplace(a.format, *client,
+                          generate::LlmOptions{.repair_rounds = a.repair_rounds,
+                                               .temperature = a.temperature,
+                                               .seed = a.llm_seed},
+                          &offline);
+  } else if (!a.offline) {
+    std::cerr << command << ": " << llm::not_configured_message(offline.name()) << "\n";
+  }
+  const generate::Generator& generator = llm_generator ? static_cast<const generate::Generator&>(*llm_generator) : offline;
+  auto proposal = generator.generate(req);
   if (!proposal) return report_error(a.contingency, proposal.error(), a.json);
 
   // Each candidate re-planned as `mend recover` would (against one nominal plan), then all stored in one
@@ -179,20 +243,30 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
   }
   const auto source = repository::parse_source(proposal->generator).value_or(repository::Source::human);
   std::optional<repository::EntryId> approved;
+  // Every attempt is kept: the one that produced a stored candidate with its entry, the others on their own.
+  std::vector<bool> kept(proposal->attempts.size(), false);
+  auto attempts_of = [&](const generate::Candidate& c) -> std::vector<model::Attempt> {
+    if (!c.attempt) return {attempt_of(proposal->generator, a, c)};
+    if (kept[*c.attempt]) return {};
+    kept[*c.attempt] = true;
+    return {proposal->attempts[*c.attempt]};
+  };
   auto stored = repo->transaction([&]() -> std::expected<void, model::Error> {
     if (offers.empty())
-      return repo->record_attempts(cell.name, wanted,
-                                   {{.generator = proposal->generator,
-                                     .prompt = a.instruction,
-                                     .outcome = model::AttemptOutcome::no_candidate,
-                                     .detail = proposal->no_confident_reason}});
+      if (auto recorded = repo->record_attempts(cell.name, wanted,
+                                                {{.generator = proposal->generator,
+                                                  .prompt = a.instruction,
+                                                  .outcome = model::AttemptOutcome::no_candidate,
+                                                  .detail = proposal->no_confident_reason}});
+          !recorded)
+        return recorded;
     for (auto& o : offers) {
-      const auto attempt = attempt_of(proposal->generator, a, *o.candidate);
+      const auto attempts = attempts_of(*o.candidate);
       if (!o.candidate->valid()) {
-        if (auto kept = repo->record_attempts(cell.name, wanted, {attempt}); !kept) return kept;
+        if (auto recorded = repo->record_attempts(cell.name, wanted, attempts); !recorded) return recorded;
         continue;
       }
-      auto id = repo->propose({o.candidate->procedure, cell.name, source, signals, {}}, {attempt});
+      auto id = repo->propose({o.candidate->procedure, cell.name, source, signals, {}}, attempts);
       if (!id) return std::unexpected(id.error());
       o.entry = *id;
       const bool complete = o.outcome.recovery && report::complete(o.outcome.recovery->plan.schedule, {});
@@ -205,7 +279,11 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
         approved = *id;
       }
     }
-    return {};
+    std::vector<model::Attempt> rest;
+    for (std::size_t i = 0; i < kept.size(); ++i)
+      if (!kept[i]) rest.push_back(proposal->attempts[i]);
+    if (rest.empty()) return {};
+    return repo->record_attempts(cell.name, wanted, rest);
   });
   if (!stored) return report_error(repository_file(a.repo), stored.error(), a.json);
 
@@ -215,6 +293,8 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
     for (std::size_t i = 0; i < offers.size(); ++i) list.push_back(offer_json(i + 1, offers[i]));
     report::Json examples = report::Json::array();
     for (const auto& m : *matches) examples.push_back(report::match(examples.size() + 1, m));
+    report::Json attempts = report::Json::array();
+    for (const auto& t : proposal->attempts) attempts.push_back(report::attempt(t, false));
     return print_json({{"repository", repository_file(a.repo)},
                        {"ok", proposal->confident()},
                        {"generator", proposal->generator},
@@ -224,6 +304,7 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
                        {"confident", proposal->confident()},
                        {"reason", proposal->no_confident_reason},
                        {"notes", proposal->notes},
+                       {"attempts", attempts},
                        {"candidates", list},
                        {"auto_approved", approved ? report::Json(*approved) : report::Json(nullptr)},
                        {"diagnostics", report::Json::array()}},
@@ -233,6 +314,7 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
             << (wanted.name.empty() ? wanted.failed : wanted.name) << "' from " << matches->size()
             << " approved example(s) of " << repository_file(a.repo) << "\n";
   for (const auto& n : proposal->notes) std::cout << "  note: " << n << "\n";
+  print_attempts(proposal->attempts);
   if (!proposal->confident()) std::cout << "no confident procedure: " << proposal->no_confident_reason << "\n";
   for (std::size_t i = 0; i < offers.size(); ++i) print_offer(i + 1, offers[i]);
   if (approved)

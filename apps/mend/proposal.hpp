@@ -8,12 +8,13 @@
 
 #include <mend/frontend/cell_input.hpp>
 #include <mend/generate/generator.hpp>
+#include <mend/generate/prompt.hpp>
 
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
 #include <expected>
-#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,14 +37,23 @@ struct ProposalArgs {
   std::uint64_t seed = 1;
   std::string instruction;
   bool json = false;
+  // The LLM, when one is configured (environment, or these options) and --offline is not given.
+  std::string llm_url;
+  std::string llm_model;
+  bool offline = false;
+  generate::LlmFormat format = generate::LlmFormat::code;
+  int repair_rounds = 2;
+  double temperature = 0;
+  std::optional<long long> llm_seed;
+  bool show_prompt = false;
 };
 
 void add_proposal_options(CLI::App& app, ProposalArgs& args);
 
-using GenerateFunction = std::function<std::expected<generate::Proposal, model::Error>(const generate::Request&)>;
-
-// Runs the whole proposal; `command` names it in messages ("propose", "instruct").
+// Runs the whole proposal; `command` names it in messages ("propose", "instruct"). The LLM generator of
+// args.format answers when an LLM is configured, with `offline` as its fallback; otherwise `offline` answers
+// and one line on standard error says so.
 int run_proposal(const ProposalArgs& args, const GlobalOptions& global, const std::string& command,
-                 const GenerateFunction& generate);
+                 const generate::Generator& offline);
 
 }  // namespace mend::cli

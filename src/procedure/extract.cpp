@@ -106,6 +106,29 @@ int depth_change(std::string_view s) {
   return depth;
 }
 
+// Where a dictionary or list answer starts on a line outside a function: `{`, `[` followed by nothing or a
+// `{`, or `NAME = {` (a dictionary assigned to a variable, as models write the tree baseline in Python);
+// npos when the line starts none. `name` receives the assigned variable.
+std::size_t data_start(std::string_view s, std::string& name) {
+  if (indent_of(s) != 0 || s.empty()) return std::string_view::npos;
+  if (s.front() == '{') return 0;
+  if (s.front() == '[') {
+    const std::string_view rest = trimmed(s.substr(1));
+    return rest.empty() || rest.front() == '{' ? 0 : std::string_view::npos;
+  }
+  std::size_t i = 0;
+  while (i < s.size() && detail::is_name_char(s[i])) ++i;
+  if (i == 0 || !detail::is_name_start(s[0])) return std::string_view::npos;
+  std::size_t j = i;
+  while (j < s.size() && s[j] == ' ') ++j;
+  if (j >= s.size() || s[j] != '=') return std::string_view::npos;
+  ++j;
+  while (j < s.size() && s[j] == ' ') ++j;
+  if (j >= s.size() || s[j] != '{') return std::string_view::npos;
+  name = std::string(s.substr(0, i));
+  return j;
+}
+
 bool is_pragma(std::string_view s) {
   s.remove_prefix(indent_of(s));
   if (!s.starts_with("#")) return false;
@@ -145,6 +168,10 @@ class Extractor {
       }
       if (is_def(line.text)) {
         i = function(i);
+        continue;
+      }
+      if (std::string name; data_start(line.text, name) != std::string::npos) {
+        i = data_block(i);
         continue;
       }
       if (is_toolset_call(line.text)) {
@@ -324,6 +351,42 @@ class Extractor {
     SourceInfo source{file_, lines_[first].number, 0};
     const Syntax syntax = detect_syntax(text);
     auto parsed = parse(text, syntax == Syntax::code ? Syntax::tree : syntax, source);
+    if (parsed) keep(*parsed, text, lines_[first], lines_[end - 1]);
+    else skip(lines_[first], lines_[end - 1], "could not parse: " + parsed.error().message);
+    return end;
+  }
+
+  // A dictionary or list outside a fence: read like a fenced JSON block, up to the line that closes it.
+  std::size_t data_block(std::size_t first) {
+    std::string name;
+    const std::size_t open = data_start(lines_[first].text, name);
+    std::string text;
+    int depth = 0;
+    std::size_t end = first;
+    do {
+      const std::string piece = end == first ? lines_[end].text.substr(open) : lines_[end].text;
+      depth += depth_change(piece);
+      text += piece + "\n";
+      ++end;
+    } while (depth > 0 && end < lines_.size() && !lines_[end].fence);
+    if (depth > 0) {
+      skip(lines_[first], lines_[end - 1], "a dictionary or list that is never closed (was the answer cut off?)");
+      return end;
+    }
+    SourceInfo source{file_, lines_[first].number, lines_[first].shift + static_cast<int>(open)};
+    const Syntax syntax = detect_syntax(text);
+    auto parsed = parse(text, syntax == Syntax::code ? Syntax::tree : syntax, source);
+    // `NAME = {"policy": ...}` holds one procedure's entry: it is the procedure NAME.
+    const auto entry_only = [](const std::vector<Procedure>& list) {
+      return std::any_of(list.begin(), list.end(), [](const Procedure& p) { return p.name == "policy"; });
+    };
+    if (!name.empty() && syntax != Syntax::ops && (!parsed || entry_only(*parsed))) {
+      auto named = parse_tree("{\"" + name + "\": " + text + "}", source);
+      if (named) {
+        note(lines_[first], "the dictionary assigned to `" + name + "` was read as procedure `" + name + "`");
+        parsed = std::move(named);
+      }
+    }
     if (parsed) keep(*parsed, text, lines_[first], lines_[end - 1]);
     else skip(lines_[first], lines_[end - 1], "could not parse: " + parsed.error().message);
     return end;

@@ -34,11 +34,9 @@ Json entry(const repository::Entry& e) {
   return out;
 }
 
-Json attempt(const repository::StoredAttempt& a, bool texts) {
-  const auto& t = a.attempt;
+Json attempt(const model::Attempt& t, bool texts) {
   auto optional = [](const auto& value) { return value ? Json(*value) : Json(nullptr); };
   Json out;
-  out["id"] = a.id;
   out["generator"] = t.generator;
   out["model"] = t.model;
   out["repair_round"] = t.repair_round;
@@ -49,11 +47,18 @@ Json attempt(const repository::StoredAttempt& a, bool texts) {
                    {"completion", optional(t.tokens.completion)},
                    {"total", optional(t.tokens.total)}};
   out["latency_s"] = optional(t.latency_s);
-  out["time"] = a.time;
+  out["prompt_characters"] = t.prompt.size();
   if (texts) {
     out["prompt"] = t.prompt;
     out["raw_answer"] = t.raw_answer;
   }
+  return out;
+}
+
+Json attempt(const repository::StoredAttempt& a, bool texts) {
+  Json out = attempt(a.attempt, texts);
+  out["id"] = a.id;
+  out["time"] = a.time;
   return out;
 }
 

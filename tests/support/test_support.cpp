@@ -54,6 +54,10 @@ RunResult run_mend(const std::vector<std::string>& args, const std::string& stdi
     ::dup2(in, 0);
     ::dup2(out, 1);
     ::dup2(err, 2);
+    for (const char* name : {"OPENAI_BASE_URL", "OPENAI_API_KEY", "MEND_LLM_MODEL", "MEND_LLM_CONSTRAINT",
+                             "MEND_LLM_TIMEOUT", "MEND_LLM_RETRIES"})
+      ::unsetenv(name);
+    for (const auto& [name, value] : setup.environment) ::setenv(name.c_str(), value.c_str(), 1);
     if (setup.file_size_limit > 0) {
       const rlimit limit{setup.file_size_limit, setup.file_size_limit};
       ::setrlimit(RLIMIT_FSIZE, &limit);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <utility>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -24,6 +25,9 @@ struct RunResult {
 struct RunSetup {
   std::uintmax_t file_size_limit = 0;  // bytes; 0 = none
   std::string stdout_file;
+  // Variables set in the child. The LLM variables (OPENAI_BASE_URL, OPENAI_API_KEY, MEND_LLM_*) are cleared
+  // first, so a key in the developer's environment never makes a test talk to a real server.
+  std::vector<std::pair<std::string, std::string>> environment;
 };
 // Runs the built `mend` binary with the arguments (no shell involved) and captures its output.
 RunResult run_mend(const std::vector<std::string>& args, const std::string& stdin_text = {},

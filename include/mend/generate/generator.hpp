@@ -5,6 +5,7 @@
 // them validate with the procedure module's validator against the cell, so a candidate's diagnostics are
 // those `mend procedure check` would print.
 #include <mend/generate/example.hpp>
+#include <mend/model/attempt.hpp>
 #include <mend/model/cell.hpp>
 #include <mend/model/contingency.hpp>
 #include <mend/model/diagnostic.hpp>
@@ -41,6 +42,7 @@ struct Candidate {
   double score = 0;                  // confidence in [0, 1]; candidates are ranked by it, highest first
   std::vector<std::string> notes;    // how it was made: the example adapted, renames, durations estimated
   std::string example_id;            // the example it was adapted from; empty when none
+  std::optional<std::size_t> attempt;  // the Proposal::attempts entry that produced it, when the generator kept one
   [[nodiscard]] bool valid() const { return !diagnostics.has_errors(); }
 };
 
@@ -49,6 +51,9 @@ struct Proposal {
   std::vector<Candidate> candidates;  // best first; empty = no confident procedure
   std::string no_confident_reason;    // why there is no candidate, when there is none
   std::vector<std::string> notes;     // about the attempt as a whole, e.g. examples skipped and why
+  // Every try the generator made (LLM requests and repair rounds), in order, for the repository to keep.
+  // Offline generators leave it empty: their candidates are their attempts.
+  std::vector<model::Attempt> attempts;
   [[nodiscard]] bool confident() const { return !candidates.empty(); }
 };
 

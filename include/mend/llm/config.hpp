@@ -71,7 +71,7 @@ using Environment = std::function<std::optional<std::string>(std::string_view na
 std::expected<std::optional<Config>, model::Error> configure(const Overrides& = {},
                                                              const Environment& = process_environment());
 
-// The one line mend prints when no LLM is configured.
-[[nodiscard]] std::string not_configured_message();
+// The one line mend prints when no LLM is configured and the named offline generator answers instead.
+[[nodiscard]] std::string not_configured_message(std::string_view offline_generator = "case-based");
 
 }  // namespace mend::llm

@@ -14,8 +14,10 @@ namespace mend::report {
 // reason, time}, edits?, superseded_by?, operations, code}.
 [[nodiscard]] Json entry(const repository::Entry& entry);
 
-// {id, generator, model, repair_round, outcome, detail, validation, tokens: {prompt, completion, total} (null
-// when the server did not say), latency_s, time, prompt?, raw_answer?}: the texts only when asked for.
+// {generator, model, repair_round, outcome, detail, validation, tokens: {prompt, completion, total} (null when
+// the server did not say), latency_s, prompt_characters, prompt?, raw_answer?}: the texts only when asked for.
+[[nodiscard]] Json attempt(const model::Attempt& attempt, bool texts);
+// The same for a stored attempt, with its {id, time}.
 [[nodiscard]] Json attempt(const repository::StoredAttempt& attempt, bool texts);
 
 // {rank, score, text, shared_words, same_category, same_agent_kind, same_station, same_cell, entry}.

@@ -1,0 +1,172 @@
+#include <mend/generate/llm_generator.hpp>
+#include <mend/procedure/extract.hpp>
+
+#include <algorithm>
+
+namespace mend::generate {
+namespace {
+
+// A later round's procedure is trusted a little less: the model needed to be told what was wrong.
+double score_of(int round) { return std::max(0.5, 0.9 - 0.1 * round); }
+
+model::TokenCounts tokens_of(const llm::Usage& u) {
+  return {.prompt = u.prompt_tokens, .completion = u.completion_tokens, .total = u.total_tokens};
+}
+
+std::string conversation_text(const std::vector<llm::Message>& messages) {
+  Prompt p;
+  p.messages = messages;
+  return p.text();
+}
+
+// What the extractor left out of an answer, one line each, for the repair message and the attempt.
+std::string skipped_lines(const procedure::Extraction& x) {
+  std::string out;
+  for (const auto& s : x.skipped) {
+    if (s.reason == "prose") continue;  // prose around the code is normal and harmless
+    out += "lines " + std::to_string(s.first_line) + "-" + std::to_string(s.last_line) + ": " + s.reason + "\n";
+  }
+  return out;
+}
+
+// The outcome of one answer: the valid candidates in it, or the problems to send back.
+struct Reading {
+  std::vector<Candidate> valid;
+  model::AttemptOutcome outcome = model::AttemptOutcome::unparsable;
+  std::string problems;
+  std::vector<std::string> notes;
+};
+
+Reading read_answer(const std::string& answer, const Request& request, const Prompt& prompt, int round,
+                    std::string_view generator) {
+  Reading r;
+  const procedure::Extraction x = procedure::extract(answer, "answer", request.contingency);
+  r.notes = x.notes;
+  if (x.procedures.empty()) {
+    r.problems = skipped_lines(x) + "no procedure was found: write one `def " + prompt.function_name +
+                 "():` with toolset calls";
+    return r;
+  }
+  r.outcome = model::AttemptOutcome::invalid;
+  std::string errors;
+  for (procedure::Procedure p : x.procedures) {
+    if (p.contingency.empty()) p.contingency = request.contingency;
+    std::vector<std::string> notes = x.notes;
+    notes.push_back(std::string(generator) + (round == 0 ? ", first answer" : ", repair round " + std::to_string(round)));
+    Candidate c = make_candidate(std::move(p), request, score_of(round), std::move(notes));
+    if (c.valid()) {
+      r.valid.push_back(std::move(c));
+    } else {
+      model::Diagnostics only_errors;
+      for (const auto& d : c.diagnostics.items)
+        if (d.severity == model::Severity::error) only_errors.items.push_back(d);
+      errors += "procedure `" + c.procedure.name + "`:\n" + only_errors.str();
+    }
+  }
+  if (!r.valid.empty()) {
+    r.outcome = model::AttemptOutcome::valid;
+    return r;
+  }
+  r.problems = skipped_lines(x) + errors;
+  return r;
+}
+
+}  // namespace
+
+LlmGenerator::LlmGenerator(LlmFormat format, const llm::Client& client, LlmOptions options, const Generator* fallback)
+    : format_(format), client_(client), options_(options), fallback_(fallback) {}
+
+std::expected<Proposal, model::Error> LlmGenerator::generate(const Request& request) const {
+  if (auto checked = check_request(request); !checked) return std::unexpected(checked.error());
+  if (format_ == LlmFormat::language && request.instruction.empty()) {
+    model::Error e;
+    e.kind = model::ErrorKind::invalid;
+    e.message = "no instruction given: the language-to-code generator turns an expert's instruction into a procedure";
+    return std::unexpected(std::move(e));
+  }
+  Prompt prompt = build_prompt(request, format_, {.max_htn_lines = options_.max_htn_lines});
+  llm::Request chat{.messages = prompt.messages,
+                    .temperature = options_.temperature,
+                    .seed = options_.seed,
+                    .max_tokens = options_.max_tokens,
+                    .grammar = prompt.grammar,
+                    .json_schema = prompt.json_schema,
+                    .schema_name = "procedure"};
+  // Held to the ops schema, the model can only write ops JSON, so the prompt asks for that instead of code.
+  const bool ops_answer = llm::effective_constraint(chat, client_.config()) == llm::Constraint::json_schema;
+  if (ops_answer) {
+    prompt = build_prompt(request, format_, {.ops_answer = true, .max_htn_lines = options_.max_htn_lines});
+    chat.messages = prompt.messages;
+  }
+  Proposal out;
+  out.generator = std::string(name());
+  out.notes.push_back("prompt " + std::to_string(prompt.characters()) + " characters, " +
+                      std::to_string(request.examples.size()) + " example(s), to " + client_.config().describe());
+  std::vector<Candidate> found;
+  std::string stop_reason;
+  for (int round = 0; round <= options_.repair_rounds; ++round) {
+    const llm::Response response = client_.complete(chat);
+    model::Attempt a{.generator = out.generator,
+                     .model = response.model.empty() ? client_.config().model : response.model,
+                     .prompt = conversation_text(chat.messages),
+                     .raw_answer = response.content,
+                     .tokens = tokens_of(response.usage),
+                     .latency_s = std::chrono::duration<double>(response.latency).count(),
+                     .repair_round = round};
+    if (round == 0 && response.usage.prompt_tokens)
+      out.notes.push_back("the server counted " + std::to_string(*response.usage.prompt_tokens) + " prompt tokens");
+    std::string problems;
+    if (response.outcome == llm::Outcome::truncated) {
+      a.outcome = model::AttemptOutcome::truncated;
+      problems = "the answer was cut off at the token limit (finish_reason length): write a shorter procedure";
+      a.detail = response.summary();
+    } else if (!response.ok()) {
+      a.outcome = model::AttemptOutcome::failed;
+      a.detail = response.summary();
+      stop_reason = "the LLM request failed: " + a.detail;
+      out.attempts.push_back(std::move(a));
+      break;  // the client already retried what can be retried
+    } else {
+      Reading reading = read_answer(response.content, request, prompt, round, out.generator);
+      a.outcome = reading.outcome;
+      problems = reading.problems;
+      for (const auto& n : reading.notes) a.detail += (a.detail.empty() ? "" : "; ") + n;
+      if (!reading.valid.empty()) {
+        for (auto& c : reading.valid) {
+          c.attempt = out.attempts.size();
+          found.push_back(std::move(c));
+        }
+        out.attempts.push_back(std::move(a));
+        break;
+      }
+    }
+    a.validation = problems;
+    out.attempts.push_back(std::move(a));
+    stop_reason = "no valid procedure after " + std::to_string(round + 1) + " request(s); the last answer: " +
+                  problems.substr(0, problems.find('\n'));
+    if (round < options_.repair_rounds) {
+      chat.messages.push_back({"assistant", response.content});
+      chat.messages.push_back({"user", repair_message(problems, prompt, format_, ops_answer)});
+    }
+  }
+  if (!found.empty()) {
+    rank(found, request.max_candidates);
+    out.candidates = std::move(found);
+    return out;
+  }
+  if (!fallback_) {
+    out.no_confident_reason = stop_reason;
+    return out;
+  }
+  auto fallback = fallback_->generate(request);
+  if (!fallback) return std::unexpected(fallback.error());
+  fallback->notes.insert(fallback->notes.begin(), out.notes.begin(), out.notes.end());
+  fallback->notes.push_back(out.generator + " gave no procedure (" + stop_reason + "); the " +
+                            std::string(fallback_->name()) + " generator answered instead");
+  fallback->attempts.insert(fallback->attempts.begin(), out.attempts.begin(), out.attempts.end());
+  for (auto& c : fallback->candidates)
+    if (c.attempt) *c.attempt += out.attempts.size();
+  return fallback;
+}
+
+}  // namespace mend::generate

@@ -1,0 +1,3 @@
+def recovery_screw_not_found():
+    toolset.add_node(planning_node, "recovery-screw_not_found", "sequential", order_number=0)
+    toolset.add_node("recovery-screw_not_found", "recovery-pick_new_screw", "atomic", agent="r1", duration=8)

@@ -1,0 +1,4 @@
+def recovery_screw_not_found():
+    toolset.add_node(planning_node, "recovery-screw_not_found", "sequential")
+    toolset.add_node("recovery-screw_not_found", "recovery-wait_for_human", "atomic", agent="r1", duration=0)
+    toolset.add_node("recovery-screw_not_found", "recovery-pick_new_screw", "atomic", agent="r1", duration=8)
