@@ -5,6 +5,8 @@
 // (scripts/setup-llama-engine installs it; CTest runs that first).
 #include "test_support.hpp"
 
+#include <mend/generate/example.hpp>
+#include <mend/generate/llm_generator.hpp>
 #include <mend/io/cell_io.hpp>
 #include <mend/llm/chat.hpp>
 #include <mend/procedure/extract.hpp>
@@ -18,6 +20,8 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <memory>
+#include <optional>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -84,24 +88,48 @@ struct Case {
   model::Contingency contingency;
 };
 
-TEST(RealEngine, EveryAnswerUnderTheCellGrammarParsesAndValidates) {
-  if (!node_installed()) GTEST_SKIP() << "Node.js is absent: the real-engine test needs node (and npm to install node-llama-cpp)";
+// The engine's client, or the reason the test must skip.
+struct Engine {
+  std::string skip;
+  std::unique_ptr<Shim> shim;
+  std::optional<llm::Client> client;
+};
+
+Engine start_engine(const fs::path& model) {
+  Engine e;
+  if (!node_installed()) {
+    e.skip = "Node.js is absent: the real-engine test needs node (and npm to install node-llama-cpp)";
+    return e;
+  }
   const char* dir_env = std::getenv("MEND_LLAMA_ENGINE_DIR");
   const fs::path dir = dir_env ? dir_env : "";
-  if (dir.empty() || !fs::exists(dir / "node_modules/node-llama-cpp/package.json"))
-    GTEST_SKIP() << "node-llama-cpp is not installed in '" << dir.string()
-                 << "': run scripts/setup-llama-engine DIR and set MEND_LLAMA_ENGINE_DIR=DIR (CTest does both)";
-  test::TempDir tmp;
-  Shim shim(dir, tmp.path / "tiny.gguf");
-  ASSERT_GT(shim.port(), 0) << "the shim did not start; see " << (dir / "shim.log").string() << ":\n"
-                            << test::read_file(dir / "shim.log");
+  if (dir.empty() || !fs::exists(dir / "node_modules/node-llama-cpp/package.json")) {
+    e.skip = "node-llama-cpp is not installed in '" + dir.string() +
+             "': run scripts/setup-llama-engine DIR and set MEND_LLAMA_ENGINE_DIR=DIR (CTest does both)";
+    return e;
+  }
+  e.shim = std::make_unique<Shim>(dir, model);
+  EXPECT_GT(e.shim->port(), 0) << "the shim did not start; see " << (dir / "shim.log").string() << ":\n"
+                               << test::read_file(dir / "shim.log");
   llm::Config config;
-  config.base_url = "http://127.0.0.1:" + std::to_string(shim.port()) + "/v1";
+  config.base_url = "http://127.0.0.1:" + std::to_string(e.shim->port()) + "/v1";
   config.model = "mend-tiny-random";
   config.constraint = llm::Constraint::grammar;
   config.request_timeout = std::chrono::seconds(300);
   config.max_retries = 0;
-  const llm::Client client(config);
+  e.client.emplace(config);
+  return e;
+}
+
+#define MEND_START_ENGINE(engine, model)                    \
+  Engine engine = start_engine(model);                      \
+  if (!engine.skip.empty()) GTEST_SKIP() << engine.skip;    \
+  ASSERT_GT(engine.shim->port(), 0)
+
+TEST(RealEngine, EveryAnswerUnderTheCellGrammarParsesAndValidates) {
+  test::TempDir tmp;
+  MEND_START_ENGINE(engine, tmp.path / "tiny.gguf");
+  const llm::Client& client = *engine.client;
 
   const std::vector<Case> cases = {
       {"examples/procedures/screw_cell.yaml",
@@ -153,6 +181,58 @@ TEST(RealEngine, EveryAnswerUnderTheCellGrammarParsesAndValidates) {
   std::cout << "[engine] " << answers << " answers, all parsed and valid; operations:";
   for (const auto& [method, count] : methods) std::cout << " " << method << " " << count;
   std::cout << "\n";
+}
+
+}  // namespace
+}  // namespace mend
+
+namespace mend {
+namespace {
+
+// The code-to-code generator itself on the engine: the whole prompt (primitives, cell, HTN excerpt, retrieved
+// examples, the empty function) with the cell-specific grammar; every first answer must be a valid candidate.
+// Prints the prompt's size in characters and in the engine's own tokens.
+TEST(RealEngine, TheCodeGeneratorsFirstAnswerIsValidWithTheWholePrompt) {
+  test::TempDir tmp;
+  MEND_START_ENGINE(engine, tmp.path / "tiny.gguf");
+  struct Case {
+    std::string cell, examples;
+    model::Contingency contingency;
+  };
+  const std::vector<Case> cases = {
+      {"examples/procedures/screw_cell.yaml", "screw_cell_examples.py",
+       {.name = "screw not found", .category = model::Category::part, .failed = "insert_screw1", .agent = "r1"}},
+      {"examples/cells/atv.yaml", "atv_line_examples.py",
+       {.name = "engine leak", .category = model::Category::part, .failed = "L_screw_upper_cover",
+        .agent = "tech_L", .part = "engine"}},
+  };
+  int valid = 0;
+  for (const Case& c : cases) {
+    auto loaded = io::load_cell(test::source_dir() / c.cell);
+    ASSERT_TRUE(loaded) << loaded.error().str();
+    auto examples = generate::read_examples((test::source_dir() / "tests/data/generate" / c.examples).string(),
+                                            loaded->cell.name, "seed");
+    ASSERT_TRUE(examples) << examples.error().str();
+    examples->resize(std::min<std::size_t>(3, examples->size()));
+    generate::Request request{.cell = &loaded->cell, .contingency = c.contingency, .examples = *examples};
+    for (long long seed = 1; seed <= 3; ++seed) {
+      generate::LlmGenerator generator(generate::LlmFormat::code, *engine.client,
+                                       {.repair_rounds = 0, .temperature = 0.9, .seed = seed, .max_tokens = 7000});
+      auto p = generator.generate(request);
+      ASSERT_TRUE(p) << p.error().str();
+      ASSERT_EQ(p->attempts.size(), 1u);
+      const model::Attempt& a = p->attempts[0];
+      EXPECT_EQ(a.outcome, model::AttemptOutcome::valid) << a.validation << "\n--- answer:\n" << a.raw_answer;
+      ASSERT_TRUE(p->confident());
+      valid += 1;
+      std::cout << "[engine] llm-code " << loaded->cell.name << " / " << c.contingency.name << " seed " << seed
+                << ": prompt " << a.prompt.size() << " characters, " << a.tokens.prompt.value_or(-1)
+                << " tokens as the engine counts them; answer " << a.tokens.completion.value_or(-1) << " tokens, "
+                << p->candidates[0].procedure.operations.size() << " operations, valid\n";
+    }
+  }
+  EXPECT_EQ(valid, 6);
+  std::cout << "[engine] llm-code: " << valid << " of 6 first answers valid\n";
 }
 
 }  // namespace
