@@ -5,6 +5,7 @@
 #include "output.hpp"
 
 #include <mend/io/cell_io.hpp>
+#include <mend/io/contingency_io.hpp>
 #include <mend/io/state_io.hpp>
 #include <mend/model/number.hpp>
 #include <mend/procedure/apply.hpp>
@@ -32,6 +33,7 @@ struct ProcedureArgs {
   std::string format;         // convert, extract: the syntax written; grammar: gbnf or json-schema
   std::string out;
   std::string state_out;
+  std::string contingency;    // extract: binds function parameters; grammar: makes it cell-specific
   bool json = false;
 };
 
@@ -77,6 +79,23 @@ std::expected<Context, std::pair<std::string, model::Error>> read_context(const 
   }
   c.options.planning_node = args.planning_node;
   return c;
+}
+
+// The cell and the one contingency of --contingency, read like `mend recover` reads them.
+std::expected<std::pair<Context, model::Contingency>, std::pair<std::string, model::Error>> read_contingency(
+    const ProcedureArgs& args, const GlobalOptions& global) {
+  auto context = read_context(args, global);
+  if (!context) return std::unexpected(context.error());
+  auto entries = io::read_contingencies(args.contingency, context->cell);
+  if (!entries) return std::unexpected(std::pair{args.contingency, entries.error()});
+  if (entries->size() != 1) {
+    model::Error e;
+    e.kind = model::ErrorKind::invalid;
+    e.message = "holds " + std::to_string(entries->size()) + " contingencies; give a file with exactly one";
+    return std::unexpected(std::pair{args.contingency, e});
+  }
+  model::Contingency c = entries->front().contingency;
+  return std::pair{std::move(*context), std::move(c)};
 }
 
 int run_check(const ProcedureArgs& args, const GlobalOptions& global) {
@@ -152,6 +171,18 @@ int write_or_print(const std::string& out, const std::string& text, const std::s
   return Exit::ok;
 }
 
+// The generic grammar or schema, or with --contingency the one for that cell and contingency.
+int run_grammar(const ProcedureArgs& args, const GlobalOptions& global) {
+  const bool gbnf = args.format == "gbnf";
+  if (args.contingency.empty()) return write_or_print({}, gbnf ? procedure::gbnf_grammar() : procedure::ops_json_schema(), {});
+  auto read = read_contingency(args, global);
+  if (!read) return report_error(read.error().first, read.error().second, false);
+  const auto& [context, contingency] = *read;
+  const auto vocabulary = procedure::vocabulary(context.cell, context.has_state ? &context.state : nullptr, contingency,
+                                                procedure::procedure_name(contingency), context.options);
+  return write_or_print({}, gbnf ? procedure::gbnf_grammar(vocabulary) : procedure::ops_json_schema(vocabulary), {});
+}
+
 int run_convert(const ProcedureArgs& args) {
   auto syntax = choose_format(args.format, args.out, procedure_formats());
   if (!syntax) return report_usage("procedure convert", syntax.error(), false);
@@ -160,10 +191,16 @@ int run_convert(const ProcedureArgs& args) {
   return write_or_print(args.out, procedure::print(*procedures, *syntax), args.file);
 }
 
-int run_extract(const ProcedureArgs& args) {
+int run_extract(const ProcedureArgs& args, const GlobalOptions& global) {
   auto text = procedure::read_source_text(args.file);
   if (!text) return report_error(args.file, text.error(), args.json);
-  auto x = procedure::extract(*text, args.file);
+  model::Contingency context;
+  if (!args.contingency.empty()) {
+    auto read = read_contingency(args, global);
+    if (!read) return report_error(read.error().first, read.error().second, args.json);
+    context = std::move(read->second);
+  }
+  auto x = procedure::extract(*text, args.file, context);
   const int code = x.procedures.empty() ? Exit::problems : Exit::ok;
   if (args.json) return print_json(report::extraction(args.file, x), code);
   for (const auto& s : x.skipped)
@@ -215,17 +252,25 @@ const Registration registration{Command{
       add_format_option(*extract, args->format, procedure_formats(),
                         "Print the procedures in this syntax (default code; --to is its older name)", "--format,--to");
       extract->add_flag("--json", args->json, "Machine-readable output on stdout");
+      auto contingency_options = [&](CLI::App* sub, const std::string& what) {
+        add_cell_arguments(*sub, args->cell, frontend::CellCount::one, CellArgument::option);
+        sub->add_option("--contingency", args->contingency, "Contingency file (one contingency; needs --cell): " + what);
+        sub->add_option("--state", args->state, "With --contingency: the execution state at detection");
+        sub->add_option("--planning-node", args->planning_node,
+                        "The node planning_node stands for (default: the failed node's parent, else the root)");
+      };
+      contingency_options(extract, "binds the parameters of functions such as `def r3_down(agent):`");
       auto* grammar = app.add_subcommand("grammar", "Print the GBNF grammar of the code syntax or the ops JSON Schema");
       grammar->add_option("--format", args->format, "gbnf or json-schema")
           ->required()
           ->check(CLI::IsMember({"gbnf", "json-schema"}));
+      contingency_options(grammar, "the cell-specific grammar, which admits only its parents, agents and new ids");
       return [args, &global, check, apply, convert, extract, grammar]() -> int {
         if (check->parsed()) return run_check(*args, global);
         if (apply->parsed()) return run_apply(*args, global);
         if (convert->parsed()) return run_convert(*args);
-        if (extract->parsed()) return run_extract(*args);
-        if (grammar->parsed())
-          return write_or_print({}, args->format == "gbnf" ? procedure::gbnf_grammar() : procedure::ops_json_schema(), {});
+        if (extract->parsed()) return run_extract(*args, global);
+        if (grammar->parsed()) return run_grammar(*args, global);
         return Exit::bad_input;
       };
     },

@@ -186,6 +186,22 @@ TEST(ProcedureCli, ConvertExtractAndGrammar) {
     EXPECT_EQ(j.at("procedures"), nlohmann::json::array({"recovery_screw_not_found", "recovery_r2_down"}));
     EXPECT_TRUE(j.at("diagnostics").empty());
   }
+  // --contingency binds a function's parameters; it also makes the grammar the cell's own.
+  auto contingency = dir.file("c.yaml", "name: screw not found\ncategory: part\nfailed: insert_screw1\nagent: r1\n");
+  const auto with_parameter = (source_dir() / "tests/data/llm/parameter.py").string();
+  r = run_mend({"procedure", "extract", with_parameter});
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_TRUE(contains(r.err, "the parameter `agent` is bound from the contingency, which names no agent")) << r.err;
+  r = run_mend({"procedure", "extract", with_parameter, "--cell", procedure_example("screw_cell.yaml"),
+                "--contingency", contingency.string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "agent=\"r1\"")) << r.out;
+  r = run_mend({"procedure", "grammar", "--format", "gbnf", "--cell", procedure_example("screw_cell.yaml"),
+                "--contingency", contingency.string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "root ::= \"def recovery_screw_not_found():\\n\"")) << r.out.substr(0, 300);
+  r = run_mend({"procedure", "grammar", "--format", "json-schema", "--contingency", contingency.string()});
+  EXPECT_EQ(r.exit_code, 2) << "a contingency needs its cell";
   auto prose = dir.file("prose.md", "I cannot help with that.\n");
   r = run_mend({"procedure", "extract", prose.string(), "--json"});
   EXPECT_EQ(r.exit_code, 1);

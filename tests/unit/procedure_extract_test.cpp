@@ -224,3 +224,24 @@ TEST(ProcedureExtractModelForms, AParameterIsBoundFromTheContingency) {
   ASSERT_FALSE(unknown);
   EXPECT_NE(unknown.error().str().find("`speed` is not a contingency field"), std::string::npos) << unknown.error().str();
 }
+
+TEST(ProcedureExtractModelForms, DictionariesAndOpsJsonOutsideAFenceAreRead) {
+  // A bare ops object (what a server holding the model to the JSON schema returns).
+  auto x = extract("{\"name\": \"recovery_a\", \"operations\": [\n"
+                   "  {\"op\": \"set_agent_state\", \"agent\": \"r2\", \"state\": \"unavailable\"}]}\n");
+  ASSERT_EQ(x.procedures.size(), 1u) << all_notes(x);
+  EXPECT_EQ(x.procedures[0].name, "recovery_a");
+  // A Python dictionary assigned to the procedure's name, as models write the tree baseline.
+  x = extract("```python\nrecovery_b = {\n    'policy': {'id': 'recovery-b', 'type': 'sequential', 'children': [\n"
+              "        {'id': 'recovery-check_b', 'type': 'atomic', 'agent': 'H', 'duration': 4}]}}\n```\n");
+  ASSERT_EQ(x.procedures.size(), 1u) << all_notes(x);
+  EXPECT_EQ(x.procedures[0].name, "recovery_b");
+  EXPECT_TRUE(noted(x, "the dictionary assigned to `recovery_b` was read as procedure `recovery_b`")) << all_notes(x);
+  // One that is never closed is skipped with the likely cause.
+  x = extract("Here it is:\n{\"recovery_c\": {\"policy\": {\"id\": \"recovery-c\",\n");
+  EXPECT_TRUE(x.procedures.empty());
+  EXPECT_TRUE(skipped(x, "never closed (was the answer cut off?)", 2));
+  // Prose in brackets is still prose.
+  x = extract("[Note] the robot stops.\n");
+  EXPECT_TRUE(skipped(x, "prose", 1));
+}
