@@ -243,15 +243,23 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
   }
   const auto source = repository::parse_source(proposal->generator).value_or(repository::Source::human);
   std::optional<repository::EntryId> approved;
-  // Every attempt is kept: the one that produced a stored candidate with its entry, the others on their own.
-  std::vector<bool> kept(proposal->attempts.size(), false);
+  // Every attempt is kept, in the order made: those that produced no stored candidate on their own, then each
+  // stored candidate with the attempt that produced it (the first candidate of an answer keeps it).
+  std::vector<const generate::Candidate*> owner(proposal->attempts.size(), nullptr);
+  for (const auto& o : offers)
+    if (o.candidate->valid() && o.candidate->attempt && !owner[*o.candidate->attempt])
+      owner[*o.candidate->attempt] = o.candidate;
   auto attempts_of = [&](const generate::Candidate& c) -> std::vector<model::Attempt> {
     if (!c.attempt) return {attempt_of(proposal->generator, a, c)};
-    if (kept[*c.attempt]) return {};
-    kept[*c.attempt] = true;
+    if (owner[*c.attempt] != &c) return {};
     return {proposal->attempts[*c.attempt]};
   };
   auto stored = repo->transaction([&]() -> std::expected<void, model::Error> {
+    std::vector<model::Attempt> unowned;
+    for (std::size_t i = 0; i < owner.size(); ++i)
+      if (!owner[i]) unowned.push_back(proposal->attempts[i]);
+    if (!unowned.empty())
+      if (auto recorded = repo->record_attempts(cell.name, wanted, unowned); !recorded) return recorded;
     if (offers.empty())
       if (auto recorded = repo->record_attempts(cell.name, wanted,
                                                 {{.generator = proposal->generator,
@@ -263,6 +271,7 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
     for (auto& o : offers) {
       const auto attempts = attempts_of(*o.candidate);
       if (!o.candidate->valid()) {
+        if (attempts.empty()) continue;
         if (auto recorded = repo->record_attempts(cell.name, wanted, attempts); !recorded) return recorded;
         continue;
       }
@@ -279,11 +288,7 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
         approved = *id;
       }
     }
-    std::vector<model::Attempt> rest;
-    for (std::size_t i = 0; i < kept.size(); ++i)
-      if (!kept[i]) rest.push_back(proposal->attempts[i]);
-    if (rest.empty()) return {};
-    return repo->record_attempts(cell.name, wanted, rest);
+    return {};
   });
   if (!stored) return report_error(repository_file(a.repo), stored.error(), a.json);
 

@@ -57,10 +57,8 @@ Reading read_answer(const std::string& answer, const Request& request, const Pro
     if (c.valid()) {
       r.valid.push_back(std::move(c));
     } else {
-      model::Diagnostics only_errors;
       for (const auto& d : c.diagnostics.items)
-        if (d.severity == model::Severity::error) only_errors.items.push_back(d);
-      errors += "procedure `" + c.procedure.name + "`:\n" + only_errors.str();
+        if (d.severity == model::Severity::error) errors += "procedure `" + c.procedure.name + "`: " + d.str() + "\n";
     }
   }
   if (!r.valid.empty()) {
