@@ -37,6 +37,24 @@ std::expected<std::vector<Request>, model::Error> requests_for(const model::Cell
   return requests;
 }
 
+// The split moves the failed node's failed and pending tasks into the redo, as copies named redo-<id>: an agent
+// model a procedure gives such a task (written against the cell as it was) goes to its copy, with a note.
+procedure::Procedure retarget(procedure::Procedure p, const Prepared& prepared, std::vector<std::string>& notes) {
+  for (auto& op : p.operations) {
+    auto* m = std::get_if<procedure::AddAgentModel>(&op.op);
+    if (!m || prepared.cell.find_node(m->task)) continue;
+    for (model::NodeId r : prepared.redo) {
+      const std::string& copy = prepared.cell.node(r).name;
+      if (copy == "redo-" + m->task || copy.starts_with("redo-" + m->task + "#")) {
+        notes.push_back("procedure '" + p.name + "': the agent model for " + m->task + " goes to its redo copy " + copy);
+        m->task = copy;
+        break;
+      }
+    }
+  }
+  return p;
+}
+
 // Applies each procedure at its own planning node, deepest repair first (the order of the nodes), each as one
 // transaction; a rejected procedure stops the recovery with its errors.
 std::expected<void, model::Error> apply_procedures(Prepared& prepared, const std::vector<Handling>& handlings,
@@ -51,7 +69,8 @@ std::expected<void, model::Error> apply_procedures(Prepared& prepared, const std
   for (std::size_t i : order) {
     procedure::ValidateOptions vo = validate;
     vo.planning_node = prepared.cell.node(prepared.planning_nodes[i]).name;
-    auto applied = procedure::apply(handlings[i].procedure, prepared.cell, prepared.state, vo);
+    auto applied = procedure::apply(retarget(handlings[i].procedure, prepared, out.notes), prepared.cell,
+                                    prepared.state, vo);
     if (!applied) {
       model::Error e = applied.error();
       e.message = "procedure '" + handlings[i].procedure.name + "' for contingency '" + handlings[i].contingency.name +

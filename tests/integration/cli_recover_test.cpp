@@ -145,3 +145,18 @@ TEST(CliJson, EveryCommandCarriesOkExitCodeAndDiagnostics) {
 }
 
 }  // namespace
+
+TEST(CliRecover, AnAgentModelForATaskTheSplitMovedGoesToItsRedoCopy) {
+  // arm_C1 stops while inserting the transmission; the approved procedure hands that task to tech_C by its
+  // original id, which after the split names history: the model goes to the redo copy that will be run.
+  TempDir dir;
+  const auto contingency = dir.file("c.yaml", "name: arm_C1 gripper fault\ncategory: agent\nfailed: C_insert_transmission\n"
+                                              "agent: arm_C1\n");
+  auto r = run_mend({"recover", example("atv.yaml"), "--at", "100", "--contingency", contingency.string(), "--procedure",
+                     (source_dir() / "examples/repository/atv_agent_arm_C1_fault.py").string(), "--json"});
+  MEND_ASSERT_JSON(j, parse_json(r));
+  EXPECT_TRUE(j.at("diagnostics").empty()) << j.at("diagnostics").dump(2);
+  EXPECT_TRUE(contains(j.at("notes").dump(), "the agent model for C_insert_transmission goes to its redo copy "
+                                             "redo-C_insert_transmission"))
+      << j.at("notes").dump(2);
+}
