@@ -15,7 +15,7 @@
 #include <mend/io/state_io.hpp>
 #include <mend/model/number.hpp>
 #include <mend/report/text.hpp>
-#include <mend/procedure/validate.hpp>
+#include <mend/repository/examples.hpp>
 
 #include <iostream>
 #include <memory>
@@ -73,20 +73,13 @@ std::expected<std::vector<repository::Entry>, frontend::InputFailure> approved_e
       out.push_back(std::move(*e));
       continue;
     }
-    auto found = repo->search({c, in.cell.name, repository::signals(c, in.cell), 20});
-    if (!found) return std::unexpected(frontend::InputFailure{file, found.error()});
-    const repository::Entry* chosen = nullptr;
-    for (const auto& m : *found)
-      if (m.same_cell && m.text > 0 && (!c.category || m.same_category) &&
-          !procedure::validate(m.entry.procedure, in.cell, &in.state, in.options.validate).has_errors()) {
-        chosen = &m.entry;
-        break;
-      }
-    if (!chosen)
+    auto chosen = repository::best_approved(*repo, c, in.cell, in.state, in.options.validate);
+    if (!chosen) return std::unexpected(frontend::InputFailure{file, chosen.error()});
+    if (!*chosen)
       return fail("no approved procedure for " + which + " fits cell '" + in.cell.name +
                   "' (same cell and category, shared words, valid now): propose one with mend propose and "
                   "approve it, or name one with --entry ID");
-    out.push_back(*chosen);
+    out.push_back(std::move(**chosen));
   }
   return out;
 }

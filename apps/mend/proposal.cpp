@@ -35,17 +35,6 @@ struct Offer {
   std::optional<repository::EntryId> entry;  // stored as proposed (valid candidates only)
 };
 
-model::Attempt attempt_of(const std::string& generator, const ProposalArgs& a, const generate::Candidate& c) {
-  std::string notes;
-  for (const auto& n : c.notes) notes += (notes.empty() ? "" : "; ") + n;
-  return {.generator = generator,
-          .prompt = a.instruction,
-          .raw_answer = c.code,
-          .validation = c.diagnostics.has_errors() ? c.diagnostics.str() : std::string(),
-          .outcome = c.valid() ? model::AttemptOutcome::valid : model::AttemptOutcome::invalid,
-          .detail = notes};
-}
-
 void print_offer(std::size_t rank, const Offer& o) {
   const auto& c = *o.candidate;
   std::cout << rank << ". " << (o.entry ? "entry " + std::to_string(*o.entry) + " (proposed)" : std::string("not stored"))
@@ -250,7 +239,7 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
     if (o.candidate->valid() && o.candidate->attempt && !owner[*o.candidate->attempt])
       owner[*o.candidate->attempt] = o.candidate;
   auto attempts_of = [&](const generate::Candidate& c) -> std::vector<model::Attempt> {
-    if (!c.attempt) return {attempt_of(proposal->generator, a, c)};
+    if (!c.attempt) return {generate::candidate_attempt(*proposal, c, a.instruction)};
     if (owner[*c.attempt] != &c) return {};
     return {proposal->attempts[*c.attempt]};
   };

@@ -45,6 +45,18 @@ Candidate make_candidate(procedure::Procedure procedure, const Request& request,
   return c;
 }
 
+model::Attempt candidate_attempt(const Proposal& proposal, const Candidate& c, const std::string& prompt) {
+  if (c.attempt && *c.attempt < proposal.attempts.size()) return proposal.attempts[*c.attempt];
+  std::string notes;
+  for (const auto& n : c.notes) notes += (notes.empty() ? "" : "; ") + n;
+  return {.generator = proposal.generator,
+          .prompt = prompt,
+          .raw_answer = c.code,
+          .validation = c.diagnostics.has_errors() ? c.diagnostics.str() : std::string(),
+          .outcome = c.valid() ? model::AttemptOutcome::valid : model::AttemptOutcome::invalid,
+          .detail = notes};
+}
+
 void rank(std::vector<Candidate>& candidates, std::size_t max) {
   std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
     if (a.valid() != b.valid()) return a.valid();

@@ -23,4 +23,18 @@ std::expected<Proposal, model::Error> to_proposal(const generate::Example& examp
   return Proposal{std::move(*procedure), example.cell, *source, signals, {}};
 }
 
+std::expected<std::optional<Entry>, model::Error> best_approved(const Repository& repo,
+                                                               const model::Contingency& contingency,
+                                                               const model::Cell& cell,
+                                                               const model::ExecutionState& state,
+                                                               const procedure::ValidateOptions& options) {
+  auto found = repo.search({contingency, cell.name, signals(contingency, cell), 20});
+  if (!found) return std::unexpected(found.error());
+  for (auto& m : *found)
+    if (m.same_cell && m.text > 0 && (!contingency.category || m.same_category) &&
+        !procedure::validate(m.entry.procedure, cell, &state, options).has_errors())
+      return std::optional<Entry>(std::move(m.entry));
+  return std::optional<Entry>();
+}
+
 }  // namespace mend::repository

@@ -73,6 +73,11 @@ class Generator {
 [[nodiscard]] Candidate make_candidate(procedure::Procedure procedure, const Request& request, double score,
                                        std::vector<std::string> notes, std::string example_id = {});
 
+// The attempt a candidate stands for: the one the generator kept (Candidate::attempt), else one made from
+// the candidate itself (offline generators), with `prompt` as its prompt (an instruction, or empty).
+[[nodiscard]] model::Attempt candidate_attempt(const Proposal& proposal, const Candidate& candidate,
+                                               const std::string& prompt);
+
 // Orders candidates best first (valid before invalid, then score, then name, so the order is deterministic),
 // drops later ones with the same operations as an earlier one, keeps at most `max`.
 void rank(std::vector<Candidate>& candidates, std::size_t max);
