@@ -7,8 +7,10 @@ namespace {
 
 constexpr std::string_view known_keys[] = {"name", "category", "failed", "agent", "part", "description", "procedure"};
 
-void read_entry(const Value& v, const model::Cell& cell, std::vector<ContingencyEntry>& out,
-                model::Diagnostics& problems) {
+}  // namespace
+
+void read_contingency_entry(const Value& v, const model::Cell& cell, bool failed_required,
+                            std::vector<ContingencyEntry>& out, model::Diagnostics& problems) {
   if (!v.is_map()) {
     problems.error("wrong-type", "a contingency must be a map, found " + std::string(v.kind_name()), mark_of(v), {},
                    "write name, category, failed, agent, part, description as keys");
@@ -44,10 +46,10 @@ void read_entry(const Value& v, const model::Cell& cell, std::vector<Contingency
       problems.error("unknown-category", "category '" + category + "' is not one of agent, task, motion, part, misc",
                      mark_of(*v.find("category")), {}, "use agent, task, motion, part or misc");
   }
-  if (e.contingency.failed.empty())
+  if (e.contingency.failed.empty() && failed_required)
     problems.error("missing-failed", "contingency '" + e.contingency.name + "' names no failed node", e.mark, {},
                    "add failed: <the task or subtree where it was detected>");
-  else if (!cell.find_node(e.contingency.failed))
+  else if (!e.contingency.failed.empty() && !cell.find_node(e.contingency.failed))
     problems.error("unknown-node", "failed node '" + e.contingency.failed + "' is not in the cell",
                    mark_of(*v.find("failed")), {}, "use an id from `mend show`");
   if (!e.contingency.agent.empty() && !cell.find_agent(e.contingency.agent))
@@ -59,8 +61,6 @@ void read_entry(const Value& v, const model::Cell& cell, std::vector<Contingency
   out.push_back(std::move(e));
 }
 
-}  // namespace
-
 std::expected<std::vector<ContingencyEntry>, model::Error> contingencies_from_document(const Value& document,
                                                                                        const model::Cell& cell) {
   std::vector<ContingencyEntry> out;
@@ -70,12 +70,12 @@ std::expected<std::vector<ContingencyEntry>, model::Error> contingencies_from_do
       problems.error("wrong-type", "'contingencies' must be a non-empty list", mark_of(*list), {},
                      "list one map per contingency");
     else
-      for (const Value& item : list->items) read_entry(item, cell, out, problems);
+      for (const Value& item : list->items) read_contingency_entry(item, cell, true, out, problems);
     if (document.keys.size() > 1)
       problems.error("unknown-key", "a file with 'contingencies' holds nothing else", mark_of(document), {},
                      "move the other keys into the list's entries");
   } else {
-    read_entry(document, cell, out, problems);
+    read_contingency_entry(document, cell, true, out, problems);
   }
   if (problems.has_errors()) {
     const bool shape = std::any_of(problems.items.begin(), problems.items.end(),

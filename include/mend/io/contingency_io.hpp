@@ -24,5 +24,9 @@ struct ContingencyEntry {
     const std::filesystem::path& path, const model::Cell& cell);
 [[nodiscard]] std::expected<std::vector<ContingencyEntry>, model::Error> contingencies_from_document(
     const Value& document, const model::Cell& cell);
+// One contingency map, appended to `out`; its problems go to `problems` at their marks. A scenario may leave
+// `failed` out (the agent's running task), so whether it is required is the caller's.
+void read_contingency_entry(const Value& value, const model::Cell& cell, bool failed_required,
+                            std::vector<ContingencyEntry>& out, model::Diagnostics& problems);
 
 }  // namespace mend::io

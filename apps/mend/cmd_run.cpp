@@ -1,0 +1,170 @@
+// mend run CELL --scenario S: the executor runs the cell through the scenario's contingencies, taking each
+// procedure from the repository or the offline generators, approved by the simulated reviewer (docs/run.md).
+#include "cell_arguments.hpp"
+#include "interrupt.hpp"
+#include "output.hpp"
+#include "repository_arguments.hpp"
+#include "seconds_option.hpp"
+
+#include <mend/execute/pipeline.hpp>
+#include <mend/execute/trace.hpp>
+#include <mend/frontend/cell_input.hpp>
+#include <mend/generate/case_based.hpp>
+#include <mend/generate/instruction.hpp>
+#include <mend/io/output.hpp>
+#include <mend/io/scenario_io.hpp>
+#include <mend/model/number.hpp>
+#include <mend/report/repository.hpp>
+#include <mend/viz/gantt.hpp>
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <unistd.h>
+
+namespace mend::cli {
+namespace {
+
+struct RunArgs {
+  frontend::CellInput input;
+  std::string scenario;
+  std::string repo;
+  std::optional<std::uint64_t> seed;
+  bool mean_durations = false;
+  std::string trace;
+  std::string gantt;
+  execute::ReviewDelay review;
+  double time_limit = 10;
+  bool json = false;
+};
+
+// The run as it happened, as a schedule: every task with its agent and actual times.
+schedule::Schedule executed(const execute::RunResult& r) {
+  schedule::Schedule s;
+  for (const auto& [task, p] : r.state.tasks)
+    if (p.start && p.end) s.assignments.push_back({task, p.agent, *p.start, *p.end, p.status});
+  s.makespan = r.makespan;
+  s.status = r.complete ? schedule::Status::feasible : schedule::Status::none;
+  return s;
+}
+
+report::Json handled_json(const execute::HandledContingency& h) {
+  report::Json names = report::Json::array();
+  for (const auto& c : h.contingencies) names.push_back(report::contingency(c));
+  return {{"contingencies", names}, {"detected", h.detected}, {"resumed", h.resumed},
+          {"procedures", h.origins}, {"plan_before", h.plan_before}, {"plan_after", h.plan_after},
+          {"undo", h.undo}, {"redo", h.redo}, {"recovery", h.recovery}};
+}
+
+int run(const RunArgs& a, const GlobalOptions& global) {
+  const StopOnInterrupt interrupt;
+  auto cells = frontend::cells(a.input, frontend::CellCount::one);
+  if (!cells) return report_usage("run", cells.error().message, a.json);
+  auto loaded = frontend::load(cells->front(), global.compat);
+  if (!loaded) return report_error(cells->front().label(), loaded.error(), a.json);
+  const model::Cell& cell = loaded->cell;
+  auto scenario = io::read_scenario(a.scenario, cell);
+  if (!scenario) return report_error(a.scenario, scenario.error(), a.json);
+  auto repo = open_repository(a.repo, repository::Repository::Open::existing);
+  if (!repo) return report_error(repository_file(a.repo), repo.error(), a.json);
+
+  execute::RunOptions options;
+  options.seed = a.seed.value_or(scenario->seed.value_or(1));
+  options.sample_durations = !a.mean_durations;
+  options.recover.plan.time_limit_s = a.time_limit;
+  options.recover.plan.cancel = interrupt.flag();
+  options.recover.validate = frontend::validate_options(global.compat);
+  const generate::CaseBasedGenerator case_based;
+  const generate::InstructionReader reader;
+  execute::RepositoryPipeline pipeline(*repo, case_based, reader,
+                                       {.review = a.review, .seed = options.seed, .validate = options.recover.validate});
+
+  std::vector<execute::Observer*> observers;
+  execute::ProgressLine progress(std::cerr, isatty(STDERR_FILENO) != 0);
+  observers.push_back(&progress);
+  std::ofstream trace_file;
+  std::optional<execute::JsonLinesTrace> trace;
+  if (!a.trace.empty()) {
+    trace_file.open(a.trace);
+    if (!trace_file) return report_usage("run", "cannot write the trace to " + a.trace, a.json);
+    trace.emplace(trace_file);
+    observers.push_back(&*trace);
+  }
+  auto result = execute::run(cell, *scenario, pipeline.procure(), options, observers);
+  if (!result) return report_error(cells->front().label(), result.error(), a.json);
+  const int code = result->complete ? Exit::ok : Exit::problems;
+  if (!a.gantt.empty()) {
+    const std::string title = cell.name + " as run through '" + scenario->name + "' (seed " + std::to_string(options.seed) + ")";
+    std::vector<std::filesystem::path> inputs(a.input.paths.begin(), a.input.paths.end());
+    inputs.insert(inputs.end(), {a.scenario, repository_file(a.repo)});
+    auto written = io::write_outputs({{a.gantt, viz::gantt_html(result->cell, executed(*result), {.title = title})}}, inputs);
+    if (!written) return report_error(a.gantt, written.error(), a.json);
+  }
+  if (a.json) {
+    report::Json handled = report::Json::array();
+    for (const auto& h : result->handled) handled.push_back(handled_json(h));
+    return print_json({{"ok", result->complete},
+                       {"scenario", scenario->name},
+                       {"seed", options.seed},
+                       {"nominal_makespan", result->nominal_makespan},
+                       {"makespan", result->makespan},
+                       {"tasks_done", result->tasks_done},
+                       {"handled", handled},
+                       {"stopped", result->stopped},
+                       {"diagnostics", report::Json::array()}},
+                      code);
+  }
+  std::cout << "run of " << cell.name << " through scenario '" << scenario->name << "' (seed " << options.seed
+            << (a.mean_durations ? ", mean durations" : ", sampled durations") << ")\n"
+            << "  nominal plan " << model::format_number(result->nominal_makespan) << " s; the run ended at "
+            << model::format_number(result->makespan, 1) << " s after " << result->tasks_done << " tasks\n";
+  for (const auto& h : result->handled) {
+    std::string names;
+    for (const auto& c : h.contingencies) names += (names.empty() ? "" : " + ") + c.name;
+    std::cout << "  " << names << " at " << model::format_number(h.detected, 1) << " s, resumed at "
+              << model::format_number(h.resumed, 1) << " s: plan " << model::format_number(h.plan_before, 1)
+              << " s -> " << model::format_number(h.plan_after, 1) << " s (" << h.undo << " undo, " << h.redo
+              << " redo, " << h.recovery << " recovery tasks)\n";
+    for (const auto& o : h.origins) std::cout << "    procedure: " << o << "\n";
+  }
+  if (!result->complete) std::cout << "  stopped: " << result->stopped << "\n";
+  return code;
+}
+
+const Registration registration{Command{
+    "run",
+    [](CLI::App& app, const GlobalOptions& global) -> std::function<int()> {
+      app.description("Run a cell through a scenario's contingencies: execute, detect, recover, re-plan, go on");
+      app.footer(
+          "Each contingency takes an approved procedure of the repository that fits as it is, or the case-based\n"
+          "generator's best candidate (the instruction reader's when the event has an instruction), stored as\n"
+          "proposed and approved by the simulated reviewer after a lognormal delay; the cell waits meanwhile.\n"
+          "Progress goes to standard error. Exit codes: 0 every task done, 1 the run stopped (the reason is\n"
+          "printed), 2 bad usage or unreadable input.");
+      auto a = std::make_shared<RunArgs>();
+      add_cell_arguments(app, a->input, frontend::CellCount::one);
+      app.add_option("--scenario", a->scenario, "Scenario file (docs/run.md)")->required();
+      add_repository_option(app, a->repo);
+      app.add_option("--seed", a->seed, "Seed of the sampled durations and review delays (default: the scenario's, else 1)");
+      app.add_flag("--mean-durations", a->mean_durations, "Every task takes its mean duration (no sampling)");
+      app.add_option("--trace", a->trace, "Write every event as one JSON object per line to this file");
+      app.add_option("--gantt", a->gantt, "Write the run as it happened (actual times) as a Gantt chart (HTML)");
+      app.add_option("--review-median", a->review.median_s, "Simulated reviewer: median delay, seconds")
+          ->check(seconds_option(0.001, 1e6))
+          ->capture_default_str();
+      app.add_option("--review-sigma", a->review.sigma, "Simulated reviewer: log-standard-deviation of the delay")
+          ->check(CLI::Range(0.0, 5.0))
+          ->capture_default_str();
+      app.add_option("--review-cap", a->review.cap_s, "Simulated reviewer: longest delay, seconds")
+          ->check(seconds_option(0, 1e6))
+          ->capture_default_str();
+      app.add_option("--time-limit", a->time_limit, "Planner time limit per plan, seconds")
+          ->check(seconds_option(0, 1e6))
+          ->capture_default_str();
+      app.add_flag("--json", a->json, "Print the result as one JSON object");
+      return [a, &global] { return run(*a, global); };
+    },
+    74}};
+
+}  // namespace
+}  // namespace mend::cli

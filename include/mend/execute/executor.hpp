@@ -1,0 +1,86 @@
+#pragma once
+// The executor and cell monitor (docs/run.md): a discrete-event simulation that runs a cell's schedule, each
+// agent taking its planned tasks in their planned order as soon as the work before them is done, with task
+// durations sampled from the task model (seeded). A scenario's events arrive on the cell clock; on a
+// contingency the cell stops starting work, the procedure comes from outside (the pipeline: repository,
+// generator, review), the delay that takes passes, and the contingency manager splits, disassembles, applies
+// and re-plans from that moment; then the run goes on with the new plan. Observers see every event.
+#include <mend/contingency/recover.hpp>
+#include <mend/model/cell.hpp>
+#include <mend/model/scenario.hpp>
+#include <mend/model/state.hpp>
+
+#include <cstdint>
+#include <expected>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mend::execute {
+
+// One line of the trace (docs/run.md lists the kinds).
+struct TraceEvent {
+  double time = 0;
+  std::string kind;  // start | done | failed | contingency | procedure | replan | agent_back | ignored | end
+  std::string task;
+  std::string agent;
+  std::string detail;
+  std::optional<double> makespan;  // replan, end: the plan's (or the run's) makespan
+  std::size_t done = 0;            // tasks done so far
+  std::size_t total = 0;           // tasks in the current plan, done included
+};
+
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void on(const TraceEvent& event) = 0;
+};
+
+// An approved procedure for one contingency, as the pipeline gives it.
+struct Approval {
+  procedure::Procedure procedure;
+  double delay_s = 0;    // generation and review, on the cell clock: the cell waits this long
+  std::string origin;    // "approved entry 7", "case-based, reviewed by simulated reviewer", ...
+};
+
+// Where procedures come from: called with the cell, the state at detection and the contingency (and the
+// expert's instruction, when the scenario gives one). An error stops the run: no procedure, nothing applied.
+using Procure = std::function<std::expected<Approval, model::Error>(
+    const model::Cell& cell, const model::ExecutionState& state, const model::Contingency& contingency,
+    const std::string& instruction)>;
+
+struct RunOptions {
+  std::uint64_t seed = 1;               // durations; the same seed gives the same run
+  bool sample_durations = true;         // false: every task takes its mean
+  contingency::RecoverOptions recover;  // planner options for every plan, validation options
+};
+
+struct HandledContingency {
+  std::vector<model::Contingency> contingencies;  // detected together
+  double detected = 0;
+  double resumed = 0;  // detected + the procedures' delays
+  std::vector<std::string> origins;
+  double plan_before = 0;  // makespan of the plan in force before
+  double plan_after = 0;   // makespan of the re-plan
+  std::size_t undo = 0, redo = 0, recovery = 0;
+};
+
+struct RunResult {
+  model::Cell cell;               // the final cell, recoveries included
+  model::ExecutionState state;    // every task's record
+  double nominal_makespan = 0;    // the first plan's makespan (mean durations)
+  double makespan = 0;            // when the last task ended
+  std::vector<HandledContingency> handled;
+  bool complete = false;          // every task done
+  std::string stopped;            // why the run ended early, when it did
+  std::size_t tasks_done = 0;
+};
+
+// Runs the cell from the start through the scenario. Errors are for input that cannot run at all (the first
+// plan fails); a run that stops (no procedure, nothing left that can start) is a RunResult with `stopped`.
+[[nodiscard]] std::expected<RunResult, model::Error> run(const model::Cell& cell, const model::Scenario& scenario,
+                                                         const Procure& procure, const RunOptions& options,
+                                                         const std::vector<Observer*>& observers = {});
+
+}  // namespace mend::execute

@@ -1,0 +1,32 @@
+#pragma once
+// Observers of a run (docs/run.md): the JSON-lines trace, one object per event, and the terminal's progress
+// line (time, tasks done of the plan's, the plan's makespan), redrawn in place on a terminal and printed at
+// each contingency and re-plan elsewhere.
+#include <mend/execute/executor.hpp>
+
+#include <ostream>
+
+namespace mend::execute {
+
+// {"t", "event", "task"?, "agent"?, "detail"?, "makespan"?, "done", "total"} per line.
+class JsonLinesTrace final : public Observer {
+ public:
+  explicit JsonLinesTrace(std::ostream& out) : out_(out) {}
+  void on(const TraceEvent& event) override;
+
+ private:
+  std::ostream& out_;
+};
+
+class ProgressLine final : public Observer {
+ public:
+  ProgressLine(std::ostream& out, bool terminal) : out_(out), terminal_(terminal) {}
+  void on(const TraceEvent& event) override;
+
+ private:
+  std::ostream& out_;
+  bool terminal_;
+  double makespan_ = 0;
+};
+
+}  // namespace mend::execute

@@ -1,0 +1,19 @@
+#pragma once
+// The scenario file (docs/run.md): a name, an optional seed, and events in time order, each a contingency
+// (or several detected together) with an optional expert instruction, or an agent coming back.
+#include <mend/io/document.hpp>
+#include <mend/model/cell.hpp>
+#include <mend/model/scenario.hpp>
+
+#include <expected>
+#include <filesystem>
+
+namespace mend::io {
+
+// Reads and checks the file against the cell: times are finite, not negative and in order; every node, agent
+// and part named exists. Each problem at file:line:column with the fix; syntax problems are `unreadable`,
+// content problems `invalid`.
+[[nodiscard]] std::expected<model::Scenario, model::Error> read_scenario(const std::filesystem::path& path,
+                                                                         const model::Cell& cell);
+
+}  // namespace mend::io

@@ -1,0 +1,342 @@
+#include <mend/execute/executor.hpp>
+#include <mend/model/number.hpp>
+#include <mend/schedule/planner.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <map>
+#include <random>
+
+namespace mend::execute {
+namespace {
+
+using model::AgentId;
+using model::NodeId;
+constexpr double never = std::numeric_limits<double>::infinity();
+
+struct Running {
+  std::string task;
+  double start = 0;
+  double end = 0;
+};
+
+struct Away {
+  std::string agent;
+  double from = 0;
+  std::optional<double> until;
+};
+
+class Simulation {
+ public:
+  Simulation(const Procure& procure, const RunOptions& options, const std::vector<Observer*>& observers)
+      : procure_(procure), options_(options), observers_(observers), rng_(options.seed) {}
+
+  std::expected<RunResult, model::Error> run(const model::Cell& cell, const model::Scenario& scenario) {
+    auto nominal = contingency::plan_nominal(cell, options_.recover.plan);
+    if (!nominal) return std::unexpected(nominal.error());
+    result_.nominal_makespan = nominal->schedule.makespan;
+    adopt(cell, {}, nominal->schedule);
+    emit({.kind = "replan", .detail = "nominal plan, " + std::string(schedule::to_string(nominal->schedule.status)),
+          .makespan = plan_makespan_});
+    std::size_t next_event = 0;
+    while (result_.stopped.empty()) {
+      start_ready();
+      double next = earliest_end();
+      if (next_event < scenario.events.size()) next = std::min(next, scenario.events[next_event].at);
+      if (next == never) break;
+      finish_until(next);
+      now_ = std::max(now_, next);
+      while (result_.stopped.empty() && next_event < scenario.events.size() && scenario.events[next_event].at <= now_)
+        handle(scenario.events[next_event++]);
+    }
+    return finish();
+  }
+
+ private:
+  // Takes a plan in force: its cell, the agents away, and each agent's pending tasks in planned order.
+  void adopt(model::Cell cell, const model::ExecutionState& state, const schedule::Schedule& plan) {
+    cell_ = std::move(cell);
+    // The contingency manager turns a failed attempt into done history: take its word for what is done.
+    for (const auto& [id, progress] : state.tasks)
+      if (progress.status == model::TaskStatus::done) {
+        auto& record = records_[cell_.node(id).name];
+        if (record.status != model::TaskStatus::done) record = progress;
+      }
+    away_.clear();
+    for (const auto& u : state.unavailable) away_.push_back({cell_.agent(u.agent).name, u.from, u.until});
+    plan_makespan_ = plan.makespan;
+    blocked_.clear();
+    for (const auto& b : plan.blocked) blocked_.push_back(cell_.node(b.task).name + ": " + b.reason);
+    queues_.assign(cell_.agents.size(), {});
+    std::vector<const schedule::Assignment*> pending;
+    for (const auto& a : plan.assignments)
+      if (a.origin == model::TaskStatus::pending) {
+        auto record = records_.find(cell_.node(a.task).name);
+        if (record == records_.end() || record->second.status == model::TaskStatus::failed) pending.push_back(&a);
+      }
+    std::sort(pending.begin(), pending.end(), [](const auto* x, const auto* y) {
+      return std::tie(x->start, x->end, x->task) < std::tie(y->start, y->end, y->task);
+    });
+    planned_start_.clear();
+    for (const auto* a : pending) {
+      queues_[a->agent.index()].push_back(a->task);
+      planned_start_[a->task] = a->start;
+    }
+    // What must be done before each pending task: what the HTN and the extra precedences order before it, and
+    // for siblings of an independent node, the one planned first (they never overlap).
+    before_.clear();
+    for (const auto* b : pending) {
+      auto& list = before_[b->task];
+      for (NodeId a : cell_.atomic_tasks()) {
+        if (a == b->task || is_done(a)) continue;
+        if (cell_.precedes(a, b->task)) {
+          list.push_back(a);
+          continue;
+        }
+        const NodeId pair[] = {a, b->task};
+        const NodeId lca = cell_.lowest_common_ancestor(pair);
+        const auto planned = planned_start_.find(a);
+        if (lca.valid() && cell_.node(lca).kind == model::NodeKind::independent && planned != planned_start_.end() &&
+            planned->second < b->start)
+          list.push_back(a);
+      }
+    }
+    for (const auto& p : cell_.precedences)
+      if (before_.contains(p.after) && !is_done(p.before)) before_[p.after].push_back(p.before);
+  }
+
+  bool is_done(NodeId task) const {
+    auto it = records_.find(cell_.node(task).name);
+    return it != records_.end() && it->second.status == model::TaskStatus::done;
+  }
+
+  bool away(const std::string& agent, double t) const {
+    return std::any_of(away_.begin(), away_.end(), [&](const Away& a) {
+      return a.agent == agent && a.from <= t && (!a.until || t < *a.until);
+    });
+  }
+
+  double duration(NodeId task, AgentId agent) {
+    const model::Capability* c = cell_.capability(task, agent);
+    if (!c || !c->duration) return 0;
+    const model::Duration& d = *c->duration;
+    const double mean = d.mean();
+    if (!options_.sample_durations) return mean;
+    double x = mean;
+    switch (d.kind) {
+      case model::Duration::Kind::deterministic: return mean;
+      case model::Duration::Kind::uniform: x = std::uniform_real_distribution<double>(d.a, d.b)(rng_); break;
+      case model::Duration::Kind::normal: x = std::normal_distribution<double>(d.a, d.b)(rng_); break;
+      case model::Duration::Kind::lognormal: {
+        const double sigma2 = std::log1p((d.b * d.b) / (d.a * d.a));
+        x = std::lognormal_distribution<double>(std::log(d.a) - sigma2 / 2, std::sqrt(sigma2))(rng_);
+        break;
+      }
+    }
+    return std::max(x, 0.01 * mean);  // a normal sample can be negative; no task takes no time
+  }
+
+  // Every agent that is free, present and whose next task has nothing left before it starts that task now.
+  void start_ready() {
+    if (now_ <= halted_until_) return;
+    for (std::size_t i = 0; i < cell_.agents.size(); ++i) {
+      const std::string& agent = cell_.agents[i].name;
+      if (running_.contains(agent) || queues_[i].empty() || away(agent, now_)) continue;
+      const NodeId task = queues_[i].front();
+      const auto& before = before_[task];
+      if (!std::all_of(before.begin(), before.end(), [&](NodeId b) { return is_done(b); })) continue;
+      queues_[i].pop_front();
+      const double end = now_ + duration(task, AgentId(static_cast<std::uint32_t>(i)));
+      running_[agent] = {cell_.node(task).name, now_, end};
+      records_[cell_.node(task).name] = {model::TaskStatus::running, AgentId(static_cast<std::uint32_t>(i)), now_, {}};
+      emit({.time = now_, .kind = "start", .task = cell_.node(task).name, .agent = agent});
+    }
+  }
+
+  double earliest_end() const {
+    double t = never;
+    for (const auto& [agent, r] : running_) t = std::min(t, r.end);
+    if (t == never && halted_until_ > now_ && halted_until_ < never) t = halted_until_;
+    return t;
+  }
+
+  // Completes every running task that ends by `t`, in end order; tasks they release start at their end.
+  void finish_until(double t) {
+    while (true) {
+      auto it = std::min_element(running_.begin(), running_.end(),
+                                 [](const auto& a, const auto& b) { return a.second.end < b.second.end; });
+      if (it == running_.end() || it->second.end > t) return;
+      now_ = std::max(now_, it->second.end);
+      auto& record = records_[it->second.task];
+      record.status = model::TaskStatus::done;
+      record.end = it->second.end;
+      ++result_.tasks_done;
+      emit({.time = now_, .kind = "done", .task = it->second.task, .agent = it->first});
+      running_.erase(it);
+      start_ready();
+    }
+  }
+
+  model::ExecutionState snapshot() const {
+    model::ExecutionState s;
+    s.now = now_;
+    for (const auto& [name, record] : records_)
+      if (auto id = cell_.find_node(name)) s.tasks[*id] = record;
+    for (const auto& a : away_)
+      if (auto id = cell_.find_agent(a.agent)) s.unavailable.push_back({*id, a.from, a.until});
+    return s;
+  }
+
+  // The task a contingency concerns: the one it names, else the one its agent is doing, else the agent's next.
+  std::optional<std::string> failed_task(const model::Contingency& c) const {
+    if (!c.failed.empty()) return c.failed;
+    if (auto it = running_.find(c.agent); it != running_.end()) return it->second.task;
+    if (auto agent = cell_.find_agent(c.agent); agent && !queues_[agent->index()].empty())
+      return cell_.node(queues_[agent->index()].front()).name;
+    return std::nullopt;
+  }
+
+  void handle(const model::ScenarioEvent& event) {
+    if (!event.agent_back.empty()) {
+      for (auto& a : away_)
+        if (a.agent == event.agent_back && (!a.until || *a.until > now_)) a.until = now_;
+      emit({.time = now_, .kind = "agent_back", .agent = event.agent_back});
+      replan("agent " + event.agent_back + " is back");
+      return;
+    }
+    const double detected = now_;
+    HandledContingency handled{.detected = detected, .plan_before = plan_makespan_};
+    std::vector<contingency::Handling> handlings;
+    for (model::Contingency c : event.contingencies) {
+      const auto failed = failed_task(c);
+      if (!failed) {
+        emit({.time = now_, .kind = "ignored", .agent = c.agent,
+              .detail = "contingency '" + c.name + "': agent " + c.agent + " has no work left"});
+        continue;
+      }
+      c.failed = *failed;
+      for (auto it = running_.begin(); it != running_.end(); ++it)
+        if (it->second.task == c.failed) {
+          auto& record = records_[c.failed];
+          record.status = model::TaskStatus::failed;
+          record.end = now_;
+          emit({.time = now_, .kind = "failed", .task = c.failed, .agent = it->first, .detail = c.name});
+          running_.erase(it);
+          break;
+        }
+      emit({.time = now_, .kind = "contingency", .task = c.failed, .agent = c.agent,
+            .detail = c.name + (c.category ? " (" + std::string(model::to_string(*c.category)) + ")" : "")});
+      handlings.push_back({c, {}});
+    }
+    if (handlings.empty()) return;
+    // The cell stops starting work while the procedures are produced and approved.
+    const model::ExecutionState at_detection = snapshot();
+    double delay = 0;
+    for (auto& h : handlings) {
+      auto approval = procure_(cell_, at_detection, h.contingency, event.instruction);
+      if (!approval) {
+        result_.stopped = "no procedure for contingency '" + h.contingency.name + "': " + approval.error().str();
+        return;
+      }
+      delay += approval->delay_s;
+      h.procedure = std::move(approval->procedure);
+      handled.origins.push_back(approval->origin);
+      emit({.time = now_, .kind = "procedure", .task = h.contingency.failed,
+            .detail = h.procedure.name + " (" + approval->origin + "), ready after " + model::format_number(delay, 1) + " s"});
+    }
+    halted_until_ = detected + delay;
+    finish_until(halted_until_);
+    now_ = std::max(now_, halted_until_);
+    halted_until_ = -never;
+    contingency::RecoverOptions options = options_.recover;
+    options.nominal_makespan = plan_makespan_;
+    auto recovery = contingency::recover(cell_, snapshot(), handlings, options);
+    if (!recovery) {
+      result_.stopped = "the recovery could not be applied: " + recovery.error().str();
+      return;
+    }
+    for (const auto& h : handlings) handled.contingencies.push_back(h.contingency);
+    handled.resumed = now_;
+    handled.undo = recovery->undo.size();
+    handled.redo = recovery->redo.size();
+    handled.recovery = recovery->recovery.size();
+    adopt(std::move(recovery->cell), recovery->state, recovery->plan.schedule);
+    handled.plan_after = plan_makespan_;
+    emit({.time = now_, .kind = "replan",
+          .detail = std::to_string(handled.undo) + " undo, " + std::to_string(handled.redo) + " redo, " +
+                    std::to_string(handled.recovery) + " recovery tasks; " +
+                    std::string(schedule::to_string(recovery->plan.schedule.status)),
+          .makespan = plan_makespan_});
+    result_.handled.push_back(std::move(handled));
+  }
+
+  void replan(const std::string& why) {
+    auto planned = schedule::plan(cell_, snapshot(), options_.recover.plan);
+    if (!planned) {
+      result_.stopped = "re-planning failed: " + planned.error().str();
+      return;
+    }
+    const auto state = snapshot();
+    adopt(cell_, state, planned->schedule);
+    emit({.time = now_, .kind = "replan", .detail = why + "; " + std::string(schedule::to_string(planned->schedule.status)),
+          .makespan = plan_makespan_});
+  }
+
+  std::expected<RunResult, model::Error> finish() {
+    std::size_t pending = 0;
+    for (NodeId t : cell_.atomic_tasks()) {
+      auto it = records_.find(cell_.node(t).name);
+      if (it == records_.end() || it->second.status != model::TaskStatus::done) ++pending;
+    }
+    for (const auto& [name, r] : records_)
+      if (r.end) result_.makespan = std::max(result_.makespan, *r.end);
+    if (result_.stopped.empty() && pending > 0) {
+      result_.stopped = std::to_string(pending) + " task(s) could not start";
+      for (const auto& b : blocked_) result_.stopped += "; " + b;
+    }
+    result_.complete = result_.stopped.empty() && running_.empty();
+    emit({.time = now_, .kind = "end", .detail = result_.complete ? "every task done" : result_.stopped,
+          .makespan = result_.makespan});
+    result_.state = snapshot();
+    result_.cell = std::move(cell_);
+    return std::move(result_);
+  }
+
+  void emit(TraceEvent e) {
+    e.done = result_.tasks_done;
+    std::size_t queued = 0;
+    for (const auto& q : queues_) queued += q.size();
+    e.total = result_.tasks_done + running_.size() + queued;
+    for (Observer* o : observers_) o->on(e);
+  }
+
+  const Procure& procure_;
+  const RunOptions& options_;
+  const std::vector<Observer*>& observers_;
+  std::mt19937_64 rng_;
+  model::Cell cell_;
+  double now_ = 0;
+  double halted_until_ = -never;
+  double plan_makespan_ = 0;
+  std::map<std::string, model::TaskProgress> records_;  // by task name: names survive every restructuring
+  std::map<std::string, Running> running_;              // by agent name
+  std::vector<Away> away_;
+  std::vector<std::deque<NodeId>> queues_;              // by agent index: pending tasks in planned order
+  std::map<NodeId, std::vector<NodeId>> before_;
+  std::map<NodeId, double> planned_start_;
+  std::vector<std::string> blocked_;
+  RunResult result_;
+};
+
+}  // namespace
+
+std::expected<RunResult, model::Error> run(const model::Cell& cell, const model::Scenario& scenario,
+                                           const Procure& procure, const RunOptions& options,
+                                           const std::vector<Observer*>& observers) {
+  Simulation simulation(procure, options, observers);
+  return simulation.run(cell, scenario);
+}
+
+}  // namespace mend::execute

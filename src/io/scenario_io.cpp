@@ -1,0 +1,130 @@
+#include <mend/io/contingency_io.hpp>
+#include <mend/io/scenario_io.hpp>
+#include <mend/model/number.hpp>
+
+#include <algorithm>
+
+namespace mend::io {
+namespace {
+
+constexpr std::string_view top_keys[] = {"mend_scenario", "name", "seed", "events"};
+constexpr std::string_view event_keys[] = {"at", "contingency", "contingencies", "instruction", "agent_back"};
+
+void unknown_keys(const Value& map, std::span<const std::string_view> known, const std::string& what,
+                  model::Diagnostics& problems) {
+  std::string list;
+  for (auto k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+  for (std::size_t i = 0; i < map.keys.size(); ++i)
+    if (std::find(known.begin(), known.end(), map.keys[i]) == known.end())
+      problems.error("unknown-key", "unknown key '" + map.keys[i] + "' in " + what, map.key_marks[i], {},
+                     "use " + list);
+}
+
+void read_event(const Value& v, const model::Cell& cell, double previous, model::Scenario& out,
+                model::Diagnostics& problems) {
+  if (!v.is_map()) {
+    problems.error("wrong-type", "an event must be a map, found " + std::string(v.kind_name()), mark_of(v), {},
+                   "write at: SECONDS and contingency: {...} or agent_back: AGENT");
+    return;
+  }
+  unknown_keys(v, event_keys, "an event", problems);
+  model::ScenarioEvent e;
+  e.mark = mark_of(v);
+  const Value* at = v.find("at");
+  const auto seconds = at ? at->number() : std::nullopt;
+  if (!seconds) {
+    problems.error(at ? "wrong-type" : "missing-time", "an event needs its time `at` in seconds", at ? mark_of(*at) : e.mark,
+                   {}, "add at: SECONDS (on the cell clock, from 0)");
+  } else if (auto bad = model::time_range_problem(*seconds); bad || *seconds < 0) {
+    problems.error("time-range", "event time " + model::format_number(*seconds) + " " + (bad ? *bad : "is negative"),
+                   mark_of(*at), {}, model::time_range_hint());
+  } else if (*seconds < previous) {
+    problems.error("out-of-order", "event at " + model::format_number(*seconds) + " s comes after one at " +
+                                       model::format_number(previous) + " s",
+                   mark_of(*at), {}, "list the events in time order");
+  } else {
+    e.at = *seconds;
+  }
+  std::vector<ContingencyEntry> entries;
+  if (const Value* one = v.find("contingency")) read_contingency_entry(*one, cell, false, entries, problems);
+  if (const Value* list = v.find("contingencies")) {
+    if (!list->is_sequence() || list->items.empty())
+      problems.error("wrong-type", "'contingencies' must be a non-empty list", mark_of(*list), {},
+                     "list one map per contingency detected at this time");
+    else
+      for (const Value& item : list->items) read_contingency_entry(item, cell, false, entries, problems);
+  }
+  for (auto& entry : entries) {
+    if (entry.contingency.failed.empty() && entry.contingency.agent.empty())
+      problems.error("missing-failed", "contingency '" + entry.contingency.name + "' names neither a failed node nor an agent",
+                     entry.mark, {}, "add failed: TASK, or agent: AGENT (then the task it is doing fails)");
+    e.contingencies.push_back(std::move(entry.contingency));
+  }
+  auto text = [&](std::string_view key) -> std::string {
+    const Value* f = v.find(key);
+    if (!f) return {};
+    if (!f->is_scalar()) {
+      problems.error("wrong-type", "'" + std::string(key) + "' must be text", mark_of(*f), {}, "write it as one value");
+      return {};
+    }
+    return f->text;
+  };
+  e.instruction = text("instruction");
+  e.agent_back = text("agent_back");
+  if (!e.agent_back.empty() && !cell.find_agent(e.agent_back))
+    problems.error("unknown-agent", "agent '" + e.agent_back + "' is not in the cell", mark_of(*v.find("agent_back")),
+                   {}, "use an agent id of the cell");
+  if (e.contingencies.empty() == e.agent_back.empty())
+    problems.error("event-kind", "an event is either a contingency (contingency: or contingencies:) or agent_back",
+                   e.mark, {}, "give exactly one of them");
+  if (!e.instruction.empty() && e.contingencies.empty())
+    problems.error("event-kind", "an instruction belongs to a contingency event", mark_of(*v.find("instruction")), {},
+                   "move it to the event of the contingency it handles");
+  out.events.push_back(std::move(e));
+}
+
+}  // namespace
+
+std::expected<model::Scenario, model::Error> read_scenario(const std::filesystem::path& path,
+                                                           const model::Cell& cell) {
+  auto doc = read_document(path);
+  if (!doc) return std::unexpected(doc.error());
+  model::Diagnostics problems;
+  model::Scenario out;
+  if (!doc->is_map()) {
+    problems.error("wrong-type", "a scenario must be a map, found " + std::string(doc->kind_name()), mark_of(*doc), {},
+                   "write name:, seed: and events: [...]");
+    return std::unexpected(model::Error{"the scenario file has problems", problems, model::ErrorKind::unreadable});
+  }
+  unknown_keys(*doc, top_keys, "a scenario", problems);
+  if (const Value* name = doc->find("name"); name && name->is_scalar()) out.name = name->text;
+  if (const Value* seed = doc->find("seed")) {
+    const auto n = seed->number();
+    if (!n || !seed->is_integer() || *n < 0 || *n > 9.007199254740992e15)
+      problems.error("wrong-type", "the seed must be a whole number from 0 to 2^53", mark_of(*seed), {},
+                     "write seed: 7, or leave it out");
+    else
+      out.seed = static_cast<std::uint64_t>(*n);
+  }
+  const Value* events = doc->find("events");
+  if (!events || !events->is_sequence() || events->items.empty()) {
+    problems.error(events ? "wrong-type" : "missing-events", "a scenario needs a non-empty list of events",
+                   events ? mark_of(*events) : mark_of(*doc), {}, "add events: [{at: 300, contingency: {...}}]");
+  } else {
+    double previous = 0;
+    for (const Value& item : events->items) {
+      read_event(item, cell, previous, out, problems);
+      previous = std::max(previous, out.events.back().at);
+    }
+  }
+  if (problems.has_errors()) {
+    const bool shape = std::any_of(problems.items.begin(), problems.items.end(),
+                                   [](const model::Diagnostic& d) { return d.code == "wrong-type"; });
+    return std::unexpected(model::Error{path.string() + ": the scenario has problems", problems,
+                                        shape ? model::ErrorKind::unreadable : model::ErrorKind::invalid});
+  }
+  if (out.name.empty()) out.name = path.stem().string();
+  return out;
+}
+
+}  // namespace mend::io

@@ -1,0 +1,66 @@
+// `mend run`: the ATV example cell through the example scenario with the seed set as its repository; the
+// result as JSON, the JSON-lines trace and the Gantt chart of the run; bad scenarios refused at their place.
+#include "cli_support.hpp"
+
+#include <sstream>
+
+using namespace mend::test;
+
+namespace {
+
+std::string scenario() { return (source_dir() / "examples/scenarios/atv_run/scenario.yaml").string(); }
+
+void seed(const std::filesystem::path& repo) {
+  auto r = run_mend({"repo", "import", (source_dir() / "examples/repository").string(), "--cell", example("atv.yaml"),
+                     "--cell", (source_dir() / "examples/procedures/screw_cell.yaml").string(), "--approve",
+                     "--reviewer", "lead", "--repo", repo.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+}
+
+}  // namespace
+
+TEST(RunCli, TheExampleScenarioRunsToTheEndWithItsTraceAndChart) {
+  TempDir dir;
+  const auto repo = dir.path / "mend.db";
+  seed(repo);
+  const auto trace = dir.path / "trace.jsonl", gantt = dir.path / "run.html";
+  auto r = run_mend({"run", example("atv.yaml"), "--scenario", scenario(), "--repo", repo.string(), "--trace",
+                     trace.string(), "--gantt", gantt.string(), "--time-limit", "2", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  MEND_ASSERT_JSON(j, parse_json(r));
+  EXPECT_EQ(j.at("seed"), 7) << "the scenario's seed";
+  ASSERT_EQ(j.at("handled").size(), 3u) << j.dump(2);
+  EXPECT_GT(j.at("makespan").get<double>(), j.at("nominal_makespan").get<double>());
+  EXPECT_TRUE(contains(j["handled"][1].at("procedures").dump(), "approved by simulated reviewer"));
+  EXPECT_TRUE(contains(r.err, "contingency: engine leak (part)")) << r.err;
+
+  std::istringstream lines(read_text(trace));
+  std::string line, last;
+  std::size_t count = 0;
+  while (std::getline(lines, line)) {
+    ASSERT_TRUE(nlohmann::json::accept(line)) << line;
+    last = line;
+    ++count;
+  }
+  EXPECT_GT(count, 200u);
+  EXPECT_EQ(nlohmann::json::parse(last).at("event"), "end");
+  EXPECT_TRUE(contains(read_text(gantt), "<svg"));
+
+  // The run stored the generated procedure as approved by the simulated reviewer, with its attempt.
+  r = run_mend({"review", "list", "--status", "approved", "--json", "--repo", repo.string()});
+  MEND_ASSERT_JSON(listed, parse_json(r));
+  EXPECT_EQ(listed.at("entries").size(), 17u) << "16 seeds and the generated one";
+}
+
+TEST(RunCli, ABadScenarioIsRefusedAtItsPlaceAndNothingRuns) {
+  TempDir dir;
+  const auto repo = dir.path / "mend.db";
+  seed(repo);
+  const auto bad = dir.file("bad.yaml", "name: bad\nevents:\n  - at: -5\n    agent_back: arm_C1\n");
+  auto r = run_mend({"run", example("atv.yaml"), "--scenario", bad.string(), "--repo", repo.string()});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_TRUE(contains(r.err, "bad.yaml:3:9: error: event time -5 is negative")) << r.err;
+  r = run_mend({"run", example("atv.yaml"), "--scenario", scenario(), "--repo", (dir.path / "none.db").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "no repository here")) << r.err;
+}

@@ -1,0 +1,158 @@
+// The executor: dispatching a plan reproduces it with mean durations, the same seed gives the same run, and a
+// run through the example scenario (three contingencies, one with disassembly, one generated and reviewed)
+// ends with every task done once, none on an agent while it is away, and each undone task redone.
+#include "repository_fixtures.hpp"
+#include "test_support.hpp"
+
+#include <mend/execute/pipeline.hpp>
+#include <mend/generate/case_based.hpp>
+#include <mend/generate/instruction.hpp>
+#include <mend/io/cell_io.hpp>
+#include <mend/io/scenario_io.hpp>
+#include <mend/repository/files.hpp>
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+namespace mend {
+namespace {
+
+struct Recorder final : execute::Observer {
+  std::vector<execute::TraceEvent> events;
+  void on(const execute::TraceEvent& e) override { events.push_back(e); }
+  [[nodiscard]] std::vector<std::string> kinds(const std::string& kind) const {
+    std::vector<std::string> out;
+    for (const auto& e : events)
+      if (e.kind == kind) out.push_back(e.task);
+    return out;
+  }
+};
+
+const model::Cell& atv() {
+  static const model::Cell cell = test::repo::example_cell("cells/atv.yaml");
+  return cell;
+}
+
+execute::Procure no_procedures() {
+  return [](const model::Cell&, const model::ExecutionState&, const model::Contingency& c,
+            const std::string&) -> std::expected<execute::Approval, model::Error> {
+    model::Error e;
+    e.message = "nobody wrote one for " + c.name;
+    return std::unexpected(e);
+  };
+}
+
+// A repository with the project's seed set, approved.
+struct SeededRepository {
+  test::TempDir dir;
+  repository::Repository repo = test::repo::open_repo(dir.path / "mend.db");
+  SeededRepository() {
+    for (const auto& entry : std::filesystem::directory_iterator(test::source_dir() / "examples/repository")) {
+      if (!entry.path().filename().string().starts_with("atv_")) continue;
+      auto read = repository::read_procedure_file(entry.path().string());
+      if (!read) throw std::runtime_error(read.error().str());
+      for (const auto& f : *read) {
+        auto id = repo.propose({f.procedure, f.cell, repository::Source::seed, repository::signals(f.procedure.contingency, atv()), {}});
+        if (!id) throw std::runtime_error(id.error().str());
+        auto ok = repo.approve(*id, {{"lead", "seed", {}}, &atv(), {}});
+        if (!ok) throw std::runtime_error(ok.error().str());
+      }
+    }
+  }
+};
+
+TEST(Executor, WithMeanDurationsAndNoEventsTheRunIsThePlan) {
+  Recorder trace;
+  auto r = execute::run(atv(), {.name = "quiet"}, no_procedures(), {.sample_durations = false}, {&trace});
+  ASSERT_TRUE(r) << r.error().str();
+  EXPECT_TRUE(r->complete) << r->stopped;
+  EXPECT_DOUBLE_EQ(r->makespan, r->nominal_makespan);
+  EXPECT_EQ(r->tasks_done, atv().atomic_tasks().size());
+  EXPECT_EQ(trace.kinds("done").size(), atv().atomic_tasks().size());
+  EXPECT_EQ(trace.events.back().kind, "end");
+}
+
+TEST(Executor, TheSameSeedGivesTheSameRunAndAnotherSeedAnother) {
+  auto makespan = [](std::uint64_t seed) {
+    Recorder trace;
+    auto r = execute::run(atv(), {.name = "quiet"}, no_procedures(), {.seed = seed}, {&trace});
+    EXPECT_TRUE(r && r->complete);
+    std::string text;
+    for (const auto& e : trace.events) text += e.kind + e.task + e.agent + std::to_string(e.time) + "\n";
+    return std::pair{r ? r->makespan : 0.0, text};
+  };
+  const auto a = makespan(3), b = makespan(3), c = makespan(4);
+  EXPECT_EQ(a.second, b.second);
+  EXPECT_NE(a.first, c.first) << "the ATV cell has random durations";
+}
+
+TEST(Executor, AContingencyWithoutAProcedureStopsTheRunAndSaysWhy) {
+  model::Scenario s{.name = "leak",
+                    .events = {{.at = 300,
+                                .contingencies = {{.name = "engine leak",
+                                                   .category = model::Category::part,
+                                                   .failed = "L_screw_upper_cover",
+                                                   .part = "engine"}}}}};
+  auto r = execute::run(atv(), s, no_procedures(), {});
+  ASSERT_TRUE(r) << r.error().str();
+  EXPECT_FALSE(r->complete);
+  EXPECT_NE(r->stopped.find("nobody wrote one for engine leak"), std::string::npos) << r->stopped;
+}
+
+TEST(Executor, TheExampleScenarioEndsWithEveryTaskDoneOnceAndNothingOnAnAbsentAgent) {
+  SeededRepository seeded;
+  auto scenario = io::read_scenario(test::source_dir() / "examples/scenarios/atv_run/scenario.yaml", atv());
+  ASSERT_TRUE(scenario) << scenario.error().str();
+  const generate::CaseBasedGenerator case_based;
+  const generate::InstructionReader reader;
+  execute::RepositoryPipeline pipeline(seeded.repo, case_based, reader, {.seed = 7});
+  Recorder trace;
+  execute::RunOptions options{.seed = 7};
+  options.recover.plan.time_limit_s = 2;
+  auto r = execute::run(atv(), *scenario, pipeline.procure(), options, {&trace});
+  ASSERT_TRUE(r) << r.error().str();
+  ASSERT_TRUE(r->complete) << r->stopped;
+  ASSERT_EQ(r->handled.size(), 3u);
+  EXPECT_GT(r->handled[1].resumed, r->handled[1].detected) << "the generated procedure waited for its review";
+  EXPECT_NE(r->handled[1].origins[0].find("case-based"), std::string::npos) << r->handled[1].origins[0];
+  EXPECT_GT(r->handled[2].undo, 0u) << "the engine leak needs disassembly";
+
+  // Every task of the final cell is done, each started and finished once; a failed attempt is history.
+  std::map<std::string, int> done;
+  for (const auto& t : trace.kinds("done")) ++done[t];
+  for (const auto& [task, count] : done) EXPECT_EQ(count, 1) << task;
+  const std::set<std::string> failed(trace.kinds("failed").begin(), trace.kinds("failed").end());
+  for (model::NodeId t : r->cell.atomic_tasks()) {
+    const std::string& name = r->cell.node(t).name;
+    EXPECT_EQ(r->state.status(t), model::TaskStatus::done) << name;
+    EXPECT_TRUE(done.contains(name) || failed.contains(name)) << name << " was never run";
+  }
+  // The redo copies the engine leak's recovery derived were all run.
+  std::size_t redone = 0;
+  for (const auto& [task, count] : done) redone += task.starts_with("redo-");
+  EXPECT_GE(redone, r->handled[2].redo);
+  // No task ran on an agent while it was away.
+  for (const auto& u : r->state.unavailable)
+    for (const auto& [id, p] : r->state.tasks)
+      if (p.agent == u.agent && p.start && p.end) {
+        EXPECT_FALSE(*p.start < u.until.value_or(1e18) && *p.end > u.from) << r->cell.node(id).name;
+      }
+}
+
+TEST(Scenario, ProblemsAreNamedAtTheirPlace) {
+  test::TempDir dir;
+  const auto file = dir.file("s.yaml",
+                             "name: bad\nevents:\n  - at: 300\n    agent_back: nobody\n  - at: 100\n"
+                             "    contingency: {name: x, failed: nowhere}\n    colour: red\n");
+  auto s = io::read_scenario(file, atv());
+  ASSERT_FALSE(s);
+  const std::string text = s.error().details.str();
+  for (const char* part : {"s.yaml:4:17: error: agent 'nobody' is not in the cell", "s.yaml:5:9: error: event at 100 s",
+                           "failed node 'nowhere' is not in the cell", "unknown key 'colour'"})
+    EXPECT_NE(text.find(part), std::string::npos) << part << "\n" << text;
+}
+
+}  // namespace
+}  // namespace mend
