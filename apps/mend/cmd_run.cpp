@@ -2,6 +2,7 @@
 // procedure from the repository or the offline generators, approved by the simulated reviewer (docs/run.md).
 #include "cell_arguments.hpp"
 #include "interrupt.hpp"
+#include "llm_choice.hpp"
 #include "output.hpp"
 #include "repository_arguments.hpp"
 #include "seconds_option.hpp"
@@ -36,6 +37,7 @@ struct RunArgs {
   execute::ReviewDelay review;
   double time_limit = 10;
   bool json = false;
+  LlmArgs llm;
 };
 
 // The run as it happened, as a schedule: every task with its agent and actual times.
@@ -76,7 +78,12 @@ int run(const RunArgs& a, const GlobalOptions& global) {
   options.recover.validate = frontend::validate_options(global.compat);
   const generate::CaseBasedGenerator case_based;
   const generate::InstructionReader reader;
-  execute::RepositoryPipeline pipeline(*repo, case_based, reader,
+  GeneratorChoice choice;
+  if (auto configured = choice.configure(a.llm); !configured) return report_usage("run", configured.error().str(), a.json);
+  const generate::Generator& generator = choice.generator(generate::LlmFormat::code, case_based);
+  const generate::Generator& instruction_reader = choice.generator(generate::LlmFormat::language, reader);
+  choice.announce("run");
+  execute::RepositoryPipeline pipeline(*repo, generator, instruction_reader,
                                        {.review = a.review, .seed = options.seed, .validate = options.recover.validate});
 
   std::vector<execute::Observer*> observers;
@@ -136,9 +143,10 @@ const Registration registration{Command{
     [](CLI::App& app, const GlobalOptions& global) -> std::function<int()> {
       app.description("Run a cell through a scenario's contingencies: execute, detect, recover, re-plan, go on");
       app.footer(
-          "Each contingency takes an approved procedure of the repository that fits as it is, or the case-based\n"
-          "generator's best candidate (the instruction reader's when the event has an instruction), stored as\n"
-          "proposed and approved by the simulated reviewer after a lognormal delay; the cell waits meanwhile.\n"
+          "Each contingency takes the repository's approved procedure for it, or the best candidate of the LLM\n"
+          "generator when an LLM is configured (code-to-code, language-to-code for an event with an instruction;\n"
+          "see mend propose), else of the case-based generator or the instruction reader, stored as proposed and\n"
+          "approved by the simulated reviewer after a lognormal delay; the cell waits meanwhile.\n"
           "Progress goes to standard error. Exit codes: 0 every task done, 1 the run stopped (the reason is\n"
           "printed), 2 bad usage or unreadable input.");
       auto a = std::make_shared<RunArgs>();
@@ -162,6 +170,7 @@ const Registration registration{Command{
           ->check(seconds_option(0, 1e6))
           ->capture_default_str();
       app.add_flag("--json", a->json, "Print the result as one JSON object");
+      add_llm_options(app, a->llm);
       return [a, &global] { return run(*a, global); };
     },
     74}};

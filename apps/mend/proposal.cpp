@@ -8,8 +8,6 @@
 #include "seconds_option.hpp"
 
 #include <mend/contingency/recover.hpp>
-#include <mend/generate/llm_generator.hpp>
-#include <mend/llm/config.hpp>
 #include <mend/frontend/recovery_input.hpp>
 #include <mend/model/number.hpp>
 #include <mend/report/repository.hpp>
@@ -139,17 +137,7 @@ void add_proposal_options(CLI::App& app, ProposalArgs& a) {
       ->capture_default_str();
   app.add_option("--seed", a.seed, "Planner seed")->capture_default_str();
   app.add_flag("--json", a.json, "Print the result as one JSON object");
-  app.add_option("--llm-url", a.llm_url, "Chat Completions base URL (overrides OPENAI_BASE_URL), e.g. http://127.0.0.1:8080/v1");
-  app.add_option("--llm-model", a.llm_model, "Model name (overrides MEND_LLM_MODEL)");
-  app.add_flag("--offline", a.offline, "Do not ask an LLM even when one is configured");
-  app.add_option("--repair-rounds", a.repair_rounds,
-                 "LLM requests after the first, each sent the problems of the last answer")
-      ->check(CLI::Range(0, 10))
-      ->capture_default_str();
-  app.add_option("--temperature", a.temperature, "LLM sampling temperature")
-      ->check(CLI::Range(0.0, 2.0))
-      ->capture_default_str();
-  app.add_option("--llm-seed", a.llm_seed, "LLM sampling seed, for servers that honour one");
+  add_llm_options(app, a.llm);
   app.add_flag("--show-prompt", a.show_prompt,
                "Print the LLM prompt this contingency gives, with its size, and stop (no request is sent)");
 }
@@ -192,21 +180,11 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
                         .max_candidates = a.candidates};
   if (a.show_prompt) return print_prompt(generate::build_prompt(req, a.format), a.json);
 
-  auto llm_config = llm::configure({a.llm_url, a.llm_model});
-  if (!llm_config) return report_usage(command, llm_config.error().str(), a.json);
-  std::optional<llm::Client> client;
-  std::optional<generate::LlmGenerator> llm_generator;
-  if (*llm_config && !a.offline) {
-    client.emplace(**llm_config);
-    llm_generator.emplace(a.format, *client,
-                          generate::LlmOptions{.repair_rounds = a.repair_rounds,
-                                               .temperature = a.temperature,
-                                               .seed = a.llm_seed},
-                          &offline);
-  } else if (!a.offline) {
-    std::cerr << command << ": " << llm::not_configured_message(offline.name()) << "\n";
-  }
-  const generate::Generator& generator = llm_generator ? static_cast<const generate::Generator&>(*llm_generator) : offline;
+  GeneratorChoice choice;
+  if (auto configured = choice.configure(a.llm); !configured)
+    return report_usage(command, configured.error().str(), a.json);
+  const generate::Generator& generator = choice.generator(a.format, offline);
+  choice.announce(command);
   auto proposal = generator.generate(req);
   if (!proposal) return report_error(a.contingency, proposal.error(), a.json);
 

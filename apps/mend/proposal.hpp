@@ -5,6 +5,7 @@
 // stored as proposed with its attempt. Nothing is applied; an explicit auto-approve policy (for simulation,
 // off by default) approves the best candidate.
 #include "command.hpp"
+#include "llm_choice.hpp"
 
 #include <mend/frontend/cell_input.hpp>
 #include <mend/generate/generator.hpp>
@@ -37,14 +38,8 @@ struct ProposalArgs {
   std::uint64_t seed = 1;
   std::string instruction;
   bool json = false;
-  // The LLM, when one is configured (environment, or these options) and --offline is not given.
-  std::string llm_url;
-  std::string llm_model;
-  bool offline = false;
+  LlmArgs llm;  // the LLM, when one is configured and --offline is not given
   generate::LlmFormat format = generate::LlmFormat::code;
-  int repair_rounds = 2;
-  double temperature = 0;
-  std::optional<long long> llm_seed;
   bool show_prompt = false;
 };
 

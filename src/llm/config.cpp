@@ -140,9 +140,8 @@ std::expected<std::optional<Config>, model::Error> configure(const Overrides& ov
   return config;
 }
 
-std::string not_configured_message(std::string_view offline_generator) {
-  return "no LLM configured (set OPENAI_BASE_URL or OPENAI_API_KEY, and MEND_LLM_MODEL): using the " +
-         std::string(offline_generator) + " generator";
+std::string not_configured_message(std::string_view offline) {
+  return "no LLM configured (set OPENAI_BASE_URL or OPENAI_API_KEY, and MEND_LLM_MODEL): using " + std::string(offline);
 }
 
 }  // namespace mend::llm

@@ -1,5 +1,6 @@
 // `mend run`: the ATV example cell through the example scenario with the seed set as its repository; the
 // result as JSON, the JSON-lines trace and the Gantt chart of the run; bad scenarios refused at their place.
+#include "chat_server.hpp"
 #include "cli_support.hpp"
 
 #include <sstream>
@@ -63,4 +64,23 @@ TEST(RunCli, ABadScenarioIsRefusedAtItsPlaceAndNothingRuns) {
   r = run_mend({"run", example("atv.yaml"), "--scenario", scenario(), "--repo", (dir.path / "none.db").string()});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "no repository here")) << r.err;
+}
+
+TEST(RunCli, AConfiguredLlmWritesTheProcedureTheRepositoryLacks) {
+  TempDir dir;
+  const auto repo = dir.path / "mend.db";
+  seed(repo);
+  ChatServer server;
+  server.answer("def recovery_front_caliper_misaligned():\n"
+                "    toolset.add_node(planning_node, \"recovery-front_caliper_misaligned\", \"sequential\")\n"
+                "    toolset.add_node(\"recovery-front_caliper_misaligned\", \"recovery-align_front_calipers\", "
+                "\"atomic\", agent=\"arm_G1\", duration=9)\n");
+  auto r = run_mend({"run", example("atv.yaml"), "--scenario", scenario(), "--repo", repo.string(), "--time-limit", "2",
+                     "--json"},
+                    {}, {.environment = {{"OPENAI_BASE_URL", server.base_url()}, {"MEND_LLM_MODEL", "loopback"}}});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  MEND_ASSERT_JSON(j, parse_json(r));
+  EXPECT_TRUE(contains(j["handled"][1].at("procedures").dump(), "llm-code")) << j["handled"][1].dump(2);
+  EXPECT_EQ(server.requests().size(), 1u) << "only the contingency without an approved procedure asks the model";
+  EXPECT_FALSE(contains(r.err, "no LLM configured")) << r.err;
 }

@@ -71,7 +71,8 @@ using Environment = std::function<std::optional<std::string>(std::string_view na
 std::expected<std::optional<Config>, model::Error> configure(const Overrides& = {},
                                                              const Environment& = process_environment());
 
-// The one line mend prints when no LLM is configured and the named offline generator answers instead.
-[[nodiscard]] std::string not_configured_message(std::string_view offline_generator = "case-based");
+// The one line mend prints when no LLM is configured and `offline` (what answers instead, e.g. "the
+// case-based generator") is used.
+[[nodiscard]] std::string not_configured_message(std::string_view offline = "the case-based generator");
 
 }  // namespace mend::llm
