@@ -94,6 +94,7 @@ mend_fuzz_target(state io)
 mend_fuzz_target(schedule_json io)
 mend_fuzz_target(schedule_csv io)
 mend_fuzz_target(contingency io)
+mend_fuzz_target(scenario io)
 
 # Every input that once made a target fail is replayed by that target (libFuzzer runs files given as
 # arguments once each, and exits non-zero when one fails).

@@ -16,7 +16,10 @@
 #include <mend/io/scenario_io.hpp>
 #include <mend/model/number.hpp>
 #include <mend/report/repository.hpp>
+#include <mend/procedure/syntax.hpp>
+#include <mend/report/text.hpp>
 #include <mend/viz/gantt.hpp>
+#include <mend/viz/report.hpp>
 
 #include <fstream>
 #include <iostream>
@@ -34,6 +37,7 @@ struct RunArgs {
   bool mean_durations = false;
   std::string trace;
   std::string gantt;
+  std::string report;
   execute::ReviewDelay review;
   double time_limit = 10;
   bool json = false;
@@ -48,6 +52,60 @@ schedule::Schedule executed(const execute::RunResult& r) {
   s.makespan = r.makespan;
   s.status = r.complete ? schedule::Status::feasible : schedule::Status::none;
   return s;
+}
+
+std::string names_of(const execute::HandledContingency& h) {
+  std::string names;
+  for (const auto& c : h.contingencies) names += (names.empty() ? "" : " + ") + c.name;
+  return names;
+}
+
+// The report page: the makespan story, then per contingency its procedure, diff and the plans around it.
+std::string run_report(const model::Cell& cell, const model::Scenario& scenario, std::uint64_t seed,
+                       const execute::RunResult& r, const schedule::Schedule& as_run) {
+  using model::format_number;
+  viz::RunReport page;
+  page.title = cell.name + " run through '" + scenario.name + "' (seed " + std::to_string(seed) + ")";
+  page.summary.push_back("nominal plan: " + format_number(r.nominal_makespan, 1) + " s");
+  auto blocked = [](const execute::HandledContingency& h) {
+    const std::size_t n = h.after.schedule.blocked.size();
+    return n == 0 ? std::string() : " (" + std::to_string(n) + " tasks blocked until an agent returns)";
+  };
+  for (const auto& h : r.handled)
+    page.summary.push_back(names_of(h) + " at " + format_number(h.detected, 1) + " s: the plan went from " +
+                           format_number(h.plan_before, 1) + " s to " + format_number(h.plan_after, 1) + " s" +
+                           blocked(h));
+  page.summary.push_back(std::string(r.complete ? "every task done at " : "stopped at ") +
+                         format_number(r.makespan, 1) + " s, " + std::to_string(r.tasks_done) + " tasks" +
+                         (r.complete ? std::string() : ": " + r.stopped));
+  for (const auto& h : r.handled) {
+    viz::ReportSection s;
+    s.heading = names_of(h) + " at " + format_number(h.detected, 1) + " s";
+    for (const auto& c : h.contingencies)
+      s.facts.push_back(c.name + ": " + (c.category ? std::string(model::to_string(*c.category)) : "no category") +
+                        ", failed " + c.failed + (c.agent.empty() ? "" : ", agent " + c.agent) +
+                        (c.part.empty() ? "" : ", part " + c.part) +
+                        (c.description.empty() ? "" : " (" + c.description + ")"));
+    for (const auto& o : h.origins) s.facts.push_back("procedure: " + o);
+    s.facts.push_back("the cell waited " + format_number(h.resumed - h.detected, 1) + " s for it; " +
+                      std::to_string(h.undo) + " undo, " + std::to_string(h.redo) + " redo and " +
+                      std::to_string(h.recovery) + " recovery tasks");
+    s.facts.push_back("plan makespan " + format_number(h.plan_before, 1) + " s before, " +
+                      format_number(h.plan_after, 1) + " s after" + blocked(h));
+    s.code = procedure::print_code(h.procedures);
+    for (const auto& d : h.diffs)
+      for (const auto& line : report::diff_lines(d)) s.diff.push_back(line);
+    s.charts.push_back({"the plan before (from " + format_number(h.before.state.now, 1) + " s)", &h.before.cell,
+                        &h.before.schedule, &h.before.state});
+    s.charts.push_back({"the plan after (from " + format_number(h.resumed, 1) + " s)", &h.after.cell,
+                        &h.after.schedule, &h.after.state});
+    page.sections.push_back(std::move(s));
+  }
+  viz::ReportSection end;
+  end.heading = "The run as it happened";
+  end.charts.push_back({"actual times", &r.cell, &as_run, nullptr});
+  page.sections.push_back(std::move(end));
+  return viz::report_html(page);
 }
 
 report::Json handled_json(const execute::HandledContingency& h) {
@@ -100,12 +158,18 @@ int run(const RunArgs& a, const GlobalOptions& global) {
   auto result = execute::run(cell, *scenario, pipeline.procure(), options, observers);
   if (!result) return report_error(cells->front().label(), result.error(), a.json);
   const int code = result->complete ? Exit::ok : Exit::problems;
-  if (!a.gantt.empty()) {
-    const std::string title = cell.name + " as run through '" + scenario->name + "' (seed " + std::to_string(options.seed) + ")";
+  std::vector<io::OutputFile> files;
+  const schedule::Schedule as_run = executed(*result);
+  if (!a.gantt.empty())
+    files.push_back({a.gantt, viz::gantt_html(result->cell, as_run,
+                                              {.title = cell.name + " as run through '" + scenario->name + "' (seed " +
+                                                        std::to_string(options.seed) + ")"})});
+  if (!a.report.empty()) files.push_back({a.report, run_report(cell, *scenario, options.seed, *result, as_run)});
+  if (!files.empty()) {
     std::vector<std::filesystem::path> inputs(a.input.paths.begin(), a.input.paths.end());
     inputs.insert(inputs.end(), {a.scenario, repository_file(a.repo)});
-    auto written = io::write_outputs({{a.gantt, viz::gantt_html(result->cell, executed(*result), {.title = title})}}, inputs);
-    if (!written) return report_error(a.gantt, written.error(), a.json);
+    if (auto written = io::write_outputs(files, inputs); !written)
+      return report_error(files.front().path.string(), written.error(), a.json);
   }
   if (a.json) {
     report::Json handled = report::Json::array();
@@ -126,9 +190,7 @@ int run(const RunArgs& a, const GlobalOptions& global) {
             << "  nominal plan " << model::format_number(result->nominal_makespan) << " s; the run ended at "
             << model::format_number(result->makespan, 1) << " s after " << result->tasks_done << " tasks\n";
   for (const auto& h : result->handled) {
-    std::string names;
-    for (const auto& c : h.contingencies) names += (names.empty() ? "" : " + ") + c.name;
-    std::cout << "  " << names << " at " << model::format_number(h.detected, 1) << " s, resumed at "
+    std::cout << "  " << names_of(h) << " at " << model::format_number(h.detected, 1) << " s, resumed at "
               << model::format_number(h.resumed, 1) << " s: plan " << model::format_number(h.plan_before, 1)
               << " s -> " << model::format_number(h.plan_after, 1) << " s (" << h.undo << " undo, " << h.redo
               << " redo, " << h.recovery << " recovery tasks)\n";
@@ -157,6 +219,9 @@ const Registration registration{Command{
       app.add_flag("--mean-durations", a->mean_durations, "Every task takes its mean duration (no sampling)");
       app.add_option("--trace", a->trace, "Write every event as one JSON object per line to this file");
       app.add_option("--gantt", a->gantt, "Write the run as it happened (actual times) as a Gantt chart (HTML)");
+      app.add_option("--report", a->report,
+                     "Write the report (HTML): the makespan story, each procedure with its diff and approver, the "
+                     "plans before and after each recovery");
       app.add_option("--review-median", a->review.median_s, "Simulated reviewer: median delay, seconds")
           ->check(seconds_option(0.001, 1e6))
           ->capture_default_str();

@@ -67,6 +67,7 @@ class Simulation {
     away_.clear();
     for (const auto& u : state.unavailable) away_.push_back({cell_.agent(u.agent).name, u.from, u.until});
     plan_makespan_ = plan.makespan;
+    current_ = {cell_, state, plan};
     blocked_.clear();
     for (const auto& b : plan.blocked) blocked_.push_back(cell_.node(b.task).name + ": " + b.reason);
     queues_.assign(cell_.agents.size(), {});
@@ -208,6 +209,7 @@ class Simulation {
     }
     const double detected = now_;
     HandledContingency handled{.detected = detected, .plan_before = plan_makespan_};
+    handled.before = current_;
     std::vector<contingency::Handling> handlings;
     for (model::Contingency c : event.contingencies) {
       const auto failed = failed_task(c);
@@ -257,13 +259,18 @@ class Simulation {
       result_.stopped = "the recovery could not be applied: " + recovery.error().str();
       return;
     }
-    for (const auto& h : handlings) handled.contingencies.push_back(h.contingency);
+    for (const auto& h : handlings) {
+      handled.contingencies.push_back(h.contingency);
+      handled.procedures.push_back(h.procedure);
+    }
+    handled.diffs = recovery->diffs;
     handled.resumed = now_;
     handled.undo = recovery->undo.size();
     handled.redo = recovery->redo.size();
     handled.recovery = recovery->recovery.size();
     adopt(std::move(recovery->cell), recovery->state, recovery->plan.schedule);
     handled.plan_after = plan_makespan_;
+    handled.after = current_;
     emit({.time = now_, .kind = "replan",
           .detail = std::to_string(handled.undo) + " undo, " + std::to_string(handled.redo) + " redo, " +
                     std::to_string(handled.recovery) + " recovery tasks; " +
@@ -320,6 +327,7 @@ class Simulation {
   double now_ = 0;
   double halted_until_ = -never;
   double plan_makespan_ = 0;
+  PlanSnapshot current_;
   std::map<std::string, model::TaskProgress> records_;  // by task name: names survive every restructuring
   std::map<std::string, Running> running_;              // by agent name
   std::vector<Away> away_;

@@ -89,6 +89,14 @@ std::expected<model::Scenario, model::Error> read_scenario(const std::filesystem
                                                            const model::Cell& cell) {
   auto doc = read_document(path);
   if (!doc) return std::unexpected(doc.error());
+  auto scenario = scenario_from_document(*doc, cell, path.string());
+  if (scenario && scenario->name.empty()) scenario->name = path.stem().string();
+  return scenario;
+}
+
+std::expected<model::Scenario, model::Error> scenario_from_document(const Value& document, const model::Cell& cell,
+                                                                    const std::string& file) {
+  const Value* doc = &document;
   model::Diagnostics problems;
   model::Scenario out;
   if (!doc->is_map()) {
@@ -120,10 +128,9 @@ std::expected<model::Scenario, model::Error> read_scenario(const std::filesystem
   if (problems.has_errors()) {
     const bool shape = std::any_of(problems.items.begin(), problems.items.end(),
                                    [](const model::Diagnostic& d) { return d.code == "wrong-type"; });
-    return std::unexpected(model::Error{path.string() + ": the scenario has problems", problems,
+    return std::unexpected(model::Error{file + ": the scenario has problems", problems,
                                         shape ? model::ErrorKind::unreadable : model::ErrorKind::invalid});
   }
-  if (out.name.empty()) out.name = path.stem().string();
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include <mend/viz/gantt.hpp>
 
+#include "html_escape.hpp"
+
 #include <mend/model/number.hpp>
 
 #include <algorithm>
@@ -12,20 +14,7 @@ namespace {
 
 using model::NodeId;
 
-std::string esc(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+using detail::esc;
 
 using model::format_number;
 
@@ -85,8 +74,7 @@ std::pair<std::vector<std::size_t>, std::vector<NodeId>> groups(const model::Cel
 
 }  // namespace
 
-std::string gantt_html(const model::Cell& cell, const schedule::Schedule& s, const GanttOptions& options) {
-  const std::string title = options.title.empty() ? cell.name : options.title;
+std::string gantt_svg(const model::Cell& cell, const schedule::Schedule& s, const GanttOptions& options) {
   const double now = options.state ? options.state->now : 0;
   double horizon = std::max({s.makespan, s.lower_bound, now, 1.0});
   for (const auto& a : s.assignments) horizon = std::max(horizon, a.end);
@@ -206,7 +194,15 @@ std::string gantt_html(const model::Cell& cell, const schedule::Schedule& s, con
   if (s.lower_bound > 0 && s.lower_bound < s.makespan)
     marker(s.lower_bound, "#1f77b4", "bound " + format_number(s.lower_bound) + " s", 12);
   svg << "</svg>\n";
+  return svg.str();
+}
 
+std::string gantt_html(const model::Cell& cell, const schedule::Schedule& s, const GanttOptions& options) {
+  const std::string title = options.title.empty() ? cell.name : options.title;
+  const double now = options.state ? options.state->now : 0;
+  const std::size_t rows = cell.agents.size();
+  const auto heads = groups(cell).second;
+  const auto lists = s.by_agent(cell.agents.size());
   std::ostringstream html;
   const std::string heading = title + " \u2014 makespan " + format_number(s.makespan) + " s, " +
                               (s.lower_bound > 0 ? "bound " + format_number(s.lower_bound) + " s, gap " +
@@ -238,7 +234,7 @@ std::string gantt_html(const model::Cell& cell, const schedule::Schedule& s, con
            << esc(cell.node(heads[g]).name) << "</span>";
     html << "</div>\n";
   }
-  html << "<div class='chart'>\n" << svg.str() << "</div>\n";
+  html << "<div class='chart'>\n" << gantt_svg(cell, s, options) << "</div>\n";
   html << "<table><tr><th>agent</th><th>tasks in order (start\u2013end, s)</th></tr>\n";
   for (std::size_t a = 0; a < rows; ++a) {
     if (lists[a].empty()) continue;

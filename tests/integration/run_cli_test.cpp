@@ -24,9 +24,10 @@ TEST(RunCli, TheExampleScenarioRunsToTheEndWithItsTraceAndChart) {
   TempDir dir;
   const auto repo = dir.path / "mend.db";
   seed(repo);
-  const auto trace = dir.path / "trace.jsonl", gantt = dir.path / "run.html";
+  const auto trace = dir.path / "trace.jsonl", gantt = dir.path / "run.html", report = dir.path / "report.html";
   auto r = run_mend({"run", example("atv.yaml"), "--scenario", scenario(), "--repo", repo.string(), "--trace",
-                     trace.string(), "--gantt", gantt.string(), "--time-limit", "2", "--json"});
+                     trace.string(), "--gantt", gantt.string(), "--report", report.string(), "--time-limit", "2",
+                     "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   MEND_ASSERT_JSON(j, parse_json(r));
   EXPECT_EQ(j.at("seed"), 7) << "the scenario's seed";
@@ -46,6 +47,15 @@ TEST(RunCli, TheExampleScenarioRunsToTheEndWithItsTraceAndChart) {
   EXPECT_GT(count, 200u);
   EXPECT_EQ(nlohmann::json::parse(last).at("event"), "end");
   EXPECT_TRUE(contains(read_text(gantt), "<svg"));
+  // The report: a section per contingency with its procedure, diff and the plans before and after.
+  const std::string page = read_text(report);
+  for (const char* part : {"<h2>arm_C1 gripper fault at 120 s</h2>", "<h2>engine leak at 800 s</h2>",
+                           "def recovery_front_caliper_misaligned():", "approved by simulated reviewer",
+                           "tasks blocked until an agent returns", "<h3>the plan after (from 800 s)</h3>"})
+    EXPECT_TRUE(contains(page, part)) << part;
+  std::size_t charts = 0;
+  for (std::size_t at = page.find("<svg"); at != std::string::npos; at = page.find("<svg", at + 1)) ++charts;
+  EXPECT_EQ(charts, 7u) << "before and after each of 3 recoveries, and the run";
 
   // The run stored the generated procedure as approved by the simulated reviewer, with its attempt.
   r = run_mend({"review", "list", "--status", "approved", "--json", "--repo", repo.string()});

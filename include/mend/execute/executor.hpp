@@ -9,6 +9,7 @@
 #include <mend/model/cell.hpp>
 #include <mend/model/scenario.hpp>
 #include <mend/model/state.hpp>
+#include <mend/schedule/schedule.hpp>
 
 #include <cstdint>
 #include <expected>
@@ -56,6 +57,13 @@ struct RunOptions {
   contingency::RecoverOptions recover;  // planner options for every plan, validation options
 };
 
+// A plan in force: the cell it is for, the state it was planned from, its schedule.
+struct PlanSnapshot {
+  model::Cell cell;
+  model::ExecutionState state;
+  schedule::Schedule schedule;
+};
+
 struct HandledContingency {
   std::vector<model::Contingency> contingencies;  // detected together
   double detected = 0;
@@ -64,6 +72,9 @@ struct HandledContingency {
   double plan_before = 0;  // makespan of the plan in force before
   double plan_after = 0;   // makespan of the re-plan
   std::size_t undo = 0, redo = 0, recovery = 0;
+  std::vector<procedure::Procedure> procedures;  // as approved, one per contingency
+  std::vector<procedure::Diff> diffs;            // what each changed, in the order applied
+  PlanSnapshot before, after;                    // the plan in force before, and the re-plan
 };
 
 struct RunResult {

@@ -15,5 +15,9 @@ namespace mend::io {
 // content problems `invalid`.
 [[nodiscard]] std::expected<model::Scenario, model::Error> read_scenario(const std::filesystem::path& path,
                                                                          const model::Cell& cell);
+// The same for a parsed document; `file` names it in the error (a scenario without a name keeps it empty).
+[[nodiscard]] std::expected<model::Scenario, model::Error> scenario_from_document(const Value& document,
+                                                                                  const model::Cell& cell,
+                                                                                  const std::string& file);
 
 }  // namespace mend::io

@@ -17,5 +17,8 @@ struct GanttOptions {
 
 [[nodiscard]] std::string gantt_html(const model::Cell& cell, const schedule::Schedule& schedule,
                                      const GanttOptions& options = {});
+// The chart alone (an <svg> element), for pages that show several.
+[[nodiscard]] std::string gantt_svg(const model::Cell& cell, const schedule::Schedule& schedule,
+                                    const GanttOptions& options = {});
 
 }  // namespace mend::viz
