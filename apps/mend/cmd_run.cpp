@@ -32,6 +32,7 @@ namespace {
 struct RunArgs {
   frontend::CellInput input;
   std::string scenario;
+  std::string events;
   std::string repo;
   std::optional<std::uint64_t> seed;
   bool mean_durations = false;
@@ -123,8 +124,10 @@ int run(const RunArgs& a, const GlobalOptions& global) {
   auto loaded = frontend::load(cells->front(), global.compat);
   if (!loaded) return report_error(cells->front().label(), loaded.error(), a.json);
   const model::Cell& cell = loaded->cell;
-  auto scenario = io::read_scenario(a.scenario, cell);
-  if (!scenario) return report_error(a.scenario, scenario.error(), a.json);
+  if (a.scenario.empty() == a.events.empty())
+    return report_usage("run", "give the events with --scenario FILE or --events FILE|- (JSON lines), one of them", a.json);
+  auto scenario = a.events.empty() ? io::read_scenario(a.scenario, cell) : io::read_event_lines(a.events, cell);
+  if (!scenario) return report_error(a.events.empty() ? a.scenario : a.events, scenario.error(), a.json);
   auto repo = open_repository(a.repo, repository::Repository::Open::existing);
   if (!repo) return report_error(repository_file(a.repo), repo.error(), a.json);
 
@@ -167,7 +170,7 @@ int run(const RunArgs& a, const GlobalOptions& global) {
   if (!a.report.empty()) files.push_back({a.report, run_report(cell, *scenario, options.seed, *result, as_run)});
   if (!files.empty()) {
     std::vector<std::filesystem::path> inputs(a.input.paths.begin(), a.input.paths.end());
-    inputs.insert(inputs.end(), {a.scenario, repository_file(a.repo)});
+    inputs.insert(inputs.end(), {a.scenario, a.events, repository_file(a.repo)});
     if (auto written = io::write_outputs(files, inputs); !written)
       return report_error(files.front().path.string(), written.error(), a.json);
   }
@@ -213,7 +216,10 @@ const Registration registration{Command{
           "printed), 2 bad usage or unreadable input.");
       auto a = std::make_shared<RunArgs>();
       add_cell_arguments(app, a->input, frontend::CellCount::one);
-      app.add_option("--scenario", a->scenario, "Scenario file (docs/run.md)")->required();
+      app.add_option("--scenario", a->scenario, "Scenario file (docs/run.md)");
+      app.add_option("--events", a->events,
+                     "Instead of --scenario: events as JSON lines, one event object per line (- for standard input, "
+                     "read to its end)");
       add_repository_option(app, a->repo);
       app.add_option("--seed", a->seed, "Seed of the sampled durations and review delays (default: the scenario's, else 1)");
       app.add_flag("--mean-durations", a->mean_durations, "Every task takes its mean duration (no sampling)");

@@ -1,6 +1,7 @@
 #include <mend/io/contingency_io.hpp>
 #include <mend/io/scenario_io.hpp>
 #include <mend/model/number.hpp>
+#include <mend/model/text_input.hpp>
 
 #include <algorithm>
 
@@ -83,7 +84,42 @@ void read_event(const Value& v, const model::Cell& cell, double previous, model:
   out.events.push_back(std::move(e));
 }
 
+// A value parsed from one line of a JSON-lines file: every mark on that line.
+void move_to_line(Value& v, int line) {
+  v.mark.line = line;
+  for (auto& m : v.key_marks) m.line = line;
+  for (auto& item : v.items) move_to_line(item, line);
+}
+
 }  // namespace
+
+std::expected<model::Scenario, model::Error> read_event_lines(const std::string& path, const model::Cell& cell) {
+  auto text = model::read_input_text(path, DocumentLimits{}.max_bytes);
+  if (!text) return std::unexpected(std::move(text.error()));
+  Value document = model::map_value();
+  Value events = model::sequence_value();
+  std::size_t start = 0;
+  for (int line = 1; start < text->size(); ++line) {
+    std::size_t end = text->find('\n', start);
+    if (end == std::string::npos) end = text->size();
+    const std::string_view piece(text->data() + start, end - start);
+    start = end + 1;
+    if (piece.find_first_not_of(" \t\r") == std::string_view::npos) continue;
+    auto event = parse_document(piece, Syntax::json, path);
+    if (!event) {
+      model::Error e = event.error();
+      for (auto& d : e.details.items) d.mark.line = line;
+      e.message = path + ":" + std::to_string(line) + ": " + e.message;
+      return std::unexpected(std::move(e));
+    }
+    move_to_line(*event, line);
+    events.items.push_back(std::move(*event));
+  }
+  model::put(document, "events", std::move(events));
+  auto scenario = scenario_from_document(document, cell, path);
+  if (scenario) scenario->name = "events from " + (path == "-" ? std::string("standard input") : path);
+  return scenario;
+}
 
 std::expected<model::Scenario, model::Error> read_scenario(const std::filesystem::path& path,
                                                            const model::Cell& cell) {

@@ -94,3 +94,26 @@ TEST(RunCli, AConfiguredLlmWritesTheProcedureTheRepositoryLacks) {
   EXPECT_EQ(server.requests().size(), 1u) << "only the contingency without an approved procedure asks the model";
   EXPECT_FALSE(contains(r.err, "no LLM configured")) << r.err;
 }
+
+TEST(RunCli, EventsCanComeAsJsonLinesOnStandardInput) {
+  TempDir dir;
+  const auto repo = dir.path / "mend.db";
+  seed(repo);
+  const std::string events =
+      "{\"at\": 120, \"contingency\": {\"name\": \"arm_C1 gripper fault\", \"category\": \"agent\", \"agent\": \"arm_C1\"}}\n"
+      "\n"
+      "{\"at\": 300, \"agent_back\": \"arm_C1\"}\n";
+  auto r = run_mend({"run", example("atv.yaml"), "--events", "-", "--repo", repo.string(), "--time-limit", "2", "--json"},
+                    events);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  MEND_ASSERT_JSON(j, parse_json(r));
+  EXPECT_EQ(j.at("scenario"), "events from standard input");
+  EXPECT_EQ(j.at("handled").size(), 1u);
+  r = run_mend({"run", example("atv.yaml"), "--events", "-", "--repo", repo.string()},
+               "{\"at\": 120, \"agent_back\": \"arm_C1\"}\n{\"at\": 3, \"agent_back\": \"zz\"}\n");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(contains(r.err, "-:2:8: error: event at 3 s comes after one at 120 s")) << r.err;
+  EXPECT_TRUE(contains(r.err, "-:2:25: error: agent 'zz' is not in the cell")) << r.err;
+  r = run_mend({"run", example("atv.yaml"), "--repo", repo.string()});
+  EXPECT_EQ(r.exit_code, 2) << "neither --scenario nor --events";
+}
