@@ -98,10 +98,11 @@ class Simulation {
         }
         const NodeId pair[] = {a, b->task};
         const NodeId lca = cell_.lowest_common_ancestor(pair);
+        if (!lca.valid() || cell_.node(lca).kind != model::NodeKind::independent) continue;
         const auto planned = planned_start_.find(a);
-        if (lca.valid() && cell_.node(lca).kind == model::NodeKind::independent && planned != planned_start_.end() &&
-            planned->second < b->start)
-          list.push_back(a);
+        const auto record = records_.find(cell_.node(a).name);
+        const bool running = record != records_.end() && record->second.status == model::TaskStatus::running;
+        if (running || (planned != planned_start_.end() && planned->second < b->start)) list.push_back(a);
       }
     }
     for (const auto& p : cell_.precedences)

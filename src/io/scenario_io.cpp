@@ -158,7 +158,7 @@ std::expected<model::Scenario, model::Error> scenario_from_document(const Value&
     double previous = 0;
     for (const Value& item : events->items) {
       read_event(item, cell, previous, out, problems);
-      previous = std::max(previous, out.events.back().at);
+      if (!out.events.empty()) previous = std::max(previous, out.events.back().at);  // none when it was no map
     }
   }
   if (problems.has_errors()) {

@@ -133,6 +133,20 @@ TEST(Executor, TheExampleScenarioEndsWithEveryTaskDoneOnceAndNothingOnAnAbsentAg
   std::size_t redone = 0;
   for (const auto& [task, count] : done) redone += task.starts_with("redo-");
   EXPECT_GE(redone, r->handled[2].redo);
+  // The children of an independent node never ran at the same time.
+  for (model::NodeId n : r->cell.preorder()) {
+    if (r->cell.node(n).kind != model::NodeKind::independent) continue;
+    const auto& kids = r->cell.node(n).children;
+    for (std::size_t i = 0; i < kids.size(); ++i)
+      for (std::size_t j = i + 1; j < kids.size(); ++j)
+        for (model::NodeId a : r->cell.atomic_tasks(kids[i]))
+          for (model::NodeId b : r->cell.atomic_tasks(kids[j])) {
+            const auto& pa = r->state.tasks.at(a);
+            const auto& pb = r->state.tasks.at(b);
+            EXPECT_TRUE(*pa.end <= *pb.start || *pb.end <= *pa.start)
+                << r->cell.node(a).name << " and " << r->cell.node(b).name << " overlap";
+          }
+  }
   // No task ran on an agent while it was away.
   for (const auto& u : r->state.unavailable)
     for (const auto& [id, p] : r->state.tasks)
@@ -152,6 +166,11 @@ TEST(Scenario, ProblemsAreNamedAtTheirPlace) {
   for (const char* part : {"s.yaml:4:17: error: agent 'nobody' is not in the cell", "s.yaml:5:9: error: event at 100 s",
                            "failed node 'nowhere' is not in the cell", "unknown key 'colour'"})
     EXPECT_NE(text.find(part), std::string::npos) << part << "\n" << text;
+  // An event that is not a map as the first one (found by fuzz_scenario: no event to compare the next with).
+  auto first_not_a_map = io::read_scenario(dir.file("n.yaml", "events:\n  - 5\n  - {at: 3, agent_back: arm_C1}\n"), atv());
+  ASSERT_FALSE(first_not_a_map);
+  EXPECT_NE(first_not_a_map.error().details.str().find("n.yaml:2:5: error: an event must be a map"), std::string::npos)
+      << first_not_a_map.error().details.str();
 }
 
 }  // namespace
