@@ -40,6 +40,8 @@ struct RunArgs {
   std::string gantt;
   std::string report;
   execute::ReviewDelay review;
+  std::string review_mode = "simulated";
+  std::string reviewer;
   double time_limit = 10;
   bool json = false;
   LlmArgs llm;
@@ -144,8 +146,16 @@ int run(const RunArgs& a, const GlobalOptions& global) {
   const generate::Generator& generator = choice.generator(generate::LlmFormat::code, case_based);
   const generate::Generator& instruction_reader = choice.generator(generate::LlmFormat::language, reader);
   choice.announce("run");
-  execute::RepositoryPipeline pipeline(*repo, generator, instruction_reader,
-                                       {.review = a.review, .seed = options.seed, .validate = options.recover.validate});
+  if (a.review_mode == "terminal" && a.events == "-")
+    return report_usage("run", "--review terminal reads the answers from standard input, which --events - takes", a.json);
+  const std::string reviewer = reviewer_name(a.reviewer);
+  if (a.review_mode == "terminal" && reviewer.empty())
+    return report_usage("run", "--review terminal needs the reviewer's name: --reviewer NAME (or $USER)", a.json);
+  execute::RepositoryPipeline pipeline(
+      *repo, generator, instruction_reader,
+      {.reviewer = a.review_mode == "terminal" ? execute::terminal_reviewer(std::cin, std::cerr, reviewer)
+                                               : execute::simulated_reviewer(a.review, "simulated reviewer", options.seed),
+       .validate = options.recover.validate});
 
   std::vector<execute::Observer*> observers;
   execute::ProgressLine progress(std::cerr, isatty(STDERR_FILENO) != 0);
@@ -228,6 +238,12 @@ const Registration registration{Command{
       app.add_option("--report", a->report,
                      "Write the report (HTML): the makespan story, each procedure with its diff and approver, the "
                      "plans before and after each recovery");
+      app.add_option("--review", a->review_mode,
+                     "Who approves generated procedures: simulated (a stated delay model) or terminal (you, on "
+                     "standard input; the cell waits as long as you take)")
+          ->check(CLI::IsMember({"simulated", "terminal"}))
+          ->capture_default_str();
+      add_reviewer_option(app, a->reviewer);
       app.add_option("--review-median", a->review.median_s, "Simulated reviewer: median delay, seconds")
           ->check(seconds_option(0.001, 1e6))
           ->capture_default_str();

@@ -4,7 +4,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cmath>
+#include <istream>
+#include <memory>
+#include <ostream>
+#include <random>
 
 namespace mend::execute {
 namespace {
@@ -27,8 +32,7 @@ bool same_contingency(const model::Contingency& stored, const model::Contingency
 
 RepositoryPipeline::RepositoryPipeline(repository::Repository& repo, const generate::Generator& generator,
                                        const generate::Generator& instruction_reader, PipelineOptions options)
-    : repo_(repo), generator_(generator), instruction_reader_(instruction_reader), options_(std::move(options)),
-      rng_(options_.seed) {}
+    : repo_(repo), generator_(generator), instruction_reader_(instruction_reader), options_(std::move(options)) {}
 
 Procure RepositoryPipeline::procure() {
   return [this](const model::Cell& cell, const model::ExecutionState& state, const model::Contingency& c,
@@ -61,9 +65,10 @@ std::expected<Approval, model::Error> RepositoryPipeline::operator()(const model
                             .max_candidates = 3};
   auto proposal = generator.generate(request);
   if (!proposal) return std::unexpected(proposal.error());
-  const auto best = std::find_if(proposal->candidates.begin(), proposal->candidates.end(),
-                                 [](const generate::Candidate& c) { return c.valid(); });
-  if (best == proposal->candidates.end()) {
+  std::vector<const generate::Candidate*> valid;
+  for (const auto& c : proposal->candidates)
+    if (c.valid()) valid.push_back(&c);
+  if (valid.empty()) {
     auto recorded = repo_.record_attempts(cell.name, contingency,
                                           {{.generator = proposal->generator,
                                             .prompt = instruction,
@@ -75,31 +80,73 @@ std::expected<Approval, model::Error> RepositoryPipeline::operator()(const model
     e.message = proposal->generator + " found no confident procedure: " + proposal->no_confident_reason;
     return std::unexpected(std::move(e));
   }
-  const ReviewDelay& r = options_.review;
-  const double delay = std::min(r.cap_s, std::lognormal_distribution<double>(std::log(r.median_s), r.sigma)(rng_));
-  const std::string reason = "simulated review: " + model::format_number(delay, 1) + " s (lognormal, median " +
-                             model::format_number(r.median_s) + " s, sigma " + model::format_number(r.sigma) +
-                             ", capped at " + model::format_number(r.cap_s) + " s)";
+  // LLM requests that gave no offered candidate are kept on their own.
+  std::vector<model::Attempt> others;
+  for (std::size_t i = 0; i < proposal->attempts.size(); ++i)
+    if (std::none_of(valid.begin(), valid.end(), [&](const generate::Candidate* c) { return c->attempt == i; }))
+      others.push_back(proposal->attempts[i]);
+  if (!others.empty())
+    if (auto kept = repo_.record_attempts(cell.name, contingency, others); !kept) return std::unexpected(kept.error());
+
+  // The reviewer sees the candidates best first until one is approved; each is stored with its verdict.
   const auto source = repository::parse_source(proposal->generator).value_or(repository::Source::human);
-  std::optional<repository::EntryId> entry;
-  auto stored = repo_.transaction([&]() -> std::expected<void, model::Error> {
-    std::vector<model::Attempt> others;  // LLM requests that did not give the chosen candidate
-    for (std::size_t i = 0; i < proposal->attempts.size(); ++i)
-      if (best->attempt != i) others.push_back(proposal->attempts[i]);
-    if (!others.empty())
-      if (auto kept = repo_.record_attempts(cell.name, contingency, others); !kept) return kept;
-    auto id = repo_.propose({best->procedure, cell.name, source, signals, {}},
-                            {generate::candidate_attempt(*proposal, *best, instruction)});
-    if (!id) return std::unexpected(id.error());
-    auto ok = repo_.approve(*id, {{options_.reviewer, reason, {}}, &cell, options_.validate});
-    if (!ok) return std::unexpected(ok.error());
-    entry = *id;
-    return {};
-  });
-  if (!stored) return std::unexpected(stored.error());
-  return Approval{best->procedure, delay,
-                  proposal->generator + " as entry " + std::to_string(*entry) + ", approved by " + options_.reviewer +
-                      " after " + model::format_number(delay, 1) + " s"};
+  double waited = 0;
+  std::string refusals;
+  for (const generate::Candidate* c : valid) {
+    const Verdict v = options_.reviewer(*c, contingency);
+    waited += v.delay_s;
+    std::optional<repository::EntryId> entry;
+    auto stored = repo_.transaction([&]() -> std::expected<void, model::Error> {
+      auto id = repo_.propose({c->procedure, cell.name, source, signals, {}},
+                              {generate::candidate_attempt(*proposal, *c, instruction)});
+      if (!id) return std::unexpected(id.error());
+      entry = *id;
+      if (!v.approve) return repo_.reject(*id, {v.reviewer, v.reason, {}});
+      auto ok = repo_.approve(*id, {{v.reviewer, v.reason, {}}, &cell, options_.validate});
+      if (!ok) return std::unexpected(ok.error());
+      return {};
+    });
+    if (!stored) return std::unexpected(stored.error());
+    if (v.approve)
+      return Approval{c->procedure, waited,
+                      proposal->generator + " as entry " + std::to_string(*entry) + ", approved by " + v.reviewer +
+                          " after " + model::format_number(waited, 1) + " s"};
+    refusals += (refusals.empty() ? "" : "; ") + ("entry " + std::to_string(*entry) + ": " + v.reason);
+  }
+  model::Error e;
+  e.kind = model::ErrorKind::invalid;
+  e.message = "every candidate was rejected (" + refusals + ")";
+  return std::unexpected(std::move(e));
+}
+
+Reviewer simulated_reviewer(ReviewDelay delay, std::string name, std::uint64_t seed) {
+  auto rng = std::make_shared<std::mt19937_64>(seed);
+  return [delay, name = std::move(name), rng](const generate::Candidate&, const model::Contingency&) {
+    const double s = std::min(delay.cap_s, std::lognormal_distribution<double>(std::log(delay.median_s), delay.sigma)(*rng));
+    return Verdict{true, name,
+                   "simulated review: " + model::format_number(s, 1) + " s (lognormal, median " +
+                       model::format_number(delay.median_s) + " s, sigma " + model::format_number(delay.sigma) +
+                       ", capped at " + model::format_number(delay.cap_s) + " s)",
+                   s};
+  };
+}
+
+Reviewer terminal_reviewer(std::istream& in, std::ostream& out, std::string name) {
+  return [&in, &out, name = std::move(name)](const generate::Candidate& c, const model::Contingency& contingency) {
+    out << "\n== review: a procedure for contingency '" << contingency.name << "' (score "
+        << model::format_number(c.score, 2) << ")\n";
+    for (const auto& n : c.notes) out << "   note: " << n << "\n";
+    out << c.code << "approve it? [y/N, or a reason to reject] " << std::flush;
+    const auto asked = std::chrono::steady_clock::now();
+    std::string answer;
+    const bool read = static_cast<bool>(std::getline(in, answer));
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count();
+    const bool yes = answer == "y" || answer == "Y" || answer == "yes";
+    return Verdict{yes, name,
+                   yes ? "approved at the terminal after " + model::format_number(s, 1) + " s"
+                       : (!read ? "no answer (end of input)" : answer.empty() || answer == "n" ? "rejected at the terminal" : answer),
+                   s};
+  };
 }
 
 }  // namespace mend::execute

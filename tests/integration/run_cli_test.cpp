@@ -117,3 +117,27 @@ TEST(RunCli, EventsCanComeAsJsonLinesOnStandardInput) {
   r = run_mend({"run", example("atv.yaml"), "--repo", repo.string()});
   EXPECT_EQ(r.exit_code, 2) << "neither --scenario nor --events";
 }
+
+TEST(RunCli, APersonAtTheTerminalRejectsOneCandidateAndApprovesTheNext) {
+  TempDir dir;
+  const auto repo = dir.path / "mend.db";
+  seed(repo);
+  auto r = run_mend({"run", example("atv.yaml"), "--scenario", scenario(), "--repo", repo.string(), "--review",
+                     "terminal", "--reviewer", "alice", "--time-limit", "2", "--json"},
+                    "the arm should not back off\ny\n");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  MEND_ASSERT_JSON(j, parse_json(r));
+  EXPECT_TRUE(contains(j["handled"][1].at("procedures").dump(), "approved by alice")) << j["handled"][1].dump(2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '?'), 2) << "two candidates were shown:\n" << r.err;
+  r = run_mend({"review", "list", "--status", "rejected", "--json", "--repo", repo.string()});
+  MEND_ASSERT_JSON(rejected, parse_json(r));
+  ASSERT_EQ(rejected.at("entries").size(), 1u);
+  EXPECT_TRUE(contains(rejected.dump(), "the arm should not back off")) << rejected.dump(2);
+  // With nothing to read, every candidate is rejected and the run stops, saying so.
+  TempDir other;
+  seed(other.path / "mend.db");
+  r = run_mend({"run", example("atv.yaml"), "--scenario", scenario(), "--repo", (other.path / "mend.db").string(),
+                "--review", "terminal", "--reviewer", "alice", "--time-limit", "2"});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_TRUE(contains(r.out, "every candidate was rejected")) << r.out;
+}

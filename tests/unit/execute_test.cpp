@@ -107,7 +107,8 @@ TEST(Executor, TheExampleScenarioEndsWithEveryTaskDoneOnceAndNothingOnAnAbsentAg
   ASSERT_TRUE(scenario) << scenario.error().str();
   const generate::CaseBasedGenerator case_based;
   const generate::InstructionReader reader;
-  execute::RepositoryPipeline pipeline(seeded.repo, case_based, reader, {.seed = 7});
+  execute::RepositoryPipeline pipeline(seeded.repo, case_based, reader,
+                                       {.reviewer = execute::simulated_reviewer({}, "simulated reviewer", 7)});
   Recorder trace;
   execute::RunOptions options{.seed = 7};
   options.recover.plan.time_limit_s = 2;

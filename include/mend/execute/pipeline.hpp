@@ -1,15 +1,16 @@
 #pragma once
 // The recovery pipeline the executor calls on a contingency (docs/run.md): an approved procedure of the
 // repository written for this very contingency (same name, or same failed node and category) that is valid
-// now (no review needed), else a generator's best valid candidate, stored as
-// proposed with its attempts and approved by the simulated reviewer after a sampled delay. The reviewer is a
-// stated model, not a person: a lognormal delay capped like the paper's human model, recorded as the reviewer.
+// now (no review needed), else a generator's valid candidates, best first, each stored as proposed with its
+// attempt and shown to the reviewer until one is approved: the simulated reviewer (a stated model: a lognormal
+// delay capped like the paper's human model) or a person at the terminal. Every verdict is recorded.
 #include <mend/execute/executor.hpp>
 #include <mend/generate/generator.hpp>
 #include <mend/repository/repository.hpp>
 
 #include <cstdint>
-#include <random>
+#include <functional>
+#include <iosfwd>
 #include <string>
 
 namespace mend::execute {
@@ -22,11 +23,25 @@ struct ReviewDelay {
   double cap_s = 600;
 };
 
+// A reviewer's answer on one candidate, and how long it took (the cell waits that long).
+struct Verdict {
+  bool approve = false;
+  std::string reviewer;
+  std::string reason;
+  double delay_s = 0;
+};
+using Reviewer = std::function<Verdict(const generate::Candidate& candidate, const model::Contingency& contingency)>;
+
+// Approves every candidate after a lognormal delay drawn from its own seeded generator.
+[[nodiscard]] Reviewer simulated_reviewer(ReviewDelay delay = {}, std::string name = "simulated reviewer",
+                                          std::uint64_t seed = 1);
+// Shows the candidate on `out` and reads one line from `in`: "y" approves, anything else rejects (a word other
+// than "n" is the reason). The wait is the real time the person took.
+[[nodiscard]] Reviewer terminal_reviewer(std::istream& in, std::ostream& out, std::string name);
+
 struct PipelineOptions {
   std::size_t k = 3;  // examples retrieved for a generator
-  ReviewDelay review;
-  std::string reviewer = "simulated reviewer";
-  std::uint64_t seed = 1;  // the reviewer's delays
+  Reviewer reviewer = simulated_reviewer();
   procedure::ValidateOptions validate;
 };
 
@@ -47,7 +62,6 @@ class RepositoryPipeline {
   const generate::Generator& generator_;
   const generate::Generator& instruction_reader_;
   PipelineOptions options_;
-  std::mt19937_64 rng_;
 };
 
 }  // namespace mend::execute
