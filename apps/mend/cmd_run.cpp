@@ -43,6 +43,7 @@ struct RunArgs {
   std::string review_mode = "simulated";
   std::string reviewer;
   double time_limit = 10;
+  std::size_t samples = 0;
   bool json = false;
   LlmArgs llm;
 };
@@ -64,8 +65,15 @@ std::string names_of(const execute::HandledContingency& h) {
 }
 
 // The report page: the makespan story, then per contingency its procedure, diff and the plans around it.
+std::string spread_text(const std::string& plan, const execute::Distribution& d) {
+  using model::format_number;
+  return plan + " under sampled durations (" + std::to_string(d.samples) + " runs): mean " + format_number(d.mean, 1) +
+         " s, P90 " + format_number(d.p90, 1) + " s, max " + format_number(d.max, 1) + " s";
+}
+
 std::string run_report(const model::Cell& cell, const model::Scenario& scenario, std::uint64_t seed,
-                       const execute::RunResult& r, const schedule::Schedule& as_run) {
+                       const execute::RunResult& r, const schedule::Schedule& as_run,
+                       const std::vector<std::pair<std::string, execute::Distribution>>& spread) {
   using model::format_number;
   viz::RunReport page;
   page.title = cell.name + " run through '" + scenario.name + "' (seed " + std::to_string(seed) + ")";
@@ -81,6 +89,7 @@ std::string run_report(const model::Cell& cell, const model::Scenario& scenario,
   page.summary.push_back(std::string(r.complete ? "every task done at " : "stopped at ") +
                          format_number(r.makespan, 1) + " s, " + std::to_string(r.tasks_done) + " tasks" +
                          (r.complete ? std::string() : ": " + r.stopped));
+  for (const auto& [plan, d] : spread) page.summary.push_back(spread_text(plan, d));
   for (const auto& h : r.handled) {
     viz::ReportSection s;
     s.heading = names_of(h) + " at " + format_number(h.detected, 1) + " s";
@@ -171,13 +180,25 @@ int run(const RunArgs& a, const GlobalOptions& global) {
   auto result = execute::run(cell, *scenario, pipeline.procure(), options, observers);
   if (!result) return report_error(cells->front().label(), result.error(), a.json);
   const int code = result->complete ? Exit::ok : Exit::problems;
+  // How each plan's makespan spreads under sampled durations: the nominal plan, then each re-plan.
+  std::vector<std::pair<std::string, execute::Distribution>> spread;
+  if (a.samples > 0) {
+    spread.emplace_back("nominal plan", execute::makespan_distribution(result->nominal, a.samples, options.seed));
+    for (const auto& h : result->handled) {
+      const std::size_t blocked = h.after.schedule.blocked.size();
+      spread.emplace_back("plan after " + names_of(h) +
+                              (blocked ? " (without its " + std::to_string(blocked) + " blocked tasks)" : std::string()),
+                          execute::makespan_distribution(h.after, a.samples, options.seed));
+    }
+  }
   std::vector<io::OutputFile> files;
   const schedule::Schedule as_run = executed(*result);
   if (!a.gantt.empty())
     files.push_back({a.gantt, viz::gantt_html(result->cell, as_run,
                                               {.title = cell.name + " as run through '" + scenario->name + "' (seed " +
                                                         std::to_string(options.seed) + ")"})});
-  if (!a.report.empty()) files.push_back({a.report, run_report(cell, *scenario, options.seed, *result, as_run)});
+  if (!a.report.empty())
+    files.push_back({a.report, run_report(cell, *scenario, options.seed, *result, as_run, spread)});
   if (!files.empty()) {
     std::vector<std::filesystem::path> inputs(a.input.paths.begin(), a.input.paths.end());
     inputs.insert(inputs.end(), {a.scenario, a.events, repository_file(a.repo)});
@@ -187,7 +208,12 @@ int run(const RunArgs& a, const GlobalOptions& global) {
   if (a.json) {
     report::Json handled = report::Json::array();
     for (const auto& h : result->handled) handled.push_back(handled_json(h));
+    report::Json robustness = report::Json::array();
+    for (const auto& [plan, d] : spread)
+      robustness.push_back({{"plan", plan}, {"samples", d.samples}, {"mean", d.mean}, {"min", d.min}, {"p90", d.p90},
+                            {"max", d.max}});
     return print_json({{"ok", result->complete},
+                       {"robustness", robustness},
                        {"scenario", scenario->name},
                        {"seed", options.seed},
                        {"nominal_makespan", result->nominal_makespan},
@@ -209,6 +235,7 @@ int run(const RunArgs& a, const GlobalOptions& global) {
               << " redo, " << h.recovery << " recovery tasks)\n";
     for (const auto& o : h.origins) std::cout << "    procedure: " << o << "\n";
   }
+  for (const auto& [plan, d] : spread) std::cout << "  " << spread_text(plan, d) << "\n";
   if (!result->complete) std::cout << "  stopped: " << result->stopped << "\n";
   return code;
 }
@@ -255,6 +282,11 @@ const Registration registration{Command{
           ->capture_default_str();
       app.add_option("--time-limit", a->time_limit, "Planner time limit per plan, seconds")
           ->check(seconds_option(0, 1e6))
+          ->capture_default_str();
+      app.add_option("--samples", a->samples,
+                     "Also dispatch the nominal plan and each re-plan this many times with sampled durations and "
+                     "report the makespan's mean, P90 and max (0: not)")
+          ->check(CLI::Range(0, 100000))
           ->capture_default_str();
       app.add_flag("--json", a->json, "Print the result as one JSON object");
       add_llm_options(app, a->llm);

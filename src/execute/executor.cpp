@@ -38,8 +38,33 @@ class Simulation {
     if (!nominal) return std::unexpected(nominal.error());
     result_.nominal_makespan = nominal->schedule.makespan;
     adopt(cell, {}, nominal->schedule);
+    result_.nominal = current_;
     emit({.kind = "replan", .detail = "nominal plan, " + std::string(schedule::to_string(nominal->schedule.status)),
           .makespan = plan_makespan_});
+    play(scenario);
+    return finish();
+  }
+
+  // Runs a plan in force to its end, with no events: done and running work as its state says (a running task
+  // ends when the plan says).
+  double run_plan(const PlanSnapshot& plan) {
+    now_ = plan.state.now;
+    for (const auto& [task, progress] : plan.state.tasks)
+      if (progress.status == model::TaskStatus::done || progress.status == model::TaskStatus::running)
+        records_[plan.cell.node(task).name] = progress;
+    for (const auto& a : plan.schedule.assignments)
+      if (a.origin == model::TaskStatus::running)
+        running_[plan.cell.agent(a.agent).name] = {plan.cell.node(a.task).name, a.start, a.end};
+    adopt(plan.cell, plan.state, plan.schedule);
+    play({});
+    double end = now_;
+    for (const auto& [name, r] : records_)
+      if (r.end) end = std::max(end, *r.end);
+    return end;
+  }
+
+ private:
+  void play(const model::Scenario& scenario) {
     std::size_t next_event = 0;
     while (result_.stopped.empty()) {
       start_ready();
@@ -51,7 +76,6 @@ class Simulation {
       while (result_.stopped.empty() && next_event < scenario.events.size() && scenario.events[next_event].at <= now_)
         handle(scenario.events[next_event++]);
     }
-    return finish();
   }
 
  private:
@@ -340,6 +364,29 @@ class Simulation {
 };
 
 }  // namespace
+
+Distribution makespan_distribution(const PlanSnapshot& plan, std::size_t samples, std::uint64_t seed) {
+  Distribution d;
+  d.samples = samples;
+  if (samples == 0) return d;
+  std::vector<double> ends;
+  ends.reserve(samples);
+  const Procure none;
+  const std::vector<Observer*> no_observers;
+  for (std::size_t i = 0; i < samples; ++i) {
+    const RunOptions options{.seed = seed + i};
+    Simulation simulation(none, options, no_observers);
+    ends.push_back(simulation.run_plan(plan));
+  }
+  std::sort(ends.begin(), ends.end());
+  double sum = 0;
+  for (double e : ends) sum += e;
+  d.mean = sum / static_cast<double>(samples);
+  d.p90 = ends[std::min(samples - 1, static_cast<std::size_t>(std::ceil(0.9 * static_cast<double>(samples))) - 1)];
+  d.max = ends.back();
+  d.min = ends.front();
+  return d;
+}
 
 std::expected<RunResult, model::Error> run(const model::Cell& cell, const model::Scenario& scenario,
                                            const Procure& procure, const RunOptions& options,

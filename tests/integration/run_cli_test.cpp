@@ -27,7 +27,7 @@ TEST(RunCli, TheExampleScenarioRunsToTheEndWithItsTraceAndChart) {
   const auto trace = dir.path / "trace.jsonl", gantt = dir.path / "run.html", report = dir.path / "report.html";
   auto r = run_mend({"run", example("atv.yaml"), "--scenario", scenario(), "--repo", repo.string(), "--trace",
                      trace.string(), "--gantt", gantt.string(), "--report", report.string(), "--time-limit", "2",
-                     "--json"});
+                     "--samples", "200", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   MEND_ASSERT_JSON(j, parse_json(r));
   EXPECT_EQ(j.at("seed"), 7) << "the scenario's seed";
@@ -35,6 +35,17 @@ TEST(RunCli, TheExampleScenarioRunsToTheEndWithItsTraceAndChart) {
   EXPECT_GT(j.at("makespan").get<double>(), j.at("nominal_makespan").get<double>());
   EXPECT_TRUE(contains(j["handled"][1].at("procedures").dump(), "approved by simulated reviewer"));
   EXPECT_TRUE(contains(r.err, "contingency: engine leak (part)")) << r.err;
+  // The spread of every plan under sampled durations: the nominal plan and the three re-plans.
+  ASSERT_EQ(j.at("robustness").size(), 4u);
+  for (const auto& d : j["robustness"]) {
+    EXPECT_EQ(d.at("samples"), 200);
+    EXPECT_LE(d.at("min").get<double>(), d.at("mean").get<double>() + 1e-6);
+    EXPECT_LE(d.at("mean").get<double>(), d.at("max").get<double>() + 1e-6);
+    EXPECT_LE(d.at("p90").get<double>(), d.at("max").get<double>());
+  }
+  EXPECT_LT(j["robustness"][0].at("min").get<double>(), j["robustness"][0].at("max").get<double>())
+      << "the ATV cell's durations are random";
+  EXPECT_TRUE(contains(j["robustness"][1].at("plan").get<std::string>(), "blocked tasks"));
 
   std::istringstream lines(read_text(trace));
   std::string line, last;

@@ -88,6 +88,19 @@ TEST(Executor, TheSameSeedGivesTheSameRunAndAnotherSeedAnother) {
   EXPECT_NE(a.first, c.first) << "the ATV cell has random durations";
 }
 
+TEST(Executor, APlansSpreadUnderSampledDurationsSurroundsItsMeanMakespan) {
+  auto r = execute::run(atv(), {.name = "quiet"}, no_procedures(), {.sample_durations = false});
+  ASSERT_TRUE(r && r->complete);
+  const auto d = execute::makespan_distribution(r->nominal, 200, 1);
+  EXPECT_EQ(d.samples, 200u);
+  EXPECT_LT(d.min, r->nominal_makespan);
+  EXPECT_GT(d.max, r->nominal_makespan);
+  EXPECT_NEAR(d.mean, r->nominal_makespan, 0.05 * r->nominal_makespan);
+  EXPECT_LE(d.p90, d.max);
+  const auto again = execute::makespan_distribution(r->nominal, 200, 1);
+  EXPECT_EQ(again.mean, d.mean) << "the same seeds give the same spread";
+}
+
 TEST(Executor, AContingencyWithoutAProcedureStopsTheRunAndSaysWhy) {
   model::Scenario s{.name = "leak",
                     .events = {{.at = 300,

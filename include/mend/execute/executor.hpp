@@ -81,6 +81,7 @@ struct RunResult {
   model::Cell cell;               // the final cell, recoveries included
   model::ExecutionState state;    // every task's record
   double nominal_makespan = 0;    // the first plan's makespan (mean durations)
+  PlanSnapshot nominal;           // the first plan
   double makespan = 0;            // when the last task ended
   std::vector<HandledContingency> handled;
   bool complete = false;          // every task done
@@ -93,5 +94,13 @@ struct RunResult {
 [[nodiscard]] std::expected<RunResult, model::Error> run(const model::Cell& cell, const model::Scenario& scenario,
                                                          const Procure& procure, const RunOptions& options,
                                                          const std::vector<Observer*>& observers = {});
+
+// How a plan's makespan spreads when its tasks take sampled durations: the plan dispatched as the executor
+// does (same allocation and order), `samples` times with seeds seed, seed + 1, ...
+struct Distribution {
+  std::size_t samples = 0;
+  double mean = 0, min = 0, p90 = 0, max = 0;
+};
+[[nodiscard]] Distribution makespan_distribution(const PlanSnapshot& plan, std::size_t samples, std::uint64_t seed);
 
 }  // namespace mend::execute
