@@ -6,7 +6,8 @@ set(MEND_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ fo
 set(MEND_TEST_DEFINITIONS
   MEND_SHARED_DIR="${MEND_SHARED_DIR}"
   MEND_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MEND_BINARY="$<TARGET_FILE:mend>")
+  MEND_BINARY="$<TARGET_FILE:mend>"
+  $<$<BOOL:${MEND_SANITIZE}>:MEND_SANITIZED>)  # AddressSanitizer reserves more address space than any cap allows
 
 # One executable per suite folder; the folder name is the CTest label.
 function(mend_test_suite label)
@@ -80,7 +81,8 @@ add_test(NAME docs.robustness_table
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check-robustness-table $<TARGET_FILE:mend>
           ${PROJECT_SOURCE_DIR}/docs/robustness.md ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.robustness_table PROPERTIES LABELS docs TIMEOUT 900
-  PASS_REGULAR_EXPRESSION "robustness table: [1-9][0-9]* passed, 0 failed")
+  PASS_REGULAR_EXPRESSION "robustness table: [1-9][0-9]* passed, 0 failed"
+  ENVIRONMENT "MEND_SANITIZED=$<BOOL:${MEND_SANITIZE}>")
 
 # The repository tests read and write the SQLite file directly too (an older schema, rows the API refuses).
 target_link_libraries(mend_unit_tests PRIVATE SQLite::SQLite3)

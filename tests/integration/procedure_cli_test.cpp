@@ -248,9 +248,15 @@ TEST(ProcedureCli, AuthorsPoliciesCheckInCompatMode) {
 }
 
 // Standard input without end (a device, here under a 1 GiB address-space cap) is read only up to the
-// procedure limit and refused naming it, for `procedure check -`, as every other input.
+// procedure limit and refused naming it, for `procedure check -`, as every other input. A sanitizer build runs
+// without the cap: AddressSanitizer's shadow memory alone is larger than it.
 TEST(ProcedureCli, EndlessStandardInputStopsAtTheLimit) {
-  const std::string command = "ulimit -v 1048576; '" + std::string(MEND_BINARY) + "' procedure check - --cell '" +
+#ifdef MEND_SANITIZED
+  const std::string cap;
+#else
+  const std::string cap = "ulimit -v 1048576; ";
+#endif
+  const std::string command = cap + "'" + std::string(MEND_BINARY) + "' procedure check - --cell '" +
                               procedure_example("screw_cell.yaml") + "' < /dev/zero > /dev/null 2> endless_stdin.txt";
   const int status = std::system(("bash -c \"" + command + "\"").c_str());
   ASSERT_TRUE(WIFEXITED(status));
