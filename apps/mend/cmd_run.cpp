@@ -77,14 +77,14 @@ std::string run_report(const model::Cell& cell, const model::Scenario& scenario,
   using model::format_number;
   viz::RunReport page;
   page.title = cell.name + " run through '" + scenario.name + "' (seed " + std::to_string(seed) + ")";
-  page.summary.push_back("nominal plan: " + format_number(r.nominal_makespan, 1) + " s");
+  page.summary.push_back("nominal plan: " + format_number(r.nominal.schedule.makespan, 1) + " s");
   auto blocked = [](const execute::HandledContingency& h) {
     const std::size_t n = h.after.schedule.blocked.size();
     return n == 0 ? std::string() : " (" + std::to_string(n) + " tasks blocked until an agent returns)";
   };
   for (const auto& h : r.handled)
     page.summary.push_back(names_of(h) + " at " + format_number(h.detected, 1) + " s: the plan went from " +
-                           format_number(h.plan_before, 1) + " s to " + format_number(h.plan_after, 1) + " s" +
+                           format_number(h.before.schedule.makespan, 1) + " s to " + format_number(h.after.schedule.makespan, 1) + " s" +
                            blocked(h));
   page.summary.push_back(std::string(r.complete ? "every task done at " : "stopped at ") +
                          format_number(r.makespan, 1) + " s, " + std::to_string(r.tasks_done) + " tasks" +
@@ -102,8 +102,8 @@ std::string run_report(const model::Cell& cell, const model::Scenario& scenario,
     s.facts.push_back("the cell waited " + format_number(h.resumed - h.detected, 1) + " s for it; " +
                       std::to_string(h.undo) + " undo, " + std::to_string(h.redo) + " redo and " +
                       std::to_string(h.recovery) + " recovery tasks");
-    s.facts.push_back("plan makespan " + format_number(h.plan_before, 1) + " s before, " +
-                      format_number(h.plan_after, 1) + " s after" + blocked(h));
+    s.facts.push_back("plan makespan " + format_number(h.before.schedule.makespan, 1) + " s before, " +
+                      format_number(h.after.schedule.makespan, 1) + " s after" + blocked(h));
     s.code = procedure::print_code(h.procedures);
     for (const auto& d : h.diffs)
       for (const auto& line : report::diff_lines(d)) s.diff.push_back(line);
@@ -124,7 +124,7 @@ report::Json handled_json(const execute::HandledContingency& h) {
   report::Json names = report::Json::array();
   for (const auto& c : h.contingencies) names.push_back(report::contingency(c));
   return {{"contingencies", names}, {"detected", h.detected}, {"resumed", h.resumed},
-          {"procedures", h.origins}, {"plan_before", h.plan_before}, {"plan_after", h.plan_after},
+          {"procedures", h.origins}, {"plan_before", h.before.schedule.makespan}, {"plan_after", h.after.schedule.makespan},
           {"undo", h.undo}, {"redo", h.redo}, {"recovery", h.recovery}};
 }
 
@@ -216,7 +216,7 @@ int run(const RunArgs& a, const GlobalOptions& global) {
                        {"robustness", robustness},
                        {"scenario", scenario->name},
                        {"seed", options.seed},
-                       {"nominal_makespan", result->nominal_makespan},
+                       {"nominal_makespan", result->nominal.schedule.makespan},
                        {"makespan", result->makespan},
                        {"tasks_done", result->tasks_done},
                        {"handled", handled},
@@ -226,12 +226,12 @@ int run(const RunArgs& a, const GlobalOptions& global) {
   }
   std::cout << "run of " << cell.name << " through scenario '" << scenario->name << "' (seed " << options.seed
             << (a.mean_durations ? ", mean durations" : ", sampled durations") << ")\n"
-            << "  nominal plan " << model::format_number(result->nominal_makespan) << " s; the run ended at "
+            << "  nominal plan " << model::format_number(result->nominal.schedule.makespan) << " s; the run ended at "
             << model::format_number(result->makespan, 1) << " s after " << result->tasks_done << " tasks\n";
   for (const auto& h : result->handled) {
     std::cout << "  " << names_of(h) << " at " << model::format_number(h.detected, 1) << " s, resumed at "
-              << model::format_number(h.resumed, 1) << " s: plan " << model::format_number(h.plan_before, 1)
-              << " s -> " << model::format_number(h.plan_after, 1) << " s (" << h.undo << " undo, " << h.redo
+              << model::format_number(h.resumed, 1) << " s: plan " << model::format_number(h.before.schedule.makespan, 1)
+              << " s -> " << model::format_number(h.after.schedule.makespan, 1) << " s (" << h.undo << " undo, " << h.redo
               << " redo, " << h.recovery << " recovery tasks)\n";
     for (const auto& o : h.origins) std::cout << "    procedure: " << o << "\n";
   }
@@ -248,7 +248,8 @@ const Registration registration{Command{
           "Each contingency takes the repository's approved procedure for it, or the best candidate of the LLM\n"
           "generator when an LLM is configured (code-to-code, language-to-code for an event with an instruction;\n"
           "see mend propose), else of the case-based generator or the instruction reader, stored as proposed and\n"
-          "approved by the simulated reviewer after a lognormal delay; the cell waits meanwhile.\n"
+          "reviewed (--review: the simulated reviewer after a lognormal delay, or you at the terminal); the cell\n"
+          "waits meanwhile.\n"
           "Progress goes to standard error. Exit codes: 0 every task done, 1 the run stopped (the reason is\n"
           "printed), 2 bad usage or unreadable input.");
       auto a = std::make_shared<RunArgs>();

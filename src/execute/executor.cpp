@@ -36,7 +36,6 @@ class Simulation {
   std::expected<RunResult, model::Error> run(const model::Cell& cell, const model::Scenario& scenario) {
     auto nominal = contingency::plan_nominal(cell, options_.recover.plan);
     if (!nominal) return std::unexpected(nominal.error());
-    result_.nominal_makespan = nominal->schedule.makespan;
     adopt(cell, {}, nominal->schedule);
     result_.nominal = current_;
     emit({.kind = "replan", .detail = "nominal plan, " + std::string(schedule::to_string(nominal->schedule.status)),
@@ -233,7 +232,7 @@ class Simulation {
       return;
     }
     const double detected = now_;
-    HandledContingency handled{.detected = detected, .plan_before = plan_makespan_};
+    HandledContingency handled{.detected = detected};
     handled.before = current_;
     std::vector<contingency::Handling> handlings;
     for (model::Contingency c : event.contingencies) {
@@ -294,7 +293,6 @@ class Simulation {
     handled.redo = recovery->redo.size();
     handled.recovery = recovery->recovery.size();
     adopt(std::move(recovery->cell), recovery->state, recovery->plan.schedule);
-    handled.plan_after = plan_makespan_;
     handled.after = current_;
     emit({.time = now_, .kind = "replan",
           .detail = std::to_string(handled.undo) + " undo, " + std::to_string(handled.redo) + " redo, " +

@@ -68,7 +68,7 @@ TEST(Executor, WithMeanDurationsAndNoEventsTheRunIsThePlan) {
   auto r = execute::run(atv(), {.name = "quiet"}, no_procedures(), {.sample_durations = false}, {&trace});
   ASSERT_TRUE(r) << r.error().str();
   EXPECT_TRUE(r->complete) << r->stopped;
-  EXPECT_DOUBLE_EQ(r->makespan, r->nominal_makespan);
+  EXPECT_DOUBLE_EQ(r->makespan, r->nominal.schedule.makespan);
   EXPECT_EQ(r->tasks_done, atv().atomic_tasks().size());
   EXPECT_EQ(trace.kinds("done").size(), atv().atomic_tasks().size());
   EXPECT_EQ(trace.events.back().kind, "end");
@@ -93,9 +93,9 @@ TEST(Executor, APlansSpreadUnderSampledDurationsSurroundsItsMeanMakespan) {
   ASSERT_TRUE(r && r->complete);
   const auto d = execute::makespan_distribution(r->nominal, 200, 1);
   EXPECT_EQ(d.samples, 200u);
-  EXPECT_LT(d.min, r->nominal_makespan);
-  EXPECT_GT(d.max, r->nominal_makespan);
-  EXPECT_NEAR(d.mean, r->nominal_makespan, 0.05 * r->nominal_makespan);
+  EXPECT_LT(d.min, r->nominal.schedule.makespan);
+  EXPECT_GT(d.max, r->nominal.schedule.makespan);
+  EXPECT_NEAR(d.mean, r->nominal.schedule.makespan, 0.05 * r->nominal.schedule.makespan);
   EXPECT_LE(d.p90, d.max);
   const auto again = execute::makespan_distribution(r->nominal, 200, 1);
   EXPECT_EQ(again.mean, d.mean) << "the same seeds give the same spread";

@@ -69,8 +69,6 @@ struct HandledContingency {
   double detected = 0;
   double resumed = 0;  // detected + the procedures' delays
   std::vector<std::string> origins;
-  double plan_before = 0;  // makespan of the plan in force before
-  double plan_after = 0;   // makespan of the re-plan
   std::size_t undo = 0, redo = 0, recovery = 0;
   std::vector<procedure::Procedure> procedures;  // as approved, one per contingency
   std::vector<procedure::Diff> diffs;            // what each changed, in the order applied
@@ -80,8 +78,7 @@ struct HandledContingency {
 struct RunResult {
   model::Cell cell;               // the final cell, recoveries included
   model::ExecutionState state;    // every task's record
-  double nominal_makespan = 0;    // the first plan's makespan (mean durations)
-  PlanSnapshot nominal;           // the first plan
+  PlanSnapshot nominal;           // the first plan (its makespan uses mean durations)
   double makespan = 0;            // when the last task ended
   std::vector<HandledContingency> handled;
   bool complete = false;          // every task done
