@@ -7,14 +7,17 @@
 #include "repository_arguments.hpp"
 #include "seconds_option.hpp"
 
+#include <mend/execute/journal.hpp>
 #include <mend/execute/pipeline.hpp>
 #include <mend/execute/trace.hpp>
 #include <mend/frontend/cell_input.hpp>
 #include <mend/generate/case_based.hpp>
 #include <mend/generate/instruction.hpp>
+#include <mend/io/cell_io.hpp>
 #include <mend/io/output.hpp>
 #include <mend/io/scenario_io.hpp>
 #include <mend/model/number.hpp>
+#include <mend/model/text_input.hpp>
 #include <mend/report/repository.hpp>
 #include <mend/procedure/syntax.hpp>
 #include <mend/report/text.hpp>
@@ -46,7 +49,78 @@ struct RunArgs {
   std::size_t samples = 0;
   bool json = false;
   LlmArgs llm;
+  std::optional<long long> resume;
 };
+
+// What a run was started with, as its log's header keeps it: --resume starts the run again the same way.
+report::Json args_json(const RunArgs& a) {
+  return {{"paths", a.input.paths}, {"htn", a.input.htn}, {"task_model", a.input.task_model},
+          {"problem", a.input.problem}, {"scenario", a.scenario}, {"events", a.events}, {"repo", a.repo},
+          {"seed", a.seed ? report::Json(*a.seed) : report::Json()}, {"mean_durations", a.mean_durations},
+          {"trace", a.trace}, {"gantt", a.gantt}, {"report", a.report}, {"review_median", a.review.median_s},
+          {"review_sigma", a.review.sigma}, {"review_cap", a.review.cap_s}, {"review_mode", a.review_mode},
+          {"reviewer", a.reviewer}, {"time_limit", a.time_limit}, {"samples", a.samples}, {"json", a.json},
+          {"llm_url", a.llm.url}, {"llm_model", a.llm.model}, {"offline", a.llm.offline},
+          {"repair_rounds", a.llm.repair_rounds}, {"temperature", a.llm.temperature},
+          {"llm_seed", a.llm.seed ? report::Json(*a.llm.seed) : report::Json()}};
+}
+
+RunArgs args_from_json(const report::Json& j) {
+  RunArgs a;
+  a.input.paths = j.at("paths").get<std::vector<std::string>>();
+  a.input.htn = j.at("htn").get<std::string>();
+  a.input.task_model = j.at("task_model").get<std::string>();
+  a.input.problem = j.at("problem").get<std::string>();
+  a.scenario = j.at("scenario").get<std::string>();
+  a.events = j.at("events").get<std::string>();
+  a.repo = j.at("repo").get<std::string>();
+  if (!j.at("seed").is_null()) a.seed = j.at("seed").get<std::uint64_t>();
+  a.mean_durations = j.at("mean_durations").get<bool>();
+  a.trace = j.at("trace").get<std::string>();
+  a.gantt = j.at("gantt").get<std::string>();
+  a.report = j.at("report").get<std::string>();
+  a.review = {j.at("review_median").get<double>(), j.at("review_sigma").get<double>(), j.at("review_cap").get<double>()};
+  a.review_mode = j.at("review_mode").get<std::string>();
+  a.reviewer = j.at("reviewer").get<std::string>();
+  a.time_limit = j.at("time_limit").get<double>();
+  a.samples = j.at("samples").get<std::size_t>();
+  a.json = j.at("json").get<bool>();
+  a.llm.url = j.at("llm_url").get<std::string>();
+  a.llm.model = j.at("llm_model").get<std::string>();
+  a.llm.offline = j.at("offline").get<bool>();
+  a.llm.repair_rounds = j.at("repair_rounds").get<int>();
+  a.llm.temperature = j.at("temperature").get<double>();
+  if (!j.at("llm_seed").is_null()) a.llm.seed = j.at("llm_seed").get<long long>();
+  return a;
+}
+
+// A run to resume: its logged arguments, with the output options the resuming command gives instead.
+struct Resumed {
+  RunArgs args;
+  io::Compat compat = io::Compat::strict;
+  std::string cell;         // the cell as it was run (native JSON), to check the files still give it
+  std::string events_text;  // the scenario or events as read
+};
+
+std::expected<Resumed, std::string> resumed_args(const execute::Journal& journal, const RunArgs& given) {
+  try {
+    const auto header = report::Json::parse(journal.header());
+    Resumed r{args_from_json(header.at("args")), io::Compat::strict, header.at("cell").get<std::string>(),
+              header.at("events_text").get<std::string>()};
+    const auto compat = header.at("compat").get<std::string>();
+    for (const auto& [name, value] : frontend::compat_names())
+      if (name == compat) r.compat = value;
+    if (!given.trace.empty()) r.args.trace = given.trace;
+    if (!given.gantt.empty()) r.args.gantt = given.gantt;
+    if (!given.report.empty()) r.args.report = given.report;
+    if (given.json) r.args.json = true;
+    r.args.repo = given.repo;
+    return r;
+  } catch (const report::Json::exception& e) {
+    return std::unexpected("the header of run " + std::to_string(journal.id()) +
+                           " cannot be read (written by another version of mend?): " + e.what());
+  }
+}
 
 // The run as it happened, as a schedule: every task with its agent and actual times.
 schedule::Schedule executed(const execute::RunResult& r) {
@@ -128,19 +202,64 @@ report::Json handled_json(const execute::HandledContingency& h) {
           {"undo", h.undo}, {"redo", h.redo}, {"recovery", h.recovery}};
 }
 
-int run(const RunArgs& a, const GlobalOptions& global) {
+int run(const RunArgs& given, const GlobalOptions& global) {
   const StopOnInterrupt interrupt;
+  const bool resuming = given.resume.has_value();
+  if (resuming && (!given.input.paths.empty() || given.input.three_files() || !given.scenario.empty() || !given.events.empty()))
+    return report_usage("run",
+                        "--resume takes the cell, the scenario and the options from the run's log: give only --repo "
+                        "and, to change where its outputs go, --trace, --gantt, --report or --json",
+                        given.json);
+  const std::string repo_file = repository_file(given.repo);
+  std::optional<repository::Repository> repo;
+  auto open_repo = [&]() -> std::optional<int> {
+    auto opened = open_repository(given.repo, repository::Repository::Open::existing);
+    if (!opened) return report_error(repo_file, opened.error(), given.json);
+    repo.emplace(std::move(*opened));
+    return std::nullopt;
+  };
+
+  // A resumed run is the logged one, started again on the same cell and events.
+  std::optional<execute::Journal> journal;
+  RunArgs a = given;
+  io::Compat compat = global.compat;
+  std::string logged_cell;
+  std::string events_text;
+  if (resuming) {
+    if (auto failed = open_repo()) return *failed;
+    auto resumed = execute::Journal::resume(*repo, *given.resume);
+    if (!resumed) return report_error(repo_file, resumed.error(), given.json);
+    journal.emplace(std::move(*resumed));
+    auto logged = resumed_args(*journal, given);
+    if (!logged) return report_error(repo_file, model::Error{logged.error(), {}, model::ErrorKind::unreadable}, given.json);
+    a = std::move(logged->args);
+    compat = logged->compat;
+    logged_cell = std::move(logged->cell);
+    events_text = std::move(logged->events_text);
+  }
   auto cells = frontend::cells(a.input, frontend::CellCount::one);
   if (!cells) return report_usage("run", cells.error().message, a.json);
-  auto loaded = frontend::load(cells->front(), global.compat);
+  auto loaded = frontend::load(cells->front(), compat);
   if (!loaded) return report_error(cells->front().label(), loaded.error(), a.json);
   const model::Cell& cell = loaded->cell;
-  if (a.scenario.empty() == a.events.empty())
-    return report_usage("run", "give the events with --scenario FILE or --events FILE|- (JSON lines), one of them", a.json);
-  auto scenario = a.events.empty() ? io::read_scenario(a.scenario, cell) : io::read_event_lines(a.events, cell);
+  if (resuming && io::write_native(cell, io::Syntax::json) != logged_cell)
+    return report_error(cells->front().label(),
+                        {"the cell is no longer the one run " + std::to_string(*given.resume) +
+                             " started with (its files changed since): restore them to resume, or start a new run",
+                         {}, model::ErrorKind::invalid},
+                        a.json);
+  if (!resuming) {
+    if (a.scenario.empty() == a.events.empty())
+      return report_usage("run", "give the events with --scenario FILE or --events FILE|- (JSON lines), one of them", a.json);
+    auto text = model::read_input_text(a.events.empty() ? a.scenario : a.events, io::DocumentLimits{}.max_bytes);
+    if (!text) return report_error(a.events.empty() ? a.scenario : a.events, text.error(), a.json);
+    events_text = std::move(*text);
+  }
+  auto scenario = a.events.empty() ? io::scenario_from_text(events_text, a.scenario, cell)
+                                   : io::event_lines_from_text(events_text, a.events, cell);
   if (!scenario) return report_error(a.events.empty() ? a.scenario : a.events, scenario.error(), a.json);
-  auto repo = open_repository(a.repo, repository::Repository::Open::existing);
-  if (!repo) return report_error(repository_file(a.repo), repo.error(), a.json);
+  if (!resuming)
+    if (auto failed = open_repo()) return *failed;
 
   execute::RunOptions options;
   options.seed = a.seed.value_or(scenario->seed.value_or(1));
@@ -166,7 +285,22 @@ int run(const RunArgs& a, const GlobalOptions& global) {
                                                : execute::simulated_reviewer(a.review, "simulated reviewer", options.seed),
        .validate = options.recover.validate});
 
-  std::vector<execute::Observer*> observers;
+  if (!resuming) {
+    const report::Json header{{"args", args_json(a)}, {"compat", frontend::compat_name(compat)},
+                              {"cell", io::write_native(cell, io::Syntax::json)}, {"events_text", events_text}};
+    auto started = execute::Journal::start(*repo, header.dump());
+    if (!started) return report_error(repo_file, started.error(), a.json);
+    journal.emplace(std::move(*started));
+  }
+  std::cerr << "run " << journal->id() << " is logged in " << repo_file;
+  if (resuming)
+    std::cerr << "; it resumes: its " << journal->logged_events() << " logged events are replayed first\n";
+  else
+    std::cerr << "; if it stops, continue it with: mend run --resume " << journal->id() << " --repo " << repo_file << "\n";
+  journal->prepare(options);
+
+  // The log sees each event first: it is stored before anything else happens.
+  std::vector<execute::Observer*> observers{&*journal};
   execute::ProgressLine progress(std::cerr, isatty(STDERR_FILENO) != 0);
   observers.push_back(&progress);
   std::ofstream trace_file;
@@ -177,8 +311,15 @@ int run(const RunArgs& a, const GlobalOptions& global) {
     trace.emplace(trace_file);
     observers.push_back(&*trace);
   }
-  auto result = execute::run(cell, *scenario, pipeline.procure(), options, observers);
+  auto result = execute::run(cell, *scenario, journal->procure(pipeline.procure()), options, observers);
   if (!result) return report_error(cells->front().label(), result.error(), a.json);
+  if (auto failed = journal->failure()) return report_error(repo_file, {*failed, {}, model::ErrorKind::unreadable}, a.json);
+  if (result->interrupted) {
+    std::cerr << "run " << journal->id() << " interrupted at " << model::format_number(result->makespan, 1)
+              << " s; continue it with: mend run --resume " << journal->id() << " --repo " << repo_file << "\n";
+    return Exit::problems;
+  }
+  if (auto finished = journal->finish(*result); !finished) return report_error(repo_file, finished.error(), a.json);
   const int code = result->complete ? Exit::ok : Exit::problems;
   // How each plan's makespan spreads under sampled durations: the nominal plan, then each re-plan.
   std::vector<std::pair<std::string, execute::Distribution>> spread;
@@ -201,7 +342,7 @@ int run(const RunArgs& a, const GlobalOptions& global) {
     files.push_back({a.report, run_report(cell, *scenario, options.seed, *result, as_run, spread)});
   if (!files.empty()) {
     std::vector<std::filesystem::path> inputs(a.input.paths.begin(), a.input.paths.end());
-    inputs.insert(inputs.end(), {a.scenario, a.events, repository_file(a.repo)});
+    inputs.insert(inputs.end(), {a.scenario, a.events, repo_file});
     if (auto written = io::write_outputs(files, inputs); !written)
       return report_error(files.front().path.string(), written.error(), a.json);
   }
@@ -250,6 +391,8 @@ const Registration registration{Command{
           "see mend propose), else of the case-based generator or the instruction reader, stored as proposed and\n"
           "reviewed (--review: the simulated reviewer after a lognormal delay, or you at the terminal); the cell\n"
           "waits meanwhile.\n"
+          "Every event, plan and approval is logged in the repository before it takes effect, so a run that\n"
+          "is killed or interrupted (Ctrl-C) continues with --resume N.\n"
           "Progress goes to standard error. Exit codes: 0 every task done, 1 the run stopped (the reason is\n"
           "printed), 2 bad usage or unreadable input.");
       auto a = std::make_shared<RunArgs>();
@@ -290,6 +433,10 @@ const Registration registration{Command{
           ->check(CLI::Range(0, 100000))
           ->capture_default_str();
       app.add_flag("--json", a->json, "Print the result as one JSON object");
+      app.add_option("--resume", a->resume,
+                     "Continue run N of the repository's run log after it was killed or interrupted: the same cell "
+                     "(its files unchanged), scenario and options; it ends as the uninterrupted run would have")
+          ->check(CLI::PositiveNumber);
       add_llm_options(app, a->llm);
       return [a, &global] { return run(*a, global); };
     },

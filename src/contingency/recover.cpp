@@ -154,7 +154,9 @@ std::expected<Recovery, model::Error> recover(const model::Cell& cell, const mod
   out.plan = std::move(*plan);
   out.nominal_makespan = options.nominal_makespan;
   if (out.nominal_makespan <= 0) {
-    auto nominal = plan_nominal(cell, options.plan);
+    schedule::PlanOptions from_start = options.plan;
+    from_start.given = nullptr;  // a given plan is for the recovered cell, not the original
+    auto nominal = plan_nominal(cell, from_start);
     if (!nominal) return std::unexpected(nominal.error());
     out.nominal_makespan = nominal->schedule.makespan;
   }

@@ -34,8 +34,9 @@ class Simulation {
       : procure_(procure), options_(options), observers_(observers), rng_(options.seed) {}
 
   std::expected<RunResult, model::Error> run(const model::Cell& cell, const model::Scenario& scenario) {
-    auto nominal = contingency::plan_nominal(cell, options_.recover.plan);
+    auto nominal = contingency::plan_nominal(cell, plan_options());
     if (!nominal) return std::unexpected(nominal.error());
+    if (auto kept = planned(nominal->schedule); !kept) return std::unexpected(kept.error());
     adopt(cell, {}, nominal->schedule);
     result_.nominal = current_;
     emit({.kind = "replan", .detail = "nominal plan, " + std::string(schedule::to_string(nominal->schedule.status)),
@@ -66,6 +67,11 @@ class Simulation {
   void play(const model::Scenario& scenario) {
     std::size_t next_event = 0;
     while (result_.stopped.empty()) {
+      if (const auto* cancel = options_.recover.plan.cancel; cancel && cancel->load()) {
+        result_.interrupted = true;
+        result_.stopped = "interrupted";
+        return;
+      }
       start_ready();
       double next = earliest_end();
       if (next_event < scenario.events.size()) next = std::min(next, scenario.events[next_event].at);
@@ -277,10 +283,15 @@ class Simulation {
     now_ = std::max(now_, halted_until_);
     halted_until_ = -never;
     contingency::RecoverOptions options = options_.recover;
+    options.plan = plan_options();
     options.nominal_makespan = plan_makespan_;
     auto recovery = contingency::recover(cell_, snapshot(), handlings, options);
     if (!recovery) {
       result_.stopped = "the recovery could not be applied: " + recovery.error().str();
+      return;
+    }
+    if (auto kept = planned(recovery->plan.schedule); !kept) {
+      result_.stopped = kept.error().str();
       return;
     }
     for (const auto& h : handlings) {
@@ -303,15 +314,33 @@ class Simulation {
   }
 
   void replan(const std::string& why) {
-    auto planned = schedule::plan(cell_, snapshot(), options_.recover.plan);
-    if (!planned) {
-      result_.stopped = "re-planning failed: " + planned.error().str();
+    auto made = schedule::plan(cell_, snapshot(), plan_options());
+    if (!made) {
+      result_.stopped = "re-planning failed: " + made.error().str();
+      return;
+    }
+    if (auto kept = planned(made->schedule); !kept) {
+      result_.stopped = kept.error().str();
       return;
     }
     const auto state = snapshot();
-    adopt(cell_, state, planned->schedule);
-    emit({.time = now_, .kind = "replan", .detail = why + "; " + std::string(schedule::to_string(planned->schedule.status)),
+    adopt(cell_, state, made->schedule);
+    emit({.time = now_, .kind = "replan", .detail = why + "; " + std::string(schedule::to_string(made->schedule.status)),
           .makespan = plan_makespan_});
+  }
+
+  // The planner options of the next plan: a resumed run takes the plan it logged.
+  schedule::PlanOptions plan_options() const {
+    schedule::PlanOptions o = options_.recover.plan;
+    if (plans_made_ < options_.logged_plans.size()) o.given = &options_.logged_plans[plans_made_];
+    return o;
+  }
+
+  // Counts a plan the run goes on with, and hands a new one to the run's log.
+  std::expected<void, model::Error> planned(const schedule::Schedule& s) {
+    const bool logged = plans_made_++ < options_.logged_plans.size();
+    if (logged || !options_.on_plan) return {};
+    return options_.on_plan(s);
   }
 
   std::expected<RunResult, model::Error> finish() {
@@ -339,7 +368,10 @@ class Simulation {
     std::size_t queued = 0;
     for (const auto& q : queues_) queued += q.size();
     e.total = result_.tasks_done + running_.size() + queued;
-    for (Observer* o : observers_) o->on(e);
+    for (Observer* o : observers_) {
+      o->on(e);
+      if (auto failed = o->failure(); failed && result_.stopped.empty()) result_.stopped = *failed;
+    }
   }
 
   const Procure& procure_;
@@ -350,6 +382,7 @@ class Simulation {
   double now_ = 0;
   double halted_until_ = -never;
   double plan_makespan_ = 0;
+  std::size_t plans_made_ = 0;
   PlanSnapshot current_;
   std::map<std::string, model::TaskProgress> records_;  // by task name: names survive every restructuring
   std::map<std::string, Running> running_;              // by agent name

@@ -5,7 +5,7 @@
 
 namespace mend::execute {
 
-void JsonLinesTrace::on(const TraceEvent& e) {
+std::string trace_line(const TraceEvent& e) {
   nlohmann::ordered_json line{{"t", e.time}, {"event", e.kind}};
   if (!e.task.empty()) line["task"] = e.task;
   if (!e.agent.empty()) line["agent"] = e.agent;
@@ -13,7 +13,11 @@ void JsonLinesTrace::on(const TraceEvent& e) {
   if (e.makespan) line["makespan"] = *e.makespan;
   line["done"] = e.done;
   line["total"] = e.total;
-  out_ << line.dump() << '\n';
+  return line.dump();
+}
+
+void JsonLinesTrace::on(const TraceEvent& e) {
+  out_ << trace_line(e) << '\n';
   out_.flush();  // a trace that is read while the run goes on, or after a crash, is whole up to its last line
 }
 

@@ -428,8 +428,14 @@ std::expected<Value, model::Error> read_document(const std::filesystem::path& pa
   const std::string file = path.string();
   auto text = model::read_input_text(file, limits.max_bytes);
   if (!text) return std::unexpected(std::move(text.error()));
+  return parse_file_text(*text, path, limits);
+}
+
+std::expected<Value, model::Error> parse_file_text(std::string_view text, const std::filesystem::path& path,
+                                                   const DocumentLimits& limits) {
+  const std::string file = path.string();
   const Syntax syntax = path.extension() == ".json" ? Syntax::json : Syntax::yaml;
-  auto doc = parse_document(*text, syntax, file, limits);
+  auto doc = parse_document(text, syntax, file, limits);
   if (!doc) doc.error().message = file + ": " + doc.error().message;
   return doc;
 }

@@ -96,13 +96,18 @@ void move_to_line(Value& v, int line) {
 std::expected<model::Scenario, model::Error> read_event_lines(const std::string& path, const model::Cell& cell) {
   auto text = model::read_input_text(path, DocumentLimits{}.max_bytes);
   if (!text) return std::unexpected(std::move(text.error()));
+  return event_lines_from_text(*text, path, cell);
+}
+
+std::expected<model::Scenario, model::Error> event_lines_from_text(std::string_view text, const std::string& path,
+                                                                  const model::Cell& cell) {
   Value document = model::map_value();
   Value events = model::sequence_value();
   std::size_t start = 0;
-  for (int line = 1; start < text->size(); ++line) {
-    std::size_t end = text->find('\n', start);
-    if (end == std::string::npos) end = text->size();
-    const std::string_view piece(text->data() + start, end - start);
+  for (int line = 1; start < text.size(); ++line) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view piece(text.data() + start, end - start);
     start = end + 1;
     if (piece.find_first_not_of(" \t\r") == std::string_view::npos) continue;
     auto event = parse_document(piece, Syntax::json, path);
@@ -123,7 +128,14 @@ std::expected<model::Scenario, model::Error> read_event_lines(const std::string&
 
 std::expected<model::Scenario, model::Error> read_scenario(const std::filesystem::path& path,
                                                            const model::Cell& cell) {
-  auto doc = read_document(path);
+  auto text = model::read_input_text(path.string(), DocumentLimits{}.max_bytes);
+  if (!text) return std::unexpected(std::move(text.error()));
+  return scenario_from_text(*text, path, cell);
+}
+
+std::expected<model::Scenario, model::Error> scenario_from_text(std::string_view text, const std::filesystem::path& path,
+                                                               const model::Cell& cell) {
+  auto doc = parse_file_text(text, path);
   if (!doc) return std::unexpected(doc.error());
   auto scenario = scenario_from_document(*doc, cell, path.string());
   if (scenario && scenario->name.empty()) scenario->name = path.stem().string();

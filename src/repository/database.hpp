@@ -6,6 +6,9 @@
 
 namespace mend::repository {
 
+// The moment a row is written, as SQL: UTC, ISO 8601 with milliseconds.
+inline constexpr std::string_view now_sql = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
+
 struct Repository::Database {
   detail::Connection db;
   int depth = 0;  // nested transactions are savepoints

@@ -26,7 +26,6 @@ std::optional<Enum> parse_word(const std::array<std::string_view, N>& words, std
   return std::nullopt;
 }
 
-constexpr std::string_view now_sql = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
 
 // The columns of an entry, in the order entry_from reads them.
 constexpr std::string_view entry_columns =

@@ -89,6 +89,31 @@ CREATE TRIGGER attempts_stay BEFORE UPDATE ON attempts
 BEGIN SELECT RAISE(ABORT, 'a generation attempt is never rewritten'); END;
 )sql";
 
+// Version 3 adds the run log (docs/run.md): a run's inputs, then every event, plan and approval in the order
+// they happened, so that a killed run resumes. A record is never rewritten or deleted.
+constexpr std::string_view version_3 = R"sql(
+CREATE TABLE runs (
+  id INTEGER PRIMARY KEY,
+  header TEXT NOT NULL,
+  started_at TEXT NOT NULL,
+  finished_at TEXT,
+  outcome TEXT NOT NULL DEFAULT ''
+);
+CREATE TABLE run_records (
+  run INTEGER NOT NULL REFERENCES runs (id),
+  seq INTEGER NOT NULL,
+  kind TEXT NOT NULL,
+  body TEXT NOT NULL,
+  PRIMARY KEY (run, seq)
+) WITHOUT ROWID;
+CREATE TRIGGER run_records_are_kept BEFORE DELETE ON run_records
+BEGIN SELECT RAISE(ABORT, 'a run record is never deleted'); END;
+CREATE TRIGGER run_records_stay BEFORE UPDATE ON run_records
+BEGIN SELECT RAISE(ABORT, 'a run record is never rewritten'); END;
+CREATE TRIGGER runs_are_kept BEFORE DELETE ON runs
+BEGIN SELECT RAISE(ABORT, 'a run is never deleted'); END;
+)sql";
+
 std::expected<long long, model::Error> pragma_value(const Connection& db, std::string_view pragma) {
   auto s = db.prepare("PRAGMA " + std::string(pragma), ErrorKind::unreadable);
   if (!s) return std::unexpected(s.error());
@@ -140,7 +165,7 @@ std::expected<void, model::Error> migrate(const Connection& db) {
   if (*version > Repository::schema_version)
     return std::unexpected(unreadable(db, "has schema version " + std::to_string(*version) + "; this mend reads up to " +
                                               std::to_string(Repository::schema_version) + ": use a newer mend"));
-  const std::array<std::string_view, 2> steps{version_1, version_2};
+  const std::array<std::string_view, 3> steps{version_1, version_2, version_3};
   for (long long v = *version; v < Repository::schema_version; ++v) {
     if (auto done = db.exec(steps.at(static_cast<std::size_t>(v)), ErrorKind::unwritable); !done) return done;
     if (v + 1 == 2)

@@ -267,6 +267,36 @@ class Search {
   static constexpr std::size_t exact_task_limit = 60;
 };
 
+// A given schedule is taken when it is one for this problem: each task to schedule assigned once, to an
+// agent that can do it, and nothing else pending.
+std::expected<PlanResult, model::Error> take_given(const model::Cell& cell, const detail::Problem& p,
+                                                   const Schedule& given) {
+  auto refuse = [](std::string why) {
+    model::Error e;
+    e.message = "the given plan does not fit the cell: " + std::move(why);
+    return std::unexpected(std::move(e));
+  };
+  std::vector<bool> wanted(cell.nodes.size(), false);
+  std::size_t open = 0;
+  for (const auto& job : p.jobs)
+    if (job.kind == JobKind::task && !job.blocked) {
+      wanted[job.node.index()] = true;
+      ++open;
+    }
+  for (const auto& a : given.assignments) {
+    if (a.task.index() >= cell.nodes.size() || a.agent.index() >= cell.agents.size())
+      return refuse("it names a node or agent the cell does not have");
+    if (a.origin != model::TaskStatus::pending) continue;
+    if (!wanted[a.task.index()]) return refuse(cell.path(a.task) + " is assigned twice or is not to be scheduled");
+    if (!cell.capability(a.task, a.agent))
+      return refuse(cell.path(a.task) + " is given to " + cell.agent(a.agent).name + ", which cannot do it");
+    wanted[a.task.index()] = false;
+    --open;
+  }
+  if (open > 0) return refuse(std::to_string(open) + " task(s) to schedule are not in it");
+  return PlanResult{given, {}};
+}
+
 }  // namespace
 
 std::expected<PlanResult, model::Error> plan(const model::Cell& cell, const model::ExecutionState& state,
@@ -274,6 +304,7 @@ std::expected<PlanResult, model::Error> plan(const model::Cell& cell, const mode
   const auto start = Clock::now();
   auto problem = detail::compile(cell, state, options.resolution_s);
   if (!problem) return std::unexpected(problem.error());
+  if (options.given) return take_given(cell, *problem, *options.given);
   Search search(cell, *problem, options, start);
   return search.run();
 }

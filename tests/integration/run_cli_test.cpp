@@ -3,6 +3,8 @@
 #include "chat_server.hpp"
 #include "cli_support.hpp"
 
+#include <chrono>
+#include <random>
 #include <sstream>
 
 using namespace mend::test;
@@ -151,4 +153,92 @@ TEST(RunCli, APersonAtTheTerminalRejectsOneCandidateAndApprovesTheNext) {
                 "--review", "terminal", "--reviewer", "alice", "--time-limit", "2"});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_TRUE(contains(r.out, "every candidate was rejected")) << r.out;
+}
+
+// Crash safety: the run is killed (SIGKILL) at random moments, resumed from its log, and must end with the
+// very trace an uninterrupted run of the same seed writes, and the same approvals stored.
+TEST(RunCli, AKilledRunResumesToTheTraceOfAnUninterruptedRun) {
+  TempDir dir;
+  const auto seeded = dir.path / "seed.db";
+  seed(seeded);
+  auto run_to = [&](const std::filesystem::path& repo, const std::filesystem::path& trace, double kill_after_s) {
+    std::filesystem::copy_file(seeded, repo, std::filesystem::copy_options::overwrite_existing);
+    return run_mend({"run", example("atv.yaml"), "--scenario", scenario(), "--repo", repo.string(), "--trace",
+                     trace.string(), "--time-limit", "2"},
+                    {}, {.kill_after_s = kill_after_s});
+  };
+  auto approved = [](const std::filesystem::path& repo) {
+    auto r = run_mend({"review", "list", "--status", "approved", "--json", "--repo", repo.string()});
+    return nlohmann::json::parse(r.out).at("entries").size();
+  };
+  const auto whole_trace = dir.path / "whole.jsonl";
+  const auto started = std::chrono::steady_clock::now();
+  auto whole = run_to(dir.path / "whole.db", whole_trace, 0);
+  const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  EXPECT_TRUE(contains(whole.err, "run 1 is logged in")) << whole.err;
+  const std::string expected = read_text(whole_trace);
+
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> moment(0.02 * run_s, run_s);
+  std::size_t resumed = 0, before_start = 0, after_end = 0;
+  for (int kill = 0; kill < 16; ++kill) {
+    const auto repo = dir.path / ("killed" + std::to_string(kill) + ".db");
+    const auto trace = dir.path / ("resumed" + std::to_string(kill) + ".jsonl");
+    auto killed = run_to(repo, trace, moment(rng));
+    if (killed.exit_code != 128 + 9) {
+      ASSERT_EQ(killed.exit_code, 0) << killed.err;
+      ++after_end;
+      continue;
+    }
+    auto again = run_mend({"run", "--resume", "1", "--repo", repo.string(), "--trace", trace.string()});
+    if (again.exit_code != 0 && contains(again.err, "has no run 1")) {
+      ++before_start;  // killed before the run was logged: nothing of it happened
+      continue;
+    }
+    if (again.exit_code != 0 && contains(again.err, "nothing to resume")) {
+      ++after_end;  // killed after the run's log was closed, while the process was ending
+      EXPECT_EQ(approved(repo), approved(dir.path / "whole.db")) << "kill " << kill;
+      continue;
+    }
+    ASSERT_EQ(again.exit_code, 0) << again.err;
+    EXPECT_EQ(read_text(trace), expected) << "kill " << kill;
+    EXPECT_EQ(approved(repo), approved(dir.path / "whole.db")) << "kill " << kill;
+    auto twice = run_mend({"run", "--resume", "1", "--repo", repo.string()});
+    EXPECT_EQ(twice.exit_code, 2);
+    EXPECT_TRUE(contains(twice.err, "nothing to resume")) << twice.err;
+    ++resumed;
+  }
+  std::cout << "kill -9 test: 16 kills in a " << run_s << " s run: " << resumed << " resumed to the same trace, "
+            << before_start << " before the run was logged, " << after_end << " after its end\n";
+  EXPECT_GE(resumed, 4u) << "too few kills landed inside the run";
+}
+
+// A run resumes only on the cell it started with: changed files are refused, and nothing is appended.
+TEST(RunCli, AResumedRunRefusesACellThatChanged) {
+  TempDir dir;
+  const auto repo = dir.path / "mend.db";
+  const std::string original = read_text(example("atv.yaml"));
+  const auto cell = dir.file("atv.yaml", original);
+  bool unfinished = false;
+  for (int attempt = 0; attempt < 20 && !unfinished; ++attempt) {
+    std::filesystem::remove(repo);
+    seed(repo);
+    auto killed = run_mend({"run", cell.string(), "--scenario", scenario(), "--repo", repo.string(), "--time-limit", "2"},
+                           {}, {.kill_after_s = 0.03 + 0.005 * attempt});
+    unfinished = killed.exit_code == 128 + 9 && contains(killed.err, "run 1 is logged");
+  }
+  ASSERT_TRUE(unfinished) << "no kill landed inside the run";
+  // A real change: an agent renamed, so the file gives another cell.
+  std::string renamed = original;
+  for (std::size_t p = renamed.find("arm_C1"); p != std::string::npos; p = renamed.find("arm_C1", p + 1))
+    renamed.replace(p, 6, "arm_Cx");
+  dir.file("atv.yaml", renamed);
+  auto refused = run_mend({"run", "--resume", "1", "--repo", repo.string()});
+  EXPECT_EQ(refused.exit_code, 1) << refused.err;
+  EXPECT_TRUE(contains(refused.err, "is no longer the one run 1 started with")) << refused.err;
+  dir.file("atv.yaml", original);
+  auto resumed = run_mend({"run", "--resume", "1", "--repo", repo.string()});
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_TRUE(contains(resumed.err, "logged events are replayed first")) << resumed.err;
 }

@@ -8,6 +8,9 @@
 #include <algorithm>
 #include <array>
 #include <fstream>
+#include <csignal>
+#include <thread>
+#include <chrono>
 #include <random>
 #include <stdexcept>
 
@@ -66,7 +69,19 @@ RunResult run_mend(const std::vector<std::string>& args, const std::string& stdi
     ::_exit(127);
   }
   int status = 0;
-  ::waitpid(pid, &status, 0);
+  if (setup.kill_after_s > 0) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(setup.kill_after_s);
+    while (::waitpid(pid, &status, WNOHANG) == 0) {
+      if (std::chrono::steady_clock::now() >= deadline) {
+        ::kill(pid, SIGKILL);
+        ::waitpid(pid, &status, 0);
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+  } else {
+    ::waitpid(pid, &status, 0);
+  }
   RunResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   int fd = ::open(out_path.c_str(), O_RDONLY);

@@ -28,6 +28,9 @@ struct RunSetup {
   // Variables set in the child. The LLM variables (OPENAI_BASE_URL, OPENAI_API_KEY, MEND_LLM_*) are cleared
   // first, so a key in the developer's environment never makes a test talk to a real server.
   std::vector<std::pair<std::string, std::string>> environment;
+  // Sends SIGKILL (kill -9) this many seconds after the start, unless the child has ended by then; 0 = never.
+  // The exit code of a killed child is 128 + 9.
+  double kill_after_s = 0;
 };
 // Runs the built `mend` binary with the arguments (no shell involved) and captures its output.
 RunResult run_mend(const std::vector<std::string>& args, const std::string& stdin_text = {},

@@ -391,7 +391,7 @@ PRAGMA user_version = 1;
                                "'2025-06-01T09:00:00.000Z')"),
             "");
   auto repo = open_repo(file);
-  EXPECT_EQ(sql_value(file, "PRAGMA user_version"), "2");
+  EXPECT_EQ(sql_value(file, "PRAGMA user_version"), std::to_string(repository::Repository::schema_version));
   auto e = repo.get(7);
   ASSERT_TRUE(e) << e.error().str();
   EXPECT_EQ(e->status, Status::approved);

@@ -36,6 +36,8 @@ class Observer {
  public:
   virtual ~Observer() = default;
   virtual void on(const TraceEvent& event) = 0;
+  // An observer that must see every event (the run log) says here why it could not; the run then stops.
+  [[nodiscard]] virtual std::optional<std::string> failure() const { return std::nullopt; }
 };
 
 // An approved procedure for one contingency, as the pipeline gives it.
@@ -55,6 +57,10 @@ struct RunOptions {
   std::uint64_t seed = 1;               // durations; the same seed gives the same run
   bool sample_durations = true;         // false: every task takes its mean
   contingency::RecoverOptions recover;  // planner options for every plan, validation options
+  // A resumed run's plans in the order it made them, taken instead of planning again (journal.hpp).
+  std::vector<schedule::Schedule> logged_plans;
+  // Called with each plan the run makes beyond those, before the run goes on with it; an error stops the run.
+  std::function<std::expected<void, model::Error>(const schedule::Schedule&)> on_plan;
 };
 
 // A plan in force: the cell it is for, the state it was planned from, its schedule.
@@ -83,6 +89,7 @@ struct RunResult {
   std::vector<HandledContingency> handled;
   bool complete = false;          // every task done
   std::string stopped;            // why the run ended early, when it did
+  bool interrupted = false;       // stopped by RunOptions::recover.plan.cancel (Ctrl-C): resumable
   std::size_t tasks_done = 0;
 };
 

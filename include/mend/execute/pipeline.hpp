@@ -32,7 +32,8 @@ struct Verdict {
 };
 using Reviewer = std::function<Verdict(const generate::Candidate& candidate, const model::Contingency& contingency)>;
 
-// Approves every candidate after a lognormal delay drawn from its own seeded generator.
+// Approves every candidate after a lognormal delay, drawn from a generator seeded by `seed` and what is
+// reviewed (the contingency, the candidate), so the same review always takes the same time.
 [[nodiscard]] Reviewer simulated_reviewer(ReviewDelay delay = {}, std::string name = "simulated reviewer",
                                           std::uint64_t seed = 1);
 // Shows the candidate on `out` and reads one line from `in`: "y" approves, anything else rejects (a word other

@@ -8,7 +8,11 @@
 
 namespace mend::execute {
 
-// {"t", "event", "task"?, "agent"?, "detail"?, "makespan"?, "done", "total"} per line.
+// One event as one line of JSON: {"t", "event", "task"?, "agent"?, "detail"?, "makespan"?, "done", "total"}
+// (times as the shortest text that reads back to the same double).
+[[nodiscard]] std::string trace_line(const TraceEvent& event);
+
+// trace_line() per line.
 class JsonLinesTrace final : public Observer {
  public:
   explicit JsonLinesTrace(std::ostream& out) : out_(out) {}

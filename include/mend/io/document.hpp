@@ -39,6 +39,10 @@ std::expected<Value, model::Error> parse_document(std::string_view text, Syntax 
 std::expected<Value, model::Error> read_document(const std::filesystem::path& path,
                                                  const DocumentLimits& limits = {});
 
+// The same for a file's text already read: the syntax from the path, errors prefixed with it.
+std::expected<Value, model::Error> parse_file_text(std::string_view text, const std::filesystem::path& path,
+                                                   const DocumentLimits& limits = {});
+
 // Where a value is, for messages: its file:line:column.
 [[nodiscard]] inline model::SourceMark mark_of(const Value& v) { return v.mark; }
 

@@ -15,10 +15,18 @@ namespace mend::io {
 // content problems `invalid`.
 [[nodiscard]] std::expected<model::Scenario, model::Error> read_scenario(const std::filesystem::path& path,
                                                                          const model::Cell& cell);
+// The same for the file's text already read.
+[[nodiscard]] std::expected<model::Scenario, model::Error> scenario_from_text(std::string_view text,
+                                                                             const std::filesystem::path& path,
+                                                                             const model::Cell& cell);
 // Events as JSON lines (a file, or "-" for standard input, read to its end): one event object per line, in
 // the scenario's event form; blank lines are skipped. Errors name path:line.
 [[nodiscard]] std::expected<model::Scenario, model::Error> read_event_lines(const std::string& path,
                                                                             const model::Cell& cell);
+// The same for text already read (`path` names it in errors).
+[[nodiscard]] std::expected<model::Scenario, model::Error> event_lines_from_text(std::string_view text,
+                                                                                const std::string& path,
+                                                                                const model::Cell& cell);
 // The same for a parsed document; `file` names it in the error (a scenario without a name keeps it empty).
 [[nodiscard]] std::expected<model::Scenario, model::Error> scenario_from_document(const Value& document,
                                                                                   const model::Cell& cell,

@@ -107,6 +107,21 @@ struct Match {
   bool same_cell = false;
 };
 
+using RunId = long long;
+struct RunRecord {
+  long long seq = 0;  // 1, 2, ... in the order appended
+  std::string kind;
+  std::string body;
+};
+struct StoredRun {
+  RunId id = 0;
+  std::string header;
+  std::string started_at;
+  std::optional<std::string> finished_at;  // unset: the run was stopped before its end (resume it)
+  std::string outcome;
+  std::vector<RunRecord> records;
+};
+
 // What approval checks the procedure against: the cell it was written for.
 struct Approval {
   Review review;
@@ -117,7 +132,7 @@ struct Approval {
 class Repository {
  public:
   // The schema version this build writes; older files are migrated when opened.
-  static constexpr int schema_version = 2;
+  static constexpr int schema_version = 3;
 
   // `create` makes a new repository when the file is absent; `existing` refuses to (for commands that only read
   // or review, so a mistyped name is an error, not a new empty file).
@@ -156,6 +171,14 @@ class Repository {
   [[nodiscard]] std::expected<std::vector<StoredAttempt>, model::Error> attempts(EntryId id) const;
   // The k approved entries most like the query, best first; only entries that share a word or a signal.
   [[nodiscard]] std::expected<std::vector<Match>, model::Error> search(const Query& query) const;
+
+  // The run log (docs/run.md). The header holds what the run was started with; records follow in the order
+  // appended, each committed before the call returns (or with the caller's transaction).
+  std::expected<RunId, model::Error> start_run(std::string_view header);
+  std::expected<void, model::Error> append_run_record(RunId run, std::string_view kind, std::string_view body);
+  std::expected<void, model::Error> finish_run(RunId run, std::string_view outcome);
+  // The run with its records; an unknown id is `unreadable` and names the runs there are.
+  [[nodiscard]] std::expected<StoredRun, model::Error> run(RunId run) const;
 
  private:
   struct Database;

@@ -24,6 +24,10 @@ struct PlanOptions {
   std::function<void(const Schedule&)> on_improvement;  // anytime callback, called on each better schedule
   double resolution_s = 0;                      // seconds per tick of the integer clock; 0 = coarsest exact one
   std::uint64_t node_limit = 0;                 // 0 = unlimited; else stop after this many search nodes
+  // Take this schedule instead of searching (a resumed run replays the plans it logged, so that a plan cut
+  // short by the time limit is the same plan again). It must assign every task to schedule once, to a
+  // capable agent; otherwise plan() fails.
+  const Schedule* given = nullptr;
 };
 
 struct PlanStats {
