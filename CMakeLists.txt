@@ -76,6 +76,7 @@ mend_module(contingency DEPENDS model procedure schedule)
 mend_module(generate    DEPENDS model procedure schedule llm)
 mend_module(repository  DEPENDS model procedure generate USES SQLite::SQLite3)
 mend_module(execute     DEPENDS model schedule procedure contingency generate repository USES nlohmann_json::nlohmann_json)
+mend_module(evaluate    DEPENDS model procedure schedule contingency generate repository execute)
 mend_module(report      DEPENDS model schedule procedure io contingency repository)
 target_link_libraries(mend_report PUBLIC nlohmann_json::nlohmann_json)  # its header hands out nlohmann::json
 mend_module(frontend    DEPENDS model schedule procedure io contingency)

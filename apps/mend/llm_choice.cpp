@@ -36,6 +36,13 @@ const generate::Generator& GeneratorChoice::generator(generate::LlmFormat format
       &offline);
 }
 
+const generate::Generator* GeneratorChoice::llm_only(generate::LlmFormat format) {
+  if (!client_) return nullptr;
+  return &generators_.emplace_back(
+      format, *client_,
+      generate::LlmOptions{.repair_rounds = args_.repair_rounds, .temperature = args_.temperature, .seed = args_.seed});
+}
+
 void GeneratorChoice::announce(const std::string& command) const {
   if (client_ || args_.offline || offline_names_.empty()) return;
   std::string names;

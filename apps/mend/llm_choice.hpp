@@ -34,6 +34,8 @@ class GeneratorChoice {
   // The generator to use for `format` with `offline` as the fallback (the same object while this lives);
   // without an LLM, `offline`.
   const generate::Generator& generator(generate::LlmFormat format, const generate::Generator& offline);
+  // The LLM generator of `format` alone, with no fallback (to score the LLM by itself); null without an LLM.
+  const generate::Generator* llm_only(generate::LlmFormat format);
   // Without an LLM (and without --offline), the one line on standard error naming the offline generators
   // `command` uses.
   void announce(const std::string& command) const;

@@ -9,3 +9,4 @@
 def recovery_agv_battery_low():
     toolset.set_agent_state("agv", "unavailable")
     toolset.add_agent_model("L_agv_transfer", "tech_L", 45)
+    toolset.add_agent_model("L_agv_to_exit", "tech_L", 30)

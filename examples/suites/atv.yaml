@@ -306,12 +306,12 @@ scenarios:
   - name: transmission leak
     category: part
     at: 215
-    failed: C_fasten_transmission
+    failed: C_connect_drive_chain
     agent: tech_C
     part: transmission
     description: oil seeps from the transmission case
     instruction: tech_X inspects the transmission case (10 s). Then tech_X replaces the case seal (20 s).
-    expect: {steps: [inspect], disassembly: true, redo: true}
+    expect: {steps: [inspect], disassembly: false, redo: true}
   - name: seat torn
     category: part
     at: 782

@@ -38,11 +38,15 @@ std::expected<std::vector<Request>, model::Error> requests_for(const model::Cell
 }
 
 // The split moves the failed node's failed and pending tasks into the redo, as copies named redo-<id>: an agent
-// model a procedure gives such a task (written against the cell as it was) goes to its copy, with a note.
+// model a procedure gives such a task (written against the cell as it was) goes to its copy, with a note. The
+// name may still be there as the failed attempt, now history; the work to come is the copy's.
 procedure::Procedure retarget(procedure::Procedure p, const Prepared& prepared, std::vector<std::string>& notes) {
   for (auto& op : p.operations) {
     auto* m = std::get_if<procedure::AddAgentModel>(&op.op);
-    if (!m || prepared.cell.find_node(m->task)) continue;
+    if (!m) continue;
+    if (const auto kept = prepared.cell.find_node(m->task);
+        kept && prepared.state.status(*kept) == model::TaskStatus::pending)
+      continue;
     for (model::NodeId r : prepared.redo) {
       const std::string& copy = prepared.cell.node(r).name;
       if (copy == "redo-" + m->task || copy.starts_with("redo-" + m->task + "#")) {

@@ -45,9 +45,9 @@ class Simulation {
     return finish();
   }
 
-  // Runs a plan in force to its end, with no events: done and running work as its state says (a running task
-  // ends when the plan says).
-  double run_plan(const PlanSnapshot& plan) {
+  // Takes a plan in force, to be run to its end with no events: done and running work as its state says (a
+  // running task ends when the plan says).
+  void load(const PlanSnapshot& plan) {
     now_ = plan.state.now;
     for (const auto& [task, progress] : plan.state.tasks)
       if (progress.status == model::TaskStatus::done || progress.status == model::TaskStatus::running)
@@ -56,6 +56,11 @@ class Simulation {
       if (a.origin == model::TaskStatus::running)
         running_[plan.cell.agent(a.agent).name] = {plan.cell.node(a.task).name, a.start, a.end};
     adopt(plan.cell, plan.state, plan.schedule);
+  }
+
+  // Runs a loaded plan to its end with durations drawn from `seed`; returns when the last task ended.
+  double run_loaded(std::uint64_t seed) {
+    rng_.seed(seed);
     play({});
     double end = now_;
     for (const auto& [name, r] : records_)
@@ -300,6 +305,9 @@ class Simulation {
     }
     handled.diffs = recovery->diffs;
     handled.resumed = now_;
+    handled.parents = recovery->parents.size();
+    handled.undone = recovery->undone_originals;
+    handled.redone = recovery->redone_originals;
     handled.undo = recovery->undo.size();
     handled.redo = recovery->redo.size();
     handled.recovery = recovery->recovery.size();
@@ -404,10 +412,12 @@ Distribution makespan_distribution(const PlanSnapshot& plan, std::size_t samples
   ends.reserve(samples);
   const Procure none;
   const std::vector<Observer*> no_observers;
+  const RunOptions options;
+  Simulation loaded(none, options, no_observers);
+  loaded.load(plan);  // what every sample shares, made once: the queues and what each task waits for
   for (std::size_t i = 0; i < samples; ++i) {
-    const RunOptions options{.seed = seed + i};
-    Simulation simulation(none, options, no_observers);
-    ends.push_back(simulation.run_plan(plan));
+    Simulation simulation = loaded;
+    ends.push_back(simulation.run_loaded(seed + i));
   }
   std::sort(ends.begin(), ends.end());
   double sum = 0;

@@ -41,6 +41,22 @@ RepositoryPipeline::RepositoryPipeline(repository::Repository& repo, const gener
                                        const generate::Generator& instruction_reader, PipelineOptions options)
     : repo_(repo), generator_(generator), instruction_reader_(instruction_reader), options_(std::move(options)) {}
 
+std::expected<generate::Request, model::Error> RepositoryPipeline::request(const model::Cell& cell,
+                                                                         const model::ExecutionState& state,
+                                                                         const model::Contingency& contingency,
+                                                                         const std::string& instruction) const {
+  auto matches = repo_.search({contingency, cell.name, repository::signals(contingency, cell), options_.k});
+  if (!matches) return std::unexpected(matches.error());
+  return generate::Request{.cell = &cell,
+                           .state = &state,
+                           .contingency = contingency,
+                           .examples = repository::to_examples(*matches),
+                           .instruction = instruction,
+                           .validate = options_.validate,
+                           .example_cell = [&cell](std::string_view name) { return name == cell.name ? &cell : nullptr; },
+                           .max_candidates = 3};
+}
+
 Procure RepositoryPipeline::procure() {
   return [this](const model::Cell& cell, const model::ExecutionState& state, const model::Contingency& c,
                 const std::string& instruction) { return (*this)(cell, state, c, instruction); };
@@ -59,18 +75,11 @@ std::expected<Approval, model::Error> RepositoryPipeline::operator()(const model
                           ((*approved)->review ? " (" + (*approved)->review->reviewer + ")" : std::string())};
   }
   const auto signals = repository::signals(contingency, cell);
-  auto matches = repo_.search({contingency, cell.name, signals, options_.k});
-  if (!matches) return std::unexpected(matches.error());
+  auto request_made = request(cell, state, contingency, instruction);
+  if (!request_made) return std::unexpected(request_made.error());
   const generate::Generator& generator = instruction.empty() ? generator_ : instruction_reader_;
-  generate::Request request{.cell = &cell,
-                            .state = &state,
-                            .contingency = contingency,
-                            .examples = repository::to_examples(*matches),
-                            .instruction = instruction,
-                            .validate = options_.validate,
-                            .example_cell = [&](std::string_view name) { return name == cell.name ? &cell : nullptr; },
-                            .max_candidates = 3};
-  auto proposal = generator.generate(request);
+  const generate::Request& asked = *request_made;
+  auto proposal = generator.generate(asked);
   if (!proposal) return std::unexpected(proposal.error());
   std::vector<const generate::Candidate*> valid;
   for (const auto& c : proposal->candidates)

@@ -3,6 +3,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <map>
+
 namespace mend::execute {
 
 std::string trace_line(const TraceEvent& e) {
@@ -19,6 +22,30 @@ std::string trace_line(const TraceEvent& e) {
 void JsonLinesTrace::on(const TraceEvent& e) {
   out_ << trace_line(e) << '\n';
   out_.flush();  // a trace that is read while the run goes on, or after a crash, is whole up to its last line
+}
+
+std::vector<std::string> check_run(const RunResult& r, const std::vector<TraceEvent>& events) {
+  std::vector<std::string> findings;
+  if (!r.complete) findings.push_back("the run did not end: " + r.stopped);
+  std::map<std::string, int> started, done;
+  for (const auto& e : events) {
+    if (e.kind == "start") {
+      if (++started[e.task] > 1 && done[e.task] > 0) findings.push_back(e.task + " started again after it was done");
+      if (const auto agent = r.cell.find_agent(e.agent))
+        for (const auto& u : r.state.unavailable)
+          if (u.agent == *agent && u.from <= e.time && (!u.until || e.time < *u.until))
+            findings.push_back(e.task + " started at " + model::format_number(e.time, 1) + " s on " + e.agent +
+                               ", which was away then");
+    }
+    if (e.kind == "done" && ++done[e.task] > 1) findings.push_back(e.task + " was done twice");
+  }
+  for (const auto task : r.cell.atomic_tasks())
+    if (r.state.status(task) != model::TaskStatus::done) findings.push_back(r.cell.node(task).name + " is not done");
+  for (const auto& h : r.handled)
+    for (const auto& undone : h.undone)
+      if (std::ranges::find(h.redone, undone) == h.redone.end())
+        findings.push_back(undone + " was undone and not redone");
+  return findings;
 }
 
 void ProgressLine::on(const TraceEvent& e) {

@@ -26,7 +26,8 @@ std::string report_html(const RunReport& r) {
           "h1{font-size:20px}h2{font-size:16px;margin-top:28px;border-top:1px solid #ccc;padding-top:12px}"
           "h3{font-size:13px;margin:12px 0 4px}.chart{overflow-x:auto;border:1px solid #ccc}"
           "pre{background:#f6f6f6;border:1px solid #ddd;padding:8px;overflow-x:auto;font-size:12px}"
-          "ul{margin:4px 0}</style></head><body>\n";
+          "ul{margin:4px 0}table{border-collapse:collapse;font-size:12px;margin:6px 0}"
+          "th,td{border:1px solid #ccc;padding:3px 6px;text-align:left}th{background:#f0f0f0}</style></head><body>\n";
   html << "<h1>" << esc(r.title) << "</h1>\n";
   lines(html, r.summary);
   for (const auto& s : r.sections) {
@@ -38,6 +39,16 @@ std::string report_html(const RunReport& r) {
       for (const auto& d : s.diff) html << esc(d) << "\n";
       html << "</pre>\n";
     }
+    if (!s.table.empty()) {
+      html << "<table>\n";
+      for (std::size_t row = 0; row < s.table.size(); ++row) {
+        html << "<tr>";
+        for (const auto& cell : s.table[row]) html << (row == 0 ? "<th>" : "<td>") << esc(cell) << (row == 0 ? "</th>" : "</td>");
+        html << "</tr>\n";
+      }
+      html << "</table>\n";
+    }
+    for (const auto& f : s.figures) html << "<div class='chart'>\n" << f << "</div>\n";
     for (const auto& c : s.charts) {
       if (!c.cell || !c.schedule) continue;
       html << "<h3>" << esc(c.caption) << "</h3>\n<div class='chart'>\n"

@@ -75,7 +75,8 @@ struct HandledContingency {
   double detected = 0;
   double resumed = 0;  // detected + the procedures' delays
   std::vector<std::string> origins;
-  std::size_t undo = 0, redo = 0, recovery = 0;
+  std::size_t parents = 0, undo = 0, redo = 0, recovery = 0;  // nodes added, by role
+  std::vector<std::string> undone, redone;  // original task ids the recovery undid and redoes
   std::vector<procedure::Procedure> procedures;  // as approved, one per contingency
   std::vector<procedure::Diff> diffs;            // what each changed, in the order applied
   PlanSnapshot before, after;                    // the plan in force before, and the re-plan

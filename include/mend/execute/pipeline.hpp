@@ -57,6 +57,12 @@ class RepositoryPipeline {
                                                    const std::string& instruction);
   // As the executor takes it.
   [[nodiscard]] Procure procure();
+  // The request the pipeline hands a generator: the k approved entries most like the contingency as examples
+  // (the cell must outlive the request).
+  [[nodiscard]] std::expected<generate::Request, model::Error> request(const model::Cell& cell,
+                                                                       const model::ExecutionState& state,
+                                                                       const model::Contingency& contingency,
+                                                                       const std::string& instruction) const;
 
  private:
   repository::Repository& repo_;

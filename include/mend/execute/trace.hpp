@@ -22,6 +22,18 @@ class JsonLinesTrace final : public Observer {
   std::ostream& out_;
 };
 
+// Keeps every event, for checking a run afterwards.
+class TraceRecorder final : public Observer {
+ public:
+  void on(const TraceEvent& event) override { events.push_back(event); }
+  std::vector<TraceEvent> events;
+};
+
+// What a finished run's trace must show (docs/run.md): the run complete, every task started and done once at
+// most and each task of the final cell done, no task started while its agent was away, every task a recovery
+// undid redone. Each finding names the task or agent; empty when the run is sound.
+[[nodiscard]] std::vector<std::string> check_run(const RunResult& result, const std::vector<TraceEvent>& events);
+
 class ProgressLine final : public Observer {
  public:
   ProgressLine(std::ostream& out, bool terminal) : out_(out), terminal_(terminal) {}

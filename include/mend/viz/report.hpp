@@ -23,6 +23,8 @@ struct ReportSection {
   std::vector<std::string> facts;  // one line each
   std::string code;                // shown as written (a procedure), may be empty
   std::vector<std::string> diff;   // one line each
+  std::vector<std::vector<std::string>> table;  // rows of cells, the first the header; may be empty
+  std::vector<std::string> figures;  // ready SVG (charts.hpp), shown before the Gantt charts
   std::vector<ReportChart> charts;
 };
 

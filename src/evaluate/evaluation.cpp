@@ -1,0 +1,225 @@
+#include <mend/contingency/recover.hpp>
+#include <mend/evaluate/evaluation.hpp>
+#include <mend/evaluate/judge.hpp>
+#include <mend/execute/trace.hpp>
+#include <mend/repository/examples.hpp>
+#include <mend/repository/files.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <random>
+
+namespace mend::evaluate {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// A seed of its own per scenario and purpose, so that scenarios do not depend on their order.
+std::uint64_t seed_for(std::uint64_t seed, const std::string& name, std::string_view purpose) {
+  std::uint64_t h = 14695981039346656037ULL ^ seed;
+  for (unsigned char c : name + '\n' + std::string(purpose)) h = (h ^ c) * 1099511628211ULL;
+  return h;
+}
+
+double draw(const execute::ReviewDelay& d, std::mt19937_64& rng) {
+  return std::min(d.cap_s, std::lognormal_distribution<double>(std::log(d.median_s), d.sigma)(rng));
+}
+
+// The best of a generator's valid candidates that has the scenario's properties, as a first-attempt score.
+FirstAttempt score(const generate::Generator& generator, const generate::Request& request,
+                   const model::SuiteScenario& scenario) {
+  auto proposal = generator.generate(request);
+  if (!proposal) return {false, proposal.error().message};
+  std::string why = proposal->candidates.empty() ? proposal->no_confident_reason : std::string();
+  for (const auto& c : proposal->candidates) {
+    if (!c.valid()) {
+      if (why.empty()) why = "invalid: " + c.diagnostics.str();
+      continue;
+    }
+    auto findings = judge_procedure(scenario, *request.cell, *request.state, c.procedure, request.validate);
+    if (findings.empty()) return {true, {}};
+    if (why.empty()) why = findings.front();
+  }
+  return {false, why.empty() ? "no candidate" : why};
+}
+
+class ScenarioRun {
+ public:
+  ScenarioRun(const model::SuiteScenario& s, const model::Cell& cell, repository::Repository& repo,
+              const Generators& generators, const EvalOptions& options, double nominal)
+      : s_(s), cell_(cell), repo_(repo), generators_(generators), options_(options), nominal_(nominal) {}
+
+  std::expected<ScenarioOutcome, model::Error> run() {
+    out_.name = s_.name;
+    out_.category = s_.contingency.category.value_or(model::Category::misc);
+    out_.seeded = !s_.seed.empty();
+    std::mt19937_64 review_rng(seed_for(options_.seed, s_.name, "review"));
+    // The suite's reviewer approves a candidate only when it has the scenario's properties.
+    const model::Cell* at_cell = nullptr;
+    const model::ExecutionState* at_state = nullptr;
+    double reviewed_s = 0;
+    execute::Reviewer reviewer = [&](const generate::Candidate& c, const model::Contingency&) {
+      const double delay = draw(options_.review, review_rng);
+      reviewed_s += delay;
+      auto findings = judge_procedure(s_, *at_cell, *at_state, c.procedure, options_.validate);
+      return execute::Verdict{findings.empty(), "suite reviewer", findings.empty() ? "has the scenario's properties" : findings.front(),
+                              delay};
+    };
+    execute::RepositoryPipeline pipeline(repo_, *generators_.main, *generators_.instruction_reader,
+                                         {.k = options_.k, .reviewer = reviewer, .validate = options_.validate});
+    execute::Procure procure = [&](const model::Cell& c, const model::ExecutionState& state,
+                                   const model::Contingency& contingency,
+                                   const std::string&) -> std::expected<execute::Approval, model::Error> {
+      at_cell = &c;
+      at_state = &state;
+      detected_cell_ = c;
+      detected_state_ = state;
+      // Each scored generator's own answer, before the pipeline stores anything this scenario could retrieve.
+      auto request = pipeline.request(c, state, contingency, {});
+      if (!request) return std::unexpected(request.error());
+      for (const auto& [label, generator] : generators_.scored) out_.scored[label] = score(*generator, *request, s_);
+      const auto started = Clock::now();
+      auto approval = pipeline(c, state, contingency, {});
+      double written = 0;
+      if (approval) {
+        out_.route = approval->origin.starts_with("approved entry") ? "repository" : "generated";
+      } else if (!s_.instruction.empty()) {
+        // Every candidate rejected: the expert writes the instruction, and the instruction reader answers.
+        written = draw(options_.instruction, review_rng);
+        approval = pipeline(c, state, contingency, s_.instruction);
+        out_.route = "instruction";
+      }
+      if (!approval) return std::unexpected(approval.error());
+      out_.origin = approval->origin;
+      approval->delay_s = seconds_since(started) + reviewed_s + written;
+      out_.t_gen = approval->delay_s;
+      return approval;
+    };
+    execute::TraceRecorder trace;
+    auto result = execute::run(cell_, scenario(), procure, run_options(), {&trace});
+    if (!result) return std::unexpected(result.error());
+    if (result->handled.empty()) {
+      out_.route = "failed";
+      out_.findings.push_back(result->stopped.empty() ? "the contingency was not handled" : result->stopped);
+      return std::move(out_);
+    }
+    const execute::HandledContingency& h = result->handled.front();
+    out_.parents = h.parents;
+    out_.undo = h.undo;
+    out_.redo = h.redo;
+    out_.recovery = h.recovery;
+    out_.makespan = result->makespan;
+    if (out_.route == "repository")  // applied without review: judged here
+      for (auto& f : judge_procedure(s_, detected_cell_, detected_state_, h.procedures.front(), options_.validate))
+        out_.findings.push_back("the stored procedure: " + f);
+    for (auto& f : judge_recovery(s_, h.undo, h.redo)) out_.findings.push_back(std::move(f));
+    for (auto& f : execute::check_run(*result, trace.events)) out_.findings.push_back("the run: " + f);
+    human_run(h);
+    if (options_.samples > 0) out_.spread = execute::makespan_distribution(h.after, options_.samples, options_.seed);
+    out_.handled = h;
+    return std::move(out_);
+  }
+
+ private:
+  // The scenario's one event, and how each of its runs goes.
+  model::Scenario scenario() const {
+    return {.name = s_.name, .events = {{.at = s_.at, .contingencies = {s_.contingency}}}};
+  }
+  execute::RunOptions run_options() const {
+    execute::RunOptions o;
+    o.seed = options_.seed;
+    o.sample_durations = options_.sample_durations;
+    o.recover.plan.time_limit_s = options_.time_limit_s;
+    o.recover.plan.cancel = options_.cancel;
+    o.recover.validate = options_.validate;
+    return o;
+  }
+
+  // The same recovery, programmed by the human model: its availability delay, then its programming time.
+  void human_run(const execute::HandledContingency& h) {
+    std::mt19937_64 rng(seed_for(options_.seed, s_.name, "human"));
+    out_.t_wait_human = draw(options_.human.availability, rng);
+    const auto [mean, sd] = options_.human.programming.at(out_.category);
+    out_.t_gen_human = std::max(0.0, std::normal_distribution<double>(mean * nominal_, sd * nominal_)(rng));
+    const execute::Approval approval{h.procedures.front(), out_.t_wait_human + out_.t_gen_human, "human programmer"};
+    execute::Procure human = [&](const model::Cell&, const model::ExecutionState&, const model::Contingency&,
+                                 const std::string&) -> std::expected<execute::Approval, model::Error> { return approval; };
+    auto result = execute::run(cell_, scenario(), human, run_options());
+    if (result && result->complete) out_.makespan_human = result->makespan;
+  }
+
+  const model::SuiteScenario& s_;
+  const model::Cell& cell_;
+  repository::Repository& repo_;
+  const Generators& generators_;
+  const EvalOptions& options_;
+  double nominal_;
+  model::Cell detected_cell_;  // the cell and state the contingency was detected in
+  model::ExecutionState detected_state_;
+  ScenarioOutcome out_;
+};
+
+}  // namespace
+
+std::expected<std::size_t, model::Error> seed_repository(repository::Repository& repo, const model::Suite& suite,
+                                                         const model::Cell& cell,
+                                                         const procedure::ValidateOptions& validate) {
+  std::size_t stored = 0;
+  for (const auto& s : suite.scenarios) {
+    if (s.seed.empty()) continue;
+    auto file = repository::read_procedure_file(s.seed.string());
+    if (!file) return std::unexpected(file.error());
+    for (auto& p : *file) {
+      auto id = repo.propose({p.procedure, cell.name, p.source.value_or(repository::Source::seed),
+                              repository::signals(p.procedure.contingency, cell)});
+      if (!id) return std::unexpected(id.error());
+      auto ok = repo.approve(*id, {{"seed set", "an exemplary procedure of the suite", {}}, &cell, validate});
+      if (!ok) {
+        model::Error e = ok.error();
+        e.message = s.seed.string() + ": " + e.message;
+        return std::unexpected(std::move(e));
+      }
+      ++stored;
+    }
+  }
+  return stored;
+}
+
+std::expected<Evaluation, model::Error> evaluate(const model::Suite& suite, const model::Cell& cell,
+                                                 repository::Repository& repo, const Generators& generators,
+                                                 const EvalOptions& options) {
+  Evaluation e;
+  e.suite = suite.name;
+  e.case_study = suite.case_study;
+  e.references = suite.references;
+  for (const auto& [label, g] : generators.scored) e.scored.push_back(label);
+  schedule::PlanOptions plan;
+  plan.time_limit_s = options.time_limit_s;
+  plan.cancel = options.cancel;
+  auto nominal = contingency::plan_nominal(cell, plan);
+  if (!nominal) return std::unexpected(nominal.error());
+  e.nominal = nominal->schedule.makespan;
+  e.nominal_plan = {cell, {}, nominal->schedule};
+  if (options.samples > 0) e.nominal_spread = execute::makespan_distribution(e.nominal_plan, options.samples, options.seed);
+  for (std::size_t i = 0; i < suite.scenarios.size(); ++i) {
+    if (options.cancel && options.cancel->load()) {
+      e.interrupted = true;
+      break;
+    }
+    std::optional<std::expected<ScenarioOutcome, model::Error>> outcome;
+    // What the scenario stores is rolled back, so the next one starts from the seeds again.
+    auto kept = repo.transaction([&]() -> std::expected<void, model::Error> {
+      outcome = ScenarioRun(suite.scenarios[i], cell, repo, generators, options, e.nominal).run();
+      return std::unexpected(model::Error{"rolled back"});
+    });
+    (void)kept;
+    if (!*outcome) return std::unexpected(outcome->error());
+    e.outcomes.push_back(std::move(**outcome));
+    if (options.progress) options.progress(i, suite.scenarios.size(), suite.scenarios[i].name);
+  }
+  return e;
+}
+
+}  // namespace mend::evaluate
