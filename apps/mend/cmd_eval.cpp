@@ -418,8 +418,10 @@ int run(const EvalArgs& a, const GlobalOptions& global) {
   choice.announce("eval");
   const bool terminal = isatty(STDERR_FILENO) != 0;
   options.progress = [&](std::size_t i, std::size_t n, const std::string& name) {
-    std::cerr << (terminal ? "\r\033[K" : "") << "eval: " << i + 1 << "/" << n << " " << name << (terminal ? "" : "\n")
-              << std::flush;
+    if (terminal)
+      std::cerr << "\r\033[K" << "eval: " << i + 1 << "/" << n << " " << name << std::flush;
+    else if ((i + 1) % 10 == 0 || i + 1 == n)  // a log gets a line per ten scenarios
+      std::cerr << "eval: " << i + 1 << " of " << n << " scenarios done\n";
   };
   auto e = evaluate::evaluate(*suite, cell, *repo, generators, options);
   if (terminal) std::cerr << "\n";
