@@ -5,6 +5,7 @@
 #include "test_support.hpp"
 
 #include <mend/execute/pipeline.hpp>
+#include <mend/execute/trace.hpp>
 #include <mend/generate/case_based.hpp>
 #include <mend/generate/instruction.hpp>
 #include <mend/io/cell_io.hpp>
@@ -13,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -167,6 +169,36 @@ TEST(Executor, TheExampleScenarioEndsWithEveryTaskDoneOnceAndNothingOnAnAbsentAg
       if (p.agent == u.agent && p.start && p.end) {
         EXPECT_FALSE(*p.start < u.until.value_or(1e18) && *p.end > u.from) << r->cell.node(id).name;
       }
+}
+
+// check_run, the trace check behind the golden runs of mend eval: a sound run has no findings, and a trace
+// with a task done twice or started while its agent was away is caught.
+TEST(Executor, TheTraceCheckFindsWhatASoundRunNeverDoes) {
+  SeededRepository seeded;
+  auto scenario = io::read_scenario(test::source_dir() / "examples/scenarios/atv_run/scenario.yaml", atv());
+  ASSERT_TRUE(scenario) << scenario.error().str();
+  const generate::CaseBasedGenerator case_based;
+  const generate::InstructionReader reader;
+  execute::RepositoryPipeline pipeline(seeded.repo, case_based, reader, {});
+  execute::TraceRecorder trace;
+  execute::RunOptions options{.seed = 7};
+  options.recover.plan.time_limit_s = 2;
+  auto r = execute::run(atv(), *scenario, pipeline.procure(), options, {&trace});
+  ASSERT_TRUE(r && r->complete);
+  EXPECT_EQ(execute::check_run(*r, trace.events), std::vector<std::string>{});
+
+  auto events = trace.events;
+  const execute::TraceEvent done =
+      *std::ranges::find_if(events, [](const execute::TraceEvent& e) { return e.kind == "done"; });
+  events.push_back(done);
+  ASSERT_FALSE(r->state.unavailable.empty()) << "the scenario takes arm_C1 away";
+  const auto& away = r->state.unavailable.front();
+  events.push_back({.time = away.from + 1, .kind = "start", .task = "X", .agent = r->cell.agent(away.agent).name});
+  const auto findings = execute::check_run(*r, events);
+  ASSERT_EQ(findings.size(), 2u);
+  EXPECT_EQ(findings[0], done.task + " was done twice");
+  EXPECT_NE(findings[1].find("X started at"), std::string::npos) << findings[1];
+  EXPECT_NE(findings[1].find("which was away then"), std::string::npos) << findings[1];
 }
 
 TEST(Scenario, ProblemsAreNamedAtTheirPlace) {
