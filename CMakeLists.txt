@@ -26,6 +26,12 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(CURL REQUIRED)
+# cpp-httplib (Debian libcpp-httplib-dev): the console's HTTP server, and the tests' loopback servers.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
+pkg_check_modules(BROTLI REQUIRED IMPORTED_TARGET GLOBAL libbrotlidec libbrotlienc)
+find_package(ZLIB REQUIRED)
+find_package(OpenSSL REQUIRED)
 
 # The library: one static target per module under src/<module>/, linked in dependency order. A module compiles
 # against its own include root and those of the modules it links, nothing else: each root is
@@ -77,6 +83,9 @@ mend_module(generate    DEPENDS model procedure schedule llm)
 mend_module(repository  DEPENDS model procedure generate USES SQLite::SQLite3)
 mend_module(execute     DEPENDS model schedule procedure contingency generate repository USES nlohmann_json::nlohmann_json)
 mend_module(evaluate    DEPENDS model procedure schedule contingency generate repository execute)
+mend_module(serve       DEPENDS model schedule procedure contingency generate repository execute io viz
+                        USES PkgConfig::HTTPLIB PkgConfig::BROTLI ZLIB::ZLIB OpenSSL::SSL OpenSSL::Crypto
+                             nlohmann_json::nlohmann_json)
 mend_module(report      DEPENDS model schedule procedure io contingency repository)
 target_link_libraries(mend_report PUBLIC nlohmann_json::nlohmann_json)  # its header hands out nlohmann::json
 mend_module(frontend    DEPENDS model schedule procedure io contingency)
@@ -99,7 +108,7 @@ target_link_libraries(mendlib INTERFACE ${MEND_MODULE_TARGETS} Threads::Threads)
 file(GLOB MEND_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/mend/*.cpp)
 add_executable(mend ${MEND_APP_SOURCES})
 target_link_libraries(mend PRIVATE mendlib CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(mend PRIVATE MEND_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(mend PRIVATE MEND_VERSION="${PROJECT_VERSION}" MEND_WEB_DIR="${PROJECT_SOURCE_DIR}/web")
 
 if(MEND_BUILD_TESTS)
   enable_testing()

@@ -30,11 +30,7 @@ function(mend_test_suite label)
 endfunction()
 
 # The loopback Chat Completions server of the LLM tests (cpp-httplib), compiled once: httplib.h is slow to build.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-pkg_check_modules(BROTLI REQUIRED IMPORTED_TARGET libbrotlidec libbrotlienc)
-find_package(ZLIB REQUIRED)
-find_package(OpenSSL REQUIRED)
+# (cpp-httplib and what it links are found at the top level.)
 add_library(mend_test_chat_server STATIC support/chat_server.cpp)
 target_include_directories(mend_test_chat_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(mend_test_chat_server

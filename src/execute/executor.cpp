@@ -78,9 +78,30 @@ class Simulation {
         return;
       }
       start_ready();
+      if (options_.incoming)
+        for (auto& event : options_.incoming(now_)) {
+          event.at = now_;
+          handle(event);
+          if (!result_.stopped.empty()) return;
+          start_ready();
+        }
       double next = earliest_end();
       if (next_event < scenario.events.size()) next = std::min(next, scenario.events[next_event].at);
-      if (next == never) break;
+      // Nothing more will happen by itself: the end, unless a live run has work left that an event from
+      // outside (an agent back) could free.
+      const bool wait_outside = next == never && options_.incoming &&
+                                std::any_of(queues_.begin(), queues_.end(), [](const auto& q) { return !q.empty(); });
+      if (next == never && !wait_outside) break;
+      if (options_.advance) {
+        const auto reached = options_.advance(now_, next);
+        if (!reached) {
+          result_.interrupted = true;
+          result_.stopped = "stopped";
+          return;
+        }
+        next = std::min(next, *reached);
+      }
+      if (next == never) continue;
       finish_until(next);
       now_ = std::max(now_, next);
       while (result_.stopped.empty() && next_event < scenario.events.size() && scenario.events[next_event].at <= now_)
@@ -102,6 +123,7 @@ class Simulation {
     for (const auto& u : state.unavailable) away_.push_back({cell_.agent(u.agent).name, u.from, u.until});
     plan_makespan_ = plan.makespan;
     current_ = {cell_, state, plan};
+    if (options_.on_adopt) options_.on_adopt(current_);
     blocked_.clear();
     for (const auto& b : plan.blocked) blocked_.push_back(cell_.node(b.task).name + ": " + b.reason);
     queues_.assign(cell_.agents.size(), {});

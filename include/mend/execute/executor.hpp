@@ -53,6 +53,13 @@ using Procure = std::function<std::expected<Approval, model::Error>(
     const model::Cell& cell, const model::ExecutionState& state, const model::Contingency& contingency,
     const std::string& instruction)>;
 
+// A plan in force: the cell it is for, the state it was planned from, its schedule.
+struct PlanSnapshot {
+  model::Cell cell;
+  model::ExecutionState state;
+  schedule::Schedule schedule;
+};
+
 struct RunOptions {
   std::uint64_t seed = 1;               // durations; the same seed gives the same run
   bool sample_durations = true;         // false: every task takes its mean
@@ -61,13 +68,14 @@ struct RunOptions {
   std::vector<schedule::Schedule> logged_plans;
   // Called with each plan the run makes beyond those, before the run goes on with it; an error stops the run.
   std::function<std::expected<void, model::Error>(const schedule::Schedule&)> on_plan;
-};
-
-// A plan in force: the cell it is for, the state it was planned from, its schedule.
-struct PlanSnapshot {
-  model::Cell cell;
-  model::ExecutionState state;
-  schedule::Schedule schedule;
+  // Live runs (the console): called before the clock moves from `now` towards `next` (infinite when only an
+  // event from outside can move the run on). It may wait, to pace the run in real time or while it is paused,
+  // and returns the time reached, at most `next` (earlier when an event came in), or nothing to stop the run
+  // as interrupted. Events from outside are asked for at each step and take effect at the current time.
+  std::function<std::optional<double>(double now, double next)> advance;
+  std::function<std::vector<model::ScenarioEvent>(double now)> incoming;
+  // Called with each plan the run takes up (the nominal plan, each re-plan), for views of the plan in force.
+  std::function<void(const PlanSnapshot&)> on_adopt;
 };
 
 struct HandledContingency {

@@ -1,0 +1,51 @@
+#pragma once
+// The cell console (docs/console.md): an HTTP server over one `mend run`, with a JSON API and the static page
+// in web/. The run is the executor's, paced in real time (`speed` cell seconds per wall second); a generated
+// procedure waits in the review inbox until an expert approves or rejects it over the API, and the cell
+// waits meanwhile, as with the terminal reviewer. Bound to 127.0.0.1 unless told otherwise.
+#include <mend/execute/executor.hpp>
+#include <mend/generate/generator.hpp>
+#include <mend/repository/repository.hpp>
+#include <mend/serve/access.hpp>
+
+#include <atomic>
+#include <expected>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mend::serve {
+
+struct ConsoleOptions {
+  std::string host = "127.0.0.1";
+  int port = 8080;  // 0: any free port (start() returns it)
+  double speed = 10;  // cell seconds per wall second
+  std::vector<Token> tokens;
+  std::filesystem::path web;  // the folder of the page (index.html)
+  std::size_t max_body = 64 * 1024;
+  execute::RunOptions run;  // seed, durations, planner options
+};
+
+class Console {
+ public:
+  // The repository and generators must outlive the console.
+  Console(model::Cell cell, model::Scenario scenario, repository::Repository& repo,
+          const generate::Generator& generator, const generate::Generator& instruction_reader,
+          ConsoleOptions options);
+  ~Console();
+  Console(const Console&) = delete;
+  Console& operator=(const Console&) = delete;
+
+  // Binds and serves in the background; returns the port. The run starts when an operator asks.
+  std::expected<int, model::Error> start();
+  // Blocks until an operator stops the console (POST /api/run/stop) or `interrupted` becomes true.
+  void wait(const std::atomic<bool>* interrupted = nullptr);
+  void stop();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace mend::serve

@@ -1,0 +1,407 @@
+#include <mend/execute/pipeline.hpp>
+#include <mend/execute/trace.hpp>
+#include <mend/io/scenario_io.hpp>
+#include <mend/io/schedule_io.hpp>
+#include <mend/repository/examples.hpp>
+#include <mend/serve/console.hpp>
+#include <mend/viz/gantt.hpp>
+
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+namespace mend::serve {
+namespace {
+
+using Json = nlohmann::ordered_json;
+using Clock = std::chrono::steady_clock;
+
+// A generated procedure waiting in the inbox for an expert.
+struct Review {
+  std::size_t id = 0;
+  std::string contingency;
+  std::string code;
+  double score = 0;
+  std::vector<std::string> notes;
+  std::optional<execute::Verdict> verdict;
+  Clock::time_point asked;
+};
+
+void reply(httplib::Response& res, int status, const Json& body) {
+  res.status = status;
+  res.set_content(body.dump(), "application/json");
+}
+
+void refuse(httplib::Response& res, int status, const std::string& message, const std::string& fix = {}) {
+  Json body{{"error", message}};
+  if (!fix.empty()) body["fix"] = fix;
+  reply(res, status, body);
+}
+
+Json node_json(const model::Cell& cell, model::NodeId id, const std::map<std::string, std::string>& status) {
+  const auto& n = cell.node(id);
+  Json j{{"id", n.name}, {"kind", model::to_string(n.kind)}};
+  if (n.kind == model::NodeKind::atomic) {
+    const auto s = status.find(n.name);
+    j["status"] = s == status.end() ? "pending" : s->second;
+  } else {
+    Json kids = Json::array();
+    for (model::NodeId c : n.children) kids.push_back(node_json(cell, c, status));
+    j["children"] = std::move(kids);
+  }
+  return j;
+}
+
+}  // namespace
+
+struct Console::State {
+  model::Cell cell;
+  model::Scenario scenario;
+  repository::Repository& repo;
+  const generate::Generator& generator;
+  const generate::Generator& instruction_reader;
+  ConsoleOptions options;
+
+  httplib::Server server;
+  std::thread http, runner;
+  std::mutex m;
+  std::condition_variable changed;
+  std::string phase = "idle";  // idle | running | paused | review | finished | stopped
+  bool paused = false, stopping = false;
+  double now = 0;
+  std::size_t done = 0, total = 0;
+  std::optional<double> makespan;
+  std::vector<Json> events;  // the trace, each with its sequence number
+  std::map<std::string, std::string> status;  // by task name
+  std::optional<execute::PlanSnapshot> plan;
+  std::vector<Review> reviews;
+  std::deque<model::ScenarioEvent> injected;
+  std::string outcome;
+
+  State(model::Cell c, model::Scenario s, repository::Repository& r, const generate::Generator& g,
+        const generate::Generator& i, ConsoleOptions o)
+      : cell(std::move(c)), scenario(std::move(s)), repo(r), generator(g), instruction_reader(i), options(std::move(o)) {}
+
+  // --- the run, in its own thread -------------------------------------------------------------------
+
+  struct Feed final : execute::Observer {
+    State& s;
+    explicit Feed(State& state) : s(state) {}
+    void on(const execute::TraceEvent& e) override {
+      std::lock_guard lock(s.m);
+      Json j = Json::parse(execute::trace_line(e));
+      j["seq"] = s.events.size() + 1;
+      s.events.push_back(std::move(j));
+      s.now = e.time;
+      s.done = e.done;
+      s.total = e.total;
+      if (e.makespan) s.makespan = e.makespan;
+      if (e.kind == "start") s.status[e.task] = "running";
+      if (e.kind == "done") s.status[e.task] = "done";
+      if (e.kind == "failed") s.status[e.task] = "failed";
+      s.changed.notify_all();
+    }
+  };
+
+  // The expert's verdict on a candidate, from the inbox; the cell waits the real time it takes.
+  execute::Verdict review(const generate::Candidate& c, const model::Contingency& contingency) {
+    std::unique_lock lock(m);
+    Review& r = reviews.emplace_back();
+    r.id = reviews.size();
+    r.contingency = contingency.name;
+    r.code = c.code;
+    r.score = c.score;
+    r.notes = c.notes;
+    r.asked = Clock::now();
+    const std::size_t id = r.id;
+    phase = "review";
+    changed.notify_all();
+    changed.wait(lock, [&] { return stopping || reviews[id - 1].verdict.has_value(); });
+    phase = stopping ? "stopped" : "running";
+    if (!reviews[id - 1].verdict) return {false, "console", "the console was stopped", 0};
+    execute::Verdict v = *reviews[id - 1].verdict;
+    v.delay_s = std::chrono::duration<double>(Clock::now() - reviews[id - 1].asked).count() * options.speed;
+    return v;
+  }
+
+  // Paces the cell clock at `speed` cell seconds per wall second; holds while paused; ends early when an
+  // event comes in or the console stops.
+  std::optional<double> advance(double from, double to) {
+    std::unique_lock lock(m);
+    auto start = Clock::now();
+    double reached = from;
+    for (;;) {
+      if (stopping) return std::nullopt;
+      if (paused) {
+        phase = "paused";
+        changed.wait(lock, [&] { return stopping || !paused; });
+        phase = "running";
+        start = Clock::now();
+        from = reached;
+        continue;
+      }
+      reached = from + std::chrono::duration<double>(Clock::now() - start).count() * options.speed;
+      if (reached >= to) return to;
+      if (!injected.empty()) return reached;
+      const double wait_s = std::min(0.1, (to - reached) / options.speed);
+      changed.wait_for(lock, std::chrono::duration<double>(wait_s));
+      now = std::max(now, std::min(reached, to));
+    }
+  }
+
+  void run() {
+    execute::RepositoryPipeline pipeline(
+        repo, generator, instruction_reader,
+        {.reviewer = [this](const generate::Candidate& c, const model::Contingency& k) { return review(c, k); },
+         .validate = options.run.recover.validate});
+    execute::RunOptions run_options = options.run;
+    run_options.advance = [this](double from, double to) { return advance(from, to); };
+    run_options.incoming = [this](double) {
+      std::lock_guard lock(m);
+      std::vector<model::ScenarioEvent> out(injected.begin(), injected.end());
+      injected.clear();
+      return out;
+    };
+    run_options.on_adopt = [this](const execute::PlanSnapshot& p) {
+      std::lock_guard lock(m);
+      plan = p;
+    };
+    Feed feed(*this);
+    auto result = execute::run(cell, scenario, pipeline.procure(), run_options, {&feed});
+    std::lock_guard lock(m);
+    if (!result) outcome = result.error().str();
+    else outcome = result->complete ? "every task done" : result->stopped;
+    phase = result && result->interrupted ? "stopped" : "finished";
+    changed.notify_all();
+  }
+
+  // --- the API ----------------------------------------------------------------------------------------
+
+  // The caller's token when it may do what needs `role`; otherwise answers 401 or 403 and gives null.
+  const Token* allowed(const httplib::Request& req, httplib::Response& res, Role role) {
+    const std::string header = req.get_header_value("Authorization");
+    const Token* t = header.starts_with("Bearer ") ? authenticate(options.tokens, header.substr(7)) : nullptr;
+    if (!t) {
+      res.set_header("WWW-Authenticate", "Bearer");
+      refuse(res, 401, "no valid token", "send Authorization: Bearer <your token>");
+      return nullptr;
+    }
+    if (!allows(t->role, role)) {
+      refuse(res, 403, "a " + std::string(to_string(t->role)) + " may not do this; it needs the " +
+                           std::string(to_string(role)) + " role");
+      return nullptr;
+    }
+    return t;
+  }
+
+  Json status_json() {
+    return {{"phase", phase}, {"now", now}, {"tasks_done", done}, {"tasks_total", total},
+            {"plan_makespan", makespan ? Json(*makespan) : Json()}, {"events", events.size()},
+            {"reviews_waiting", std::count_if(reviews.begin(), reviews.end(), [](const Review& r) { return !r.verdict; })},
+            {"outcome", outcome}, {"scenario", scenario.name}, {"speed", options.speed}};
+  }
+
+  void routes() {
+    server.set_payload_max_length(options.max_body);
+    if (!options.web.empty()) server.set_mount_point("/", options.web.string());
+    server.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
+      refuse(res, 500, "internal error");
+    });
+    server.Get("/api/status", [this](const httplib::Request& req, httplib::Response& res) {
+      if (!allowed(req, res, Role::viewer)) return;
+      std::lock_guard lock(m);
+      reply(res, 200, status_json());
+    });
+    server.Get("/api/cell", [this](const httplib::Request& req, httplib::Response& res) {
+      if (!allowed(req, res, Role::viewer)) return;
+      std::lock_guard lock(m);
+      const model::Cell& c = plan ? plan->cell : cell;
+      Json agents = Json::array();
+      for (const auto& a : c.agents) agents.push_back({{"id", a.name}, {"kind", model::to_string(a.kind)}});
+      reply(res, 200, {{"name", c.name}, {"agents", agents}, {"tree", node_json(c, c.root, status)}});
+    });
+    server.Get("/api/schedule", [this](const httplib::Request& req, httplib::Response& res) {
+      if (!allowed(req, res, Role::viewer)) return;
+      std::lock_guard lock(m);
+      if (!plan) return refuse(res, 404, "there is no plan yet", "start the run: POST /api/run/start");
+      reply(res, 200, io::schedule_document(plan->cell, plan->schedule));
+    });
+    server.Get("/api/gantt.svg", [this](const httplib::Request& req, httplib::Response& res) {
+      if (!allowed(req, res, Role::viewer)) return;
+      std::lock_guard lock(m);
+      if (!plan) return refuse(res, 404, "there is no plan yet", "start the run: POST /api/run/start");
+      model::ExecutionState state = plan->state;
+      state.now = now;
+      res.set_content(viz::gantt_svg(plan->cell, plan->schedule, {.title = "plan in force", .state = &state}),
+                      "image/svg+xml");
+    });
+    server.Get("/api/events", [this](const httplib::Request& req, httplib::Response& res) {
+      if (!allowed(req, res, Role::viewer)) return;
+      std::size_t since = 0;
+      if (req.has_param("since")) {
+        try {
+          since = std::stoul(req.get_param_value("since"));
+        } catch (const std::exception&) {
+          return refuse(res, 400, "'since' must be a whole number", "give the last sequence number seen, e.g. since=12");
+        }
+      }
+      std::lock_guard lock(m);
+      Json list = Json::array();
+      for (std::size_t i = std::min(since, events.size()); i < events.size(); ++i) list.push_back(events[i]);
+      reply(res, 200, {{"events", list}});
+    });
+    // Server-sent events: every trace event as it happens, and the status after it.
+    server.Get("/api/stream", [this](const httplib::Request& req, httplib::Response& res) {
+      if (!allowed(req, res, Role::viewer)) return;
+      auto sent = std::make_shared<std::size_t>(0);
+      res.set_chunked_content_provider("text/event-stream", [this, sent](std::size_t, httplib::DataSink& sink) {
+        std::unique_lock lock(m);
+        changed.wait_for(lock, std::chrono::seconds(15), [&] { return stopping || *sent < events.size(); });
+        if (stopping) {
+          sink.done();
+          return false;
+        }
+        std::string out;
+        for (; *sent < events.size(); ++*sent) out += "event: trace\ndata: " + events[*sent].dump() + "\n\n";
+        out += "event: status\ndata: " + status_json().dump() + "\n\n";
+        lock.unlock();
+        return sink.write(out.data(), out.size());
+      });
+    });
+    server.Get("/api/reviews", [this](const httplib::Request& req, httplib::Response& res) {
+      if (!allowed(req, res, Role::viewer)) return;
+      std::lock_guard lock(m);
+      Json list = Json::array();
+      for (const auto& r : reviews) {
+        Json j{{"id", r.id}, {"contingency", r.contingency}, {"code", r.code}, {"score", r.score}, {"notes", r.notes},
+               {"state", r.verdict ? (r.verdict->approve ? "approved" : "rejected") : "waiting"}};
+        if (r.verdict) j["reviewer"] = r.verdict->reviewer, j["reason"] = r.verdict->reason;
+        list.push_back(std::move(j));
+      }
+      reply(res, 200, {{"reviews", list}});
+    });
+    server.Post(R"(/api/reviews/(\d+)/(approve|reject))", [this](const httplib::Request& req, httplib::Response& res) {
+      const Token* who = allowed(req, res, Role::expert);
+      if (!who) return;
+      std::string reason;
+      if (!req.body.empty()) {
+        const auto body = Json::parse(req.body, nullptr, false);
+        if (body.is_discarded() || !body.is_object() || (body.contains("reason") && !body["reason"].is_string()))
+          return refuse(res, 400, "the body must be a JSON object, with an optional text 'reason'",
+                        "send {\"reason\": \"...\"} or nothing");
+        reason = body.value("reason", "");
+      }
+      const bool approve = req.matches[2] == "approve";
+      std::lock_guard lock(m);
+      const std::size_t id = std::stoul(req.matches[1]);
+      if (id == 0 || id > reviews.size()) return refuse(res, 404, "there is no review " + std::to_string(id));
+      Review& r = reviews[id - 1];
+      if (r.verdict) return refuse(res, 409, "review " + std::to_string(id) + " was already decided by " + r.verdict->reviewer);
+      r.verdict = execute::Verdict{approve, who->name,
+                                   reason.empty() ? (approve ? "approved in the console" : "rejected in the console") : reason, 0};
+      changed.notify_all();
+      reply(res, 200, {{"id", id}, {"state", approve ? "approved" : "rejected"}, {"reviewer", who->name}});
+    });
+    server.Post(R"(/api/run/(start|pause|resume|stop))", [this](const httplib::Request& req, httplib::Response& res) {
+      if (!allowed(req, res, Role::operator_)) return;
+      const std::string what = req.matches[1];
+      std::lock_guard lock(m);
+      if (what == "start") {
+        if (phase != "idle") return refuse(res, 409, "the run was already started (" + phase + ")");
+        phase = "running";
+        runner = std::thread([this] { run(); });
+      } else if (what == "pause" || what == "resume") {
+        if (phase == "idle" || phase == "finished" || phase == "stopped")
+          return refuse(res, 409, "the run is not going (" + phase + ")");
+        paused = what == "pause";
+      } else {
+        stopping = true;
+      }
+      changed.notify_all();
+      reply(res, 200, status_json());
+    });
+    // An event reported from outside, in the scenario's event form (docs/run.md); it takes effect at once.
+    server.Post("/api/events", [this](const httplib::Request& req, httplib::Response& res) {
+      if (!allowed(req, res, Role::operator_)) return;
+      auto doc = io::parse_document(req.body, io::Syntax::json, "request");
+      if (!doc) return refuse(res, 400, doc.error().str(), "send one event object as JSON");
+      model::Value wrapper = model::map_value();
+      model::Value list = model::sequence_value();
+      if (doc->is_map() && !doc->has("at")) model::put(*doc, "at", model::scalar_value("0", false));
+      list.items.push_back(std::move(*doc));
+      model::put(wrapper, "events", std::move(list));
+      std::lock_guard lock(m);
+      auto read = io::scenario_from_document(wrapper, plan ? plan->cell : cell, "request");
+      if (!read) return refuse(res, 400, read.error().str(), "see docs/run.md for the event form");
+      if (phase == "idle" || phase == "finished" || phase == "stopped")
+        return refuse(res, 409, "the run is not going (" + phase + ")", "start it first");
+      injected.push_back(read->events.front());
+      changed.notify_all();
+      reply(res, 202, {{"accepted", true}, {"at", now}});
+    });
+    server.Get("/api/repository", [this](const httplib::Request& req, httplib::Response& res) {
+      if (!allowed(req, res, Role::viewer)) return;
+      model::Contingency query{.name = req.get_param_value("q"), .description = req.get_param_value("q")};
+      std::lock_guard lock(m);
+      auto found = repo.search({query, cell.name, repository::signals(query, cell), 10});
+      if (!found) return refuse(res, 500, found.error().str());
+      Json list = Json::array();
+      for (const auto& match : *found)
+        list.push_back({{"id", match.entry.id}, {"name", match.entry.procedure.name}, {"cell", match.entry.cell},
+                        {"contingency", match.entry.procedure.contingency.name}, {"score", match.score},
+                        {"code", match.entry.code}});
+      reply(res, 200, {{"entries", list}});
+    });
+  }
+};
+
+Console::Console(model::Cell cell, model::Scenario scenario, repository::Repository& repo,
+                 const generate::Generator& generator, const generate::Generator& instruction_reader,
+                 ConsoleOptions options)
+    : state_(std::make_unique<State>(std::move(cell), std::move(scenario), repo, generator, instruction_reader,
+                                     std::move(options))) {}
+
+Console::~Console() { stop(); }
+
+std::expected<int, model::Error> Console::start() {
+  State& s = *state_;
+  s.routes();
+  int port = s.options.port;
+  if (port == 0) port = s.server.bind_to_any_port(s.options.host);
+  else if (!s.server.bind_to_port(s.options.host, port)) port = -1;
+  if (port < 0)
+    return std::unexpected(model::Error{"cannot listen on " + s.options.host + ":" + std::to_string(s.options.port) +
+                                            " (in use, or not an address of this machine)",
+                                        {}, model::ErrorKind::unreadable});
+  s.http = std::thread([&s] { s.server.listen_after_bind(); });
+  return port;
+}
+
+void Console::wait(const std::atomic<bool>* interrupted) {
+  State& s = *state_;
+  std::unique_lock lock(s.m);
+  while (!s.stopping && !(interrupted && interrupted->load()))
+    s.changed.wait_for(lock, std::chrono::milliseconds(200));
+}
+
+void Console::stop() {
+  State& s = *state_;
+  {
+    std::lock_guard lock(s.m);
+    s.stopping = true;
+    s.changed.notify_all();
+  }
+  s.server.stop();
+  if (s.http.joinable()) s.http.join();
+  if (s.runner.joinable()) s.runner.join();
+}
+
+}  // namespace mend::serve

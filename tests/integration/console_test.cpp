@@ -1,0 +1,156 @@
+// The console's API (serve/console.hpp), in process over loopback: tokens and roles (401, 403), a run started
+// by an operator, a generated procedure waiting in the inbox until an expert approves it, the events and the
+// plan afterwards, and bad requests answered with clear 4xx errors.
+#include "cli_support.hpp"
+
+#include <mend/generate/case_based.hpp>
+#include <mend/generate/instruction.hpp>
+#include <mend/io/cell_io.hpp>
+#include <mend/io/scenario_io.hpp>
+#include <mend/serve/console.hpp>
+
+#include <httplib.h>
+
+#include <chrono>
+#include <thread>
+
+using namespace mend;
+using namespace mend::test;
+
+namespace {
+
+const char* viewer = "viewer-secret-0123456789";
+const char* operator_ = "operator-secret-0123456789";
+const char* expert = "expert-secret-0123456789";
+
+struct Fixture {
+  TempDir dir;
+  std::filesystem::path repo_file = dir.path / "mend.db";
+  io::LoadedCell cell;
+  model::Scenario scenario;
+  std::optional<repository::Repository> repo;
+  generate::CaseBasedGenerator case_based;
+  generate::InstructionReader reader;
+  std::optional<serve::Console> console;
+  std::optional<httplib::Client> client;
+
+  Fixture() {
+    auto r = run_mend({"repo", "import", (source_dir() / "examples/repository").string(), "--cell", example("atv.yaml"),
+                       "--cell", (source_dir() / "examples/procedures/screw_cell.yaml").string(), "--approve",
+                       "--reviewer", "lead", "--repo", repo_file.string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    cell = *io::load_cell(example("atv.yaml"));
+    scenario = *io::read_scenario(source_dir() / "examples/scenarios/atv_run/scenario.yaml", cell.cell);
+    repo.emplace(*repository::Repository::open(repo_file));
+    auto tokens = serve::parse_tokens(std::string("viewer vera ") + viewer + "\noperator otto " + operator_ +
+                                          "\nexpert erin " + expert + "\n",
+                                      "tokens");
+    EXPECT_TRUE(tokens) << tokens.error().str();
+    serve::ConsoleOptions options{.port = 0, .speed = 2000, .tokens = *tokens,
+                                  .web = source_dir() / "web", .max_body = 4096};
+    options.run.seed = 7;
+    options.run.recover.plan.time_limit_s = 2;
+    console.emplace(cell.cell, scenario, *repo, case_based, reader, options);
+    auto port = console->start();
+    EXPECT_TRUE(port) << port.error().str();
+    client.emplace("127.0.0.1", *port);
+    client->set_read_timeout(10, 0);
+  }
+
+  httplib::Result get(const std::string& path, const char* token) {
+    httplib::Headers h;
+    if (token) h.emplace("Authorization", std::string("Bearer ") + token);
+    return client->Get(path, h);
+  }
+  httplib::Result post(const std::string& path, const char* token, const std::string& body = "") {
+    httplib::Headers h;
+    if (token) h.emplace("Authorization", std::string("Bearer ") + token);
+    return client->Post(path, h, body, "application/json");
+  }
+  nlohmann::json status() { return nlohmann::json::parse(get("/api/status", viewer)->body); }
+  // Polls until `done` holds (or 20 s pass).
+  template <class F>
+  bool until(F done) {
+    for (int i = 0; i < 400; ++i) {
+      if (done()) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return false;
+  }
+};
+
+}  // namespace
+
+TEST(Console, TokensAndRolesGuardEveryCall) {
+  Fixture f;
+  auto none = f.get("/api/status", nullptr);
+  ASSERT_TRUE(none);
+  EXPECT_EQ(none->status, 401);
+  EXPECT_EQ(none->get_header_value("WWW-Authenticate"), "Bearer");
+  EXPECT_EQ(f.get("/api/status", "wrong-secret-0123456789")->status, 401);
+  EXPECT_EQ(f.get("/api/status", viewer)->status, 200);
+  auto refused = f.post("/api/run/start", viewer);
+  EXPECT_EQ(refused->status, 403);
+  EXPECT_TRUE(contains(refused->body, "a viewer may not do this; it needs the operator role")) << refused->body;
+  EXPECT_EQ(f.post("/api/reviews/1/approve", operator_)->status, 403) << "an operator does not review";
+  EXPECT_EQ(f.get("/api/schedule", viewer)->status, 404) << "no plan before the start";
+  // The page itself needs no token: it holds no data.
+  auto page = f.get("/index.html", nullptr);
+  EXPECT_EQ(page->status, 200);
+  EXPECT_TRUE(contains(page->body, "mend console"));
+}
+
+TEST(Console, AnExpertApprovesTheGeneratedProcedureAndTheRunGoesOn) {
+  Fixture f;
+  ASSERT_EQ(f.post("/api/run/start", operator_)->status, 200);
+  EXPECT_EQ(f.post("/api/run/start", operator_)->status, 409) << "started once";
+  ASSERT_TRUE(f.until([&] { return f.status().at("reviews_waiting") == 1; })) << f.status().dump();
+  EXPECT_EQ(f.status().at("phase"), "review");
+  auto reviews = nlohmann::json::parse(f.get("/api/reviews", viewer)->body).at("reviews");
+  ASSERT_EQ(reviews.size(), 1u);
+  EXPECT_EQ(reviews[0].at("contingency"), "front caliper misaligned");
+  EXPECT_TRUE(contains(reviews[0].at("code").get<std::string>(), "def recovery_"));
+  EXPECT_EQ(f.post("/api/reviews/1/approve", viewer)->status, 403);
+  auto approved = f.post("/api/reviews/1/approve", expert, R"({"reason": "looks right"})");
+  ASSERT_EQ(approved->status, 200) << approved->body;
+  EXPECT_EQ(f.post("/api/reviews/1/reject", expert)->status, 409) << "decided once";
+  ASSERT_TRUE(f.until([&] { return f.status().at("phase") == "finished"; })) << f.status().dump();
+  EXPECT_EQ(f.status().at("outcome"), "every task done");
+  const auto events = nlohmann::json::parse(f.get("/api/events?since=0", viewer)->body).at("events");
+  std::size_t replans = 0;
+  bool by_erin = false;
+  for (const auto& e : events) {
+    replans += e.at("event") == "replan";
+    if (e.at("event") == "procedure" && contains(e.value("detail", ""), "approved by erin")) by_erin = true;
+  }
+  EXPECT_EQ(replans, 5u) << "the nominal plan, an agent back and three recoveries";
+  EXPECT_TRUE(by_erin) << events.dump(1);
+  EXPECT_EQ(events.back().at("event"), "end");
+  auto later = nlohmann::json::parse(f.get("/api/events?since=" + std::to_string(events.size() - 1), viewer)->body);
+  EXPECT_EQ(later.at("events").size(), 1u);
+  auto gantt = f.get("/api/gantt.svg", viewer);
+  EXPECT_EQ(gantt->status, 200);
+  EXPECT_TRUE(contains(gantt->body, "<svg"));
+  auto cell = nlohmann::json::parse(f.get("/api/cell", viewer)->body);
+  EXPECT_TRUE(contains(cell.dump(), "recovery-")) << "the tree holds the recovery";
+  // The approval is stored with who gave it.
+  auto list = run_mend({"review", "list", "--status", "approved", "--json", "--repo", f.repo_file.string()});
+  EXPECT_TRUE(contains(list.out, "erin")) << list.out;
+}
+
+TEST(Console, BadRequestsGetClearErrors) {
+  Fixture f;
+  auto garbage = f.post("/api/events", operator_, "{not json");
+  EXPECT_EQ(garbage->status, 400);
+  EXPECT_TRUE(contains(garbage->body, "JSON")) << garbage->body;
+  auto unknown = f.post("/api/events", operator_, R"({"contingency": {"name": "x", "failed": "no_such_task"}})");
+  EXPECT_EQ(unknown->status, 400);
+  EXPECT_TRUE(contains(unknown->body, "no_such_task")) << unknown->body;
+  EXPECT_EQ(f.post("/api/events", operator_, R"({"contingency": {"name": "x", "agent": "arm_G1"}})")->status, 409)
+      << "not before the run";
+  EXPECT_EQ(f.post("/api/events", operator_, std::string(8000, 'x'))->status, 413);
+  EXPECT_EQ(f.post("/api/reviews/9/approve", expert)->status, 404);
+  EXPECT_EQ(f.post("/api/reviews/1/approve", expert, "[1, 2]")->status, 400);
+  EXPECT_EQ(f.get("/api/events?since=abc", viewer)->status, 400);
+  EXPECT_EQ(f.post("/api/run/pause", operator_)->status, 409);
+}

@@ -1,0 +1,187 @@
+// The console page: reads the API with the token the user gives (kept in this tab only), follows the
+// server-sent event stream, redraws the plan, the tree and the inbox, and sends reviews and run control.
+'use strict';
+const $ = (id) => document.getElementById(id);
+let token = sessionStorage.getItem('mend-token') || '';
+let streaming = null;
+
+function api(path, options = {}) {
+  const headers = Object.assign({ Authorization: 'Bearer ' + token }, options.headers || {});
+  return fetch(path, Object.assign({}, options, { headers }));
+}
+
+async function json(path, options) {
+  const res = await api(path, options);
+  const body = await res.json().catch(() => ({}));
+  if (!res.ok) throw new Error((body.error || res.statusText) + (body.fix ? ' (' + body.fix + ')' : ''));
+  return body;
+}
+
+function say(text, bad) {
+  $('status').textContent = text;
+  $('status').className = bad ? 'error' : '';
+}
+
+function added(id) {
+  return /^(contingency-|handling-|recovery-|redo-|undo-)/.test(id);
+}
+
+function drawTree(node, into) {
+  if (!node.children) {
+    const div = document.createElement('div');
+    div.className = 'task ' + node.status + (added(node.id) ? ' added' : '');
+    div.textContent = node.id + ' (' + node.status + ')';
+    into.appendChild(div);
+    return;
+  }
+  const details = document.createElement('details');
+  details.open = added(node.id) || node.children.some((c) => c.status === 'running' || c.status === 'failed');
+  const summary = document.createElement('summary');
+  summary.textContent = node.id + ' [' + node.kind + ']';
+  if (added(node.id)) summary.className = 'added';
+  details.appendChild(summary);
+  node.children.forEach((c) => drawTree(c, details));
+  into.appendChild(details);
+}
+
+async function refresh() {
+  try {
+    const cell = await json('/api/cell');
+    $('tree').textContent = '';
+    drawTree(cell.tree, $('tree'));
+    const gantt = await api('/api/gantt.svg');
+    if (gantt.ok) $('gantt').innerHTML = await gantt.text();
+    await drawInbox();
+  } catch (e) {
+    say(e.message, true);
+  }
+}
+
+async function drawInbox() {
+  const { reviews } = await json('/api/reviews');
+  const waiting = reviews.filter((r) => r.state === 'waiting');
+  const box = $('inbox');
+  box.textContent = '';
+  if (waiting.length === 0) {
+    box.innerHTML = '<p class="quiet">no procedure waiting</p>';
+    return;
+  }
+  for (const r of waiting) {
+    const div = document.createElement('div');
+    div.className = 'review';
+    div.dataset.review = r.id;
+    const title = document.createElement('div');
+    title.textContent = 'Contingency ' + r.contingency + ', score ' + r.score.toFixed(2);
+    const code = document.createElement('pre');
+    code.textContent = r.code;
+    const notes = document.createElement('ul');
+    r.notes.forEach((n) => { const li = document.createElement('li'); li.textContent = n; notes.appendChild(li); });
+    const approve = document.createElement('button');
+    approve.textContent = 'Approve';
+    approve.className = 'approve';
+    approve.onclick = () => decide(r.id, 'approve');
+    const reject = document.createElement('button');
+    reject.textContent = 'Reject';
+    reject.className = 'reject';
+    reject.onclick = () => decide(r.id, 'reject', prompt('Why is it rejected?') || '');
+    div.append(title, code, notes, approve, reject);
+    box.appendChild(div);
+  }
+}
+
+async function decide(id, verdict, reason) {
+  try {
+    await json('/api/reviews/' + id + '/' + verdict, { method: 'POST', body: JSON.stringify(reason ? { reason } : {}) });
+    await drawInbox();
+  } catch (e) {
+    say(e.message, true);
+  }
+}
+
+function showStatus(s) {
+  const m = s.plan_makespan === null ? '-' : s.plan_makespan.toFixed(1) + ' s';
+  say(s.phase + ' | t ' + s.now.toFixed(1) + ' s | tasks ' + s.tasks_done + '/' + s.tasks_total + ' | plan ' + m +
+      (s.reviews_waiting ? ' | ' + s.reviews_waiting + ' waiting for review' : '') + (s.outcome ? ' | ' + s.outcome : ''));
+}
+
+function logEvent(e) {
+  const li = document.createElement('li');
+  li.textContent = e.t.toFixed(1) + ' ' + e.event + (e.task ? ' ' + e.task : '') + (e.agent ? ' @' + e.agent : '') +
+    (e.detail ? ': ' + e.detail : '');
+  $('log').appendChild(li);
+  $('log').scrollTop = $('log').scrollHeight;
+}
+
+// The event stream, read with fetch so that the token goes in a header, not in the address.
+async function follow() {
+  if (streaming) streaming.abort();
+  streaming = new AbortController();
+  const res = await api('/api/stream', { signal: streaming.signal });
+  if (!res.ok) { say('the stream was refused: ' + res.status, true); return; }
+  const reader = res.body.getReader();
+  const decoder = new TextDecoder();
+  let buffer = '';
+  let redraw = null;
+  for (;;) {
+    const { value, done } = await reader.read();
+    if (done) break;
+    buffer += decoder.decode(value, { stream: true });
+    let cut;
+    while ((cut = buffer.indexOf('\n\n')) >= 0) {
+      const block = buffer.slice(0, cut);
+      buffer = buffer.slice(cut + 2);
+      const kind = (block.match(/^event: (.*)$/m) || [])[1];
+      const data = JSON.parse((block.match(/^data: (.*)$/m) || [])[1] || 'null');
+      if (kind === 'trace') {
+        logEvent(data);
+        if (!['start', 'done'].includes(data.event)) refresh();
+      } else if (kind === 'status') {
+        showStatus(data);
+        if (data.reviews_waiting) drawInbox();
+        clearTimeout(redraw);
+        redraw = setTimeout(refresh, 1000);
+      }
+    }
+  }
+}
+
+async function control(what) {
+  try { showStatus(await json('/api/run/' + what, { method: 'POST' })); } catch (e) { say(e.message, true); }
+}
+
+async function connect() {
+  token = $('token').value || token;
+  sessionStorage.setItem('mend-token', token);
+  try {
+    showStatus(await json('/api/status'));
+    $('log').textContent = '';
+    await refresh();
+    follow();
+  } catch (e) {
+    say(e.message, true);
+  }
+}
+
+$('connect').onclick = connect;
+$('start').onclick = () => control('start');
+$('pause').onclick = () => control('pause');
+$('resume').onclick = () => control('resume');
+$('search').onsubmit = async (ev) => {
+  ev.preventDefault();
+  try {
+    const { entries } = await json('/api/repository?q=' + encodeURIComponent($('query').value));
+    $('found').textContent = '';
+    for (const e of entries) {
+      const d = document.createElement('details');
+      const s = document.createElement('summary');
+      s.textContent = 'entry ' + e.id + ': ' + e.contingency + ' (' + e.score.toFixed(2) + ')';
+      const pre = document.createElement('pre');
+      pre.textContent = e.code;
+      d.append(s, pre);
+      $('found').appendChild(d);
+    }
+  } catch (e) {
+    say(e.message, true);
+  }
+};
+if (token) { $('token').value = token; connect(); }
