@@ -60,6 +60,18 @@ set_tests_properties(engine.real_llama_cpp PROPERTIES
 mend_test_suite(scenario)
 mend_test_suite(slow)
 
+# The console in a real browser (tests/browser/): CTest installs playwright-core from npm first (a fixture),
+# then drives Debian's chromium through a review; screenshots go to browser-artifacts/. Skipped, with the
+# reason, without Node.js 20+ or chromium.
+set(MEND_BROWSER_DIR ${CMAKE_CURRENT_BINARY_DIR}/browser)
+add_test(NAME browser.setup COMMAND ${PROJECT_SOURCE_DIR}/scripts/setup-browser-test ${MEND_BROWSER_DIR})
+set_tests_properties(browser.setup PROPERTIES FIXTURES_SETUP browser LABELS browser TIMEOUT 600)
+add_test(NAME browser.console
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/run ${MEND_BROWSER_DIR} $<TARGET_FILE:mend> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/browser-artifacts)
+set_tests_properties(browser.console PROPERTIES FIXTURES_REQUIRED browser LABELS browser TIMEOUT 300
+  SKIP_RETURN_CODE 77 PASS_REGULAR_EXPRESSION "browser test: passed")
+
 # The build enforces the layers: the same include of the planner compiles in the contingency module, which
 # depends on the schedule module, and fails in the procedure module, which does not.
 foreach(module IN ITEMS contingency procedure)

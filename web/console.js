@@ -17,9 +17,10 @@ async function json(path, options) {
   return body;
 }
 
+// The status line, and the last refusal beside it (kept until the next action succeeds).
 function say(text, bad) {
-  $('status').textContent = text;
-  $('status').className = bad ? 'error' : '';
+  if (bad) $('error').textContent = text;
+  else $('status').textContent = text;
 }
 
 function added(id) {
@@ -92,6 +93,7 @@ async function drawInbox() {
 async function decide(id, verdict, reason) {
   try {
     await json('/api/reviews/' + id + '/' + verdict, { method: 'POST', body: JSON.stringify(reason ? { reason } : {}) });
+    $('error').textContent = '';
     await drawInbox();
   } catch (e) {
     say(e.message, true);
@@ -146,7 +148,12 @@ async function follow() {
 }
 
 async function control(what) {
-  try { showStatus(await json('/api/run/' + what, { method: 'POST' })); } catch (e) { say(e.message, true); }
+  try {
+    showStatus(await json('/api/run/' + what, { method: 'POST' }));
+    $('error').textContent = '';
+  } catch (e) {
+    say(e.message, true);
+  }
 }
 
 async function connect() {
@@ -154,6 +161,7 @@ async function connect() {
   sessionStorage.setItem('mend-token', token);
   try {
     showStatus(await json('/api/status'));
+    $('error').textContent = '';
     $('log').textContent = '';
     await refresh();
     follow();

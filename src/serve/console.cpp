@@ -195,7 +195,8 @@ struct Console::State {
       return nullptr;
     }
     if (!allows(t->role, role)) {
-      refuse(res, 403, "a " + std::string(to_string(t->role)) + " may not do this; it needs the " +
+      const std::string has(to_string(t->role));
+      refuse(res, 403, (has == "viewer" ? "a " : "an ") + has + " may not do this; it needs the " +
                            std::string(to_string(role)) + " role");
       return nullptr;
     }

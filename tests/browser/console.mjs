@@ -1,0 +1,111 @@
+// The console in a real browser (docs/console.md): Debian's chromium, headless, driven by playwright-core.
+// It starts `mend serve` on the ATV example, connects as an expert, starts the run, waits for the generated
+// procedure in the inbox, approves it, and sees the run finish; then a viewer's approval is refused. Every
+// step leaves a screenshot in ARTIFACTS. Exit 0 passed, 1 failed, 77 skipped (no chromium).
+// Usage: node console.mjs MEND SOURCE_DIR ARTIFACTS
+import { chromium } from 'playwright-core';
+import { spawn, execFileSync } from 'node:child_process';
+import { existsSync, mkdirSync, mkdtempSync, writeFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+
+const [mend, source, artifacts] = process.argv.slice(2);
+const browserPath = '/usr/bin/chromium';
+if (!existsSync(browserPath)) {
+  console.log('browser test: /usr/bin/chromium is not installed (apt-get install chromium): skipped');
+  process.exit(77);
+}
+mkdirSync(artifacts, { recursive: true });
+const work = mkdtempSync(join(tmpdir(), 'mend-browser-'));
+const repo = join(work, 'mend.db');
+const tokens = join(work, 'tokens.txt');
+const secrets = { viewer: 'viewer-secret-0123456789', operator: 'operator-secret-0123456789', expert: 'expert-secret-0123456789' };
+writeFileSync(tokens, `viewer vera ${secrets.viewer}\noperator otto ${secrets.operator}\nexpert erin ${secrets.expert}\n`);
+const cell = join(source, 'examples/cells/atv.yaml');
+execFileSync(mend, ['repo', 'import', join(source, 'examples/repository'), '--cell', cell, '--cell',
+  join(source, 'examples/procedures/screw_cell.yaml'), '--approve', '--reviewer', 'seed set', '--repo', repo]);
+
+const server = spawn(mend, ['serve', cell, '--scenario', join(source, 'examples/scenarios/atv_run/scenario.yaml'),
+  '--repo', repo, '--tokens', tokens, '--port', '0', '--speed', '200', '--seed', '7', '--time-limit', '2',
+  '--web', join(source, 'web')]);
+const address = await new Promise((resolve, reject) => {
+  let err = '';
+  server.stderr.on('data', (d) => {
+    err += d;
+    const m = err.match(/(http:\/\/127\.0\.0\.1:\d+\/)/);
+    if (m) resolve(m[1]);
+  });
+  server.on('exit', (code) => reject(new Error('mend serve ended (' + code + '): ' + err)));
+  setTimeout(() => reject(new Error('mend serve did not say where it listens: ' + err)), 20000);
+});
+
+let failures = 0;
+const check = (ok, what) => {
+  console.log((ok ? 'ok   ' : 'FAIL ') + what);
+  if (!ok) failures++;
+};
+
+const browser = await chromium.launch({ executablePath: browserPath, args: ['--no-sandbox'] });
+try {
+  const page = await browser.newPage({ viewport: { width: 1366, height: 768 } });
+  await page.goto(address);
+  await page.fill('#token', secrets.expert);
+  await page.click('#connect');
+  await page.waitForFunction(() => document.getElementById('status').textContent.startsWith('idle'));
+  await page.screenshot({ path: join(artifacts, '1-connected.png') });
+  check(await page.locator('#tree summary').first().textContent() === 'atv_line [sequential]', 'the HTN tree is shown');
+
+  // The expert may not start the run: that is an operator's.
+  await page.click('#start');
+  await page.waitForFunction(() => document.getElementById('error').textContent.includes('needs the operator role'));
+  check(true, 'an expert cannot start the run (403 shown)');
+  await page.fill('#token', secrets.operator);
+  await page.click('#connect');
+  await page.waitForFunction(() => document.getElementById('status').textContent.startsWith('idle'));
+  await page.click('#start');
+  await page.waitForSelector('#gantt svg', { timeout: 20000 });
+  check(true, 'the plan in force is drawn once the run starts');
+
+  // The generated procedure for the misaligned caliper arrives in the inbox; the operator sees it but an
+  // approval needs an expert.
+  await page.waitForSelector('.review .approve', { timeout: 30000 });
+  await page.screenshot({ path: join(artifacts, '2-inbox.png') });
+  check((await page.locator('.review pre').textContent()).includes('def recovery_'), 'the inbox shows the code');
+  await page.click('.review .approve');
+  await page.waitForFunction(() => document.getElementById('error').textContent.includes('needs the expert role'));
+  check(true, 'an operator cannot approve (403 shown)');
+
+  const viewer = await browser.newPage({ viewport: { width: 1366, height: 768 } });
+  await viewer.goto(address);
+  await viewer.fill('#token', secrets.viewer);
+  await viewer.click('#connect');
+  await viewer.waitForSelector('.review .approve', { timeout: 20000 });
+  await viewer.click('.review .approve');
+  await viewer.waitForFunction(() => document.getElementById('error').textContent.includes('needs the expert role'));
+  check(true, 'a viewer cannot approve (403 shown)');
+  await viewer.screenshot({ path: join(artifacts, '3-viewer-refused.png') });
+
+  await page.fill('#token', secrets.expert);
+  await page.click('#connect');
+  await page.waitForSelector('.review .approve', { timeout: 20000 });
+  const before = await page.locator('#gantt svg').innerHTML();
+  await page.click('.review .approve');
+  await page.waitForFunction(() => document.getElementById('status').textContent.includes('every task done'),
+    null, { timeout: 60000 });
+  await page.waitForTimeout(1500);  // the last redraw
+  await page.screenshot({ path: join(artifacts, '4-finished.png'), fullPage: false });
+  const after = await page.locator('#gantt svg').innerHTML();
+  check(before !== after, 'the schedule changed after the approval');
+  const log = await page.locator('#log').textContent();
+  check(log.includes('approved by erin'), 'the event log says who approved');
+  check((await page.locator('#tree .added').count()) > 0, 'the recovery subtrees are marked in the tree');
+} catch (e) {
+  console.log('FAIL ' + e.message);
+  failures++;
+} finally {
+  await browser.close();
+  server.kill('SIGINT');
+  rmSync(work, { recursive: true, force: true });
+}
+console.log(`browser test: ${failures === 0 ? 'passed' : failures + ' check(s) failed'}; screenshots in ${artifacts}`);
+process.exit(failures === 0 ? 0 : 1);
