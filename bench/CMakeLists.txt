@@ -7,3 +7,6 @@ foreach(source ${MEND_BENCH_SOURCES})
   target_compile_definitions(bench_${name} PRIVATE MEND_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
                                                    MEND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+# The console's load benchmark talks HTTP to the server it runs.
+target_link_libraries(bench_console_load PRIVATE PkgConfig::HTTPLIB PkgConfig::BROTLI ZLIB::ZLIB OpenSSL::SSL
+                                                  OpenSSL::Crypto nlohmann_json::nlohmann_json)

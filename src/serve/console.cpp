@@ -212,6 +212,7 @@ struct Console::State {
 
   void routes() {
     server.set_payload_max_length(options.max_body);
+    server.new_task_queue = [n = options.threads] { return new httplib::ThreadPool(n); };
     if (!options.web.empty()) server.set_mount_point("/", options.web.string());
     server.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
       refuse(res, 500, "internal error");

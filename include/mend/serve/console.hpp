@@ -24,6 +24,8 @@ struct ConsoleOptions {
   std::vector<Token> tokens;
   std::filesystem::path web;  // the folder of the page (index.html)
   std::size_t max_body = 64 * 1024;
+  // Worker threads: each open event stream holds one, so this bounds the streams plus concurrent requests.
+  std::size_t threads = 128;
   execute::RunOptions run;  // seed, durations, planner options
 };
 
