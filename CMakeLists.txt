@@ -83,11 +83,11 @@ mend_module(generate    DEPENDS model procedure schedule llm)
 mend_module(repository  DEPENDS model procedure generate USES SQLite::SQLite3)
 mend_module(execute     DEPENDS model schedule procedure contingency generate repository USES nlohmann_json::nlohmann_json)
 mend_module(evaluate    DEPENDS model procedure schedule contingency generate repository execute)
-mend_module(serve       DEPENDS model schedule procedure contingency generate repository execute io viz
-                        USES PkgConfig::HTTPLIB PkgConfig::BROTLI ZLIB::ZLIB OpenSSL::SSL OpenSSL::Crypto
-                             nlohmann_json::nlohmann_json)
 mend_module(report      DEPENDS model schedule procedure io contingency repository)
 target_link_libraries(mend_report PUBLIC nlohmann_json::nlohmann_json)  # its header hands out nlohmann::json
+mend_module(serve       DEPENDS model schedule procedure contingency generate repository execute io viz report
+                        USES PkgConfig::HTTPLIB PkgConfig::BROTLI ZLIB::ZLIB OpenSSL::SSL OpenSSL::Crypto
+                             nlohmann_json::nlohmann_json)
 mend_module(frontend    DEPENDS model schedule procedure io contingency)
 
 # Every folder under src/ is a module declared above, so none is left out of the layering.

@@ -74,7 +74,16 @@ async function drawInbox() {
     const title = document.createElement('div');
     title.textContent = 'Contingency ' + r.contingency + ', score ' + r.score.toFixed(2);
     const code = document.createElement('pre');
+    code.className = 'code';
     code.textContent = r.code;
+    const effect = document.createElement('div');
+    effect.className = 'effect';
+    effect.textContent = r.makespan_after === null
+      ? 'it would not apply: ' + (r.preview_problem || '?')
+      : 'plan makespan ' + r.makespan_before.toFixed(1) + ' s -> ' + r.makespan_after.toFixed(1) + ' s';
+    const diff = document.createElement('pre');
+    diff.className = 'diff';
+    diff.textContent = r.diff.join('\n');
     const notes = document.createElement('ul');
     r.notes.forEach((n) => { const li = document.createElement('li'); li.textContent = n; notes.appendChild(li); });
     const approve = document.createElement('button');
@@ -85,7 +94,7 @@ async function drawInbox() {
     reject.textContent = 'Reject';
     reject.className = 'reject';
     reject.onclick = () => decide(r.id, 'reject', prompt('Why is it rejected?') || '');
-    div.append(title, code, notes, approve, reject);
+    div.append(title, effect, code, diff, notes, approve, reject);
     box.appendChild(div);
   }
 }
@@ -101,6 +110,8 @@ async function decide(id, verdict, reason) {
 }
 
 function showStatus(s) {
+  $('instruct').hidden = !s.instruction_wanted;
+  $('wanted').textContent = s.instruction_wanted ? 'No procedure was accepted for ' + s.instruction_wanted + ': write an instruction.' : '';
   const m = s.plan_makespan === null ? '-' : s.plan_makespan.toFixed(1) + ' s';
   say(s.phase + ' | t ' + s.now.toFixed(1) + ' s | tasks ' + s.tasks_done + '/' + s.tasks_total + ' | plan ' + m +
       (s.reviews_waiting ? ' | ' + s.reviews_waiting + ' waiting for review' : '') + (s.outcome ? ' | ' + s.outcome : ''));
@@ -188,6 +199,16 @@ $('search').onsubmit = async (ev) => {
       d.append(s, pre);
       $('found').appendChild(d);
     }
+  } catch (e) {
+    say(e.message, true);
+  }
+};
+$('instruct').onsubmit = async (ev) => {
+  ev.preventDefault();
+  try {
+    await json('/api/instruction', { method: 'POST', body: JSON.stringify({ text: $('instruction').value }) });
+    $('instruction').value = '';
+    $('error').textContent = '';
   } catch (e) {
     say(e.message, true);
   }

@@ -1,7 +1,9 @@
+#include <mend/contingency/recover.hpp>
 #include <mend/execute/pipeline.hpp>
 #include <mend/execute/trace.hpp>
 #include <mend/io/scenario_io.hpp>
 #include <mend/io/schedule_io.hpp>
+#include <mend/report/text.hpp>
 #include <mend/repository/examples.hpp>
 #include <mend/serve/console.hpp>
 #include <mend/viz/gantt.hpp>
@@ -33,6 +35,11 @@ struct Review {
   std::vector<std::string> notes;
   std::optional<execute::Verdict> verdict;
   Clock::time_point asked;
+  // What approving it would do, worked out before it is shown: the structural diff and the re-plan.
+  std::vector<std::string> diff;
+  double makespan_before = 0;
+  std::optional<double> makespan_after;
+  std::string preview_problem;
 };
 
 void reply(httplib::Response& res, int status, const Json& body) {
@@ -85,6 +92,12 @@ struct Console::State {
   std::vector<Review> reviews;
   std::deque<model::ScenarioEvent> injected;
   std::string outcome;
+  // The moment of the contingency being handled, for the previews.
+  std::optional<model::Cell> detected_cell;
+  std::optional<model::ExecutionState> detected_state;
+  // When every candidate was rejected: what the expert is asked for, and the instruction once given.
+  std::string instruction_wanted;
+  std::optional<std::string> instruction;
 
   State(model::Cell c, model::Scenario s, repository::Repository& r, const generate::Generator& g,
         const generate::Generator& i, ConsoleOptions o)
@@ -113,8 +126,23 @@ struct Console::State {
 
   // The expert's verdict on a candidate, from the inbox; the cell waits the real time it takes.
   execute::Verdict review(const generate::Candidate& c, const model::Contingency& contingency) {
+    Review preview;
+    {
+      std::lock_guard lock(m);
+      preview.makespan_before = makespan.value_or(0);
+    }
+    contingency::RecoverOptions recover = options.run.recover;
+    recover.nominal_makespan = preview.makespan_before;
+    auto what_if = contingency::recover(*detected_cell, *detected_state, {{contingency, c.procedure}}, recover);
+    if (what_if) {
+      for (const auto& d : what_if->diffs)
+        for (auto& line : report::diff_lines(d)) preview.diff.push_back(std::move(line));
+      preview.makespan_after = what_if->plan.schedule.makespan;
+    } else {
+      preview.preview_problem = what_if.error().str();
+    }
     std::unique_lock lock(m);
-    Review& r = reviews.emplace_back();
+    Review& r = reviews.emplace_back(std::move(preview));
     r.id = reviews.size();
     r.contingency = contingency.name;
     r.code = c.code;
@@ -157,11 +185,43 @@ struct Console::State {
     }
   }
 
+  // The pipeline's answer; when it has none (every candidate rejected, or none confident), the expert is
+  // asked for an instruction in the console, and the instruction reader answers that, until one is approved.
+  std::expected<execute::Approval, model::Error> procure(execute::RepositoryPipeline& pipeline, const model::Cell& c,
+                                                         const model::ExecutionState& state,
+                                                         const model::Contingency& k, const std::string& given) {
+    {
+      std::lock_guard lock(m);
+      detected_cell = c;
+      detected_state = state;
+    }
+    auto answer = pipeline(c, state, k, given);
+    while (!answer) {
+      std::unique_lock lock(m);
+      instruction_wanted = k.name + ": " + answer.error().message;
+      phase = "instruction";
+      changed.notify_all();
+      changed.wait(lock, [&] { return stopping || instruction.has_value(); });
+      if (stopping) return answer;
+      const std::string text = *instruction;
+      instruction.reset();
+      instruction_wanted.clear();
+      phase = "running";
+      lock.unlock();
+      answer = pipeline(c, state, k, text);
+    }
+    return answer;
+  }
+
   void run() {
     execute::RepositoryPipeline pipeline(
         repo, generator, instruction_reader,
         {.reviewer = [this](const generate::Candidate& c, const model::Contingency& k) { return review(c, k); },
          .validate = options.run.recover.validate});
+    const execute::Procure ask = [this, &pipeline](const model::Cell& c, const model::ExecutionState& state,
+                                                   const model::Contingency& k, const std::string& given) {
+      return procure(pipeline, c, state, k, given);
+    };
     execute::RunOptions run_options = options.run;
     run_options.advance = [this](double from, double to) { return advance(from, to); };
     run_options.incoming = [this](double) {
@@ -175,7 +235,7 @@ struct Console::State {
       plan = p;
     };
     Feed feed(*this);
-    auto result = execute::run(cell, scenario, pipeline.procure(), run_options, {&feed});
+    auto result = execute::run(cell, scenario, ask, run_options, {&feed});
     std::lock_guard lock(m);
     if (!result) outcome = result.error().str();
     else outcome = result->complete ? "every task done" : result->stopped;
@@ -207,7 +267,8 @@ struct Console::State {
     return {{"phase", phase}, {"now", now}, {"tasks_done", done}, {"tasks_total", total},
             {"plan_makespan", makespan ? Json(*makespan) : Json()}, {"events", events.size()},
             {"reviews_waiting", std::count_if(reviews.begin(), reviews.end(), [](const Review& r) { return !r.verdict; })},
-            {"outcome", outcome}, {"scenario", scenario.name}, {"speed", options.speed}};
+            {"outcome", outcome}, {"scenario", scenario.name}, {"speed", options.speed},
+            {"instruction_wanted", instruction_wanted}};
   }
 
   void routes() {
@@ -284,7 +345,10 @@ struct Console::State {
       Json list = Json::array();
       for (const auto& r : reviews) {
         Json j{{"id", r.id}, {"contingency", r.contingency}, {"code", r.code}, {"score", r.score}, {"notes", r.notes},
-               {"state", r.verdict ? (r.verdict->approve ? "approved" : "rejected") : "waiting"}};
+               {"state", r.verdict ? (r.verdict->approve ? "approved" : "rejected") : "waiting"},
+               {"diff", r.diff}, {"makespan_before", r.makespan_before},
+               {"makespan_after", r.makespan_after ? Json(*r.makespan_after) : Json()}};
+        if (!r.preview_problem.empty()) j["preview_problem"] = r.preview_problem;
         if (r.verdict) j["reviewer"] = r.verdict->reviewer, j["reason"] = r.verdict->reason;
         list.push_back(std::move(j));
       }
@@ -311,6 +375,21 @@ struct Console::State {
                                    reason.empty() ? (approve ? "approved in the console" : "rejected in the console") : reason, 0};
       changed.notify_all();
       reply(res, 200, {{"id", id}, {"state", approve ? "approved" : "rejected"}, {"reviewer", who->name}});
+    });
+    // The expert's instruction, when the console asks for one (status: instruction_wanted).
+    server.Post("/api/instruction", [this](const httplib::Request& req, httplib::Response& res) {
+      if (!allowed(req, res, Role::expert)) return;
+      const auto body = Json::parse(req.body, nullptr, false);
+      if (body.is_discarded() || !body.is_object() || !body.contains("text") || !body["text"].is_string() ||
+          body["text"].get<std::string>().empty())
+        return refuse(res, 400, "the body must be a JSON object with a non-empty text 'text'",
+                      "send {\"text\": \"arm_J1 waits for the reset (20 s). Then ...\"}");
+      std::lock_guard lock(m);
+      if (instruction_wanted.empty() || instruction)
+        return refuse(res, 409, "no instruction is asked for now", "write one when the status says instruction_wanted");
+      instruction = body["text"].get<std::string>();
+      changed.notify_all();
+      reply(res, 202, {{"accepted", true}});
     });
     server.Post(R"(/api/run/(start|pause|resume|stop))", [this](const httplib::Request& req, httplib::Response& res) {
       if (!allowed(req, res, Role::operator_)) return;
@@ -383,7 +462,13 @@ std::expected<int, model::Error> Console::start() {
     return std::unexpected(model::Error{"cannot listen on " + s.options.host + ":" + std::to_string(s.options.port) +
                                             " (in use, or not an address of this machine)",
                                         {}, model::ErrorKind::unreadable});
-  s.http = std::thread([&s] { s.server.listen_after_bind(); });
+  auto ended = std::make_shared<std::atomic<bool>>(false);
+  s.http = std::thread([&s, ended] {
+    s.server.listen_after_bind();
+    *ended = true;
+  });
+  // Until the server loop runs, a stop() would be lost and the loop would never end.
+  while (!s.server.is_running() && !*ended) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   return port;
 }
 

@@ -70,7 +70,9 @@ try {
   // approval needs an expert.
   await page.waitForSelector('.review .approve', { timeout: 30000 });
   await page.screenshot({ path: join(artifacts, '2-inbox.png') });
-  check((await page.locator('.review pre').textContent()).includes('def recovery_'), 'the inbox shows the code');
+  check((await page.locator('.review pre.code').textContent()).includes('def recovery_'), 'the inbox shows the code');
+  check((await page.locator('.review pre.diff').textContent()).length > 0, 'the inbox shows the structural diff');
+  check((await page.locator('.review .effect').textContent()).includes(' s -> '), 'the inbox shows the makespan before and after');
   await page.click('.review .approve');
   await page.waitForFunction(() => document.getElementById('error').textContent.includes('needs the expert role'));
   check(true, 'an operator cannot approve (403 shown)');

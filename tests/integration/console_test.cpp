@@ -154,3 +154,53 @@ TEST(Console, BadRequestsGetClearErrors) {
   EXPECT_EQ(f.get("/api/events?since=abc", viewer)->status, 400);
   EXPECT_EQ(f.post("/api/run/pause", operator_)->status, 409);
 }
+
+// When the expert rejects every candidate, the console asks for an instruction; the procedure read from it
+// comes to the inbox with its diff and re-planned makespan, and once approved the run goes on.
+TEST(Console, AfterEveryCandidateIsRejectedTheExpertsInstructionIsRead) {
+  Fixture f;
+  const auto scenario = f.dir.file("light_curtain.yaml",
+                                   "name: light curtain\nevents:\n  - at: 705\n    contingency: {name: light curtain "
+                                   "tripped, category: misc, failed: J_fasten_wheel_fl, agent: arm_J1}\n");
+  auto read = io::read_scenario(scenario, f.cell.cell);
+  ASSERT_TRUE(read) << read.error().str();
+  f.console.reset();
+  auto tokens = serve::parse_tokens(std::string("operator otto ") + operator_ + "\nexpert erin " + expert + "\n", "t");
+  serve::ConsoleOptions options{.port = 0, .speed = 2000, .tokens = *tokens};
+  options.run.recover.plan.time_limit_s = 2;
+  options.run.sample_durations = false;
+  f.console.emplace(f.cell.cell, *read, *f.repo, f.case_based, f.reader, options);
+  const int port = *f.console->start();
+  f.client.emplace("127.0.0.1", port);
+  auto status = [&] { return nlohmann::json::parse(f.get("/api/status", expert)->body); };
+  EXPECT_EQ(f.post("/api/instruction", expert, R"({"text": "wait"})")->status, 409) << "none asked for yet";
+  ASSERT_EQ(f.post("/api/run/start", operator_)->status, 200);
+  // Reject whatever the generator offers, until the console asks for an instruction.
+  ASSERT_TRUE(f.until([&] {
+    auto s = status();
+    if (s.at("reviews_waiting") == 1) {
+      auto reviews = nlohmann::json::parse(f.get("/api/reviews", expert)->body).at("reviews");
+      f.post("/api/reviews/" + std::to_string(reviews.back().at("id").get<int>()) + "/reject", expert,
+             R"({"reason": "not this"})");
+    }
+    return !s.at("instruction_wanted").get<std::string>().empty();
+  })) << status().dump();
+  EXPECT_EQ(status().at("phase"), "instruction");
+  EXPECT_TRUE(contains(status().at("instruction_wanted").get<std::string>(), "light curtain tripped")) << status().dump();
+  EXPECT_EQ(f.post("/api/instruction", expert, R"({"text": 5})")->status, 400);
+  EXPECT_EQ(f.post("/api/instruction", operator_, R"({"text": "x"})")->status, 403);
+  ASSERT_EQ(f.post("/api/instruction", expert,
+                   R"({"text": "arm_J1 waits for the reset (20 s). Then arm_J1 restarts the fastening."})")
+                ->status,
+            202);
+  ASSERT_TRUE(f.until([&] { return status().at("reviews_waiting") == 1; })) << status().dump();
+  auto reviews = nlohmann::json::parse(f.get("/api/reviews", expert)->body).at("reviews");
+  const auto& last = reviews.back();
+  EXPECT_TRUE(contains(last.at("code").get<std::string>(), "wait")) << last.dump(2);
+  EXPECT_FALSE(last.at("diff").empty()) << last.dump(2);
+  ASSERT_TRUE(last.at("makespan_after").is_number()) << last.dump(2);
+  EXPECT_GT(last.at("makespan_after").get<double>(), last.at("makespan_before").get<double>());
+  ASSERT_EQ(f.post("/api/reviews/" + std::to_string(last.at("id").get<int>()) + "/approve", expert)->status, 200);
+  ASSERT_TRUE(f.until([&] { return status().at("phase") == "finished"; })) << status().dump();
+  EXPECT_EQ(status().at("outcome"), "every task done");
+}
