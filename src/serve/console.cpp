@@ -339,6 +339,31 @@ struct Console::State {
         return sink.write(out.data(), out.size());
       });
     });
+    // The contingencies so far, from the trace: when each was detected, the procedures, the re-plan.
+    server.Get("/api/contingencies", [this](const httplib::Request& req, httplib::Response& res) {
+      if (!allowed(req, res, Role::viewer)) return;
+      std::lock_guard lock(m);
+      Json list = Json::array();
+      Json plan_before;
+      bool open = false;
+      for (const auto& e : events) {
+        const std::string kind = e.at("event");
+        if (kind == "contingency") {
+          if (!open) list.push_back({{"detected", e.at("t")}, {"contingencies", Json::array()}, {"procedures", Json::array()},
+                                     {"plan_before", plan_before}, {"plan_after", nullptr}});
+          open = true;
+          list.back()["contingencies"].push_back({{"task", e.value("task", "")}, {"agent", e.value("agent", "")},
+                                                  {"what", e.value("detail", "")}});
+        } else if (kind == "procedure" && open) {
+          list.back()["procedures"].push_back(e.value("detail", ""));
+        } else if (kind == "replan") {
+          if (open) list.back()["plan_after"] = e.value("makespan", Json());
+          open = false;
+          plan_before = e.value("makespan", Json());
+        }
+      }
+      reply(res, 200, {{"contingencies", list}});
+    });
     server.Get("/api/reviews", [this](const httplib::Request& req, httplib::Response& res) {
       if (!allowed(req, res, Role::viewer)) return;
       std::lock_guard lock(m);

@@ -128,6 +128,11 @@ TEST(Console, AnExpertApprovesTheGeneratedProcedureAndTheRunGoesOn) {
   EXPECT_EQ(events.back().at("event"), "end");
   auto later = nlohmann::json::parse(f.get("/api/events?since=" + std::to_string(events.size() - 1), viewer)->body);
   EXPECT_EQ(later.at("events").size(), 1u);
+  auto handled = nlohmann::json::parse(f.get("/api/contingencies", viewer)->body).at("contingencies");
+  ASSERT_EQ(handled.size(), 3u) << handled.dump(1);
+  EXPECT_EQ(handled[1].at("detected"), 420);
+  EXPECT_TRUE(contains(handled[1].at("procedures").dump(), "approved by erin")) << handled[1].dump(1);
+  EXPECT_TRUE(handled[2].at("plan_after").is_number());
   auto gantt = f.get("/api/gantt.svg", viewer);
   EXPECT_EQ(gantt->status, 200);
   EXPECT_TRUE(contains(gantt->body, "<svg"));
@@ -203,4 +208,18 @@ TEST(Console, AfterEveryCandidateIsRejectedTheExpertsInstructionIsRead) {
   ASSERT_EQ(f.post("/api/reviews/" + std::to_string(last.at("id").get<int>()) + "/approve", expert)->status, 200);
   ASSERT_TRUE(f.until([&] { return status().at("phase") == "finished"; })) << status().dump();
   EXPECT_EQ(status().at("outcome"), "every task done");
+}
+
+// The OpenAPI description names every route the server has.
+TEST(Console, TheOpenApiDescriptionListsEveryRoute) {
+  const std::string spec = read_text(source_dir() / "docs/openapi.yaml");
+  const std::string server = read_text(source_dir() / "src/serve/console.cpp");
+  for (const char* path : {"/api/status:", "/api/cell:", "/api/schedule:", "/api/gantt.svg:", "/api/events:",
+                           "/api/stream:", "/api/contingencies:", "/api/reviews:", "/api/reviews/{id}/approve:",
+                           "/api/reviews/{id}/reject:", "/api/instruction:", "/api/run/{action}:", "/api/repository:"})
+    EXPECT_TRUE(contains(spec, std::string("  ") + path)) << path;
+  std::size_t routes = 0;
+  for (std::size_t at = server.find("server.Get(\""); at != std::string::npos; at = server.find("server.Get(\"", at + 1)) ++routes;
+  for (std::size_t at = server.find("server.Post("); at != std::string::npos; at = server.find("server.Post(", at + 1)) ++routes;
+  EXPECT_EQ(routes, 13u) << "a route was added or removed: update docs/openapi.yaml and this list";
 }

@@ -1,0 +1,171 @@
+# The console's HTTP API (mend serve), as OpenAPI 3.0. docs/console.md explains each call in prose.
+openapi: 3.0.3
+info:
+  title: mend console
+  version: "1"
+  description: >
+    One run of a cell, watched and reviewed over HTTP. Every /api call needs a bearer token of a role:
+    viewer (read), operator (run control, events), expert (reviews, instructions). Errors are
+    {"error": text, "fix": text}: 400 bad body or parameter, 401 no valid token, 403 wrong role,
+    404 unknown, 409 not now, 413 body over 64 KiB.
+servers:
+  - url: http://127.0.0.1:8080
+security:
+  - bearer: []
+components:
+  securitySchemes:
+    bearer: {type: http, scheme: bearer}
+  schemas:
+    Error:
+      type: object
+      properties: {error: {type: string}, fix: {type: string}}
+      required: [error]
+    Status:
+      type: object
+      properties:
+        phase: {type: string, enum: [idle, running, paused, review, instruction, finished, stopped]}
+        now: {type: number}
+        tasks_done: {type: integer}
+        tasks_total: {type: integer}
+        plan_makespan: {type: number, nullable: true}
+        events: {type: integer}
+        reviews_waiting: {type: integer}
+        outcome: {type: string}
+        scenario: {type: string}
+        speed: {type: number}
+        instruction_wanted: {type: string}
+    TraceEvent:
+      type: object
+      properties:
+        seq: {type: integer}
+        t: {type: number}
+        event: {type: string, enum: [start, done, failed, contingency, procedure, replan, agent_back, ignored, end]}
+        task: {type: string}
+        agent: {type: string}
+        detail: {type: string}
+        makespan: {type: number}
+        done: {type: integer}
+        total: {type: integer}
+    Review:
+      type: object
+      properties:
+        id: {type: integer}
+        contingency: {type: string}
+        code: {type: string}
+        score: {type: number}
+        notes: {type: array, items: {type: string}}
+        state: {type: string, enum: [waiting, approved, rejected]}
+        diff: {type: array, items: {type: string}}
+        makespan_before: {type: number}
+        makespan_after: {type: number, nullable: true}
+        preview_problem: {type: string}
+        reviewer: {type: string}
+        reason: {type: string}
+  responses:
+    Refused:
+      description: refused (401, 403, 404, 409, 400 or 413)
+      content: {application/json: {schema: {$ref: '#/components/schemas/Error'}}}
+paths:
+  /api/status:
+    get:
+      summary: where the run is (viewer)
+      responses:
+        "200": {description: the status, content: {application/json: {schema: {$ref: '#/components/schemas/Status'}}}}
+        default: {$ref: '#/components/responses/Refused'}
+  /api/cell:
+    get:
+      summary: "the HTN of the plan in force with each task's status: {name, agents, tree} (viewer)"
+      responses:
+        "200": {description: the cell, content: {application/json: {schema: {type: object}}}}
+        default: {$ref: '#/components/responses/Refused'}
+  /api/schedule:
+    get:
+      summary: the plan in force, in the schedule format of docs/schedule-format.md (viewer)
+      responses:
+        "200": {description: the schedule, content: {application/json: {schema: {type: object}}}}
+        default: {$ref: '#/components/responses/Refused'}
+  /api/gantt.svg:
+    get:
+      summary: the plan in force as a Gantt chart with the current time marked (viewer)
+      responses:
+        "200": {description: the chart, content: {image/svg+xml: {schema: {type: string}}}}
+        default: {$ref: '#/components/responses/Refused'}
+  /api/events:
+    get:
+      summary: the trace after the first `since` events (viewer)
+      parameters:
+        - {name: since, in: query, schema: {type: integer, minimum: 0}}
+      responses:
+        "200":
+          description: the events
+          content:
+            application/json:
+              schema: {type: object, properties: {events: {type: array, items: {$ref: '#/components/schemas/TraceEvent'}}}}
+        default: {$ref: '#/components/responses/Refused'}
+    post:
+      summary: report an event (the scenario's event form, without `at`); it takes effect at once (operator)
+      requestBody: {required: true, content: {application/json: {schema: {type: object}}}}
+      responses:
+        "202": {description: accepted}
+        default: {$ref: '#/components/responses/Refused'}
+  /api/stream:
+    get:
+      summary: "server-sent events: `trace` per event as it happens, then `status` (viewer)"
+      responses:
+        "200": {description: the stream, content: {text/event-stream: {schema: {type: string}}}}
+        default: {$ref: '#/components/responses/Refused'}
+  /api/contingencies:
+    get:
+      summary: "the contingencies so far: {detected, contingencies, procedures, plan_before, plan_after} (viewer)"
+      responses:
+        "200": {description: the contingencies, content: {application/json: {schema: {type: object}}}}
+        default: {$ref: '#/components/responses/Refused'}
+  /api/reviews:
+    get:
+      summary: the procedures shown for review, with what approving each would do (viewer)
+      responses:
+        "200":
+          description: the reviews
+          content:
+            application/json:
+              schema: {type: object, properties: {reviews: {type: array, items: {$ref: '#/components/schemas/Review'}}}}
+        default: {$ref: '#/components/responses/Refused'}
+  /api/reviews/{id}/approve:
+    post:
+      summary: approve a waiting procedure (expert)
+      parameters: [{name: id, in: path, required: true, schema: {type: integer}}]
+      requestBody: {content: {application/json: {schema: {type: object, properties: {reason: {type: string}}}}}}
+      responses:
+        "200": {description: approved}
+        default: {$ref: '#/components/responses/Refused'}
+  /api/reviews/{id}/reject:
+    post:
+      summary: reject a waiting procedure (expert)
+      parameters: [{name: id, in: path, required: true, schema: {type: integer}}]
+      requestBody: {content: {application/json: {schema: {type: object, properties: {reason: {type: string}}}}}}
+      responses:
+        "200": {description: rejected}
+        default: {$ref: '#/components/responses/Refused'}
+  /api/instruction:
+    post:
+      summary: the instruction the console asks for when no procedure was accepted (expert)
+      requestBody:
+        required: true
+        content: {application/json: {schema: {type: object, properties: {text: {type: string}}, required: [text]}}}
+      responses:
+        "202": {description: accepted}
+        default: {$ref: '#/components/responses/Refused'}
+  /api/run/{action}:
+    post:
+      summary: run control (operator)
+      parameters: [{name: action, in: path, required: true, schema: {type: string, enum: [start, pause, resume, stop]}}]
+      responses:
+        "200": {description: the status after it, content: {application/json: {schema: {$ref: '#/components/schemas/Status'}}}}
+        default: {$ref: '#/components/responses/Refused'}
+  /api/repository:
+    get:
+      summary: the approved procedures most like the words (viewer)
+      parameters: [{name: q, in: query, schema: {type: string}}]
+      responses:
+        "200": {description: the entries, content: {application/json: {schema: {type: object}}}}
+        default: {$ref: '#/components/responses/Refused'}
