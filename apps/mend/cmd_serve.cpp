@@ -90,8 +90,9 @@ const Registration registration{Command{
       app.footer(
           "Tokens (--tokens FILE, else $MEND_CONSOLE_TOKENS with ';' between lines) are lines ROLE NAME SECRET:\n"
           "a viewer reads, an operator also starts, pauses and reports events, an expert also approves and\n"
-          "rejects procedures. Requests send Authorization: Bearer SECRET. The API is described in\n"
-          "docs/console.md. Exit codes: 0 stopped, 2 bad usage or unreadable input.");
+          "rejects procedures and writes the instruction the console asks for when none was accepted.\n"
+          "Requests send Authorization: Bearer SECRET. The API is described in docs/console.md and\n"
+          "docs/openapi.yaml. Exit codes: 0 stopped, 2 bad usage or unreadable input.");
       auto a = std::make_shared<ServeArgs>();
       add_cell_arguments(app, a->input, frontend::CellCount::one);
       app.add_option("--scenario", a->scenario, "Scenario file (docs/run.md)");
