@@ -141,8 +141,7 @@ Table success_table(const evaluate::Evaluation& e, const std::map<Category, Cate
   return t;
 }
 
-Table t_gen_table(const evaluate::Evaluation& e, const std::map<Category, CategoryFigures>& f,
-                  const evaluate::HumanModel& human) {
+Table t_gen_table(const std::map<Category, CategoryFigures>& f, const evaluate::HumanModel& human) {
   Table t{{"category", "mend t_gen", "human model t_gen", "paper: LLM", "paper: human"}};
   for (Category c : categories) {
     if (!f.contains(c)) continue;
@@ -150,7 +149,6 @@ Table t_gen_table(const evaluate::Evaluation& e, const std::map<Category, Catego
     t.push_back({std::string(model::to_string(c)), plus_t(x.t_gen), plus_t(x.t_gen_human), plus_t(paper_llm.at(c)),
                  plus_t(human.programming.at(c))});
   }
-  (void)e;
   return t;
 }
 
@@ -233,7 +231,7 @@ std::string report_page(const evaluate::Evaluation& e, const std::map<Category, 
 
   viz::ReportSection gen{.heading = "t_gen, the time until an accepted procedure exists (paper Table I)"};
   gen.facts.push_back(human_model_text(options.human));
-  gen.table = t_gen_table(e, f, options.human);
+  gen.table = t_gen_table(f, options.human);
   viz::BarChart gen_bars{.title = "t_gen as a share of the nominal makespan t", .unit = "% of t"};
   std::vector<viz::BarSeries> gs(4);
   gs[0].name = "mend";
@@ -443,7 +441,7 @@ int run(const EvalArgs& a, const GlobalOptions& global) {
   std::cout << "mend eval " << a.suite << ": " << notes.front() << "\n";
   print_table(std::cout, "Success per category (paper Fig. 9):", success_table(*e, f));
   print_table(std::cout, "t_gen, until an accepted procedure exists, as a share of t (paper Table I):",
-              t_gen_table(*e, f, options.human));
+              t_gen_table(f, options.human));
   std::cout << "  " << human_model_text(options.human) << "\n";
   print_table(std::cout, "t', the new makespan (paper Fig. 10):", makespan_table(*e, f));
   if (a.samples > 0)

@@ -2,6 +2,7 @@
 #include <mend/evaluate/evaluation.hpp>
 #include <mend/evaluate/judge.hpp>
 #include <mend/execute/trace.hpp>
+#include <mend/model/seed.hpp>
 #include <mend/repository/examples.hpp>
 #include <mend/repository/files.hpp>
 
@@ -18,9 +19,7 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 // A seed of its own per scenario and purpose, so that scenarios do not depend on their order.
 std::uint64_t seed_for(std::uint64_t seed, const std::string& name, std::string_view purpose) {
-  std::uint64_t h = 14695981039346656037ULL ^ seed;
-  for (unsigned char c : name + '\n' + std::string(purpose)) h = (h ^ c) * 1099511628211ULL;
-  return h;
+  return model::text_seed(seed, name + '\n' + std::string(purpose));
 }
 
 double draw(const execute::ReviewDelay& d, std::mt19937_64& rng) {
@@ -214,7 +213,7 @@ std::expected<Evaluation, model::Error> evaluate(const model::Suite& suite, cons
       outcome = ScenarioRun(suite.scenarios[i], cell, repo, generators, options, e.nominal).run();
       return std::unexpected(model::Error{"rolled back"});
     });
-    (void)kept;
+    if (!outcome) return std::unexpected(kept.error());  // the transaction could not even begin
     if (!*outcome) return std::unexpected(outcome->error());
     e.outcomes.push_back(std::move(**outcome));
     if (options.progress) options.progress(i, suite.scenarios.size(), suite.scenarios[i].name);

@@ -1,5 +1,6 @@
 #include <mend/execute/pipeline.hpp>
 #include <mend/model/number.hpp>
+#include <mend/model/seed.hpp>
 #include <mend/repository/examples.hpp>
 
 #include <algorithm>
@@ -25,14 +26,6 @@ std::string normalised(std::string_view name) {
 bool same_contingency(const model::Contingency& stored, const model::Contingency& wanted) {
   if (!stored.name.empty() && normalised(stored.name) == normalised(wanted.name)) return true;
   return !stored.failed.empty() && stored.failed == wanted.failed && stored.category == wanted.category;
-}
-
-// FNV-1a: a seed that depends only on what is reviewed, so a resumed run's reviewer draws what it drew
-// before, however many reviews the log already holds.
-std::uint64_t text_seed(std::uint64_t seed, std::string_view text) {
-  std::uint64_t h = 14695981039346656037ULL ^ seed;
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
-  return h;
 }
 
 }  // namespace
@@ -137,7 +130,7 @@ std::expected<Approval, model::Error> RepositoryPipeline::operator()(const model
 
 Reviewer simulated_reviewer(ReviewDelay delay, std::string name, std::uint64_t seed) {
   return [delay, name = std::move(name), seed](const generate::Candidate& c, const model::Contingency& contingency) {
-    std::mt19937_64 rng(text_seed(seed, contingency.name + '\n' + contingency.failed + '\n' + c.code));
+    std::mt19937_64 rng(model::text_seed(seed, contingency.name + '\n' + contingency.failed + '\n' + c.code));
     const double s = std::min(delay.cap_s, std::lognormal_distribution<double>(std::log(delay.median_s), delay.sigma)(rng));
     return Verdict{true, name,
                    "simulated review: " + model::format_number(s, 1) + " s (lognormal, median " +
