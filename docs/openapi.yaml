@@ -54,16 +54,23 @@ components:
         code: {type: string}
         score: {type: number}
         notes: {type: array, items: {type: string}}
-        state: {type: string, enum: [waiting, approved, rejected]}
+        state: {type: string, enum: [waiting, approved, rejected, edited]}
         diff: {type: array, items: {type: string}}
         makespan_before: {type: number}
         makespan_after: {type: number, nullable: true}
         preview_problem: {type: string}
         reviewer: {type: string}
         reason: {type: string}
+        edited:
+          description: the expert's changed version, approved in place of the code (state edited)
+          type: object
+          properties:
+            code: {type: string}
+            diff: {type: array, items: {type: string}}
+            makespan_after: {type: number, nullable: true}
   responses:
     Refused:
-      description: refused (401, 403, 404, 409, 400 or 413)
+      description: refused (401, 403, 404, 409, 400, 413, or 422 for an edit that does not validate or apply)
       content: {application/json: {schema: {$ref: '#/components/schemas/Error'}}}
 paths:
   /api/status:
@@ -145,6 +152,21 @@ paths:
       requestBody: {content: {application/json: {schema: {type: object, properties: {reason: {type: string}}}}}}
       responses:
         "200": {description: rejected}
+        default: {$ref: '#/components/responses/Refused'}
+  /api/reviews/{id}/edit:
+    post:
+      summary: >-
+        approve a changed version of a waiting procedure (expert). The code (any procedure syntax) must parse,
+        validate against the cell at detection and apply; it is stored as an edit that supersedes the candidate
+      parameters: [{name: id, in: path, required: true, schema: {type: integer}}]
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {type: object, properties: {code: {type: string}, reason: {type: string}}, required: [code]}
+      responses:
+        "200": {description: 'the edit, approved: its canonical code, diff and makespan_after'}
+        "422": {description: 'the edit does not validate (diagnostics: each finding with its place) or does not apply'}
         default: {$ref: '#/components/responses/Refused'}
   /api/instruction:
     post:

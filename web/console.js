@@ -58,9 +58,24 @@ async function refresh() {
   }
 }
 
+function button(text, className, onclick) {
+  const b = document.createElement('button');
+  b.textContent = text;
+  b.className = className;
+  b.onclick = onclick;
+  return b;
+}
+
+// The ids of the reviews on show: a waiting review never changes, so the inbox is rebuilt only when one
+// arrives or is decided, and an edit in progress survives the stream's redraws.
+let inboxShown = null;
+
 async function drawInbox() {
   const { reviews } = await json('/api/reviews');
   const waiting = reviews.filter((r) => r.state === 'waiting');
+  const shown = waiting.map((r) => r.id).join(',');
+  if (shown === inboxShown) return;
+  inboxShown = shown;
   const box = $('inbox');
   box.textContent = '';
   if (waiting.length === 0) {
@@ -86,16 +101,53 @@ async function drawInbox() {
     diff.textContent = r.diff.join('\n');
     const notes = document.createElement('ul');
     r.notes.forEach((n) => { const li = document.createElement('li'); li.textContent = n; notes.appendChild(li); });
-    const approve = document.createElement('button');
-    approve.textContent = 'Approve';
-    approve.className = 'approve';
-    approve.onclick = () => decide(r.id, 'approve');
-    const reject = document.createElement('button');
-    reject.textContent = 'Reject';
-    reject.className = 'reject';
-    reject.onclick = () => decide(r.id, 'reject', prompt('Why is it rejected?') || '');
-    div.append(title, effect, code, diff, notes, approve, reject);
+    const findings = document.createElement('ul');
+    findings.className = 'findings error';
+    const approve = button('Approve', 'approve', () => decide(r.id, 'approve'));
+    const reject = button('Reject', 'reject', () => decide(r.id, 'reject', prompt('Why is it rejected?') || ''));
+    // Editing turns the code into a text box; the server checks the changed version before approving it.
+    const edit = button('Edit', 'edit', () => {
+      const text = document.createElement('textarea');
+      text.className = 'edit-code';
+      text.rows = 14;
+      text.wrap = 'off';  // code lines stay whole
+      text.value = r.code;
+      code.replaceWith(text);
+      const send = button('Approve edit', 'approve-edit', () => sendEdit(r.id, text.value, findings));
+      const cancel = button('Cancel', 'cancel', () => {
+        text.replaceWith(code);
+        send.remove();
+        cancel.remove();
+        findings.textContent = '';
+        approve.hidden = edit.hidden = false;
+      });
+      approve.hidden = edit.hidden = true;
+      div.insertBefore(cancel, findings);
+      div.insertBefore(send, cancel);
+    });
+    div.append(title, effect, code, diff, notes, approve, edit, reject, findings);
     box.appendChild(div);
+  }
+}
+
+async function sendEdit(id, code, findings) {
+  try {
+    const res = await api('/api/reviews/' + id + '/edit', { method: 'POST', body: JSON.stringify({ code }) });
+    const body = await res.json().catch(() => ({}));
+    findings.textContent = '';
+    if (!res.ok) {
+      say((body.error || res.statusText) + (body.fix ? ' (' + body.fix + ')' : ''), true);
+      for (const d of body.diagnostics || []) {
+        const li = document.createElement('li');
+        li.textContent = 'line ' + d.line + ':' + d.column + ': ' + d.message + (d.hint ? ' (' + d.hint + ')' : '');
+        findings.appendChild(li);
+      }
+      return;
+    }
+    $('error').textContent = '';
+    await drawInbox();
+  } catch (e) {
+    say(e.message, true);
   }
 }
 

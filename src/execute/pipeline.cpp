@@ -104,21 +104,30 @@ std::expected<Approval, model::Error> RepositoryPipeline::operator()(const model
   for (const generate::Candidate* c : valid) {
     const Verdict v = options_.reviewer(*c, contingency);
     waited += v.delay_s;
-    std::optional<repository::EntryId> entry;
+    std::optional<repository::EntryId> entry, edit;
     auto stored = repo_.transaction([&]() -> std::expected<void, model::Error> {
       auto id = repo_.propose({c->procedure, cell.name, source, signals, {}},
                               {generate::candidate_attempt(*proposal, *c, instruction)});
       if (!id) return std::unexpected(id.error());
       entry = *id;
       if (!v.approve) return repo_.reject(*id, {v.reviewer, v.reason, {}});
-      auto ok = repo_.approve(*id, {{v.reviewer, v.reason, {}}, &cell, options_.validate});
+      if (v.edited) {
+        // The candidate stays as proposed; approving its edit supersedes it, so both are kept.
+        auto edit_id = repo_.propose(
+            {*v.edited, cell.name, repository::Source::human, repository::signals(v.edited->contingency, cell), *id});
+        if (!edit_id) return std::unexpected(edit_id.error());
+        edit = *edit_id;
+      }
+      auto ok = repo_.approve(edit.value_or(*id), {{v.reviewer, v.reason, {}}, &cell, options_.validate});
       if (!ok) return std::unexpected(ok.error());
       return {};
     });
     if (!stored) return std::unexpected(stored.error());
     if (v.approve)
-      return Approval{c->procedure, waited,
-                      proposal->generator + " as entry " + std::to_string(*entry) + ", approved by " + v.reviewer +
+      return Approval{v.edited.value_or(c->procedure), waited,
+                      proposal->generator + " as entry " + std::to_string(*entry) +
+                          (edit ? ", edited by " + v.reviewer + " as entry " + std::to_string(*edit) + " and approved"
+                                : ", approved by " + v.reviewer) +
                           " after " + model::format_number(waited, 1) + " s"};
     refusals += (refusals.empty() ? "" : "; ") + ("entry " + std::to_string(*entry) + ": " + v.reason);
   }

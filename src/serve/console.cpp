@@ -3,6 +3,8 @@
 #include <mend/execute/trace.hpp>
 #include <mend/io/scenario_io.hpp>
 #include <mend/io/schedule_io.hpp>
+#include <mend/procedure/syntax.hpp>
+#include <mend/report/json.hpp>
 #include <mend/report/text.hpp>
 #include <mend/repository/examples.hpp>
 #include <mend/serve/console.hpp>
@@ -12,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -26,21 +29,35 @@ namespace {
 using Json = nlohmann::ordered_json;
 using Clock = std::chrono::steady_clock;
 
+// What approving a procedure would do, worked out before the expert decides: the structural diff and the
+// re-plan, or why it would not apply.
+struct Preview {
+  std::vector<std::string> diff;
+  std::optional<double> makespan_after;
+  std::string problem;
+};
+
 // A generated procedure waiting in the inbox for an expert.
 struct Review {
   std::size_t id = 0;
-  std::string contingency;
+  model::Contingency contingency;
   std::string code;
   double score = 0;
   std::vector<std::string> notes;
   std::optional<execute::Verdict> verdict;
   Clock::time_point asked;
-  // What approving it would do, worked out before it is shown: the structural diff and the re-plan.
-  std::vector<std::string> diff;
   double makespan_before = 0;
-  std::optional<double> makespan_after;
-  std::string preview_problem;
+  Preview preview;
+  // The expert's changed version, when the verdict approved an edit.
+  std::string edited_code;
+  Preview edited_preview;
 };
+
+Json preview_json(const Preview& p) {
+  Json j{{"diff", p.diff}, {"makespan_after", p.makespan_after ? Json(*p.makespan_after) : Json()}};
+  if (!p.problem.empty()) j["preview_problem"] = p.problem;
+  return j;
+}
 
 void reply(httplib::Response& res, int status, const Json& body) {
   res.status = status;
@@ -51,6 +68,14 @@ void refuse(httplib::Response& res, int status, const std::string& message, cons
   Json body{{"error", message}};
   if (!fix.empty()) body["fix"] = fix;
   reply(res, status, body);
+}
+
+// A whole number written in decimal digits only, within range; nothing else.
+std::optional<std::size_t> whole_number(std::string_view text) {
+  std::size_t n = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return n;
 }
 
 Json node_json(const model::Cell& cell, model::NodeId id, const std::map<std::string, std::string>& status) {
@@ -124,27 +149,36 @@ struct Console::State {
     }
   };
 
-  // The expert's verdict on a candidate, from the inbox; the cell waits the real time it takes.
-  execute::Verdict review(const generate::Candidate& c, const model::Contingency& contingency) {
-    Review preview;
-    {
-      std::lock_guard lock(m);
-      preview.makespan_before = makespan.value_or(0);
-    }
+  // The re-plan if `procedure` were applied at the moment of detection. Runs the planner, so it is called
+  // without holding the lock (the moment does not change while a review waits).
+  Preview preview(const model::Cell& at_cell, const model::ExecutionState& at_state, double makespan_before,
+                  const model::Contingency& contingency, const procedure::Procedure& procedure) const {
     contingency::RecoverOptions recover = options.run.recover;
-    recover.nominal_makespan = preview.makespan_before;
-    auto what_if = contingency::recover(*detected_cell, *detected_state, {{contingency, c.procedure}}, recover);
+    recover.nominal_makespan = makespan_before;
+    Preview p;
+    auto what_if = contingency::recover(at_cell, at_state, {{contingency, procedure}}, recover);
     if (what_if) {
       for (const auto& d : what_if->diffs)
-        for (auto& line : report::diff_lines(d)) preview.diff.push_back(std::move(line));
-      preview.makespan_after = what_if->plan.schedule.makespan;
+        for (auto& line : report::diff_lines(d)) p.diff.push_back(std::move(line));
+      p.makespan_after = what_if->plan.schedule.makespan;
     } else {
-      preview.preview_problem = what_if.error().str();
+      p.problem = what_if.error().str();
     }
+    return p;
+  }
+
+  // The expert's verdict on a candidate, from the inbox; the cell waits the real time it takes.
+  execute::Verdict review(const generate::Candidate& c, const model::Contingency& contingency) {
+    Review shown;
+    {
+      std::lock_guard lock(m);
+      shown.makespan_before = makespan.value_or(0);
+    }
+    shown.preview = preview(*detected_cell, *detected_state, shown.makespan_before, contingency, c.procedure);
     std::unique_lock lock(m);
-    Review& r = reviews.emplace_back(std::move(preview));
+    Review& r = reviews.emplace_back(std::move(shown));
     r.id = reviews.size();
-    r.contingency = contingency.name;
+    r.contingency = contingency;
     r.code = c.code;
     r.score = c.score;
     r.notes = c.notes;
@@ -263,6 +297,74 @@ struct Console::State {
     return t;
   }
 
+  static std::string state_of(const Review& r) {
+    if (!r.verdict) return "waiting";
+    return r.verdict->edited ? "edited" : r.verdict->approve ? "approved" : "rejected";
+  }
+
+  // An expert's changed version of a waiting review, from the body's `code` (any procedure syntax): it must
+  // parse, validate against the cell at detection and apply; then it is approved in place of the candidate.
+  void edit(const httplib::Request& req, httplib::Response& res) {
+    const Token* who = allowed(req, res, Role::expert);
+    if (!who) return;
+    const auto body = Json::parse(req.body, nullptr, false);
+    if (body.is_discarded() || !body.is_object() || !body.contains("code") || !body["code"].is_string() ||
+        body["code"].get<std::string>().empty() || (body.contains("reason") && !body["reason"].is_string()))
+      return refuse(res, 400, "the body must be a JSON object with a non-empty text 'code' and an optional text 'reason'",
+                    "send {\"code\": \"def recovery(): ...\"}, the reviewed code with your changes");
+    const std::string code = body["code"];
+    const std::string reason = body.value("reason", "");
+    const std::size_t id = whole_number(req.matches[1].str()).value_or(0);
+    model::Contingency contingency;
+    double before = 0;
+    std::optional<model::Cell> at_cell;
+    std::optional<model::ExecutionState> at_state;
+    {
+      std::lock_guard lock(m);
+      if (id == 0 || id > reviews.size())
+        return refuse(res, 404, "there is no review " + (id ? std::to_string(id) : "of that number"),
+                      "GET /api/reviews lists them");
+      const Review& r = reviews[id - 1];
+      if (r.verdict) return refuse(res, 409, "review " + std::to_string(id) + " was already decided by " + r.verdict->reviewer);
+      contingency = r.contingency;
+      before = r.makespan_before;
+      at_cell = detected_cell;
+      at_state = detected_state;
+    }
+    auto parsed = procedure::parse(code, procedure::detect_syntax(code), {"edit"});
+    if (!parsed) return refuse(res, 400, parsed.error().str(), "correct the code at the place named");
+    if (parsed->size() != 1)
+      return refuse(res, 400, "the edit holds " + std::to_string(parsed->size()) + " procedures; send exactly one");
+    procedure::Procedure edited = std::move(parsed->front());
+    // The code form carries the contingency in its header lines; an edit without them keeps the review's.
+    if (edited.contingency.name.empty()) edited.contingency = contingency;
+    const auto found = procedure::validate(edited, *at_cell, &*at_state, options.run.recover.validate);
+    if (found.has_errors()) {
+      res.status = 422;
+      res.set_content(Json{{"error", "the edit does not validate against the cell; nothing was approved"},
+                           {"fix", "correct the findings and send it again"},
+                           {"diagnostics", report::diagnostics(found)}}
+                          .dump(),
+                      "application/json");
+      return;
+    }
+    Preview effect = preview(*at_cell, *at_state, before, contingency, edited);
+    if (!effect.makespan_after)
+      return refuse(res, 422, "the edit cannot be applied now: " + effect.problem, "change it so that it applies");
+    std::lock_guard lock(m);
+    Review& r = reviews[id - 1];
+    if (r.verdict) return refuse(res, 409, "review " + std::to_string(id) + " was already decided by " + r.verdict->reviewer);
+    r.edited_code = procedure::print_code({edited});
+    r.edited_preview = std::move(effect);
+    r.verdict = execute::Verdict{true, who->name, reason.empty() ? "edited and approved in the console" : reason, 0,
+                                 std::move(edited)};
+    changed.notify_all();
+    Json out{{"id", id}, {"state", "edited"}, {"reviewer", who->name}, {"code", r.edited_code},
+             {"makespan_before", before}};
+    out.update(preview_json(r.edited_preview));
+    reply(res, 200, out);
+  }
+
   Json status_json() {
     return {{"phase", phase}, {"now", now}, {"tasks_done", done}, {"tasks_total", total},
             {"plan_makespan", makespan ? Json(*makespan) : Json()}, {"events", events.size()},
@@ -310,11 +412,9 @@ struct Console::State {
       if (!allowed(req, res, Role::viewer)) return;
       std::size_t since = 0;
       if (req.has_param("since")) {
-        try {
-          since = std::stoul(req.get_param_value("since"));
-        } catch (const std::exception&) {
-          return refuse(res, 400, "'since' must be a whole number", "give the last sequence number seen, e.g. since=12");
-        }
+        const auto given = whole_number(req.get_param_value("since"));
+        if (!given) return refuse(res, 400, "'since' must be a whole number", "give the last sequence number seen, e.g. since=12");
+        since = *given;
       }
       std::lock_guard lock(m);
       Json list = Json::array();
@@ -369,12 +469,11 @@ struct Console::State {
       std::lock_guard lock(m);
       Json list = Json::array();
       for (const auto& r : reviews) {
-        Json j{{"id", r.id}, {"contingency", r.contingency}, {"code", r.code}, {"score", r.score}, {"notes", r.notes},
-               {"state", r.verdict ? (r.verdict->approve ? "approved" : "rejected") : "waiting"},
-               {"diff", r.diff}, {"makespan_before", r.makespan_before},
-               {"makespan_after", r.makespan_after ? Json(*r.makespan_after) : Json()}};
-        if (!r.preview_problem.empty()) j["preview_problem"] = r.preview_problem;
+        Json j{{"id", r.id}, {"contingency", r.contingency.name}, {"code", r.code}, {"score", r.score},
+               {"notes", r.notes}, {"state", state_of(r)}, {"makespan_before", r.makespan_before}};
+        j.update(preview_json(r.preview));
         if (r.verdict) j["reviewer"] = r.verdict->reviewer, j["reason"] = r.verdict->reason;
+        if (!r.edited_code.empty()) j["edited"] = Json{{"code", r.edited_code}}, j["edited"].update(preview_json(r.edited_preview));
         list.push_back(std::move(j));
       }
       reply(res, 200, {{"reviews", list}});
@@ -392,8 +491,10 @@ struct Console::State {
       }
       const bool approve = req.matches[2] == "approve";
       std::lock_guard lock(m);
-      const std::size_t id = std::stoul(req.matches[1]);
-      if (id == 0 || id > reviews.size()) return refuse(res, 404, "there is no review " + std::to_string(id));
+      const std::size_t id = whole_number(req.matches[1].str()).value_or(0);
+      if (id == 0 || id > reviews.size())
+        return refuse(res, 404, "there is no review " + (id ? std::to_string(id) : "of that number"),
+                      "GET /api/reviews lists them");
       Review& r = reviews[id - 1];
       if (r.verdict) return refuse(res, 409, "review " + std::to_string(id) + " was already decided by " + r.verdict->reviewer);
       r.verdict = execute::Verdict{approve, who->name,
@@ -401,6 +502,8 @@ struct Console::State {
       changed.notify_all();
       reply(res, 200, {{"id", id}, {"state", approve ? "approved" : "rejected"}, {"reviewer", who->name}});
     });
+    server.Post(R"(/api/reviews/(\d+)/edit)",
+                [this](const httplib::Request& req, httplib::Response& res) { edit(req, res); });
     // The expert's instruction, when the console asks for one (status: instruction_wanted).
     server.Post("/api/instruction", [this](const httplib::Request& req, httplib::Response& res) {
       if (!allowed(req, res, Role::expert)) return;

@@ -1,7 +1,8 @@
 // The console in a real browser (docs/console.md): Debian's chromium, headless, driven by playwright-core.
-// It starts `mend serve` on the ATV example, connects as an expert, starts the run, waits for the generated
-// procedure in the inbox, approves it, and sees the run finish; then a viewer's approval is refused. Every
-// step leaves a screenshot in ARTIFACTS. Exit 0 passed, 1 failed, 77 skipped (no chromium).
+// It starts `mend serve` on the ATV example, starts the run as an operator, waits for the generated procedure
+// in the inbox, sees an operator's and a viewer's approval refused, has an expert's bad edit of it refused,
+// approves it as the expert and sees the run finish. Every step leaves a screenshot in ARTIFACTS.
+// Exit 0 passed, 1 failed, 77 skipped (no chromium).
 // Usage: node console.mjs MEND SOURCE_DIR ARTIFACTS
 import { chromium } from 'playwright-core';
 import { spawn, execFileSync } from 'node:child_process';
@@ -90,12 +91,22 @@ try {
   await page.fill('#token', secrets.expert);
   await page.click('#connect');
   await page.waitForSelector('.review .approve', { timeout: 20000 });
+  // An edit naming an agent the cell lacks is refused with the place; the review stays open.
+  await page.click('.review .edit');
+  const draft = await page.locator('.review textarea.edit-code').inputValue();
+  await page.fill('.review textarea.edit-code', draft.replace('agent="tech_K"', 'agent="tech_Z9"'));
+  await page.click('.review .approve-edit');
+  await page.waitForFunction(() => document.getElementById('error').textContent.includes('does not validate'));
+  const findings = await page.locator('.review .findings').textContent();
+  check(findings.includes("'tech_Z9'") && /line \d+:\d+/.test(findings), 'a bad edit is refused with the agent and its line: ' + findings);
+  await page.screenshot({ path: join(artifacts, '4-edit-refused.png') });
+  await page.click('.review .cancel');
   const before = await page.locator('#gantt svg').innerHTML();
   await page.click('.review .approve');
   await page.waitForFunction(() => document.getElementById('status').textContent.includes('every task done'),
     null, { timeout: 60000 });
   await page.waitForTimeout(1500);  // the last redraw
-  await page.screenshot({ path: join(artifacts, '4-finished.png'), fullPage: false });
+  await page.screenshot({ path: join(artifacts, '5-finished.png'), fullPage: false });
   const after = await page.locator('#gantt svg').innerHTML();
   check(before !== after, 'the schedule changed after the approval');
   const log = await page.locator('#log').textContent();

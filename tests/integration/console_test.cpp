@@ -34,6 +34,12 @@ struct Fixture {
   std::optional<serve::Console> console;
   std::optional<httplib::Client> client;
 
+  static std::string replace_all(std::string text, const std::string& from, const std::string& to) {
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+      text.replace(at, from.size(), to);
+    return text;
+  }
+
   Fixture() {
     auto r = run_mend({"repo", "import", (source_dir() / "examples/repository").string(), "--cell", example("atv.yaml"),
                        "--cell", (source_dir() / "examples/procedures/screw_cell.yaml").string(), "--approve",
@@ -143,6 +149,58 @@ TEST(Console, AnExpertApprovesTheGeneratedProcedureAndTheRunGoesOn) {
   EXPECT_TRUE(contains(list.out, "erin")) << list.out;
 }
 
+// An expert changes the generated procedure before approving it: a change that does not parse, or does not
+// validate, is refused with the place named and the review stays open; a sound one is approved in place of
+// the candidate, applied, and stored as an edit that supersedes it.
+TEST(Console, AnExpertsEditIsCheckedAppliedAndStoredAsAnEdit) {
+  Fixture f;
+  ASSERT_EQ(f.post("/api/run/start", operator_)->status, 200);
+  ASSERT_TRUE(f.until([&] { return f.status().at("reviews_waiting") == 1; })) << f.status().dump();
+  const auto review = nlohmann::json::parse(f.get("/api/reviews", viewer)->body).at("reviews").at(0);
+  const std::string code = review.at("code");
+  auto broken = f.post("/api/reviews/1/edit", expert, nlohmann::json{{"code", "def recovery(:\n"}}.dump());
+  EXPECT_EQ(broken->status, 400);
+  EXPECT_TRUE(contains(broken->body, "edit:1:")) << broken->body;
+  EXPECT_EQ(f.post("/api/reviews/1/edit", operator_, nlohmann::json{{"code", code}}.dump())->status, 403);
+  EXPECT_EQ(f.post("/api/reviews/1/edit", expert, R"({"code": 3})")->status, 400);
+  auto unknown_agent = f.post("/api/reviews/1/edit", expert,
+                              nlohmann::json{{"code", Fixture::replace_all(code, "agent=\"tech_K\"", "agent=\"tech_Z9\"")}}.dump());
+  EXPECT_EQ(unknown_agent->status, 422);
+  EXPECT_TRUE(contains(unknown_agent->body, "tech_Z9")) << unknown_agent->body;
+  EXPECT_TRUE(contains(unknown_agent->body, R"("file":"edit","line":9,"column":5)")) << "the place of the finding";
+  EXPECT_TRUE(contains(unknown_agent->body, "\"diagnostics\"")) << unknown_agent->body;
+  EXPECT_EQ(f.status().at("reviews_waiting"), 1) << "a refused edit leaves the review open";
+
+  // The technician takes longer to align the calipers than the generator estimated.
+  const std::string longer = Fixture::replace_all(code, "agent=\"tech_K\", duration=8", "agent=\"tech_K\", duration=40");
+  ASSERT_NE(longer, code);
+  auto edited = f.post("/api/reviews/1/edit", expert, nlohmann::json{{"code", longer}, {"reason", "align takes longer"}}.dump());
+  ASSERT_EQ(edited->status, 200) << edited->body;
+  const auto answer = nlohmann::json::parse(edited->body);
+  EXPECT_EQ(answer.at("state"), "edited");
+  EXPECT_TRUE(contains(answer.at("code").get<std::string>(), "duration=40"));
+  ASSERT_TRUE(answer.at("makespan_after").is_number()) << answer.dump(1);
+  ASSERT_TRUE(review.at("makespan_after").is_number()) << review.dump(1);
+  EXPECT_GT(answer.at("makespan_after").get<double>(), review.at("makespan_after").get<double>())
+      << "a longer recovery step gives a longer plan";
+  EXPECT_EQ(f.post("/api/reviews/1/approve", expert)->status, 409) << "decided once";
+  ASSERT_TRUE(f.until([&] { return f.status().at("phase") == "finished"; })) << f.status().dump();
+  EXPECT_EQ(f.status().at("outcome"), "every task done");
+  const auto reviews = nlohmann::json::parse(f.get("/api/reviews", viewer)->body).at("reviews");
+  EXPECT_EQ(reviews.at(0).at("state"), "edited");
+  EXPECT_EQ(reviews.at(0).at("reviewer"), "erin");
+  bool applied = false;
+  const auto events = nlohmann::json::parse(f.get("/api/events", viewer)->body).at("events");
+  for (const auto& e : events)
+    if (e.at("event") == "procedure" && contains(e.value("detail", ""), "edited by erin")) applied = true;
+  EXPECT_TRUE(applied) << "the trace says the edit was applied: " << events.dump(1);
+  // In the repository: the candidate superseded by the approved edit, which holds the change.
+  auto superseded = run_mend({"review", "list", "--status", "superseded", "--json", "--repo", f.repo_file.string()});
+  EXPECT_TRUE(contains(superseded.out, "recovery_front_caliper_misaligned")) << superseded.out;
+  auto approved = run_mend({"repo", "export", "--status", "approved", "--repo", f.repo_file.string()});
+  EXPECT_TRUE(contains(approved.out, "duration=40")) << approved.out;
+}
+
 TEST(Console, BadRequestsGetClearErrors) {
   Fixture f;
   auto garbage = f.post("/api/events", operator_, "{not json");
@@ -216,10 +274,10 @@ TEST(Console, TheOpenApiDescriptionListsEveryRoute) {
   const std::string server = read_text(source_dir() / "src/serve/console.cpp");
   for (const char* path : {"/api/status:", "/api/cell:", "/api/schedule:", "/api/gantt.svg:", "/api/events:",
                            "/api/stream:", "/api/contingencies:", "/api/reviews:", "/api/reviews/{id}/approve:",
-                           "/api/reviews/{id}/reject:", "/api/instruction:", "/api/run/{action}:", "/api/repository:"})
+                           "/api/reviews/{id}/reject:", "/api/reviews/{id}/edit:", "/api/instruction:", "/api/run/{action}:", "/api/repository:"})
     EXPECT_TRUE(contains(spec, std::string("  ") + path)) << path;
   std::size_t routes = 0;
   for (std::size_t at = server.find("server.Get(\""); at != std::string::npos; at = server.find("server.Get(\"", at + 1)) ++routes;
   for (std::size_t at = server.find("server.Post("); at != std::string::npos; at = server.find("server.Post(", at + 1)) ++routes;
-  EXPECT_EQ(routes, 13u) << "a route was added or removed: update docs/openapi.yaml and this list";
+  EXPECT_EQ(routes, 14u) << "a route was added or removed: update docs/openapi.yaml and this list";
 }

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
+#include <optional>
 #include <string>
 
 namespace mend::execute {
@@ -23,12 +24,15 @@ struct ReviewDelay {
   double cap_s = 600;
 };
 
-// A reviewer's answer on one candidate, and how long it took (the cell waits that long).
+// A reviewer's answer on one candidate, and how long it took (the cell waits that long). A reviewer who
+// changed the candidate approves the changed version: it is stored as an edit of the candidate, and it is
+// what the cell applies.
 struct Verdict {
   bool approve = false;
   std::string reviewer;
   std::string reason;
   double delay_s = 0;
+  std::optional<procedure::Procedure> edited;  // only with approve
 };
 using Reviewer = std::function<Verdict(const generate::Candidate& candidate, const model::Contingency& contingency)>;
 
