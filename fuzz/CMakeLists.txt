@@ -10,6 +10,22 @@ set(MEND_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=unde
 set(MEND_FUZZ_FLAGS -std=c++2b -g -O1 ${MEND_FUZZ_SANITIZERS} -Wall -Wextra -Wno-missing-field-initializers
   -isystem ${CMAKE_CURRENT_SOURCE_DIR}/compat)
 
+# The compile options that the libraries `modules` use ask of their users (pkg-config's -D flags), in `out`.
+function(mend_fuzz_use_flags out modules)
+  set(flags)
+  foreach(needed IN LISTS modules)
+    get_property(uses GLOBAL PROPERTY MEND_MODULE_${needed}_USES)
+    foreach(use IN LISTS uses)
+      get_target_property(options ${use} INTERFACE_COMPILE_OPTIONS)
+      if(options)
+        list(APPEND flags ${options})
+      endif()
+    endforeach()
+  endforeach()
+  list(REMOVE_DUPLICATES flags)
+  set(${out} ${flags} PARENT_SCOPE)
+endfunction()
+
 # One object per source of a module, compiled with clang++ for fuzzing; one custom target drives them so that
 # the fuzz programs that share a module do not compile it twice.
 function(mend_fuzz_objects module)
@@ -20,13 +36,14 @@ function(mend_fuzz_objects module)
     get_property(root GLOBAL PROPERTY MEND_MODULE_${needed}_ROOT)
     list(APPEND includes -I${root})
   endforeach()
+  mend_fuzz_use_flags(use_flags "${closure}")
   set(objects)
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/objects/${module})
   foreach(source IN LISTS sources)
     get_filename_component(stem ${source} NAME_WE)
     set(object ${CMAKE_CURRENT_BINARY_DIR}/objects/${module}/${stem}.o)
     add_custom_command(OUTPUT ${object}
-      COMMAND ${MEND_CLANGXX} ${MEND_FUZZ_FLAGS} -fsanitize=fuzzer-no-link ${includes}
+      COMMAND ${MEND_CLANGXX} ${MEND_FUZZ_FLAGS} -fsanitize=fuzzer-no-link ${use_flags} ${includes}
               -MD -MF ${object}.d -c ${source} -o ${object}
       DEPENDS ${source}
       DEPFILE ${object}.d
@@ -62,14 +79,21 @@ function(mend_fuzz_target name module)
       get_target_property(type ${use} TYPE)
       if(NOT type STREQUAL "INTERFACE_LIBRARY")
         list(APPEND libraries $<TARGET_LINKER_FILE:${use}>)
+      else()
+        # pkg-config's imported targets are interfaces that name the library files themselves.
+        get_target_property(linked ${use} INTERFACE_LINK_LIBRARIES)
+        if(linked)
+          list(APPEND libraries ${linked})
+        endif()
       endif()
     endforeach()
   endforeach()
   list(REMOVE_DUPLICATES libraries)
+  mend_fuzz_use_flags(use_flags "${closure}")
   set(source ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.cpp)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/fuzz_${name})
   add_custom_command(OUTPUT ${out}
-    COMMAND ${MEND_CLANGXX} ${MEND_FUZZ_FLAGS} -fsanitize=fuzzer ${includes}
+    COMMAND ${MEND_CLANGXX} ${MEND_FUZZ_FLAGS} -fsanitize=fuzzer ${use_flags} ${includes}
             -DMEND_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ${source} ${objects} ${libraries} -o ${out}
     DEPENDS ${source} ${MEND_FUZZ_HEADERS} ${objects}
     COMMENT "clang++ libFuzzer target fuzz_${name}"
@@ -95,6 +119,8 @@ mend_fuzz_target(schedule_json io)
 mend_fuzz_target(schedule_csv io)
 mend_fuzz_target(contingency io)
 mend_fuzz_target(scenario io)
+# The console's HTTP server, over loopback (raw requests; no 5xx, still answering).
+mend_fuzz_target(console serve)
 
 # Every input that once made a target fail is replayed by that target (libFuzzer runs files given as
 # arguments once each, and exits non-zero when one fails).

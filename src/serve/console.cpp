@@ -59,9 +59,13 @@ Json preview_json(const Preview& p) {
   return j;
 }
 
+// JSON text of an answer. Refusals may quote what the client sent, which need not be UTF-8: such bytes
+// become U+FFFD rather than an exception.
+std::string text_of(const Json& body) { return body.dump(-1, ' ', false, Json::error_handler_t::replace); }
+
 void reply(httplib::Response& res, int status, const Json& body) {
   res.status = status;
-  res.set_content(body.dump(), "application/json");
+  res.set_content(text_of(body), "application/json");
 }
 
 void refuse(httplib::Response& res, int status, const std::string& message, const std::string& fix = {}) {
@@ -339,15 +343,10 @@ struct Console::State {
     // The code form carries the contingency in its header lines; an edit without them keeps the review's.
     if (edited.contingency.name.empty()) edited.contingency = contingency;
     const auto found = procedure::validate(edited, *at_cell, &*at_state, options.run.recover.validate);
-    if (found.has_errors()) {
-      res.status = 422;
-      res.set_content(Json{{"error", "the edit does not validate against the cell; nothing was approved"},
-                           {"fix", "correct the findings and send it again"},
-                           {"diagnostics", report::diagnostics(found)}}
-                          .dump(),
-                      "application/json");
-      return;
-    }
+    if (found.has_errors())
+      return reply(res, 422, {{"error", "the edit does not validate against the cell; nothing was approved"},
+                              {"fix", "correct the findings and send it again"},
+                              {"diagnostics", report::diagnostics(found)}});
     Preview effect = preview(*at_cell, *at_state, before, contingency, edited);
     if (!effect.makespan_after)
       return refuse(res, 422, "the edit cannot be applied now: " + effect.problem, "change it so that it applies");
@@ -375,11 +374,27 @@ struct Console::State {
 
   void routes() {
     server.set_payload_max_length(options.max_body);
+    server.set_read_timeout(std::chrono::duration_cast<std::chrono::microseconds>(
+        std::chrono::duration<double>(options.read_timeout_s)));
     server.new_task_queue = [n = options.threads] { return new httplib::ThreadPool(n); };
     if (!options.web.empty()) server.set_mount_point("/", options.web.string());
     server.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
       refuse(res, 500, "internal error");
     });
+    // What the HTTP layer refuses on its own (no such route, a body over the limit, a request it cannot read)
+    // gets a JSON error too; the routes' own refusals already have their body.
+    server.set_error_handler(httplib::Server::HandlerWithResponse([this](const httplib::Request& req,
+                                                                         httplib::Response& res) {
+      if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+      std::string path = req.path.substr(0, 80) + (req.path.size() > 80 ? "..." : "");
+      if (res.status == 404)
+        refuse(res, 404, "there is no " + req.method + " " + path, "docs/openapi.yaml lists the routes");
+      else if (res.status == 413)
+        refuse(res, 413, "the request body is larger than " + std::to_string(options.max_body) + " bytes");
+      else
+        refuse(res, res.status, "the request was refused (HTTP " + std::to_string(res.status) + ")");
+      return httplib::Server::HandlerResponse::Handled;
+    }));
     server.Get("/api/status", [this](const httplib::Request& req, httplib::Response& res) {
       if (!allowed(req, res, Role::viewer)) return;
       std::lock_guard lock(m);
@@ -427,14 +442,14 @@ struct Console::State {
       auto sent = std::make_shared<std::size_t>(0);
       res.set_chunked_content_provider("text/event-stream", [this, sent](std::size_t, httplib::DataSink& sink) {
         std::unique_lock lock(m);
-        changed.wait_for(lock, std::chrono::seconds(15), [&] { return stopping || *sent < events.size(); });
+        changed.wait_for(lock, std::chrono::duration<double>(options.heartbeat_s), [&] { return stopping || *sent < events.size(); });
         if (stopping) {
           sink.done();
           return false;
         }
         std::string out;
-        for (; *sent < events.size(); ++*sent) out += "event: trace\ndata: " + events[*sent].dump() + "\n\n";
-        out += "event: status\ndata: " + status_json().dump() + "\n\n";
+        for (; *sent < events.size(); ++*sent) out += "event: trace\ndata: " + text_of(events[*sent]) + "\n\n";
+        out += "event: status\ndata: " + text_of(status_json()) + "\n\n";
         lock.unlock();
         return sink.write(out.data(), out.size());
       });

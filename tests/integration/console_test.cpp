@@ -12,6 +12,8 @@
 #include <httplib.h>
 
 #include <chrono>
+#include <map>
+#include <random>
 #include <thread>
 
 using namespace mend;
@@ -216,6 +218,67 @@ TEST(Console, BadRequestsGetClearErrors) {
   EXPECT_EQ(f.post("/api/reviews/1/approve", expert, "[1, 2]")->status, 400);
   EXPECT_EQ(f.get("/api/events?since=abc", viewer)->status, 400);
   EXPECT_EQ(f.post("/api/run/pause", operator_)->status, 409);
+}
+
+// Requests made from valid ones by a seeded generator (mutated bodies, paths, numbers and tokens), sent while
+// the run goes on: none gets a server error, every refusal is a JSON error with its message, and the console
+// still answers. (fuzz/fuzz_console.cpp does the same with raw bytes, under sanitizers, for longer.)
+TEST(Console, NoRequestGetsAServerError) {
+  Fixture f;
+  ASSERT_EQ(f.post("/api/run/start", operator_)->status, 200);
+  ASSERT_TRUE(f.until([&] { return f.status().at("reviews_waiting") == 1; })) << "the reviews are there to be hit";
+  std::mt19937_64 random(2026);
+  const auto pick = [&](const auto& list) -> const auto& { return list[random() % list.size()]; };
+  const std::vector<std::pair<std::string, std::string>> routes = {
+      {"GET", "/api/status"}, {"GET", "/api/cell"}, {"GET", "/api/schedule"}, {"GET", "/api/gantt.svg"},
+      {"GET", "/api/events?since="}, {"GET", "/api/contingencies"}, {"GET", "/api/reviews"},
+      {"GET", "/api/repository?q="}, {"POST", "/api/reviews/1/approve"}, {"POST", "/api/reviews/1/reject"},
+      {"POST", "/api/reviews/1/edit"}, {"POST", "/api/instruction"}, {"POST", "/api/run/pause"},
+      {"POST", "/api/run/resume"}, {"POST", "/api/events"}, {"GET", "/api/nothing"}, {"POST", "/api/status"}};
+  const std::vector<std::string> bodies = {
+      "", "{}", "[]", "null", "\"x\"", R"({"reason": 5})", R"({"reason": "ok"})", R"({"code": "def x(:"})",
+      R"({"code": "def recovery_x():\n    toolset.add_node(planning_node, \"recovery-x\", \"sequential\")\n"})",
+      R"({"text": ""})", R"({"text": "arm_J1 waits 20 s."})", R"({"contingency": {"name": "x", "agent": "arm_G1"}})",
+      R"({"agent_back": "arm_G1"})", R"({"at": 1e308, "agent_back": "arm_G1"})", R"({"code": "\u0000"})",
+      R"({"contingency": {"name": "y", "failed": "G_mount_front_calipers", "category": "motion"}})",
+      std::string(3000, '['), "\xff\xfe{\"a\":", R"({"a": {"a": {"a": 1}}, "a": 2})"};
+  const std::vector<std::string> numbers = {"0", "1", "2", "-1", "99999999999999999999999", "1e3", "", "%00", "abc"};
+  const std::vector<const char*> tokens = {nullptr, viewer, operator_, expert, expert, "x"};
+  const auto mutate = [&](std::string text) {
+    const int changes = static_cast<int>(random() % 4);
+    for (int i = 0; i < changes && !text.empty(); ++i) {
+      const std::size_t at = random() % text.size();
+      switch (random() % 4) {
+        case 0: text[at] = static_cast<char>(random() % 256); break;
+        case 1: text.erase(at); break;
+        case 2: text.insert(at, text.substr(0, at)); break;
+        default: text.insert(at, 1, "{}[]\",:0-e\\u"[random() % 14]); break;
+      }
+    }
+    return text;
+  };
+  std::map<int, int> statuses;
+  for (int i = 0; i < 600; ++i) {
+    const auto& [method, route] = pick(routes);
+    std::string path = route;
+    if (path.ends_with("=")) path += pick(numbers);
+    if (path.find("/1/") != std::string::npos && random() % 2) path.replace(path.find("/1/") + 1, 1, pick(numbers));
+    httplib::Headers h;
+    if (const char* token = pick(tokens)) h.emplace("Authorization", std::string("Bearer ") + token);
+    auto res = method == "GET" ? f.client->Get(path, h) : f.client->Post(path, h, mutate(pick(bodies)), "application/json");
+    ASSERT_TRUE(res) << method << " " << path << ": no answer";
+    ++statuses[res->status];
+    EXPECT_LT(res->status, 500) << method << " " << path << ": " << res->body;
+    if (res->status >= 400) {
+      const auto body = nlohmann::json::parse(res->body, nullptr, false);
+      EXPECT_TRUE(body.is_object() && body.contains("error")) << method << " " << path << ": " << res->body;
+    }
+  }
+  EXPECT_EQ(f.get("/api/status", viewer)->status, 200);
+  std::string seen;
+  for (const auto& [status, n] : statuses) seen += std::to_string(status) + ": " + std::to_string(n) + "  ";
+  std::cout << "answers by status: " << seen << "\n";
+  EXPECT_GE(statuses.size(), 5u) << "the requests reach more than the token check: " << seen;
 }
 
 // When the expert rejects every candidate, the console asks for an instruction; the procedure read from it

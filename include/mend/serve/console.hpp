@@ -26,6 +26,10 @@ struct ConsoleOptions {
   std::size_t max_body = 64 * 1024;
   // Worker threads: each open event stream holds one, so this bounds the streams plus concurrent requests.
   std::size_t threads = 128;
+  // An event stream with nothing new sends the status at least this often (and notices a closed client).
+  double heartbeat_s = 15;
+  // How long a connection may take to send the rest of a request before it is closed (slow clients).
+  double read_timeout_s = 5;
   execute::RunOptions run;  // seed, durations, planner options
 };
 
