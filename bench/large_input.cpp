@@ -164,10 +164,13 @@ int main(int argc, char** argv) {
     write_cell(path, nodes, json);
     const Figures f = in_child([&] { return run_cell(path); });
     const double peak = std::max({f.load_mib, f.validate_mib, f.first_mib});
-    std::printf("%-22s %9.1f %8.2f %10.0f %9.2f %11.0f %10.2f %9.0f %10.1f  %s (%zu nodes, makespan %.0f s)\n",
+    const double seconds = f.load_s + f.validate_s + f.first_s;
+    std::printf("%-22s %9.1f %8.2f %10.0f %9.2f %11.0f %10.2f %9.0f %10.1f  %s (%zu nodes, makespan %.0f s; "
+                "targets: %.1f s <= 10 s %s, %.0f MiB <= 1024 MiB %s, %.1fx <= 20x %s)\n",
                 (std::to_string(nodes) + "-node cell " + (json ? "JSON" : "YAML")).c_str(), mib(path), f.load_s,
                 f.load_mib, f.validate_s, f.validate_mib, f.first_s, f.first_mib, peak / mib(path), f.status,
-                f.nodes, f.makespan);
+                f.nodes, f.makespan, seconds, seconds <= 10 ? "met" : "MISSED", peak, peak <= 1024 ? "met" : "MISSED",
+                peak / mib(path), peak / mib(path) <= 20 ? "met" : "MISSED");
   }
   {
     const auto path = dir / "numbers.yaml";
@@ -182,8 +185,9 @@ int main(int argc, char** argv) {
       }
     }
     const Figures f = in_child([&] { return run_list(path); });
-    std::printf("%-22s %9.1f %8.2f %10.0f %9s %11s %10s %9s %10.1f  %s\n", "YAML list of numbers", mib(path), f.load_s,
-                f.load_mib, "-", "-", "-", "-", f.load_mib / mib(path), f.status);
+    std::printf("%-22s %9.1f %8.2f %10.0f %9s %11s %10s %9s %10.1f  %s (target: %.1fx <= 20x %s)\n",
+                "YAML list of numbers", mib(path), f.load_s, f.load_mib, "-", "-", "-", "-", f.load_mib / mib(path),
+                f.status, f.load_mib / mib(path), f.load_mib / mib(path) <= 20 ? "met" : "MISSED");
   }
   std::filesystem::remove_all(dir);
   return 0;

@@ -64,10 +64,10 @@ void read_problem_agents(Reading& r, const Value& pd) {
   } else if (agents->is_map()) {
     for (std::size_t i = 0; i < agents->keys.size(); ++i) {
       const Value& sv = agents->items[i];
-      auto state = enum_of<model::AgentState>(r, sv, "the state of agent '" + agents->keys[i] + "'",
+      auto state = enum_of<model::AgentState>(r, sv, "the state of agent '" + agents->keys[i].name + "'",
                                               model::parse_agent_state, "unknown-agent-state",
                                               "available or unavailable");
-      if (state) add(agents->keys[i], *state, agents->key_marks[i]);
+      if (state) add(agents->keys[i].name, *state, agents->keys[i].mark);
     }
   } else {
     wrong_type(r, *agents, "'agents'", "a map id: available|unavailable or a list of ids");
@@ -183,16 +183,16 @@ void apply_task_model(Reading& r, NodeId id, const Value* htn_node, std::unorder
   }
   if (dm) {
     for (std::size_t i = 0; i < dm->keys.size(); ++i) {
-      const std::string& who = dm->keys[i];
+      const std::string& who = dm->keys[i].name;
       bool listed = std::any_of(capable.begin(), capable.end(), [&](const auto& p) { return p.first == who; });
       if (listed) continue;
       const std::string message = "task '" + name + "': duration_model has an entry for agent '" + who +
                                   "', which its agent_model does not list";
       if (compat)
-        r.diagnostics.warning("duration-without-agent", message + " (ignored)", dm->key_marks[i], path,
+        r.diagnostics.warning("duration-without-agent", message + " (ignored)", dm->keys[i].mark, path,
                               "key the duration by an agent of agent_model, or add '" + who + "' to agent_model");
       else
-        r.diagnostics.error("duration-without-agent", message, dm->key_marks[i], path,
+        r.diagnostics.error("duration-without-agent", message, dm->keys[i].mark, path,
                             "key the duration by an agent of agent_model, or add '" + who + "' to agent_model");
     }
   }
@@ -274,8 +274,8 @@ std::expected<Reading, model::Error> read_authors(const std::filesystem::path& h
     wrong_type(r, *tm, "the task model " + tm_path.string(), "a map task id: {agent_model, duration_model}");
   } else {
     for (std::size_t i = 0; i < tm->keys.size(); ++i) {  // keys are unique: the parser refuses repeats
-      entries[tm->keys[i]] = {&tm->items[i], tm->key_marks[i], false};
-      order.push_back(tm->keys[i]);
+      entries[tm->keys[i].name] = {&tm->items[i], tm->keys[i].mark, false};
+      order.push_back(tm->keys[i].name);
     }
   }
   if (!pd) {

@@ -30,11 +30,11 @@ std::expected<void, model::Error> apply_rules(model::Cell& cell, const std::file
       detail::wrong_type(r, *tp, "'task_parts'", "a map task id: [part ids]");
     } else {
       for (std::size_t i = 0; i < tp->keys.size(); ++i) {
-        const std::string& task = tp->keys[i];
+        const std::string& task = tp->keys[i].name;
         auto node = r.cell.find_node(task);
         if (!node || r.cell.node(*node).kind != model::NodeKind::atomic) {
           r.diagnostics.error("unknown-task", "'task_parts' names '" + task + "', which is not an atomic task of the cell",
-                              tp->key_marks[i], {}, "use an atomic task id from `mend show`");
+                              tp->keys[i].mark, {}, "use an atomic task id from `mend show`");
           continue;
         }
         const Value& list = tp->items[i];

@@ -23,8 +23,8 @@ void wrong_type(Reading& r, const Value& v, const std::string& what, const std::
 void check_keys(Reading& r, const Value& map, const std::vector<std::string_view>& allowed,
                 const std::string& what, const std::string& node_path) {
   for (std::size_t i = 0; i < map.keys.size(); ++i) {
-    const std::string& key = map.keys[i];
-    const auto& mark = map.key_marks[i];
+    const std::string& key = map.keys[i].name;
+    const auto& mark = map.keys[i].mark;
     bool known = false;
     for (auto a : allowed) known = known || a == key;
     if (!known) {
@@ -133,6 +133,18 @@ void build_htn(Reading& r, const Value& root, std::initializer_list<std::string_
   model::Cell& cell = r.cell;
   std::vector<std::string_view> keys{"id", "type", "children"};
   keys.insert(keys.end(), extra_keys.begin(), extra_keys.end());
+  // The nodes are counted first so that the cell's node table is allocated once: grown by doubling, a
+  // 200 000-node table would need one and a half times its size while it is copied.
+  std::size_t maps = 0;
+  for (std::vector<const Value*> open{&root}; !open.empty();) {
+    const Value* v = open.back();
+    open.pop_back();
+    if (!v->is_map()) continue;
+    ++maps;
+    if (const Value* children = v->find("children"); children && children->is_sequence())
+      for (const Value& c : children->items) open.push_back(&c);
+  }
+  cell.nodes.reserve(cell.nodes.size() + maps);
 
   // Creates the node for one map (id and type read, problems reported); children are handled later.
   auto create = [&](const Value& v, NodeId parent, const std::string& parent_path) -> std::optional<NodeId> {

@@ -17,8 +17,8 @@ void read_contingency_entry(const Value& v, const model::Cell& cell, bool failed
     return;
   }
   for (std::size_t i = 0; i < v.keys.size(); ++i)
-    if (std::find(std::begin(known_keys), std::end(known_keys), v.keys[i]) == std::end(known_keys))
-      problems.error("unknown-key", "unknown key '" + v.keys[i] + "' in a contingency", v.key_marks[i], {},
+    if (std::find(std::begin(known_keys), std::end(known_keys), v.keys[i].name) == std::end(known_keys))
+      problems.error("unknown-key", "unknown key '" + v.keys[i].name + "' in a contingency", v.keys[i].mark, {},
                      "use name, category, failed, agent, part, description, procedure");
   auto text = [&](std::string_view key) -> std::string {
     const Value* f = v.find(key);

@@ -9,7 +9,9 @@
 
 #include <algorithm>
 #include <iterator>
-#include <sstream>
+#include <istream>
+#include <streambuf>
+#include <thread>
 #include <unordered_map>
 
 namespace mend::io {
@@ -53,12 +55,16 @@ std::string too_many_values(const Budget& budget) {
   return message;
 }
 
-// Counts `added` values at `depth` (0 = the root) as they arrive, so limits hold before memory is spent.
-void count(Budget& budget, std::size_t depth, const SourceMark& mark, std::size_t added = 1) {
-  if (depth > budget.limits.max_depth)
-    throw LimitExceeded{"too-deep", "the document is nested more than " + std::to_string(budget.limits.max_depth) +
+void check_depth(const DocumentLimits& limits, std::size_t depth, const SourceMark& mark) {
+  if (depth > limits.max_depth)
+    throw LimitExceeded{"too-deep", "the document is nested more than " + std::to_string(limits.max_depth) +
                             " levels deep",
                         mark, "flatten the structure"};
+}
+
+// Counts `added` values at `depth` (0 = the root) as they arrive, so limits hold before memory is spent.
+void count(Budget& budget, std::size_t depth, const SourceMark& mark, std::size_t added = 1) {
+  check_depth(budget.limits, depth, mark);
   budget.values += added;
   if (budget.values > budget.limits.max_values)
     throw LimitExceeded{"too-many-values", too_many_values(budget), mark,
@@ -66,18 +72,88 @@ void count(Budget& budget, std::size_t depth, const SourceMark& mark, std::size_
 }
 
 LimitExceeded duplicate_key(const Value& map, std::size_t first) {
-  const std::string& key = map.keys.back();
+  const std::string& key = map.keys.back().name;
   const std::string shown = key.size() > 60 ? key.substr(0, 60) + "..." : key;
   return {"duplicate-key",
-          "the key '" + shown + "' appears twice in one map (first at " + map.key_marks[first].str() + ")",
-          map.key_marks.back(), "keep one of the two entries"};
+          "the key '" + shown + "' appears twice in one map (first at " + map.keys[first].mark.str() + ")",
+          map.keys.back().mark, "keep one of the two entries"};
 }
+
+// The first of two passes over a document: how many entries each map and list holds, in the order they
+// open. The building pass reserves each container's entries once from it, so the tree is built at its
+// final size: no container grows by copying, which for a list of millions would need twice its memory.
+// Stops counting (leaving later containers to grow as they fill) once the document passes the value limit.
+class EntryCounts {
+ public:
+  explicit EntryCounts(std::size_t max_values) : max_values_(max_values) {}
+  struct Full {};  // thrown to end the first pass early
+
+  void node() {
+    if (++nodes_ > max_values_) throw Full{};
+    if (!open_.empty()) ++entries_[open_.back()];
+  }
+  void start() {
+    node();
+    open_.push_back(entries_.size());
+    entries_.push_back(0);
+  }
+  void end() { open_.pop_back(); }
+  [[nodiscard]] std::size_t depth() const { return open_.size(); }
+  void skip_next() { ++next_; }  // a container that is not built
+  // Reserves the next container's entries (maps count keys and values: half are entries).
+  void reserve_next(Value& container) {
+    const std::size_t i = next_++;
+    if (i >= entries_.size()) return;
+    const std::size_t n = container.is_map() ? (entries_[i] + 1) / 2 : entries_[i];
+    container.items.reserve(n);
+    if (container.is_map()) container.keys.reserve(n);
+  }
+
+ private:
+  std::size_t max_values_;
+  std::size_t nodes_ = 0;
+  std::vector<std::uint32_t> entries_;
+  std::vector<std::size_t> open_;
+  std::size_t next_ = 0;
+};
+
+// Checks the depth limit as the builder would, so that a deep document stops here with our message rather
+// than at yaml-cpp's own guard.
+class YamlCounter : public YAML::EventHandler {
+ public:
+  YamlCounter(EntryCounts& counts, const DocumentLimits& limits, const model::FileName& file)
+      : counts_(counts), limits_(limits), file_(file) {}
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override { counts_.node(); }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override { counts_.node(); }
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { counts_.node(); }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    start(mark);
+  }
+  void OnSequenceEnd() override { counts_.end(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    start(mark);
+  }
+  void OnMapEnd() override { counts_.end(); }
+
+ private:
+  void start(const YAML::Mark& mark) {
+    check_depth(limits_, counts_.depth(), yaml_mark(mark, file_));
+    counts_.start();
+  }
+  EntryCounts& counts_;
+  const DocumentLimits& limits_;
+  const model::FileName& file_;
+};
 
 // Builds the value tree straight from yaml-cpp's parser events: no YAML::Node tree is ever built, so the
 // memory used is the value tree's own, and limits are checked as each value arrives.
 class YamlBuilder : public YAML::EventHandler {
  public:
-  YamlBuilder(const std::string& file, Budget& budget) : file_(file), budget_(budget) {}  // one shared name
+  YamlBuilder(const std::string& file, Budget& budget, EntryCounts& counts)
+      : file_(file), budget_(budget), counts_(counts) {}  // one shared name
 
   void OnDocumentStart(const YAML::Mark&) override {}
   void OnDocumentEnd() override {}
@@ -138,8 +214,9 @@ class YamlBuilder : public YAML::EventHandler {
     slot() = std::move(v);
   }
   void open(Value v, YAML::anchor_t anchor) {
-    if (skipping(true)) return;
+    if (skipping(true)) return counts_.skip_next();
     if (waiting_for_key()) {
+      counts_.skip_next();
       complex_key(v);
       skip_ = {1, 2};  // this key (now open) and its value
       return;
@@ -148,6 +225,7 @@ class YamlBuilder : public YAML::EventHandler {
     const std::size_t before = budget_.values - 1;
     Value& placed = slot();
     placed = std::move(v);
+    counts_.reserve_next(placed);
     frames_.push_back({&placed, anchor, before});
   }
   void close() {
@@ -173,8 +251,7 @@ class YamlBuilder : public YAML::EventHandler {
     }
     Frame& f = frames_.back();
     Value& map = *f.value;
-    map.keys.push_back(v.text);
-    map.key_marks.push_back(v.mark);
+    map.keys.push_back({v.text, v.mark});
     if (auto first = f.keys.repeat_of(map)) throw duplicate_key(map, *first);
     f.want_key = false;
     return true;
@@ -209,6 +286,7 @@ class YamlBuilder : public YAML::EventHandler {
   };
   const model::FileName file_;
   Budget& budget_;
+  EntryCounts& counts_;
   Skip skip_;
   std::vector<Frame> frames_;
   std::unordered_map<YAML::anchor_t, Anchored> anchors_;
@@ -242,8 +320,9 @@ struct CountingIterator {
 // Builds the Value tree straight from nlohmann's SAX events (no DOM, so order and positions are kept).
 class JsonBuilder {
  public:
-  JsonBuilder(std::string_view text, const std::string& file, Budget& budget, const char* const* cursor)
-      : text_(text), file_(file), budget_(budget), cursor_(cursor) {
+  JsonBuilder(std::string_view text, const std::string& file, Budget& budget, EntryCounts& counts,
+              const char* const* cursor)
+      : text_(text), file_(file), budget_(budget), counts_(counts), cursor_(cursor) {
     line_starts_.push_back(0);
     for (std::size_t i = 0; i < text.size(); ++i)
       if (text[i] == '\n') line_starts_.push_back(i + 1);
@@ -262,8 +341,7 @@ class JsonBuilder {
   bool end_array() { return close(); }
   bool key(std::string& k) {
     Value& map = *stack_.back();
-    map.keys.push_back(std::move(k));
-    map.key_marks.push_back(here());
+    map.keys.push_back({std::move(k), here()});
     if (auto first = key_index_.back().repeat_of(map)) throw duplicate_key(map, *first);
     return true;
   }
@@ -322,6 +400,7 @@ class JsonBuilder {
   bool open(Value::Kind kind) {
     Value& v = place();
     v.kind = kind;
+    counts_.reserve_next(v);
     stack_.push_back(&v);  // stays valid: siblings are only added after this value is closed
     key_index_.emplace_back();
     return true;
@@ -336,10 +415,38 @@ class JsonBuilder {
   std::string_view text_;
   const model::FileName file_;
   Budget& budget_;
+  EntryCounts& counts_;
   const char* const* cursor_;
   std::vector<std::size_t> line_starts_;
   std::vector<Value*> stack_;
   std::vector<model::KeyIndex> key_index_;  // one per open container (unused for lists)
+};
+
+// The first pass over JSON (see EntryCounts); a syntax error ends it, and the building pass reports it.
+struct JsonCounter {
+  EntryCounts& counts;
+  bool null() { return node(); }
+  bool boolean(bool) { return node(); }
+  bool number_integer(Json::number_integer_t) { return node(); }
+  bool number_unsigned(Json::number_unsigned_t) { return node(); }
+  bool number_float(Json::number_float_t, const std::string&) { return node(); }
+  bool string(std::string&) { return node(); }
+  bool binary(Json::binary_t&) { return false; }
+  bool start_object(std::size_t) { return counts.start(), true; }
+  bool start_array(std::size_t) { return counts.start(), true; }
+  bool end_object() { return counts.end(), true; }
+  bool end_array() { return counts.end(), true; }
+  bool key(std::string&) { return true; }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) { return false; }
+  bool node() { return counts.node(), true; }
+};
+
+// A read-only stream over text the caller keeps: yaml-cpp reads a stream, and a string stream would copy it.
+struct TextBuffer : std::streambuf {
+  explicit TextBuffer(std::string_view text) {
+    char* at = const_cast<char*>(text.data());  // only read: no put area is set
+    setg(at, at, at + text.size());
+  }
 };
 
 // Depth check on the raw JSON text before building anything: the Value tree's destructor is recursive.
@@ -386,8 +493,14 @@ std::expected<Value, model::Error> parse_document(std::string_view text, Syntax 
         return std::unexpected(unreadable("the document is nested more than " + std::to_string(limits.max_depth) +
                                               " levels deep",
                                           model::mark_at(text, *at, file), "too-deep", "flatten the structure"));
+      EntryCounts counts(limits.max_values);
+      try {
+        JsonCounter counter{counts};
+        (void)Json::sax_parse(text.begin(), text.end(), &counter);
+      } catch (const EntryCounts::Full&) {
+      }
       const char* cursor = text.data();
-      JsonBuilder builder(text, file, budget, &cursor);
+      JsonBuilder builder(text, file, budget, counts, &cursor);
       const bool ok = Json::sax_parse(CountingIterator{text.data(), &cursor},
                                       CountingIterator{text.data() + text.size(), &cursor}, &builder);
       if (!ok) {
@@ -400,9 +513,20 @@ std::expected<Value, model::Error> parse_document(std::string_view text, Syntax 
       }
       return std::move(builder.root);
     }
-    std::istringstream in{std::string(text)};
+    EntryCounts counts(limits.max_values);
+    try {
+      TextBuffer first(text);
+      std::istream in(&first);
+      YAML::Parser parser(in);
+      const model::FileName name(file);
+      YamlCounter counter(counts, limits, name);
+      parser.HandleNextDocument(counter);
+    } catch (const EntryCounts::Full&) {
+    }
+    TextBuffer second(text);
+    std::istream in(&second);
     YAML::Parser parser(in);
-    YamlBuilder builder(file, budget);
+    YamlBuilder builder(file, budget, counts);
     parser.HandleNextDocument(builder);
     if (builder.deferred) throw *builder.deferred;
     return std::move(builder.root);
@@ -428,7 +552,13 @@ std::expected<Value, model::Error> read_document(const std::filesystem::path& pa
   const std::string file = path.string();
   auto text = model::read_input_text(file, limits.max_bytes);
   if (!text) return std::unexpected(std::move(text.error()));
-  return parse_file_text(*text, path, limits);
+  if (text->size() < (1u << 20)) return parse_file_text(*text, path, limits);
+  // A large document is parsed on a thread of its own, so that the tree and the parser's scratch memory are
+  // taken from an allocator arena of their own: once the tree is freed, that arena is empty and its pages
+  // can go back to the system, instead of being pinned by whatever the caller built in the meantime.
+  std::optional<std::expected<Value, model::Error>> parsed;
+  std::thread([&] { parsed = parse_file_text(*text, path, limits); }).join();
+  return std::move(*parsed);
 }
 
 std::expected<Value, model::Error> parse_file_text(std::string_view text, const std::filesystem::path& path,

@@ -136,19 +136,19 @@ void read_node_extras(Reading& r, const Value& v, NodeId id) {
       wrong_type(r, *agents, "the agents of task '" + n.name + "'", "a map agent: duration", path);
     } else {
       for (std::size_t i = 0; i < agents->keys.size(); ++i) {
-        const std::string& who = agents->keys[i];
+        const std::string& who = agents->keys[i].name;
         const Value& dv = agents->items[i];
         auto agent = r.cell.find_agent(who);
         if (!agent) {
           r.diagnostics.error("unknown-agent", "task '" + n.name + "' names agent '" + who +
                                                    "', which 'agents' does not declare",
-                              agents->key_marks[i], path, "declare agent '" + who + "' or correct the name");
+                              agents->keys[i].mark, path, "declare agent '" + who + "' or correct the name");
           r.explained_paths.insert(path);
           continue;
         }
         model::Capability c;
         c.agent = *agent;
-        c.mark = agents->key_marks[i];
+        c.mark = agents->keys[i].mark;
         if (!dv.is_null()) c.duration = duration_of(r, dv, "dist", "the duration of '" + who + "' on '" + n.name + "'", path);
         if (!dv.is_null() && !c.duration) {  // already reported
           r.explained_paths.insert(path);
@@ -220,8 +220,8 @@ void read_disassembly(Reading& r, const Value& doc) {
       wrong_type(r, *iv, "'disassembly.inverse_verbs'", "a map verb: inverse verb");
     } else {
       for (std::size_t i = 0; i < iv->keys.size(); ++i)
-        if (auto t = text_of(r, iv->items[i], "the inverse of '" + iv->keys[i] + "'"))
-          rules.inverse_verbs.emplace_back(iv->keys[i], *t);
+        if (auto t = text_of(r, iv->items[i], "the inverse of '" + iv->keys[i].name + "'"))
+          rules.inverse_verbs.emplace_back(iv->keys[i].name, *t);
     }
   }
   if (const Value* a = d->find("agent"); a && !a->is_null()) {

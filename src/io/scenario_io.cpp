@@ -16,8 +16,8 @@ void unknown_keys(const Value& map, std::span<const std::string_view> known, con
   std::string list;
   for (auto k : known) list += (list.empty() ? "" : ", ") + std::string(k);
   for (std::size_t i = 0; i < map.keys.size(); ++i)
-    if (std::find(known.begin(), known.end(), map.keys[i]) == known.end())
-      problems.error("unknown-key", "unknown key '" + map.keys[i] + "' in " + what, map.key_marks[i], {},
+    if (std::find(known.begin(), known.end(), map.keys[i].name) == known.end())
+      problems.error("unknown-key", "unknown key '" + map.keys[i].name + "' in " + what, map.keys[i].mark, {},
                      "use " + list);
 }
 
@@ -87,7 +87,7 @@ void read_event(const Value& v, const model::Cell& cell, double previous, model:
 // A value parsed from one line of a JSON-lines file: every mark on that line.
 void move_to_line(Value& v, int line) {
   v.mark.line = line;
-  for (auto& m : v.key_marks) m.line = line;
+  for (auto& k : v.keys) k.mark.line = line;
   for (auto& item : v.items) move_to_line(item, line);
 }
 

@@ -24,8 +24,8 @@ struct Reader {
   // Reports keys outside `allowed` (repeated keys never get here: the parser refuses them).
   void keys(const Value& map, const std::set<std::string>& allowed, const std::string& what) {
     for (std::size_t i = 0; i < map.keys.size(); ++i) {
-      const auto& key = map.keys[i];
-      const model::SourceMark& mark = map.key_marks[i];
+      const auto& key = map.keys[i].name;
+      const model::SourceMark& mark = map.keys[i].mark;
       if (!allowed.contains(key)) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
@@ -214,7 +214,7 @@ std::expected<model::ExecutionState, model::Error> state_from_document(const Val
                 "write tasks: {a1: {status: done, agent: r1, start: 0, end: 6}}");
       else
         for (std::size_t i = 0; i < tasks->keys.size(); ++i)
-          r.task(tasks->keys[i], i < tasks->key_marks.size() ? tasks->key_marks[i] : mark_of(tasks->items[i]),
+          r.task(tasks->keys[i].name, i < tasks->keys.size() ? tasks->keys[i].mark : mark_of(tasks->items[i]),
                  tasks->items[i], state);
     }
     if (const Value* list = doc.find("unavailable"); list && !list->is_null()) {

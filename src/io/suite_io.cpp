@@ -29,8 +29,8 @@ class Reader {
 
   void known(const Value& map, std::span<const std::string_view> keys, const std::string& what) {
     for (std::size_t i = 0; i < map.keys.size(); ++i)
-      if (std::find(keys.begin(), keys.end(), map.keys[i]) == keys.end())
-        problems_.error("unknown-key", "unknown key '" + map.keys[i] + "' in " + what, map.key_marks[i], {},
+      if (std::find(keys.begin(), keys.end(), map.keys[i].name) == keys.end())
+        problems_.error("unknown-key", "unknown key '" + map.keys[i].name + "' in " + what, map.keys[i].mark, {},
                         "use " + listed(keys));
   }
 
@@ -128,8 +128,8 @@ class Reader {
     if (auto at = number(v, "at", "write at: SECONDS (the detection time on the cell clock)")) s.at = *at;
     Value contingency = model::map_value(v.mark);
     for (std::size_t i = 0; i < v.keys.size(); ++i)
-      if (std::ranges::find(contingency_keys, v.keys[i]) != std::end(contingency_keys))
-        model::put(contingency, v.keys[i], v.items[i], v.key_marks[i]);
+      if (std::ranges::find(contingency_keys, v.keys[i].name) != std::end(contingency_keys))
+        model::put(contingency, v.keys[i].name, v.items[i], v.keys[i].mark);
     std::vector<ContingencyEntry> entries;
     read_contingency_entry(contingency, cell, false, entries, problems_);
     if (!entries.empty()) s.contingency = std::move(entries.front().contingency);

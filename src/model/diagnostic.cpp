@@ -1,11 +1,58 @@
 #include <mend/model/diagnostic.hpp>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
+#include <mutex>
+#include <stdexcept>
+#include <unordered_map>
 #include <map>
 #include <numeric>
 #include <tuple>
 
 namespace mend::model {
+namespace {
+
+// The table behind FileName: pages of names, allocated as needed and never freed, so a name is read without
+// a lock (its index reaches a reader only after the name is in place); adding a name takes the lock.
+class FileNames {
+ public:
+  static constexpr std::uint32_t page_size = 1024, pages = 4096;
+
+  std::uint32_t intern(std::string_view name) {
+    std::lock_guard lock(m_);
+    if (auto found = index_.find(std::string(name)); found != index_.end()) return found->second;
+    const std::uint32_t id = next_;
+    if (id >= page_size * pages) throw std::length_error("more than 4 million distinct file names");
+    auto& page = pages_[id / page_size];
+    if (!page.load(std::memory_order_relaxed)) page.store(new std::string[page_size], std::memory_order_release);
+    page.load(std::memory_order_relaxed)[id % page_size] = name;
+    index_.emplace(name, id);
+    ++next_;
+    return id;
+  }
+  const std::string& at(std::uint32_t id) const { return pages_[id / page_size].load(std::memory_order_acquire)[id % page_size]; }
+
+ private:
+  std::mutex m_;
+  std::unordered_map<std::string, std::uint32_t> index_;
+  std::uint32_t next_ = 1;  // 0 is "no file"
+  std::array<std::atomic<std::string*>, pages> pages_{};
+};
+
+FileNames& file_names() {
+  static FileNames* table = new FileNames;  // never destroyed: marks may be read until the process ends
+  return *table;
+}
+
+}  // namespace
+
+FileName::FileName(std::string_view name) : id_(name.empty() ? 0 : file_names().intern(name)) {}
+
+const std::string& FileName::str() const {
+  static const std::string none;
+  return id_ == 0 ? none : file_names().at(id_);
+}
 
 std::string SourceMark::str() const {
   std::string out = file.str();

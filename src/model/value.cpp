@@ -9,7 +9,7 @@ namespace mend::model {
 const Value* Value::find(std::string_view key) const {
   if (kind != Kind::map) return nullptr;
   for (std::size_t i = 0; i < keys.size(); ++i)
-    if (keys[i] == key) return &items[i];
+    if (keys[i].name == key) return &items[i];
   return nullptr;
 }
 
@@ -54,15 +54,15 @@ std::string_view Value::kind_name() const {
 
 std::optional<std::size_t> KeyIndex::repeat_of(const Value& map) {
   constexpr std::size_t small = 16;
-  const std::string& key = map.keys.back();
+  const std::string& key = map.keys.back().name;
   const std::size_t n = map.keys.size() - 1;
   if (n < small) {
     for (std::size_t i = 0; i < n; ++i)
-      if (map.keys[i] == key) return i;
+      if (map.keys[i].name == key) return i;
     return std::nullopt;
   }
   if (seen_.empty())
-    for (std::size_t i = 0; i < n; ++i) seen_.emplace(map.keys[i], i);
+    for (std::size_t i = 0; i < n; ++i) seen_.emplace(map.keys[i].name, i);
   auto [it, inserted] = seen_.emplace(key, n);
   if (!inserted) return it->second;
   return std::nullopt;
@@ -94,12 +94,10 @@ Value sequence_value(SourceMark mark) {
 void fit(Value& container) {
   container.items.shrink_to_fit();
   container.keys.shrink_to_fit();
-  container.key_marks.shrink_to_fit();
 }
 
 void put(Value& map, std::string key, Value v, SourceMark key_mark) {
-  map.keys.push_back(std::move(key));
-  map.key_marks.push_back(std::move(key_mark));
+  map.keys.push_back({std::move(key), std::move(key_mark)});
   map.items.push_back(std::move(v));
 }
 

@@ -12,13 +12,13 @@ model::Error field_error(const Value& at, std::string code, std::string message,
 
 Status only_keys(const Value& dict, std::initializer_list<std::string_view> allowed, std::string_view what) {
   for (std::size_t i = 0; i < dict.keys.size(); ++i) {
-    const auto& key = dict.keys[i];
+    const auto& key = dict.keys[i].name;
     bool ok = false;
     for (auto a : allowed) ok = ok || a == key;
     if (ok) continue;
     std::string list;
     for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-    return syntax_error(dict.key_marks[i], "unknown-key",
+    return syntax_error(dict.keys[i].mark, "unknown-key",
                         "unknown key " + shown(key) + " in " + std::string(what), "use only: " + list);
   }
   return std::nullopt;
@@ -159,7 +159,7 @@ void write(const Value& v, int indent, int level, std::string& out) {
       for (std::size_t i = 0; i < v.keys.size(); ++i) {
         if (i) out += ",";
         out += flat ? (i ? " " : "") : "\n" + pad;
-        out += quote(v.keys[i]) + ": ";
+        out += quote(v.keys[i].name) + ": ";
         write(v.items[i], indent, level + 1, out);
       }
       out += flat ? "}" : "\n" + close_pad + "}";

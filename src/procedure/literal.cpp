@@ -43,9 +43,9 @@ Value plain_scalar(const std::string& word, const model::SourceMark& mark) {
 
 // The dictionary's last key repeats the one at `first`: an error at the second, naming the first.
 model::Error duplicate(const Value& dict, std::size_t first) {
-  return syntax_error(dict.key_marks.back(), "duplicate-key",
-                      "the key " + shown(dict.keys.back()) + " appears twice in one dictionary (first at " +
-                          dict.key_marks[first].str() + ")",
+  return syntax_error(dict.keys.back().mark, "duplicate-key",
+                      "the key " + shown(dict.keys.back().name) + " appears twice in one dictionary (first at " +
+                          dict.keys[first].mark.str() + ")",
                       "keep one of them");
 }
 

@@ -215,7 +215,7 @@ std::expected<std::vector<Procedure>, model::Error> parse_tree(std::string_view 
                                        "write {name: {policy: {id, type, children}}}"));
   for (std::size_t i = 0; i < data->keys.size(); ++i) {  // keys are unique: parse_data refuses repeats
     Procedure p;
-    if (auto bad = entry(data->keys[i], data->key_marks[i], data->items[i], p))
+    if (auto bad = entry(data->keys[i].name, data->keys[i].mark, data->items[i], p))
       return std::unexpected(*bad);
     out.push_back(std::move(p));
   }

@@ -3,7 +3,7 @@
 // each names where it is (file:line:column and/or node path) and how to fix it.
 #include <compare>
 #include <cstddef>
-#include <memory>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -11,24 +11,23 @@
 
 namespace mend::model {
 
-// A file's name as marks hold it: shared, so that the million marks of a large document hold one copy of it.
+// A file's name as marks hold it: an index into a table of the process's file names, so that the million
+// marks of a large document cost four bytes each for it. Names are kept for the process's lifetime (a
+// process reads few distinct files); equal names have equal indices.
 class FileName {
  public:
   FileName() = default;
-  FileName(std::string name)
-      : name_(name.empty() ? nullptr : std::make_shared<const std::string>(std::move(name))) {}
-  FileName(const char* name) : FileName(std::string(name)) {}
-  [[nodiscard]] const std::string& str() const {
-    static const std::string none;
-    return name_ ? *name_ : none;
-  }
+  FileName(std::string_view name);
+  FileName(const std::string& name) : FileName(std::string_view(name)) {}
+  FileName(const char* name) : FileName(std::string_view(name)) {}
+  [[nodiscard]] const std::string& str() const;
   operator const std::string&() const { return str(); }
-  [[nodiscard]] bool empty() const { return !name_; }
-  friend bool operator==(const FileName& a, const FileName& b) { return a.str() == b.str(); }
+  [[nodiscard]] bool empty() const { return id_ == 0; }
+  friend bool operator==(const FileName& a, const FileName& b) { return a.id_ == b.id_; }
   friend std::strong_ordering operator<=>(const FileName& a, const FileName& b) { return a.str() <=> b.str(); }
 
  private:
-  std::shared_ptr<const std::string> name_;
+  std::uint32_t id_ = 0;  // 0: no file
 };
 
 // A place in a source file; line and column are 1-based, 0 when unknown.

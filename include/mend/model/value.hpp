@@ -1,6 +1,7 @@
 #pragma once
 // A parsed data document (YAML, JSON, a procedure's data literal) as a small tree that remembers where each
 // value came from, so every reader can report file:line:column. One type for every reader of every module.
+#include <mend/model/compact_list.hpp>
 #include <mend/model/diagnostic.hpp>
 
 #include <cstdint>
@@ -12,15 +13,19 @@
 
 namespace mend::model {
 
+// Laid out for size (64 bytes): a large document is millions of these.
 struct Value {
   enum class Kind : std::uint8_t { null, scalar, sequence, map };
-  Kind kind = Kind::null;
-  bool quoted = false;            // a quoted scalar (YAML or Python quotes, a JSON string): text, never a number
-  std::string text;               // scalar text as written (numbers and booleans too; escapes resolved)
-  std::vector<Value> items;       // sequence items, or map values
-  std::vector<std::string> keys;  // map keys, in written order (one per item; never repeated: readers refuse that)
-  std::vector<SourceMark> key_marks;
+  std::string text;                // scalar text as written (numbers and booleans too; escapes resolved)
+  CompactList<Value> items;        // sequence items, or map values
+  struct Key {
+    std::string name;
+    SourceMark mark;
+  };
+  CompactList<Key> keys;           // map keys, in written order (one per item; never repeated: readers refuse that)
   SourceMark mark;
+  Kind kind = Kind::null;
+  bool quoted = false;             // a quoted scalar (YAML or Python quotes, a JSON string): text, never a number
 
   [[nodiscard]] bool is_map() const { return kind == Kind::map; }
   [[nodiscard]] bool is_sequence() const { return kind == Kind::sequence; }
