@@ -7,6 +7,7 @@
 #include "seconds_option.hpp"
 
 #include <mend/check/check.hpp>
+#include <mend/execute/robust.hpp>
 #include <mend/io/state_io.hpp>
 #include <mend/model/number.hpp>
 #include <mend/report/text.hpp>
@@ -28,9 +29,26 @@ struct ScheduleArgs {
   std::string out, format, gantt, csv, allocation;
   bool json = false;
   std::size_t show = 12;  // tasks listed per agent in the summary
+  std::size_t robust = 0;  // sampled runs per candidate; 0 = the plan on mean durations
 };
 
 std::string seconds(double v) { return model::format_number(v) + " s"; }
+
+std::string spread_text(const execute::Distribution& d) {
+  return "mean " + model::format_number(d.mean, 1) + " s, P90 " + model::format_number(d.p90, 1) + " s, max " +
+         model::format_number(d.max, 1) + " s";
+}
+
+void print_robust(std::ostream& out, const execute::RobustChoice& c, std::size_t samples, std::uint64_t seed) {
+  out << "robust: " << c.candidates << " distinct plans from the planner and " << c.moves_tried
+      << " local changes tried (" << c.moves_kept << " kept); the choice run " << samples
+      << " times on sampled durations (seeds " << seed << ".." << seed + samples - 1 << ")\n";
+  out << "  plan on mean durations: makespan " << seconds(c.nominal.schedule.makespan) << "; "
+      << spread_text(c.nominal.spread) << "\n";
+  out << "  chosen (planned on " << c.chosen.origin << "): makespan " << seconds(c.chosen.schedule.makespan)
+      << "; " << spread_text(c.chosen.spread) << "\n";
+}
+
 
 void print_summary(std::ostream& out, const model::Cell& cell, const report::PlanReport& plan, std::size_t show) {
   const auto& s = plan.result.schedule;
@@ -96,6 +114,15 @@ int run_schedule(const ScheduleArgs& args, const GlobalOptions& global) {
   auto result = schedule::plan(cell, state,
                                {.time_limit_s = args.time_limit, .seed = args.seed, .cancel = interrupt.flag()});
   if (!result) return report_error(files.label(), result.error(), args.json);
+  std::optional<execute::RobustChoice> robust;
+  if (args.robust > 0) {
+    auto chosen = execute::choose_robust(cell, state, result->schedule,
+                                         {.time_limit_s = args.time_limit, .seed = args.seed, .cancel = interrupt.flag()},
+                                         {.samples = args.robust, .seed = args.seed, .time_limit_s = args.time_limit});
+    if (!chosen) return report_error(files.label(), chosen.error(), args.json);
+    robust = std::move(*chosen);
+    result->schedule = robust->chosen.schedule;
+  }
   const auto& s = result->schedule;
 
   // Every schedule mend prints is judged by the independent checker first.
@@ -121,9 +148,21 @@ int run_schedule(const ScheduleArgs& args, const GlobalOptions& global) {
     return report_error(files.label(), written.error(), args.json);
 
   const int code = report::complete(s, checked) ? Exit::ok : Exit::problems;
-  if (args.json) return print_json(report::plan(cell, plan), code);
+  if (args.json) {
+    auto j = report::plan(cell, plan);
+    if (robust) {
+      auto spread = [](const execute::RobustCandidate& c) {
+        return report::Json{{"planned_on", c.origin}, {"makespan", c.schedule.makespan}, {"mean", c.spread.mean},
+                            {"p90", c.spread.p90}, {"max", c.spread.max}};
+      };
+      j["robust"] = {{"samples", args.robust}, {"candidates", robust->candidates},
+                     {"nominal", spread(robust->nominal)}, {"chosen", spread(robust->chosen)}};
+    }
+    return print_json(j, code);
+  }
   if (checked.has_errors()) print_diagnostics(std::cerr, checked);
   print_summary(std::cout, cell, plan, args.show);
+  if (robust) print_robust(std::cout, *robust, args.robust, args.seed);
   return code;
 }
 
@@ -158,6 +197,11 @@ const Registration registration{Command{
       app.add_option("--allocation", args->allocation, "Also write the authors' allocation YAML");
       app.add_option("--gantt", args->gantt, "Also write a self-contained HTML/SVG Gantt chart");
       app.add_option("--show", args->show, "Tasks listed per agent in the summary")->default_val(12);
+      app.add_option("--robust", args->robust,
+                     "Choose, among the plan on mean durations and plans made on pessimistic and on sampled "
+                     "durations, the one with the lowest P90 makespan over N runs on sampled durations (the same "
+                     "N for every plan); prints mean, P90 and max of the chosen plan and of the plan on means")
+          ->check(CLI::Range(1, 100000));
       app.add_flag("--json", args->json,
                    "Print the schedule as mend JSON, with ok, diagnostics (the checker's) and exit_code, instead of "
                    "the summary");

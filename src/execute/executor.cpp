@@ -58,6 +58,9 @@ class Simulation {
     adopt(plan.cell, plan.state, plan.schedule);
   }
 
+  // What the last run did to each task, by name: who, when it started and ended.
+  [[nodiscard]] const std::map<std::string, model::TaskProgress>& records() const { return records_; }
+
   // Runs a loaded plan to its end with durations drawn from `seed`; returns when the last task ended.
   double run_loaded(std::uint64_t seed) {
     rng_.seed(seed);
@@ -449,6 +452,27 @@ Distribution makespan_distribution(const PlanSnapshot& plan, std::size_t samples
   d.max = ends.back();
   d.min = ends.front();
   return d;
+}
+
+std::optional<schedule::Schedule> dispatched(const PlanSnapshot& plan) {
+  const Procure none;
+  const std::vector<Observer*> no_observers;
+  const RunOptions options{.sample_durations = false};
+  Simulation simulation(none, options, no_observers);
+  simulation.load(plan);
+  simulation.run_loaded(options.seed);
+  schedule::Schedule out = plan.schedule;
+  out.makespan = plan.state.now;
+  for (auto& a : out.assignments) {
+    const auto r = simulation.records().find(plan.cell.node(a.task).name);
+    if (r == simulation.records().end() || !r->second.end) return std::nullopt;
+    a.start = *r->second.start;
+    a.end = *r->second.end;
+    out.makespan = std::max(out.makespan, a.end);
+  }
+  if (out.status == schedule::Status::optimal && out.makespan > plan.schedule.makespan)
+    out.status = schedule::Status::feasible;
+  return out;
 }
 
 std::expected<RunResult, model::Error> run(const model::Cell& cell, const model::Scenario& scenario,

@@ -176,3 +176,40 @@ TEST(ScheduleCli, TheOutputFormatIsNamedOrTakenFromTheSuffix) {
   for (const auto& out : {csv, yaml}) EXPECT_EQ(run_mend({"check", cell, out}).exit_code, 0) << out;
   EXPECT_EQ(run_mend({"schedule", cell, "-o", named, "--format", "pdf"}).exit_code, 2);
 }
+
+// --robust: the technician is faster on average but erratic, the arm slower but steady; the plan on means
+// gives the first task to the technician, the robust choice to the arm, and says why in numbers. The chosen
+// schedule is timed on the cell's mean durations and passes the checker.
+TEST(ScheduleCli, RobustChoosesTheSteadyAgentForAnErraticTask) {
+  TempDir dir;
+  const auto cell = dir.file("erratic.yaml", R"(mend: 1
+name: erratic
+agents:
+  - {id: tech, kind: human}
+  - {id: arm, kind: robot}
+htn:
+  id: job
+  type: sequential
+  children:
+    - {id: fit, type: atomic, agents: {tech: {dist: normal, mean: 10, stddev: 8}, arm: 12}}
+    - {id: fasten, type: atomic, agents: {arm: 5}}
+)");
+  auto nominal = run_mend({"schedule", cell.string(), "--json", "--time-limit", "1"});
+  ASSERT_EQ(nominal.exit_code, 0) << nominal.err;
+  MEND_ASSERT_JSON(n, parse_json(nominal));
+  EXPECT_EQ(n.at("makespan"), 15);
+  auto r = run_mend({"schedule", cell.string(), "--robust", "500", "--json", "--time-limit", "1"});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  MEND_ASSERT_JSON(j, parse_json(r));
+  EXPECT_EQ(j.at("makespan"), 17) << "the arm's 12 s, then 5 s";
+  EXPECT_EQ(j.at("ok"), true) << "the checker passes the chosen schedule";
+  const auto& robust = j.at("robust");
+  EXPECT_EQ(robust.at("samples"), 500);
+  EXPECT_EQ(robust.at("nominal").at("makespan"), 15);
+  EXPECT_EQ(robust.at("chosen").at("p90"), 17) << robust.dump();
+  EXPECT_GT(robust.at("nominal").at("p90").get<double>(), 22) << "about 10 + 1.28 x 8, then 5";
+  for (const auto& a : j.at("assignments"))
+    if (a.at("task") == "fit") EXPECT_EQ(a.at("agent"), "arm");
+  auto text = run_mend({"schedule", cell.string(), "--robust", "500", "--time-limit", "1"});
+  EXPECT_TRUE(text.out.find("chosen (planned on mean + ") != std::string::npos) << text.out;
+}

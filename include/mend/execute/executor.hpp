@@ -116,4 +116,10 @@ struct Distribution {
 };
 [[nodiscard]] Distribution makespan_distribution(const PlanSnapshot& plan, std::size_t samples, std::uint64_t seed);
 
+// The plan carried out as the executor would with every task at its mean duration: the same agents and the
+// same order on each, each task started as soon as it may. For a plan made on other durations, these are
+// its times on the cell's own. Empty when some task never starts (an order in which a task waits for one
+// queued behind it).
+[[nodiscard]] std::optional<schedule::Schedule> dispatched(const PlanSnapshot& plan);
+
 }  // namespace mend::execute
