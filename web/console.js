@@ -76,6 +76,7 @@ async function drawInbox() {
   const shown = waiting.map((r) => r.id).join(',');
   if (shown === inboxShown) return;
   inboxShown = shown;
+  $('compare').hidden = true;
   const box = $('inbox');
   box.textContent = '';
   if (waiting.length === 0) {
@@ -125,9 +126,19 @@ async function drawInbox() {
       div.insertBefore(cancel, findings);
       div.insertBefore(send, cancel);
     });
-    div.append(title, effect, code, diff, notes, approve, edit, reject, findings);
+    const wide = button('Side by side', 'compare', () => compare(r, effect.textContent));
+    div.append(title, effect, wide, code, diff, notes, approve, edit, reject, findings);
     box.appendChild(div);
   }
+}
+
+// The proposal over the plan pane: its code beside what it changes, and the makespan before and after.
+function compare(r, effect) {
+  $('compare-title').textContent = 'Proposal ' + r.id + ' for ' + r.contingency + ' (score ' + r.score.toFixed(2) + ')';
+  $('compare-effect').textContent = effect;
+  $('compare-code').textContent = r.code;
+  $('compare-diff').textContent = r.diff.join('\n');
+  $('compare').hidden = false;
 }
 
 async function sendEdit(id, code, findings) {
@@ -234,6 +245,7 @@ async function connect() {
 }
 
 $('connect').onclick = connect;
+$('compare-close').onclick = () => { $('compare').hidden = true; };
 $('start').onclick = () => control('start');
 $('pause').onclick = () => control('pause');
 $('resume').onclick = () => control('resume');

@@ -74,6 +74,13 @@ try {
   check((await page.locator('.review pre.code').textContent()).includes('def recovery_'), 'the inbox shows the code');
   check((await page.locator('.review pre.diff').textContent()).length > 0, 'the inbox shows the structural diff');
   check((await page.locator('.review .effect').textContent()).includes(' s -> '), 'the inbox shows the makespan before and after');
+  await page.click('.review .compare');
+  const code = await page.locator('#compare-code').boundingBox();
+  const diff = await page.locator('#compare-diff').boundingBox();
+  check(code && diff && Math.abs(code.y - diff.y) < 2 && diff.x > code.x + code.width - 1 && diff.x + diff.width <= 1366,
+    'the proposal opens side by side, on screen: code left, structural diff right');
+  await page.screenshot({ path: join(artifacts, '2b-side-by-side.png') });
+  await page.click('#compare-close');
   await page.click('.review .approve');
   await page.waitForFunction(() => document.getElementById('error').textContent.includes('needs the expert role'));
   check(true, 'an operator cannot approve (403 shown)');
