@@ -252,7 +252,11 @@ TEST(Console, NoRequestGetsAServerError) {
         case 0: text[at] = static_cast<char>(random() % 256); break;
         case 1: text.erase(at); break;
         case 2: text.insert(at, text.substr(0, at)); break;
-        default: text.insert(at, 1, "{}[]\",:0-e\\u"[random() % 14]); break;
+        default: {
+          const std::string_view syntax = "{}[]\",:0-e\\u";
+          text.insert(at, 1, syntax[random() % syntax.size()]);
+          break;
+        }
       }
     }
     return text;

@@ -220,12 +220,18 @@ TEST(RunCli, AResumedRunRefusesACellThatChanged) {
   const auto repo = dir.path / "mend.db";
   const std::string original = read_text(example("atv.yaml"));
   const auto cell = dir.file("atv.yaml", original);
+  const std::vector<std::string> args = {"run", cell.string(), "--scenario", scenario(), "--repo", repo.string(),
+                                         "--time-limit", "2"};
+  // The kill moments are fractions of a whole run, measured here: a sanitizer build runs many times slower.
+  seed(repo);
+  const auto started = std::chrono::steady_clock::now();
+  ASSERT_EQ(run_mend(args).exit_code, 0);
+  const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   bool unfinished = false;
   for (int attempt = 0; attempt < 20 && !unfinished; ++attempt) {
     std::filesystem::remove(repo);
     seed(repo);
-    auto killed = run_mend({"run", cell.string(), "--scenario", scenario(), "--repo", repo.string(), "--time-limit", "2"},
-                           {}, {.kill_after_s = 0.03 + 0.005 * attempt});
+    auto killed = run_mend(args, {}, {.kill_after_s = run_s * (0.3 + 0.03 * attempt)});
     unfinished = killed.exit_code == 128 + 9 && contains(killed.err, "run 1 is logged");
   }
   ASSERT_TRUE(unfinished) << "no kill landed inside the run";
