@@ -28,6 +28,26 @@ struct Away {
   std::optional<double> until;
 };
 
+}  // namespace
+
+double sample_duration(const model::Duration& d, std::mt19937_64& rng) {
+  const double mean = d.mean();
+  double x = mean;
+  switch (d.kind) {
+    case model::Duration::Kind::deterministic: return mean;
+    case model::Duration::Kind::uniform: x = std::uniform_real_distribution<double>(d.a, d.b)(rng); break;
+    case model::Duration::Kind::normal: x = std::normal_distribution<double>(d.a, d.b)(rng); break;
+    case model::Duration::Kind::lognormal: {
+      const double sigma2 = std::log1p((d.b * d.b) / (d.a * d.a));
+      x = std::lognormal_distribution<double>(std::log(d.a) - sigma2 / 2, std::sqrt(sigma2))(rng);
+      break;
+    }
+  }
+  return std::max(x, 0.01 * mean);  // a normal sample can be negative; no task takes no time
+}
+
+namespace {
+
 class Simulation {
  public:
   Simulation(const Procure& procure, const RunOptions& options, const std::vector<Observer*>& observers)
@@ -182,21 +202,7 @@ class Simulation {
   double duration(NodeId task, AgentId agent) {
     const model::Capability* c = cell_.capability(task, agent);
     if (!c || !c->duration) return 0;
-    const model::Duration& d = *c->duration;
-    const double mean = d.mean();
-    if (!options_.sample_durations) return mean;
-    double x = mean;
-    switch (d.kind) {
-      case model::Duration::Kind::deterministic: return mean;
-      case model::Duration::Kind::uniform: x = std::uniform_real_distribution<double>(d.a, d.b)(rng_); break;
-      case model::Duration::Kind::normal: x = std::normal_distribution<double>(d.a, d.b)(rng_); break;
-      case model::Duration::Kind::lognormal: {
-        const double sigma2 = std::log1p((d.b * d.b) / (d.a * d.a));
-        x = std::lognormal_distribution<double>(std::log(d.a) - sigma2 / 2, std::sqrt(sigma2))(rng_);
-        break;
-      }
-    }
-    return std::max(x, 0.01 * mean);  // a normal sample can be negative; no task takes no time
+    return options_.sample_durations ? sample_duration(*c->duration, rng_) : c->duration->mean();
   }
 
   // Every agent that is free, present and whose next task has nothing left before it starts that task now.

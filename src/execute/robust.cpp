@@ -3,22 +3,11 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <random>
 #include <set>
 
 namespace mend::execute {
 namespace {
-
-double standard_deviation(const model::Duration& d) {
-  switch (d.kind) {
-    case model::Duration::Kind::deterministic: return 0;
-    case model::Duration::Kind::uniform: return (d.b - d.a) / std::sqrt(12.0);
-    case model::Duration::Kind::normal:
-    case model::Duration::Kind::lognormal: return d.b;
-  }
-  return 0;
-}
 
 // The cell with every duration fixed at `pick(duration)`: what a candidate is planned on.
 template <class Pick>
@@ -56,13 +45,12 @@ std::expected<RobustChoice, model::Error> choose_robust(const model::Cell& cell,
   std::vector<std::pair<std::string, model::Cell>> planned_on;
   for (double k : options.pessimism)
     planned_on.emplace_back("mean + " + model::format_number(k) + " sd", with_durations(cell, [k](const model::Duration& d) {
-                              return d.mean() + k * standard_deviation(d);
+                              return d.mean() + k * d.standard_deviation();
                             }));
   std::mt19937_64 rng(options.seed);
   for (std::size_t i = 0; i < options.sampled_plans; ++i)
     planned_on.emplace_back("sampled durations " + std::to_string(i + 1), with_durations(cell, [&rng](const model::Duration& d) {
-                              const double sd = standard_deviation(d);
-                              return sd > 0 ? std::normal_distribution<double>(d.mean(), sd)(rng) : d.mean();
+                              return sample_duration(d, rng);
                             }));
 
   auto timed = [&](const schedule::Schedule& s) { return dispatched({cell, state, s}); };
@@ -104,7 +92,7 @@ std::expected<RobustChoice, model::Error> choose_robust(const model::Cell& cell,
     if (a.origin != model::TaskStatus::pending) continue;
     movable.push_back(i);
     const model::Capability* c = cell.capability(a.task, a.agent);
-    if (c && c->duration && standard_deviation(*c->duration) > 0) varying.push_back(i);
+    if (c && c->duration && c->duration->standard_deviation() > 0) varying.push_back(i);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(options.time_limit_s);
   std::mt19937_64 pick(options.seed);

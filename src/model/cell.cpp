@@ -54,6 +54,16 @@ double Duration::mean() const {
   return a;
 }
 
+double Duration::standard_deviation() const {
+  switch (kind) {
+    case Kind::deterministic: return 0;
+    case Kind::uniform: return (b - a) / std::sqrt(12.0);
+    case Kind::normal:
+    case Kind::lognormal: return b;
+  }
+  return 0;
+}
+
 std::optional<double> Node::fastest_duration() const {
   std::optional<double> best;
   for (const Capability& c : capabilities)

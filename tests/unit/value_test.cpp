@@ -43,6 +43,12 @@ TEST(CompactList, GrowsCopiesMovesAndShrinksLikeAVector) {
   EXPECT_EQ(list.capacity(), 0u);
 }
 
+// The sizes the memory figures of docs/robustness.md rest on (x86-64, libstdc++).
+TEST(CompactList, AValueAndAMarkStaySmall) {
+  EXPECT_EQ(sizeof(model::Value), 64u);
+  EXPECT_EQ(sizeof(model::SourceMark), 12u);
+}
+
 TEST(CompactList, HoldsTheTreeItIsPartOf) {
   model::Value root = model::sequence_value();
   for (int i = 0; i < 50; ++i) {

@@ -15,6 +15,7 @@
 #include <expected>
 #include <functional>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,9 @@ struct RunResult {
 [[nodiscard]] std::expected<RunResult, model::Error> run(const model::Cell& cell, const model::Scenario& scenario,
                                                          const Procure& procure, const RunOptions& options,
                                                          const std::vector<Observer*>& observers = {});
+
+// One duration drawn from its distribution, as the executor draws it (never below 1 % of the mean).
+[[nodiscard]] double sample_duration(const model::Duration& duration, std::mt19937_64& rng);
 
 // How a plan's makespan spreads when its tasks take sampled durations: the plan dispatched as the executor
 // does (same allocation and order), `samples` times with seeds seed, seed + 1, ...

@@ -54,6 +54,7 @@ struct Duration {
 
   [[nodiscard]] static Duration fixed(double seconds) { return {Kind::deterministic, seconds, 0}; }
   [[nodiscard]] double mean() const;
+  [[nodiscard]] double standard_deviation() const;  // 0 for a deterministic duration
   [[nodiscard]] bool operator==(const Duration&) const = default;
 };
 [[nodiscard]] std::string_view to_string(Duration::Kind);
