@@ -2,7 +2,8 @@
 // failure, a small cell only the exact search proves, and seeded generated cells; one table with makespan, bound, status, time to first and
 // to best schedule (medians of several runs) beside the reference figures.
 // Usage: bench_schedule [--quick] [--runs N] [--no-minizinc]
-#include <mend/export/model_export.hpp>
+#include "gecode.hpp"
+
 #include <mend/io/cell_io.hpp>
 #include <mend/schedule/bounds.hpp>
 #include <mend/schedule/generate.hpp>
@@ -101,38 +102,6 @@ std::function<bool(const schedule::PlanResult&)> optimal_value_within(double val
   };
 }
 
-// MiniZinc + Gecode on the model `mend export-model` writes; the best makespan within the limit
-// (-1: none), and whether it was proven. Debian's gecode.msc points at an outdated library folder,
-// so a solver configuration using the presolver library is written beside the model.
-std::pair<long, bool> gecode_makespan(const model::Cell& cell, int limit_s) {
-  auto exported = exporter::export_model(cell, exporter::ModelFormat::minizinc);
-  if (!exported) return {-1, false};
-  const auto dir = std::filesystem::temp_directory_path() / ("mend-bench-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir / "solvers");
-  std::ofstream(dir / "solvers" / "bench-gecode.msc")
-      << R"({"id": "org.mend.bench.gecode", "name": "Gecode", "version": "6.2.0", )"
-      << R"("mznlib": "/usr/share/minizinc/gecode_presolver", "executable": "/usr/bin/fzn-gecode", )"
-      << R"("tags": ["cp", "int"], "stdFlags": ["-a", "-f", "-n", "-p", "-r", "-s", "-t"], )"
-      << R"("supportsMzn": false, "supportsFzn": true, "needsSolns2Out": true})";
-  std::ofstream(dir / "model.mzn") << exported->text;
-  const auto out = dir / "out.txt";
-  const std::string command = "MZN_SOLVER_PATH='" + (dir / "solvers").string() + "' timeout " +
-                              std::to_string(limit_s + 30) + " minizinc --solver org.mend.bench.gecode -a --time-limit " +
-                              std::to_string(limit_s * 1000) + " '" + (dir / "model.mzn").string() + "' > '" +
-                              out.string() + "' 2>&1";
-  const int rc = std::system(command.c_str());
-  long best = -1;
-  bool proven = false;
-  std::ifstream in(out);
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("makespan = ", 0) == 0) best = std::atol(line.c_str() + 11);
-    if (line == "==========") proven = true;
-  }
-  std::filesystem::remove_all(dir);
-  if (rc != 0 && best < 0) return {-1, false};
-  return {best, proven};
-}
-
 std::optional<model::Cell> load(const std::filesystem::path& file) {
   auto loaded = io::load_cell(file, {.compat = io::Compat::authors});
   if (!loaded) {
@@ -205,7 +174,7 @@ int main(int argc, char** argv) {
   bool quick = false;
   int runs = 3;
   bool no_minizinc = false;
-  const bool have_minizinc = std::system("minizinc --version > /dev/null 2>&1") == 0;
+  const bool have_minizinc = bench::have_minizinc();
   constexpr int gecode_limit_s = 10;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -302,7 +271,7 @@ int main(int argc, char** argv) {
   for (const auto& instance : instances) {
     Row row = measure(instance, quick ? 1 : runs);
     if (instance.minizinc && have_minizinc && !no_minizinc && !quick) {
-      const auto [gecode, proven] = gecode_makespan(instance.cell, gecode_limit_s);
+      const auto [gecode, proven] = bench::gecode_makespan(instance.cell, gecode_limit_s);
       row.gecode = gecode < 0 ? "no schedule" : std::to_string(gecode) + (proven ? " optimal" : "") + " (" +
                                                     fixed(static_cast<double>(gecode) / row.makespan, 3) + ")";
     }

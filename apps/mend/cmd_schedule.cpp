@@ -62,7 +62,9 @@ void print_summary(std::ostream& out, const model::Cell& cell, const report::Pla
       << ": makespan " << seconds(s.makespan) << ", lower bound "
       << seconds(s.lower_bound) << ", gap " << model::format_number(100 * s.gap(), 2) << " %\n";
   out << "bounds: critical path " << seconds(bounds.critical_path) << ", agent load " << seconds(bounds.agent_load)
-      << ", fractional load " << seconds(bounds.fractional_load) << ", subtree " << seconds(bounds.subtree) << "\n";
+      << ", fractional load " << seconds(bounds.fractional_load) << ", subtree " << seconds(bounds.subtree)
+      << ", weighted load " << seconds(bounds.weighted_load) << ", energetic " << seconds(bounds.energetic)
+      << ", one machine " << seconds(bounds.one_machine) << "\n";
   out << "time: first schedule " << model::format_number(st.time_to_first_s, 3) << " s, best "
       << model::format_number(st.time_to_best_s, 3) << " s, total " << model::format_number(st.total_s, 3) << " s; "
       << st.nodes << " search nodes, " << st.improvements << " improvements\n";

@@ -188,6 +188,9 @@ io::ScheduleFacts plan_facts(const PlanReport& p) {
           {"bound_agent_load", p.bounds.agent_load},
           {"bound_fractional_load", p.bounds.fractional_load},
           {"bound_subtree", p.bounds.subtree},
+          {"bound_weighted_load", p.bounds.weighted_load},
+          {"bound_energetic", p.bounds.energetic},
+          {"bound_one_machine", p.bounds.one_machine},
           {"checker_errors", static_cast<double>(p.checked.error_count())}};
 }
 

@@ -297,7 +297,12 @@ TickBounds compute_bounds(const model::Cell& cell, const Problem& p) {
       b.subtree = std::max(b.subtree, refined.head[j] + tail[j]);
   const SubtreeBounds second(cell, p, refined, true);
   b.subtree = std::max(b.subtree, second.completion(cell.root, p.now));
-  b.best = std::max({b.critical_path, b.agent_load, b.fractional_load, b.subtree});
+  const Time known = std::max({b.critical_path, b.agent_load, b.fractional_load, b.subtree});
+  const auto flexible = flexible_bounds(p, refined.head, tail, refined.agent_free, b.critical_path, known);
+  b.weighted_load = std::max(fixed_end, flexible.weighted_load);
+  b.energetic = std::max(fixed_end, flexible.energetic);
+  b.one_machine = std::max(fixed_end, flexible.one_machine);
+  b.best = std::max({known, b.weighted_load, b.energetic, b.one_machine});
   return b;
 }
 
@@ -308,7 +313,8 @@ Bounds lower_bounds(const model::Cell& cell, const model::ExecutionState& state)
   if (!problem) return {};
   const auto t = detail::compute_bounds(cell, *problem);
   const auto s = [&](detail::Time v) { return problem->seconds(v); };
-  return {s(t.critical_path), s(t.agent_load), s(t.fractional_load), s(t.subtree), s(t.best)};
+  return {s(t.critical_path), s(t.agent_load),    s(t.fractional_load), s(t.subtree),
+          s(t.weighted_load), s(t.energetic), s(t.one_machine),     s(t.best)};
 }
 
 double critical_path_length(const model::Cell& cell) {

@@ -69,4 +69,75 @@ model::Cell generate_cell(const GenerateOptions& options) {
   return cell;
 }
 
+model::Cell generate_flexible_cell(const FlexibleOptions& options) {
+  std::mt19937_64 rng(options.seed);
+  auto uniform = [&](std::size_t lo, std::size_t hi) { return std::uniform_int_distribution<std::size_t>(lo, hi)(rng); };
+  auto real = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  model::Cell cell;
+  cell.name = "flexible-" + std::to_string(options.seed);
+  struct Kind {
+    const char* name;
+    model::AgentKind kind;
+    double slowness;  // duration factor against the task's base
+    double alone;     // weight when the task has one agent
+  };
+  constexpr std::array agents{Kind{"r1", model::AgentKind::robot, 1.0, 0.35}, Kind{"r2", model::AgentKind::robot, 1.25, 0.3},
+                              Kind{"H1", model::AgentKind::human, 1.5, 0.2}, Kind{"m1", model::AgentKind::mobile, 1.15, 0.15}};
+  for (const auto& a : agents) cell.add_agent({.name = a.name, .kind = a.kind});
+  const model::AgentId human(2);
+
+  std::size_t next_name = 0;
+  auto name = [&](const char* prefix) { return prefix + std::to_string(next_name++); };
+  auto add_task = [&](model::NodeId parent) {
+    const model::NodeId id = cell.add_node(name("step"), model::NodeKind::atomic, parent);
+    const double draw = real(0, 1);
+    const std::size_t capable = draw < 0.40 ? 1 : draw < 0.50 ? 2 : draw < 0.95 ? 3 : 4;
+    std::vector<std::size_t> order{0, 1, 2, 3};
+    if (capable == 1) {
+      std::discrete_distribution<std::size_t> pick{agents[0].alone, agents[1].alone, agents[2].alone, agents[3].alone};
+      order = {pick(rng)};
+    } else {
+      std::shuffle(order.begin(), order.end(), rng);
+      order.resize(capable);
+      std::sort(order.begin(), order.end());
+    }
+    const double base = static_cast<double>(uniform(4, 20));
+    for (auto a : order) {
+      const double d = std::max(1.0, std::round(base * agents[a].slowness * real(0.8, 1.25)));
+      cell.node(id).capabilities.push_back({model::AgentId(a), model::Duration::fixed(d), {}});
+    }
+  };
+
+  // Stations in order; each runs two or three branches side by side, a branch being a chain of steps
+  // where a step is a task or two tasks in either order.
+  const model::NodeId root = cell.add_node("product", model::NodeKind::sequential, {});
+  const std::size_t steps = std::max<std::size_t>(2, options.tasks) - 1;  // besides the human's task
+  const std::size_t stations = std::max<std::size_t>(1, (steps + 6) / 12);
+  for (std::size_t s = 0; s < stations; ++s) {
+    const model::NodeId station = cell.add_node(name("station"), model::NodeKind::parallel, root);
+    const std::size_t share = steps * (s + 1) / stations - steps * s / stations;
+    const std::size_t branches = std::min<std::size_t>(share, uniform(2, 3));
+    for (std::size_t b = 0; b < branches; ++b) {
+      const model::NodeId chain = cell.add_node(name("branch"), model::NodeKind::sequential, station);
+      if (s == stations / 2 && b == 0) {
+        const model::NodeId inspect = cell.add_node(name("inspect"), model::NodeKind::atomic, chain);
+        cell.node(inspect).capabilities.push_back({human, model::Duration::fixed(120), {}});
+      }
+      for (std::size_t left = share * (b + 1) / branches - share * b / branches; left > 0;) {
+        if (left >= 2 && real(0, 1) < 0.2) {
+          const model::NodeId any = cell.add_node(name("any"), model::NodeKind::independent, chain);
+          add_task(any);
+          add_task(any);
+          left -= 2;
+        } else {
+          add_task(chain);
+          --left;
+        }
+      }
+    }
+  }
+  cell.reindex();
+  return cell;
+}
+
 }  // namespace mend::schedule

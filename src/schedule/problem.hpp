@@ -98,9 +98,24 @@ struct TickBounds {
   Time agent_load = 0;
   Time fractional_load = 0;
   Time subtree = 0;
+  Time weighted_load = 0;
+  Time energetic = 0;
+  Time one_machine = 0;
   Time best = 0;
 };
 [[nodiscard]] TickBounds compute_bounds(const model::Cell& cell, const Problem& problem);
+
+// The flexible-cell bounds (flexible_bounds.cpp), from heads, tails (tails()) and when each agent is
+// free. The weighted load is searched upward from the critical path, the energetic bound from `known`,
+// the best bound found before.
+struct FlexibleBounds {
+  Time weighted_load = 0;
+  Time energetic = 0;
+  Time one_machine = 0;
+};
+[[nodiscard]] FlexibleBounds flexible_bounds(const Problem& problem, const std::vector<Time>& head,
+                                             const std::vector<Time>& tail, const std::vector<Time>& agent_free,
+                                             Time critical_path, Time known);
 
 // Longest path from each job to the end of the DAG, each task at its fastest agent (own duration included).
 [[nodiscard]] std::vector<Time> tails(const Problem& problem);

@@ -1,6 +1,8 @@
 // Lower bounds: each one on a cell where it is the one that binds, and the authors' facts
 // (critical path 705 s and optimum 800 s on atv_paper; the integer load bound on another_atv).
 #include <mend/schedule/bounds.hpp>
+#include <mend/schedule/generate.hpp>
+#include <mend/schedule/planner.hpp>
 #include <mend/schedule/products.hpp>
 
 #include "schedule_fixtures.hpp"
@@ -82,6 +84,105 @@ TEST(ScheduleBounds, AuthorsFacts) {
     ASSERT_TRUE(products.has_value());
     EXPECT_DOUBLE_EQ(schedule::lower_bounds(*products, {}).fractional_load, optimum[n - 1]) << n;
   }
+}
+
+TEST(ScheduleBounds, WeightedLoadKeepsEachTaskOnAgentsThatCanEndItInTime) {
+  // Three tasks side by side, each 2, 3 or 4 s on r1 and 10, 12 or 14 s on r2. Spread by fastest
+  // durations the work is 9 s over two agents (5 s); but below 10 s r2 can take none of them, so r1
+  // does all 9 s, and moving the 2 s task to r2 ends at 10 s: the optimum is 9 s.
+  model::Cell cell;
+  const AgentId r1 = cell.add_agent({.name = "r1"});
+  const AgentId r2 = cell.add_agent({.name = "r2"});
+  const auto root = cell.add_node("root", NodeKind::parallel, {});
+  add_task(cell, "a", root, {{r1, 2}, {r2, 10}});
+  add_task(cell, "b", root, {{r1, 3}, {r2, 12}});
+  add_task(cell, "c", root, {{r1, 4}, {r2, 14}});
+  const auto bounds = schedule::lower_bounds(cell, {});
+  EXPECT_DOUBLE_EQ(bounds.fractional_load, 5);
+  EXPECT_DOUBLE_EQ(bounds.weighted_load, 9);
+  EXPECT_DOUBLE_EQ(bounds.best, 9);
+  EXPECT_DOUBLE_EQ(test::plan_checked(cell).schedule.makespan, 9);
+}
+
+TEST(ScheduleBounds, WeightedLoadMixesAgentsByTheirSpeeds) {
+  // Four tasks of 6 s on r1 or 9 s on r2 and two of 5 s on r1 or 10 s on r2. The class bound of the
+  // four gives 18 s. With weights 0.6 and 0.4 a task costs at least 3.6 or 3.0, 20.4 in all, against a
+  // capacity of 0.6 T + 0.4 T: no schedule ends before 21 s. The exact search proves 22 s
+  // (r1: 6 + 6 + 5 + 5, r2: 9 + 9).
+  model::Cell cell;
+  const AgentId r1 = cell.add_agent({.name = "r1"});
+  const AgentId r2 = cell.add_agent({.name = "r2"});
+  const auto root = cell.add_node("root", NodeKind::parallel, {});
+  for (int i = 0; i < 4; ++i) add_task(cell, "t" + std::to_string(i), root, {{r1, 6}, {r2, 9}});
+  for (int i = 0; i < 2; ++i) add_task(cell, "u" + std::to_string(i), root, {{r1, 5}, {r2, 10}});
+  const auto bounds = schedule::lower_bounds(cell, {});
+  EXPECT_DOUBLE_EQ(bounds.fractional_load, 18);
+  EXPECT_DOUBLE_EQ(bounds.weighted_load, 21);
+  const auto planned = test::plan_checked(cell, {}, {.time_limit_s = 2});
+  EXPECT_DOUBLE_EQ(planned.schedule.makespan, 22);
+  EXPECT_TRUE(planned.stats.exhaustive);
+}
+
+TEST(ScheduleBounds, OneMachineBoundOrdersTheHumansTasksByTheirHeadsAndTails) {
+  // The human's three 5 s tasks each wait for a 10 s robot step; two of them have a 10 s step after
+  // them. From 10 s the human does them one by one, the last tail-free: 10 + 5 + 5 + 10 = 30 s. The
+  // agent-load bound sees 10 + 15 + 0 = 25 s, the critical path 25 s.
+  model::Cell cell;
+  const AgentId human = cell.add_agent({.name = "H", .kind = model::AgentKind::human});
+  std::vector<AgentId> robots;
+  for (int i = 0; i < 5; ++i) robots.push_back(cell.add_agent({.name = "r" + std::to_string(i)}));
+  const auto root = cell.add_node("root", NodeKind::parallel, {});
+  const auto c1 = cell.add_node("c1", NodeKind::sequential, root);
+  add_task(cell, "x", c1, {{robots[0], 10}});
+  add_task(cell, "h1", c1, {{human, 5}});
+  for (int k = 0; k < 2; ++k) {
+    const auto chain = cell.add_node("c" + std::to_string(k + 2), NodeKind::sequential, root);
+    add_task(cell, "before" + std::to_string(k), chain, {{robots[1 + 2 * k], 10}});
+    add_task(cell, "h" + std::to_string(k + 2), chain, {{human, 5}});
+    add_task(cell, "after" + std::to_string(k), chain, {{robots[2 + 2 * k], 10}});
+  }
+  const auto bounds = schedule::lower_bounds(cell, {});
+  EXPECT_DOUBLE_EQ(bounds.critical_path, 25);
+  EXPECT_DOUBLE_EQ(bounds.agent_load, 25);
+  EXPECT_DOUBLE_EQ(bounds.one_machine, 30);
+  EXPECT_DOUBLE_EQ(bounds.best, 30);
+  const auto result = test::plan_checked(cell);
+  EXPECT_DOUBLE_EQ(result.schedule.makespan, 30);
+  EXPECT_EQ(result.schedule.status, schedule::Status::optimal);
+}
+
+TEST(ScheduleBounds, NoBoundExceedsAProvenOptimum) {
+  // Small cells of both generators, several products, from the start and from a state with a running
+  // task: where the exact search proves the optimum, every bound is at most that optimum.
+  int proven = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    std::vector<model::Cell> cells;
+    cells.push_back(schedule::generate_cell(
+        {.tasks = 3 + seed % 9, .agents = 2 + seed % 3, .max_capable = 3, .max_children = 4, .seed = seed}));
+    const auto product = schedule::generate_flexible_cell({.tasks = 4 + seed % 5, .seed = seed});
+    cells.push_back(*schedule::replicate_products(product, 1 + static_cast<int>(seed % 2)));
+    for (const auto& cell : cells) {
+      std::vector<model::ExecutionState> states(1);
+      const auto first = cell.atomic_tasks().front();
+      model::ExecutionState running;
+      running.now = 2;
+      running.tasks[first] = {model::TaskStatus::running, cell.node(first).capabilities.front().agent, 0.0,
+                              std::nullopt};
+      states.push_back(running);
+      for (const auto& state : states) {
+        const auto result = schedule::plan(cell, state, {.time_limit_s = 3600, .seed = seed, .node_limit = 2'000'000});
+        ASSERT_TRUE(result.has_value()) << result.error().str();
+        if (result->schedule.status != schedule::Status::optimal) continue;
+        ++proven;
+        const auto b = schedule::lower_bounds(cell, state);
+        const double optimum = result->schedule.makespan;
+        for (double bound : {b.critical_path, b.agent_load, b.fractional_load, b.subtree, b.weighted_load,
+                             b.energetic, b.one_machine})
+          EXPECT_LE(bound, optimum) << "seed " << seed << ", " << cell.atomic_tasks().size() << " tasks";
+      }
+    }
+  }
+  EXPECT_GT(proven, 100);
 }
 
 }  // namespace

@@ -14,6 +14,14 @@ struct Bounds {
                                // tasks: smallest T with sum_a floor((T - free_a) / p_a) >= n)
   double subtree = 0;          // per-subtree bound: independent children's busy times add up,
                                // sequential children's add up, with per-subtree agent loads
+  // Flexible cells (tasks several agents can do at different speeds):
+  double weighted_load = 0;    // the load relaxation with agent-specific durations: for agent weights w,
+                               // sum over tasks of min_a w_a * duration_a fits in sum_a w_a * (time left
+                               // to agent a), each task only on agents that can still end it in time
+  double energetic = 0;        // the same on time windows between heads and tails, with each task's
+                               // mandatory part inside the window
+  double one_machine = 0;      // per agent, preemptive one-machine bound (heads, tails) of the tasks
+                               // only it can do
   double best = 0;             // max of the above
 };
 
