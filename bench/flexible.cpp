@@ -2,8 +2,8 @@
 // (generate_flexible_cell, 40 tasks per product) at 1, 2, 3 and 6 products, and the generated
 // 1000- and 10000-task cells of bench_schedule. Per cell: the bound from the load and structure
 // bounds alone and with the flexible-cell bounds, which named bound decides, mend's makespan after
-// 1 s and 10 s and its gap to the bound, and MiniZinc + Gecode on the exported model.
-// Usage: bench_flexible [--quick] [--no-minizinc] [--gecode-limit S] [--threads N]
+// 1 s and 10 s (and 10 s with two threads) and its gap to the bound, and MiniZinc + Gecode on the exported model.
+// Usage: bench_flexible [--quick] [--no-minizinc] [--gecode-limit S]
 #include "gecode.hpp"
 
 #include <mend/schedule/bounds.hpp>
@@ -87,9 +87,9 @@ int main(int argc, char** argv) {
   instances.push_back({"generated 10000 tasks, 50 agents",
                        schedule::generate_cell({.tasks = 10000, .agents = 50, .max_capable = 4, .seed = 10000})});
 
-  std::cout << "| cell | tasks | bound before | bound after | deciding bound | bounds (ms) | mend 1 s | mend 10 s | gap 10 s to "
+  std::cout << "| cell | tasks | bound before | bound after | deciding bound | bounds (ms) | mend 1 s | mend 10 s | mend 10 s, 2 threads | gap 10 s to "
                "bound before | gap 10 s to bound after | Gecode " << gecode_limit_s << " s |\n"
-            << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+            << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& instance : instances) {
     const auto clock = std::chrono::steady_clock::now();
     const auto bounds = schedule::lower_bounds(instance.cell, {});
@@ -107,6 +107,13 @@ int main(int argc, char** argv) {
       last = result->schedule.makespan;
       at[l] = fixed(last, 0) + (result->schedule.status == schedule::Status::optimal ? " optimal" : "");
     }
+    std::string two_threads = "-";
+    if (!quick) {
+      auto result = schedule::plan(instance.cell, {}, {.time_limit_s = 10, .seed = 1, .threads = 2});
+      if (result)
+        two_threads = fixed(result->schedule.makespan, 0) +
+                      (result->schedule.status == schedule::Status::optimal ? " optimal" : "");
+    }
     std::string gecode_cell = "-";
     if (gecode && !big) {
       const auto g = bench::gecode_makespan(instance.cell, gecode_limit_s);
@@ -114,7 +121,7 @@ int main(int argc, char** argv) {
     }
     std::cout << "| " << instance.name << " | " << instance.cell.atomic_tasks().size() << " | "
               << fixed(before_new_bounds(bounds), 0) << " | " << fixed(bounds.best, 0) << " | " << deciding(bounds) << " | " << fixed(bounds_ms, 1)
-              << " | " << at[0] << " | " << at[1] << " | " << percent(last, before_new_bounds(bounds)) << " | "
+              << " | " << at[0] << " | " << at[1] << " | " << two_threads << " | " << percent(last, before_new_bounds(bounds)) << " | "
               << percent(last, bounds.best) << " | " << gecode_cell << " |" << std::endl;
   }
   std::cout << "\nEach named bound (s):\n\n| cell | critical_path | agent_load | fractional_load | subtree | "

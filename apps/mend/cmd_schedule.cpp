@@ -26,6 +26,7 @@ struct ScheduleArgs {
   int products = 0;  // 0 = the cell as it is; N >= 1 = the authors' N-product convention
   double time_limit = 10;
   std::uint64_t seed = 1;
+  std::uint32_t threads = 1;
   std::string out, format, gantt, csv, allocation;
   bool json = false;
   std::size_t show = 12;  // tasks listed per agent in the summary
@@ -113,13 +114,13 @@ int run_schedule(const ScheduleArgs& args, const GlobalOptions& global) {
     state = std::move(*s);
   }
 
-  auto result = schedule::plan(cell, state,
-                               {.time_limit_s = args.time_limit, .seed = args.seed, .cancel = interrupt.flag()});
+  const schedule::PlanOptions options{
+      .time_limit_s = args.time_limit, .seed = args.seed, .cancel = interrupt.flag(), .threads = args.threads};
+  auto result = schedule::plan(cell, state, options);
   if (!result) return report_error(files.label(), result.error(), args.json);
   std::optional<execute::RobustChoice> robust;
   if (args.robust > 0) {
-    auto chosen = execute::choose_robust(cell, state, result->schedule,
-                                         {.time_limit_s = args.time_limit, .seed = args.seed, .cancel = interrupt.flag()},
+    auto chosen = execute::choose_robust(cell, state, result->schedule, options,
                                          {.samples = args.robust, .seed = args.seed, .time_limit_s = args.time_limit});
     if (!chosen) return report_error(files.label(), chosen.error(), args.json);
     robust = std::move(*chosen);
@@ -191,6 +192,11 @@ const Registration registration{Command{
           ->check(seconds_option(0, 1e6))
           ->default_val(10);
       app.add_option("--seed", args->seed, "Seed of the search (same seed, same input: same schedule)")->default_val(1);
+      app.add_option("--threads", args->threads,
+                     "Search threads, each from its own seed, all going on from the best schedule among them every "
+                     "few hundred rounds; 2 uses both cores of a two-core machine")
+          ->check(CLI::Range(1, 64))
+          ->default_val(1);
       app.add_option("-o,--out", args->out,
                      "Write the schedule; its format is --format, else the suffix (.json mend JSON, .csv, .yaml/.yml "
                      "the authors' allocation, .html a Gantt chart), else mend JSON (docs/schedule-format.md)");

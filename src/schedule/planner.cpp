@@ -2,13 +2,16 @@
 
 #include "decoder.hpp"
 #include "exact.hpp"
+#include "neighbourhood.hpp"
 #include "problem.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <mutex>
 #include <numeric>
 #include <random>
+#include <thread>
 
 namespace mend::schedule {
 namespace {
@@ -48,88 +51,81 @@ Schedule to_schedule(const detail::Problem& p, const Decoded& d, Time bound) {
   return s;
 }
 
+// One search thread. With --threads N, N of them run side by side from seeds derived from the seed;
+// every `epoch` rounds they stop, all take the best schedule among them, and go on (see plan()).
 class Search {
  public:
   // start: when plan() was called, so reported times include compiling the problem and the bounds.
-  Search(const model::Cell& cell, const detail::Problem& p, const PlanOptions& options, Clock::time_point start)
-      : p_(p), options_(options), decoder_(p), rng_(options.seed), tail_(detail::tails(p)),
-        bound_(detail::compute_bounds(cell, p).best), start_(start), rank_(p.jobs.size(), 0) {
+  Search(const model::Cell& cell, const detail::Problem& p, const PlanOptions& options, Clock::time_point start,
+         const detail::TickBounds& bounds, std::uint32_t thread)
+      : p_(p), options_(options), decoder_(p), neighbourhoods_(cell, p),
+        rng_(options.seed + 0x9E3779B97F4A7C15ull * thread), tail_(detail::tails(p)), bound_(bounds.best),
+        start_(start), rank_(p.jobs.size(), 0), thread_(thread) {
     for (std::size_t i = 0; i < p.topo.size(); ++i) rank_[p.topo[i]] = static_cast<std::uint32_t>(i);
     // Justification needs the mirrored problem; with fixed jobs or windows the mirror is not exact.
     mirrorable_ = p.windows.empty();
     for (const auto& job : p.jobs) mirrorable_ = mirrorable_ && job.kind != JobKind::fixed;
+    priority_.resize(p.jobs.size());
+    Time sum = 0;
+    for (const auto& job : p_.jobs) sum += job.kind == JobKind::task ? job.min_duration() : 0;
+    if (p_.task_count > 0) mean_duration_ = std::max<Time>(1, sum / static_cast<Time>(p_.task_count));
+    // Non-delay dispatching suits load balancing (many agents per task, the load bounds close to the
+    // best one); it costs O(ready tasks) per event, so it is used on instances of moderate size.
+    const Time load = std::max({bounds.fractional_load, bounds.weighted_load, bounds.agent_load});
+    use_dispatch_ = p_.task_count <= 3000 && 5 * load >= 4 * bounds.best;
   }
 
-  PlanResult run() {
-    PlanResult result;
-    // Deterministic rules first: longest tail, then longest tail with most successors.
-    std::vector<double> priority(p_.jobs.size());
+  // The deterministic rules: longest tail, then longest tail with most successors, then dispatches.
+  // Thread 0 builds them; the others start from the schedule they adopt after it.
+  void begin() {
+    auto& priority = priority_;
     for (std::size_t j = 0; j < p_.jobs.size(); ++j) priority[j] = static_cast<double>(tail_[j]);
     try_list(decoder_.list_by_priority(priority), detail::AgentRule::earliest_finish);
     for (std::size_t j = 0; j < p_.jobs.size(); ++j)
       priority[j] = static_cast<double>(tail_[j]) + 1e-3 * static_cast<double>(p_.jobs[j].succ.size());
     try_list(decoder_.list_by_priority(priority), detail::AgentRule::earliest_finish);
-
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    Time mean_duration = 1;
-    {
-      Time sum = 0;
-      for (const auto& job : p_.jobs) sum += job.kind == JobKind::task ? job.min_duration() : 0;
-      if (p_.task_count > 0) mean_duration = std::max<Time>(1, sum / static_cast<Time>(p_.task_count));
-    }
-    // Non-delay dispatching suits load balancing (many agents per task); it costs O(ready tasks) per
-    // event, so it is used on instances of moderate size.
-    const bool use_dispatch = p_.task_count <= 3000;
-    if (use_dispatch) {
+    if (use_dispatch_) {
       for (std::size_t j = 0; j < p_.jobs.size(); ++j) priority[j] = static_cast<double>(tail_[j]);
       try_dispatch(priority, bound_, false);
       try_dispatch(priority, bound_, true);
     }
-    for (std::uint64_t iteration = 0; !finished(); ++iteration) {
-      if (iteration == exact_after_iterations && exact_applies()) {
-        run_exact();
-        continue;
-      }
-      const bool from_best = iteration % 3 != 0;
-      // Justify each new best; where dispatch runs (load balancing), only now and then: it is the
-      // dispatch that closes those instances, and a justification costs two serial schedules.
-      if (mirrorable_ && best_.makespan != justified_ && (!use_dispatch || iteration % 16 == 15)) {
-        justify();
-      } else if (use_dispatch && iteration % 2 == 0) {
-        const double noise = 0.05 + 0.5 * unit(rng_);
-        for (std::size_t j = 0; j < p_.jobs.size(); ++j)
-          priority[j] = static_cast<double>(tail_[j]) * (1.0 + noise * unit(rng_)) + 3 * unit(rng_);
-        const Time target = unit(rng_) < 0.7 ? bound_ : best_.makespan - 1;
-        try_dispatch(priority, target, unit(rng_) < 0.5);
-      } else if (!from_best) {
-        // Biased random sampling around the tail rule.
-        const double noise = 0.05 + 0.5 * unit(rng_);
-        for (std::size_t j = 0; j < p_.jobs.size(); ++j)
-          priority[j] = static_cast<double>(tail_[j]) * (1.0 + noise * unit(rng_)) + unit(rng_);
-        try_list(decoder_.list_by_priority(priority),
-                 unit(rng_) < 0.5 ? detail::AgentRule::earliest_finish : detail::AgentRule::random_near);
-      } else {
-        // Perturb the best schedule: its start times, shaken, give the next list.
-        const double width = static_cast<double>(mean_duration) * (0.5 + 3.0 * unit(rng_));
-        for (std::size_t j = 0; j < p_.jobs.size(); ++j)
-          priority[j] = -(static_cast<double>(best_.start[j]) + width * unit(rng_)) +
-                        1e-3 * static_cast<double>(tail_[j]);
-        Decoded trial;
-        trial.agent = best_.agent;
-        // Re-assign a few tasks at random; keep the others' agents.
-        const double change = 0.02 + 0.2 * unit(rng_);
-        for (std::size_t j = 0; j < p_.jobs.size(); ++j)
-          if (p_.jobs[j].kind == JobKind::task && unit(rng_) < change) trial.agent[j] = detail::no_job;
-        const auto rule = unit(rng_) < 0.6 ? detail::AgentRule::keep : detail::AgentRule::earliest_finish;
-        const auto list = decoder_.list_by_priority(priority);
-        ++nodes_;
-        decoder_.run(list, rule, rng_, trial);
-        consider(trial);
-      }
+  }
+
+  // Runs up to `count` rounds; stops early when finished().
+  void rounds(std::uint64_t count) {
+    for (std::uint64_t n = 0; n < count && !finished(); ++n) round(iteration_++);
+  }
+
+  bool finished() const {
+    if (p_.task_count == 0 || best_.makespan <= bound_) return true;
+    return interrupted(nodes_) || elapsed() >= options_.time_limit_s;
+  }
+
+  [[nodiscard]] const Decoded& best() const { return best_; }
+  [[nodiscard]] bool has_best() const { return have_; }
+  [[nodiscard]] Time bound() const { return bound_; }
+
+  // Takes another thread's better schedule (or its proof) as its own.
+  void adopt(const Search& other) {
+    bound_ = std::max(bound_, other.bound_);
+    exhaustive_ = exhaustive_ || other.exhaustive_;
+    if (other.have_ && (!have_ || other.best_.makespan < best_.makespan)) {
+      best_ = other.best_;
+      current_ = other.best_;
+      best_s_ = other.best_s_;
+      if (!have_) first_s_ = other.first_s_;
+      have_ = true;
     }
+    if (other.have_) first_s_ = std::min(first_s_, other.first_s_);
+  }
+
+  PlanResult result(const std::vector<const Search*>& all) const {
+    PlanResult result;
     result.schedule = to_schedule(p_, best_, bound_);
-    result.stats.nodes = nodes_;
-    result.stats.improvements = improvements_;
+    for (const auto* s : all) {
+      result.stats.nodes += s->nodes_;
+      result.stats.improvements += s->improvements_;
+    }
     result.stats.time_to_first_s = first_s_;
     result.stats.time_to_best_s = best_s_;
     result.stats.total_s = elapsed();
@@ -138,13 +134,12 @@ class Search {
     return result;
   }
 
+  // Told of each new best of this thread; plan() passes it on to on_improvement.
+  std::function<void(const Decoded&)> report;
+
  private:
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
-  bool finished() const {
-    if (p_.task_count == 0 || best_.makespan <= bound_) return true;
-    return interrupted(nodes_) || elapsed() >= options_.time_limit_s;
-  }
   bool interrupted(std::uint64_t nodes) const {
     if (options_.cancel && options_.cancel->load(std::memory_order_relaxed)) return true;
     return options_.node_limit > 0 && nodes >= options_.node_limit;
@@ -175,6 +170,81 @@ class Search {
     if (outcome.complete && best_.makespan > bound_) {
       exhaustive_ = true;
       bound_ = best_.makespan;  // nothing shorter exists
+    }
+  }
+
+  void round(std::uint64_t iteration) {
+    auto& priority = priority_;
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    if (iteration == exact_after_iterations && thread_ == 0 && exact_applies()) {
+      run_exact();
+      return;
+    }
+    // Justify each new best; where dispatch runs (load balancing), only now and then: it is the
+    // dispatch that closes those instances, and a justification costs two serial schedules.
+    if (mirrorable_ && best_.makespan != justified_ && (!use_dispatch_ || iteration % 16 == 15)) {
+      justify();
+    } else if (use_dispatch_ && iteration % 2 == 0) {
+      const double noise = 0.05 + 0.5 * unit(rng_);
+      for (std::size_t j = 0; j < p_.jobs.size(); ++j)
+        priority[j] = static_cast<double>(tail_[j]) * (1.0 + noise * unit(rng_)) + 3 * unit(rng_);
+      const Time target = unit(rng_) < 0.7 ? bound_ : best_.makespan - 1;
+      try_dispatch(priority, target, unit(rng_) < 0.5);
+    } else if (iteration % 3 == 0) {
+      // Biased random sampling around the tail rule.
+      const double noise = 0.05 + 0.5 * unit(rng_);
+      for (std::size_t j = 0; j < p_.jobs.size(); ++j)
+        priority[j] = static_cast<double>(tail_[j]) * (1.0 + noise * unit(rng_)) + unit(rng_);
+      try_list(decoder_.list_by_priority(priority),
+               unit(rng_) < 0.5 ? detail::AgentRule::earliest_finish : detail::AgentRule::random_near);
+    } else {
+      neighbourhood_round();
+    }
+  }
+
+  // Large-neighbourhood search around the current schedule: free a stretch of a critical chain, one
+  // product, a time window or a run of one agent's tasks; the freed tasks get new agents (earliest finish) and new places (their
+  // starts shaken by up to the neighbourhood's own span), the others keep agent and order. A result
+  // no longer than the current schedule becomes the current one (plateaus are crossed); after 200
+  // rounds without a new best the search returns to the best.
+  void neighbourhood_round() {
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double draw = unit(rng_);
+    // Shares measured on the flexible family and the 1000-task cell (docs/scheduler.md).
+    const bool products = neighbourhoods_.has_products();
+    const auto kind = draw < 0.4                   ? detail::Neighbourhood::critical
+                      : products && draw < 0.6     ? detail::Neighbourhood::product
+                      : draw < (products ? 0.8 : 0.7) ? detail::Neighbourhood::time_window
+                                                   : detail::Neighbourhood::agent;
+    if (!neighbourhoods_.choose(kind, current_, rng_, freed_)) return;
+    Time low = detail::time_infinity;
+    Time high = 0;
+    for (std::size_t j = 0; j < p_.jobs.size(); ++j)
+      if (freed_[j]) {
+        low = std::min(low, current_.start[j]);
+        high = std::max(high, current_.start[j]);
+      }
+    const double shake = static_cast<double>(std::max<Time>(mean_duration_, high - low)) * unit(rng_);
+    Decoded trial;
+    trial.agent = current_.agent;
+    for (std::size_t j = 0; j < p_.jobs.size(); ++j) {
+      double at = static_cast<double>(current_.start[j]);
+      if (freed_[j]) {
+        trial.agent[j] = detail::no_job;
+        at += shake * (2 * unit(rng_) - 1);
+      }
+      priority_[j] = -at + 1e-3 * static_cast<double>(tail_[j]);
+    }
+    const auto list = decoder_.list_by_priority(priority_);
+    ++nodes_;
+    decoder_.run(list, unit(rng_) < 0.7 ? detail::AgentRule::keep : detail::AgentRule::random_near, rng_, trial);
+    if (trial.makespan <= current_.makespan) current_ = trial;
+    const Time before = best_.makespan;
+    consider(trial);
+    stale_ = best_.makespan < before ? 0 : stale_ + 1;
+    if (stale_ >= 200) {
+      current_ = best_;
+      stale_ = 0;
     }
   }
 
@@ -236,11 +306,12 @@ class Search {
     if (have_ && trial.makespan >= best_.makespan) return;
     const bool first = !have_;
     best_ = trial;
+    current_ = trial;
     have_ = true;
     ++improvements_;
     best_s_ = elapsed();
     if (first) first_s_ = best_s_;
-    if (options_.on_improvement) options_.on_improvement(to_schedule(p_, best_, bound_));
+    if (report) report(best_);
   }
 
   const detail::Problem& p_;
@@ -251,6 +322,15 @@ class Search {
   Time bound_;
   Clock::time_point start_;
   Decoded best_;
+  Decoded current_;  // where the neighbourhood search stands: the best, or a schedule as long that it drifted to
+  std::vector<bool> freed_;
+  std::vector<double> priority_;
+  detail::Neighbourhoods neighbourhoods_;
+  Time mean_duration_ = 1;
+  bool use_dispatch_ = false;
+  std::uint64_t iteration_ = 0;
+  std::uint64_t stale_ = 0;  // neighbourhood rounds since the last new best
+  std::uint32_t thread_ = 0;
   bool have_ = false;
   std::uint64_t nodes_ = 0;
   std::uint64_t improvements_ = 0;
@@ -305,8 +385,44 @@ std::expected<PlanResult, model::Error> plan(const model::Cell& cell, const mode
   auto problem = detail::compile(cell, state, options.resolution_s);
   if (!problem) return std::unexpected(problem.error());
   if (options.given) return take_given(cell, *problem, *options.given);
-  Search search(cell, *problem, options, start);
-  return search.run();
+  const auto bounds = detail::compute_bounds(cell, *problem);
+  const std::uint32_t threads = std::clamp<std::uint32_t>(options.threads, 1, 64);
+  std::vector<std::unique_ptr<Search>> searches;
+  for (std::uint32_t k = 0; k < threads; ++k)
+    searches.push_back(std::make_unique<Search>(cell, *problem, options, start, bounds, k));
+  std::mutex reporting;
+  Time reported = detail::time_infinity;
+  for (auto& search : searches)
+    search->report = [&](const detail::Decoded& d) {
+      const std::lock_guard lock(reporting);
+      if (d.makespan >= reported) return;
+      reported = d.makespan;
+      if (options.on_improvement) options.on_improvement(to_schedule(*problem, d, search->bound()));
+    };
+  searches.front()->begin();
+  if (threads == 1) {
+    searches.front()->rounds(std::numeric_limits<std::uint64_t>::max());
+  } else {
+    // Epochs of a fixed number of rounds keep a run with a node limit reproducible: each thread's
+    // rounds depend only on its seed and the schedule all of them start the epoch from.
+    const std::uint64_t epoch = std::max<std::uint64_t>(16, 200'000 / std::max<std::size_t>(1, problem->task_count));
+    for (std::uint32_t k = 1; k < threads; ++k) searches[k]->adopt(*searches.front());
+    while (!searches.front()->finished()) {
+      std::vector<std::thread> running;
+      for (std::uint32_t k = 1; k < threads; ++k) running.emplace_back([&, k] { searches[k]->rounds(epoch); });
+      searches.front()->rounds(epoch);
+      for (auto& t : running) t.join();
+      std::uint32_t winner = 0;
+      for (std::uint32_t k = 1; k < threads; ++k)
+        if (searches[k]->best().makespan < searches[winner]->best().makespan) winner = k;
+      for (std::uint32_t k = 0; k < threads; ++k)
+        if (k != winner) searches[k]->adopt(*searches[winner]);
+      if (std::any_of(searches.begin(), searches.end(), [](const auto& s) { return s->finished(); })) break;
+    }
+  }
+  std::vector<const Search*> all;
+  for (const auto& search : searches) all.push_back(search.get());
+  return searches.front()->result(all);
 }
 
 }  // namespace mend::schedule

@@ -167,6 +167,31 @@ TEST(SchedulePlanner, SameSeedSameScheduleAndCancellationReturnsTheBestSoFar) {
   EXPECT_LT(cancelled.stats.nodes, options.node_limit);  // stopped before any search round, not by the clock
 }
 
+TEST(SchedulePlanner, TwoThreadsAreReproducibleUnderANodeLimitAndReportEachBetterScheduleOnce) {
+  // Three products of the flexible profile: the threads exchange their best schedule between epochs,
+  // so with a node limit two runs give the same schedule; the callback sees strictly better ones only.
+  const auto product = schedule::generate_flexible_cell({.tasks = 40, .seed = 1});
+  const auto cell = *schedule::replicate_products(product, 3);
+  std::vector<double> seen;
+  const schedule::PlanOptions options{.time_limit_s = 60,
+                                      .seed = 5,
+                                      .on_improvement = [&](const schedule::Schedule& s) { seen.push_back(s.makespan); },
+                                      .node_limit = 6000,
+                                      .threads = 2};
+  const auto a = plan_checked(cell, {}, options);
+  for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_LT(seen[i], seen[i - 1]);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.back(), a.schedule.makespan);
+  const auto b = plan_checked(cell, {}, options);
+  ASSERT_EQ(a.schedule.assignments.size(), b.schedule.assignments.size());
+  for (std::size_t i = 0; i < a.schedule.assignments.size(); ++i) {
+    EXPECT_EQ(a.schedule.assignments[i].agent, b.schedule.assignments[i].agent);
+    EXPECT_EQ(a.schedule.assignments[i].start, b.schedule.assignments[i].start);
+  }
+  // Both threads counted: more nodes than one thread's limit.
+  EXPECT_GT(a.stats.nodes, 6000u);
+}
+
 TEST(SchedulePlanner, AnytimeCallbackSeesStrictlyBetterSchedules) {
   const auto cell = schedule::generate_cell({.tasks = 200, .agents = 6, .max_capable = 3, .seed = 11});
   std::vector<double> seen;

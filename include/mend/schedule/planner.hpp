@@ -21,9 +21,16 @@ struct PlanOptions {
   double time_limit_s = 10;                     // wall-clock budget; the best schedule so far is returned
   std::uint64_t seed = 1;                       // same seed + same input => same schedule
   const std::atomic<bool>* cancel = nullptr;    // set to true from another thread to stop early
-  std::function<void(const Schedule&)> on_improvement;  // anytime callback, called on each better schedule
+  // Anytime callback, called on each better schedule (with threads > 1: from the search threads, one call
+  // at a time).
+  std::function<void(const Schedule&)> on_improvement;
   double resolution_s = 0;                      // seconds per tick of the integer clock; 0 = coarsest exact one
   std::uint64_t node_limit = 0;                 // 0 = unlimited; else stop after this many search nodes
+                                                // (per search thread)
+  // Search threads (1..64). With more than one, each runs from its own seed (derived from `seed`) and
+  // every few hundred rounds all of them continue from the best schedule among them; the result is
+  // reproducible under a node limit, as with one thread.
+  std::uint32_t threads = 1;
   // Take this schedule instead of searching (a resumed run replays the plans it logged, so that a plan cut
   // short by the time limit is the same plan again). It must assign every task to schedule once, to a
   // capable agent; otherwise plan() fails.
