@@ -120,14 +120,17 @@ std::string mzn_string(const std::string& s) {
 }
 
 
+// The pairs of tasks under different children of an independent node; with `leaf_children` false, not
+// the pairs of two children that are tasks themselves (the MiniZinc model puts those in one cumulative).
 template <class Pair>
-void for_each_independent_pair(const model::Cell& cell, const Problem& p, Pair pair) {
+void for_each_independent_pair(const model::Cell& cell, const Problem& p, bool leaf_children, Pair pair) {
   for (std::size_t c = 0; c < p.composites.size(); ++c) {
     if (cell.node(p.composites[c]).kind != NodeKind::independent) continue;
     const auto& ch = p.children[c];
     for (std::size_t x = 0; x < ch.size(); ++x)
       for (std::size_t y = x + 1; y < ch.size(); ++y)
-        for (int i : ch[x].leaves)
+        if (leaf_children || !ch[x].leaf || !ch[y].leaf)
+          for (int i : ch[x].leaves)
           for (int j : ch[y].leaves) pair(std::min(i, j), std::max(i, j));
   }
 }
@@ -162,9 +165,42 @@ std::string minizinc(const model::Cell& cell, const Problem& p, double unit) {
     << "constraint forall(t in 1..n)(dur[t, agent[t]] >= 0);\n"
     << "array[1..n] of var 0..horizon: d = [dur[t, agent[t]] | t in 1..n];\n"
     << "array[1..n] of var 0..horizon: e = [s[t] + d[t] | t in 1..n];  % end\n"
-    << "% one task at a time per agent\n"
-    << "constraint forall(a in 1..m)(cumulative(s, [max(0, dur[t, a]) | t in 1..n], "
-       "[bool2int(agent[t] == a) | t in 1..n], 1));\n";
+    << "% One task at a time per agent: per agent, an optional interval for each task it can do, present\n"
+    << "% (height 1) only on the agent that does it.\n";
+  o << "array[1..m] of set of int: capable = [";
+  for (std::size_t a = 0; a < m; ++a) {
+    o << (a ? ", " : "") << "{";
+    bool first = true;
+    for (std::size_t t = 0; t < n; ++t)
+      if (p.duration[t][a] >= 0) {
+        o << (first ? "" : ", ") << t + 1;
+        first = false;
+      }
+    o << "}";
+  }
+  o << "];\n"
+    << "constraint forall(a in 1..m)(cumulative([s[t] | t in capable[a]], [dur[t, a] | t in capable[a]], "
+       "[bool2int(agent[t] == a) | t in capable[a]], 1));\n";
+  // Redundant: all agents together, and each kind of agent for the tasks only that kind can do.
+  o << "% redundant: at most m tasks at a time, and per kind of agent as many as it has agents\n"
+    << "constraint cumulative(s, d, [1 | t in 1..n], m);\n";
+  for (const auto kind : {model::AgentKind::human, model::AgentKind::robot, model::AgentKind::mobile}) {
+    std::size_t agents = 0;
+    for (const auto& agent : cell.agents) agents += agent.kind == kind;
+    std::vector<std::size_t> only;
+    for (std::size_t t = 0; t < n && agents > 0; ++t) {
+      bool all = true;
+      for (std::size_t a = 0; a < m; ++a)
+        if (p.duration[t][a] >= 0 && cell.agents[a].kind != kind) all = false;
+      if (all) only.push_back(t + 1);
+    }
+    if (only.size() < 2 || agents >= only.size()) continue;
+    o << "constraint cumulative([s[t] | t in {";
+    for (std::size_t i = 0; i < only.size(); ++i) o << (i ? ", " : "") << only[i];
+    o << "}], [d[t] | t in {";
+    for (std::size_t i = 0; i < only.size(); ++i) o << (i ? ", " : "") << only[i];
+    o << "}], [1 | t in 1.." << only.size() << "], " << agents << ");  % " << model::to_string(kind) << "s\n";
+  }
   const std::size_t k = p.composites.size();
   o << "\n% spans of composite nodes\nint: k = " << k << ";\narray[1..k] of var 0..horizon: S;\n"
     << "array[1..k] of var 0..horizon: E;\n";
@@ -182,8 +218,30 @@ std::string minizinc(const model::Cell& cell, const Problem& p, double unit) {
     if (node.kind == NodeKind::sequential)
       for (std::size_t i = 0; i + 1 < ch.size(); ++i) o << "constraint " << end(ch[i]) << " <= " << start(ch[i + 1]) << ";\n";
   }
-  o << "\n% independent nodes: tasks under different children never overlap (zero-length tasks excepted)\n";
-  for_each_independent_pair(cell, p, [&](int i, int j) {
+  o << "\n% independent nodes: tasks under different children never overlap (zero-length tasks excepted).\n"
+    << "% Children that are tasks share one unit resource; other pairs are disjunctions; and, redundant, the\n"
+    << "% children's longest tasks add up within the node's span (the children are busy at disjoint times).\n";
+  for (std::size_t c = 0; c < k; ++c) {
+    if (cell.node(p.composites[c]).kind != NodeKind::independent) continue;
+    std::vector<int> leaves;
+    for (const auto& child : p.children[c])
+      if (child.leaf) leaves.push_back(child.index + 1);
+    if (leaves.size() >= 2) {
+      o << "constraint cumulative([";
+      for (std::size_t i = 0; i < leaves.size(); ++i) o << (i ? ", " : "") << "s[" << leaves[i] << "]";
+      o << "], [";
+      for (std::size_t i = 0; i < leaves.size(); ++i) o << (i ? ", " : "") << "d[" << leaves[i] << "]";
+      o << "], [1 | i in 1.." << leaves.size() << "], 1);\n";
+    }
+    o << "constraint E[" << c + 1 << "] - S[" << c + 1 << "] >= 0";
+    for (const auto& child : p.children[c]) {
+      o << " + max([";
+      for (std::size_t i = 0; i < child.leaves.size(); ++i) o << (i ? ", " : "") << "d[" << child.leaves[i] + 1 << "]";
+      o << "])";
+    }
+    o << ";\n";
+  }
+  for_each_independent_pair(cell, p, false, [&](int i, int j) {
     o << "constraint e[" << i + 1 << "] <= s[" << j + 1 << "] \\/ e[" << j + 1 << "] <= s[" << i + 1 << "] \\/ d["
       << i + 1 << "] = 0 \\/ d[" << j + 1 << "] = 0;\n";
   });
@@ -193,7 +251,11 @@ std::string minizinc(const model::Cell& cell, const Problem& p, double unit) {
     if (b >= 0 && a >= 0) o << "constraint e[" << b + 1 << "] <= s[" << a + 1 << "];\n";
   }
   o << "\nvar 0..horizon: makespan = max(e);\n"
-    << "solve :: seq_search([int_search(agent, first_fail, indomain_min), int_search(s, smallest, indomain_min)])\n"
+    << "% Search: each task in turn (HTN order), a random capable agent, then its earliest start, with Luby\n"
+    << "% restarts; the search stays complete, so a solver can prove an optimum.\n"
+    << "solve :: seq_search([seq_search([int_search([agent[t]], input_order, indomain_random),\n"
+    << "                                 int_search([s[t]], input_order, indomain_min)]) | t in 1..n])\n"
+    << "  :: restart_luby(100)\n"
     << "  minimize makespan;\n"
     << "output [\"makespan = \", show(makespan), \"\\n\"] ++\n"
     << "  [\"task \" ++ task_name[t] ++ \" agent \" ++ agent_name[fix(agent[t])] ++ \" start \" ++ show(s[t]) ++\n"
@@ -247,7 +309,7 @@ std::string lp(const model::Cell& cell, const Problem& p) {
   }
   // Ordered pairs: one y per pair, shared by the agent and the independence disjunctions.
   std::vector<std::pair<int, int>> pairs;
-  for_each_independent_pair(cell, p, [&](int i, int j) {
+  for_each_independent_pair(cell, p, true, [&](int i, int j) {
     pairs.emplace_back(i, j);
     o << " ind" << ++row << ": " << ev(static_cast<std::size_t>(i)) << " - " << sv(static_cast<std::size_t>(j))
       << " + " << M << " " << y(i, j) << " <= " << M << "\n";
