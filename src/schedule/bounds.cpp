@@ -220,7 +220,7 @@ std::vector<Time> tails(const Problem& p) {
   return tail;
 }
 
-TickBounds compute_bounds(const model::Cell& cell, const Problem& p) {
+TickBounds compute_bounds(const model::Cell& cell, const Problem& p, bool flexible_too) {
   TickBounds b;
   // The subtree recursion finds start bounds (after earlier siblings' completion) that the DAG
   // alone misses; a second pass feeds them to the heads so extra precedences see them.
@@ -298,6 +298,8 @@ TickBounds compute_bounds(const model::Cell& cell, const Problem& p) {
   const SubtreeBounds second(cell, p, refined, true);
   b.subtree = std::max(b.subtree, second.completion(cell.root, p.now));
   const Time known = std::max({b.critical_path, b.agent_load, b.fractional_load, b.subtree});
+  b.best = known;
+  if (!flexible_too) return b;
   const auto flexible = flexible_bounds(p, refined.head, tail, refined.agent_free, b.critical_path, known);
   b.weighted_load = std::max(fixed_end, flexible.weighted_load);
   b.energetic = std::max(fixed_end, flexible.energetic);

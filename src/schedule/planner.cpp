@@ -69,8 +69,14 @@ class Search {
     Time sum = 0;
     for (const auto& job : p_.jobs) sum += job.kind == JobKind::task ? job.min_duration() : 0;
     if (p_.task_count > 0) mean_duration_ = std::max<Time>(1, sum / static_cast<Time>(p_.task_count));
-    // Non-delay dispatching suits load balancing (many agents per task, the load bounds close to the
-    // best one); it costs O(ready tasks) per event, so it is used on instances of moderate size.
+    tighten(bounds);
+  }
+
+  // Takes (stronger) bounds: the one to reach, and whether dispatch is worth its rounds. Non-delay
+  // dispatching suits load balancing (many agents per task, the load bounds close to the best one);
+  // it costs O(ready tasks) per event, so it is used on instances of moderate size.
+  void tighten(const detail::TickBounds& bounds) {
+    bound_ = std::max(bound_, bounds.best);
     const Time load = std::max({bounds.fractional_load, bounds.weighted_load, bounds.agent_load});
     use_dispatch_ = p_.task_count <= 3000 && 5 * load >= 4 * bounds.best;
   }
@@ -385,7 +391,9 @@ std::expected<PlanResult, model::Error> plan(const model::Cell& cell, const mode
   auto problem = detail::compile(cell, state, options.resolution_s);
   if (!problem) return std::unexpected(problem.error());
   if (options.given) return take_given(cell, *problem, *options.given);
-  const auto bounds = detail::compute_bounds(cell, *problem);
+  // The flexible-cell bounds cost about as much as a first schedule; on cells that the first schedules
+  // already prove (the authors' ATV cells) they are not needed.
+  const auto bounds = detail::compute_bounds(cell, *problem, false);
   const std::uint32_t threads = std::clamp<std::uint32_t>(options.threads, 1, 64);
   std::vector<std::unique_ptr<Search>> searches;
   for (std::uint32_t k = 0; k < threads; ++k)
@@ -400,6 +408,10 @@ std::expected<PlanResult, model::Error> plan(const model::Cell& cell, const mode
       if (options.on_improvement) options.on_improvement(to_schedule(*problem, d, search->bound()));
     };
   searches.front()->begin();
+  if (!searches.front()->finished()) {
+    const auto stronger = detail::compute_bounds(cell, *problem, true);
+    for (auto& search : searches) search->tighten(stronger);
+  }
   if (threads == 1) {
     searches.front()->rounds(std::numeric_limits<std::uint64_t>::max());
   } else {

@@ -103,7 +103,9 @@ struct TickBounds {
   Time one_machine = 0;
   Time best = 0;
 };
-[[nodiscard]] TickBounds compute_bounds(const model::Cell& cell, const Problem& problem);
+// Without `flexible`, the flexible-cell bounds are left at 0 (the planner adds them only when the first
+// schedules do not already meet the others).
+[[nodiscard]] TickBounds compute_bounds(const model::Cell& cell, const Problem& problem, bool flexible = true);
 
 // The flexible-cell bounds (flexible_bounds.cpp), from heads, tails (tails()) and when each agent is
 // free. The weighted load is searched upward from the critical path, the energetic bound from `known`,
