@@ -78,11 +78,13 @@ class Search {
   void tighten(const detail::TickBounds& bounds) {
     bound_ = std::max(bound_, bounds.best);
     const Time load = std::max({bounds.fractional_load, bounds.weighted_load, bounds.agent_load});
-    use_dispatch_ = p_.task_count <= 3000 && 5 * load >= 4 * bounds.best;
+    use_dispatch_ = p_.task_count <= max_dispatch_tasks && 5 * load >= 4 * bounds.best;
   }
 
-  // The deterministic rules: longest tail, then longest tail with most successors, then dispatches.
-  // Thread 0 builds them; the others start from the schedule they adopt after it.
+  // The deterministic rules: longest tail, then longest tail with most successors, then two dispatches
+  // (on every instance of moderate size: they are cheap, and on a re-plan of the ATV cell the first
+  // dispatch is what meets the bound). Thread 0 builds them; the others start from the schedule they
+  // adopt after it.
   void begin() {
     auto& priority = priority_;
     for (std::size_t j = 0; j < p_.jobs.size(); ++j) priority[j] = static_cast<double>(tail_[j]);
@@ -90,7 +92,7 @@ class Search {
     for (std::size_t j = 0; j < p_.jobs.size(); ++j)
       priority[j] = static_cast<double>(tail_[j]) + 1e-3 * static_cast<double>(p_.jobs[j].succ.size());
     try_list(decoder_.list_by_priority(priority), detail::AgentRule::earliest_finish);
-    if (use_dispatch_) {
+    if (p_.task_count <= max_dispatch_tasks) {
       for (std::size_t j = 0; j < p_.jobs.size(); ++j) priority[j] = static_cast<double>(tail_[j]);
       try_dispatch(priority, bound_, false);
       try_dispatch(priority, bound_, true);
@@ -351,6 +353,7 @@ class Search {
   // Heuristic rounds before the exact search starts: they give it a good incumbent to prune with.
   static constexpr std::uint64_t exact_after_iterations = 2000;
   static constexpr std::size_t exact_task_limit = 60;
+  static constexpr std::size_t max_dispatch_tasks = 3000;
 };
 
 // A given schedule is taken when it is one for this problem: each task to schedule assigned once, to an

@@ -139,8 +139,16 @@ TEST(ScheduleCli, ExportsMiniZincAndLp) {
   auto mzn = run_mend({"export-model", cell, "--format", "minizinc"});
   ASSERT_EQ(mzn.exit_code, 0) << mzn.err;
   EXPECT_NE(mzn.out.find("solve"), std::string::npos);
-  EXPECT_NE(mzn.out.find("cumulative(s,"), std::string::npos);
   EXPECT_NE(mzn.out.find("% 2: independent toy_prob/sub_task_1"), std::string::npos) << mzn.out;
+  // Per agent the tasks it can do; the redundant cumulatives; the task children of the independent node
+  // sub_task_3 on one unit resource; the complete search with restarts.
+  EXPECT_TRUE(contains(mzn.out, "array[1..m] of set of int: capable = [{1}, {2, 3, 4}, {5, 6}];")) << mzn.out;
+  EXPECT_TRUE(contains(mzn.out, "constraint cumulative(s, d, [1 | t in 1..n], m);"));
+  EXPECT_TRUE(contains(mzn.out, "[1 | t in 1..4], 2);  % robots"));
+  EXPECT_TRUE(contains(mzn.out, "constraint cumulative([s[2], s[3], s[4]], [d[2], d[3], d[4]], [1 | i in 1..3], 1);"));
+  EXPECT_TRUE(contains(mzn.out, "constraint E[4] - S[4] >= 0 + max([d[2]]) + max([d[3]]) + max([d[4]]);"));
+  EXPECT_TRUE(contains(mzn.out, ":: restart_luby(100)"));
+  EXPECT_FALSE(contains(mzn.out, "e[2] <= s[3] \\/")) << "task children of one independent node need no pairwise disjunction";
   auto lp = run_mend({"export-model", cell, "--format", "lp"});
   ASSERT_EQ(lp.exit_code, 0) << lp.err;
   EXPECT_NE(lp.out.find("Minimize\n obj: C"), std::string::npos);
