@@ -211,10 +211,11 @@ class Search {
   }
 
   // Large-neighbourhood search around the current schedule: free a stretch of a critical chain, one
-  // product, a time window or a run of one agent's tasks; the freed tasks get new agents (earliest finish) and new places (their
-  // starts shaken by up to the neighbourhood's own span), the others keep agent and order. A result
-  // no longer than the current schedule becomes the current one (plateaus are crossed); after 200
-  // rounds without a new best the search returns to the best.
+  // product, a time window or a run of one agent's tasks; the freed tasks get new agents (earliest
+  // finish) and new places (their starts shaken by up to the neighbourhood's own span), the others keep
+  // agent and order. A result
+  // no longer than the current schedule, after justification, becomes the current one (plateaus are
+  // crossed); after 200 rounds without a new best the search returns to the best.
   void neighbourhood_round() {
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const double draw = unit(rng_);
@@ -246,6 +247,11 @@ class Search {
     const auto list = decoder_.list_by_priority(priority_);
     ++nodes_;
     decoder_.run(list, unit(rng_) < 0.7 ? detail::AgentRule::keep : detail::AgentRule::random_near, rng_, trial);
+    // Justified, the rebuilt schedule loses the idle time the rebuild left (it costs two more passes).
+    if (mirrorable_) {
+      Decoded better = justified(trial);
+      if (better.makespan <= trial.makespan) trial = std::move(better);
+    }
     if (trial.makespan <= current_.makespan) current_ = trial;
     const Time before = best_.makespan;
     consider(trial);
@@ -273,6 +279,12 @@ class Search {
   // end first, same agents), then forwards in the order of the mirrored starts; it closes idle gaps.
   void justify() {
     justified_ = best_.makespan;
+    consider(justified(best_));
+  }
+
+  // The schedule re-built backwards in time (latest end first, same agents), then forwards in the order
+  // of the mirrored starts: never longer, and idle gaps close.
+  Decoded justified(const Decoded& schedule) {
     if (!reverse_decoder_) {  // built on first use: the first schedule should not wait for it
       reversed_ = std::make_unique<detail::Problem>(p_);
       for (auto& job : reversed_->jobs) std::swap(job.pred, job.succ);
@@ -283,12 +295,12 @@ class Search {
     for (std::uint32_t j = 0; j < p_.jobs.size(); ++j)
       if (p_.jobs[j].kind != JobKind::fixed && !p_.jobs[j].blocked) jobs.push_back(j);
     std::vector<Time> end(p_.jobs.size(), 0);
-    for (auto j : jobs) end[j] = best_.start[j] + duration_on(j, best_.agent[j]);
+    for (auto j : jobs) end[j] = schedule.start[j] + duration_on(j, schedule.agent[j]);
     std::sort(jobs.begin(), jobs.end(), [&](std::uint32_t a, std::uint32_t b) {
       return end[a] != end[b] ? end[a] > end[b] : rank_[a] > rank_[b];
     });
     Decoded backward;
-    backward.agent = best_.agent;
+    backward.agent = schedule.agent;
     ++nodes_;
     reverse_decoder_->run(jobs, detail::AgentRule::keep, rng_, backward);
     std::vector<Time> mirrored(p_.jobs.size(), 0);
@@ -300,7 +312,7 @@ class Search {
     forward.agent = backward.agent;
     ++nodes_;
     decoder_.run(jobs, detail::AgentRule::keep, rng_, forward);
-    consider(forward);
+    return forward;
   }
 
   void try_dispatch(const std::vector<double>& priority, Time target, bool wait_for_faster) {
