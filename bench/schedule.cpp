@@ -258,8 +258,8 @@ int main(int argc, char** argv) {
   const double generated_limit = quick ? 2 : 10;
   instances.push_back({"generated 1000 tasks, 10 agents",
                        schedule::generate_cell({.tasks = 1000, .agents = 10, .max_capable = 4, .seed = 1000}), {},
-                       generated_limit, "-", "gap after the limit reported",
-                       [](const schedule::PlanResult&) { return true; }});
+                       generated_limit, "-", "within 1 % of the bound after 10 s",
+                       [](const schedule::PlanResult& r) { return r.schedule.gap() <= 0.01; }});
   instances.push_back({"generated 10000 tasks, 50 agents",
                        schedule::generate_cell({.tasks = 10000, .agents = 50, .max_capable = 4, .seed = 10000}), {},
                        generated_limit, "-", "first schedule <= 1 s",
