@@ -69,22 +69,16 @@ class Search {
     Time sum = 0;
     for (const auto& job : p_.jobs) sum += job.kind == JobKind::task ? job.min_duration() : 0;
     if (p_.task_count > 0) mean_duration_ = std::max<Time>(1, sum / static_cast<Time>(p_.task_count));
-    tighten(bounds);
+    // Non-delay dispatching suits load balancing (many agents per task); it costs O(ready tasks) per
+    // event, so it is used on instances of moderate size.
+    use_dispatch_ = p_.task_count <= max_dispatch_tasks;
   }
 
-  // Takes (stronger) bounds: the one to reach, and whether dispatch is worth its rounds. Non-delay
-  // dispatching suits load balancing (many agents per task, the load bounds close to the best one);
-  // it costs O(ready tasks) per event, so it is used on instances of moderate size.
-  void tighten(const detail::TickBounds& bounds) {
-    bound_ = std::max(bound_, bounds.best);
-    const Time load = std::max({bounds.fractional_load, bounds.weighted_load, bounds.agent_load});
-    use_dispatch_ = p_.task_count <= max_dispatch_tasks && 5 * load >= 4 * bounds.best;
-  }
+  // Takes stronger bounds (the flexible-cell ones, computed after the first schedules).
+  void tighten(const detail::TickBounds& bounds) { bound_ = std::max(bound_, bounds.best); }
 
-  // The deterministic rules: longest tail, then longest tail with most successors, then two dispatches
-  // (on every instance of moderate size: they are cheap, and on a re-plan of the ATV cell the first
-  // dispatch is what meets the bound). Thread 0 builds them; the others start from the schedule they
-  // adopt after it.
+  // The deterministic rules: longest tail, then longest tail with most successors, then two dispatches.
+  // Thread 0 builds them; the others start from the schedule they adopt after it.
   void begin() {
     auto& priority = priority_;
     for (std::size_t j = 0; j < p_.jobs.size(); ++j) priority[j] = static_cast<double>(tail_[j]);
@@ -92,7 +86,7 @@ class Search {
     for (std::size_t j = 0; j < p_.jobs.size(); ++j)
       priority[j] = static_cast<double>(tail_[j]) + 1e-3 * static_cast<double>(p_.jobs[j].succ.size());
     try_list(decoder_.list_by_priority(priority), detail::AgentRule::earliest_finish);
-    if (p_.task_count <= max_dispatch_tasks) {
+    if (use_dispatch_) {
       for (std::size_t j = 0; j < p_.jobs.size(); ++j) priority[j] = static_cast<double>(tail_[j]);
       try_dispatch(priority, bound_, false);
       try_dispatch(priority, bound_, true);
