@@ -3,6 +3,19 @@
 #include <algorithm>
 
 namespace mend::schedule::detail {
+namespace {
+
+// Frees up to `most` consecutive jobs of `jobs`, from a random place; false when there are none.
+bool free_stretch(const std::vector<std::uint32_t>& jobs, std::size_t most, std::mt19937_64& rng,
+                  std::vector<bool>& freed) {
+  if (jobs.empty()) return false;
+  const std::size_t length = std::min(jobs.size(), most);
+  const std::size_t first = std::uniform_int_distribution<std::size_t>(0, jobs.size() - length)(rng);
+  for (std::size_t k = first; k < first + length; ++k) freed[jobs[k]] = true;
+  return true;
+}
+
+}  // namespace
 
 Neighbourhoods::Neighbourhoods(const model::Cell& cell, const Problem& problem)
     : p_(problem), part_(problem.jobs.size(), 0) {
@@ -44,10 +57,7 @@ bool Neighbourhoods::choose(Neighbourhood kind, const Decoded& around, std::mt19
         if (movable(j) && around.agent[j] == agent) own.push_back(j);
       if (own.empty()) break;
       std::sort(own.begin(), own.end(), [&](auto a, auto b) { return around.start[a] < around.start[b]; });
-      const std::size_t length = std::min<std::size_t>(own.size(), 40);
-      const std::size_t first = std::uniform_int_distribution<std::size_t>(0, own.size() - length)(rng);
-      for (std::size_t k = first; k < first + length; ++k) freed[own[k]] = true;
-      any = true;
+      any = free_stretch(own, 40, rng, freed);
       break;
     }
     case Neighbourhood::critical: {
@@ -86,10 +96,7 @@ bool Neighbourhoods::choose(Neighbourhood kind, const Decoded& around, std::mt19
         j = blocking[std::uniform_int_distribution<std::size_t>(0, blocking.size() - 1)(rng)];
         chain.push_back(j);
       }
-      const std::size_t length = std::min<std::size_t>(chain.size(), 30);
-      const std::size_t first = std::uniform_int_distribution<std::size_t>(0, chain.size() - length)(rng);
-      for (std::size_t k = first; k < first + length; ++k) freed[chain[k]] = true;
-      any = true;
+      any = free_stretch(chain, 30, rng, freed);
       break;
     }
     case Neighbourhood::product: {

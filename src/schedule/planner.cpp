@@ -58,9 +58,9 @@ class Search {
   // start: when plan() was called, so reported times include compiling the problem and the bounds.
   Search(const model::Cell& cell, const detail::Problem& p, const PlanOptions& options, Clock::time_point start,
          const detail::TickBounds& bounds, std::uint32_t thread)
-      : p_(p), options_(options), decoder_(p), neighbourhoods_(cell, p),
-        rng_(options.seed + 0x9E3779B97F4A7C15ull * thread), tail_(detail::tails(p)), bound_(bounds.best),
-        start_(start), rank_(p.jobs.size(), 0), thread_(thread) {
+      : p_(p), options_(options), decoder_(p), rng_(options.seed + 0x9E3779B97F4A7C15ull * thread),
+        tail_(detail::tails(p)), bound_(bounds.best), start_(start), neighbourhoods_(cell, p), thread_(thread),
+        rank_(p.jobs.size(), 0) {
     for (std::size_t i = 0; i < p.topo.size(); ++i) rank_[p.topo[i]] = static_cast<std::uint32_t>(i);
     // Justification needs the mirrored problem; with fixed jobs or windows the mirror is not exact.
     mirrorable_ = p.windows.empty();
@@ -104,7 +104,6 @@ class Search {
   }
 
   [[nodiscard]] const Decoded& best() const { return best_; }
-  [[nodiscard]] bool has_best() const { return have_; }
   [[nodiscard]] Time bound() const { return bound_; }
 
   // Takes another thread's better schedule (or its proof) as its own.
