@@ -1,8 +1,9 @@
 // The flexible-cell benchmark: generated lines where most tasks can go to two or three agents
 // (generate_flexible_cell, 40 tasks per product) at 1, 2, 3 and 6 products, and the generated
 // 1000- and 10000-task cells of bench_schedule. Per cell: the bound from the load and structure
-// bounds alone and with the flexible-cell bounds, which named bound decides, mend's makespan after
-// 1 s and 10 s (and 10 s with two threads) and its gap to the bound, and MiniZinc + Gecode on the exported model.
+// bounds alone, with the flexible-cell bounds, and the propagation bound the 10 s search computed below
+// its best schedule; which bound decides, mend's makespan after 1 s and 10 s (and 10 s with two
+// threads) and its gap to the bounds, and MiniZinc + Gecode on the exported model.
 // Usage: bench_flexible [--quick] [--no-minizinc] [--gecode-limit S]
 #include "gecode.hpp"
 
@@ -87,9 +88,9 @@ int main(int argc, char** argv) {
   instances.push_back({"generated 10000 tasks, 50 agents",
                        schedule::generate_cell({.tasks = 10000, .agents = 50, .max_capable = 4, .seed = 10000})});
 
-  std::cout << "| cell | tasks | bound before | bound after | deciding bound | bounds (ms) | mend 1 s | mend 10 s | mend 10 s, 2 threads | gap 10 s to "
-               "bound before | gap 10 s to bound after | Gecode " << gecode_limit_s << " s |\n"
-            << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::cout << "| cell | tasks | bound before | flexible bounds | propagation | deciding bound | bounds (ms) | mend 1 s | mend 10 s | "
+               "mend 10 s, 2 threads | gap 10 s to bound before | gap 10 s to best bound | Gecode " << gecode_limit_s << " s |\n"
+            << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& instance : instances) {
     const auto clock = std::chrono::steady_clock::now();
     const auto bounds = schedule::lower_bounds(instance.cell, {});
@@ -97,6 +98,7 @@ int main(int argc, char** argv) {
     const bool big = instance.cell.atomic_tasks().size() > 2000;
     std::string at[2] = {"-", "-"};
     double last = 0;
+    double propagation = 0;  // the last run's
     const double limits[2] = {1, 10};
     for (int l = 0; l < (quick ? 1 : 2); ++l) {
       auto result = schedule::plan(instance.cell, {}, {.time_limit_s = limits[l], .seed = 1});
@@ -105,6 +107,7 @@ int main(int argc, char** argv) {
         return 1;
       }
       last = result->schedule.makespan;
+      propagation = result->stats.propagation_bound;
       at[l] = fixed(last, 0) + (result->schedule.status == schedule::Status::optimal ? " optimal" : "");
     }
     std::string two_threads = "-";
@@ -119,10 +122,13 @@ int main(int argc, char** argv) {
       const auto g = bench::gecode_makespan(instance.cell, gecode_limit_s);
       gecode_cell = g.makespan < 0 ? "no schedule" : std::to_string(g.makespan) + (g.proven ? " optimal" : "");
     }
+    const double best_bound = std::max(bounds.best, propagation);
     std::cout << "| " << instance.name << " | " << instance.cell.atomic_tasks().size() << " | "
-              << fixed(before_new_bounds(bounds), 0) << " | " << fixed(bounds.best, 0) << " | " << deciding(bounds) << " | " << fixed(bounds_ms, 1)
-              << " | " << at[0] << " | " << at[1] << " | " << two_threads << " | " << percent(last, before_new_bounds(bounds)) << " | "
-              << percent(last, bounds.best) << " | " << gecode_cell << " |" << std::endl;
+              << fixed(before_new_bounds(bounds), 0) << " | " << fixed(bounds.best, 0) << " | "
+              << (propagation > 0 ? fixed(propagation, 0) : "-") << " | "
+              << (propagation > bounds.best ? "propagation" : deciding(bounds)) << " | " << fixed(bounds_ms, 1) << " | "
+              << at[0] << " | " << at[1] << " | " << two_threads << " | " << percent(last, before_new_bounds(bounds)) << " | "
+              << percent(last, best_bound) << " | " << gecode_cell << " |" << std::endl;
   }
   std::cout << "\nEach named bound (s):\n\n| cell | critical_path | agent_load | fractional_load | subtree | "
                "weighted_load | energetic | one_machine |\n|---|---|---|---|---|---|---|---|\n";

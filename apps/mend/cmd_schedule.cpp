@@ -55,17 +55,25 @@ void print_summary(std::ostream& out, const model::Cell& cell, const report::Pla
   const auto& s = plan.result.schedule;
   const auto& st = plan.result.stats;
   const auto& bounds = plan.bounds;
+  const double others = std::max({bounds.critical_path, bounds.agent_load, bounds.fractional_load, bounds.subtree,
+                                  bounds.weighted_load, bounds.energetic, bounds.one_machine});
   out << "cell " << cell.name << ": " << cell.atomic_tasks().size() << " atomic tasks, " << cell.agents.size()
       << " agents; planned from now = " << seconds(plan.state.now) << "\n";
   if (plan.interrupted) out << "interrupted (Ctrl-C): the search stopped early; the best schedule so far follows\n";
   out << "status " << schedule::to_string(s.status)
-      << (st.exhaustive ? " (proven by the exact search)" : s.status == schedule::Status::optimal ? " (meets the lower bound)" : "")
+      << (st.exhaustive                                   ? " (proven by the exact search)"
+          : s.status != schedule::Status::optimal        ? ""
+          : bounds.propagation >= s.makespan && others < s.makespan
+              ? " (proven by propagation: it refutes every shorter makespan)"
+              : " (meets the lower bound)")
       << ": makespan " << seconds(s.makespan) << ", lower bound "
       << seconds(s.lower_bound) << ", gap " << model::format_number(100 * s.gap(), 2) << " %\n";
   out << "bounds: critical path " << seconds(bounds.critical_path) << ", agent load " << seconds(bounds.agent_load)
       << ", fractional load " << seconds(bounds.fractional_load) << ", subtree " << seconds(bounds.subtree)
       << ", weighted load " << seconds(bounds.weighted_load) << ", energetic " << seconds(bounds.energetic)
-      << ", one machine " << seconds(bounds.one_machine) << "\n";
+      << ", one machine " << seconds(bounds.one_machine);
+  if (bounds.propagation > 0) out << ", propagation " << seconds(bounds.propagation);
+  out << "\n";
   out << "time: first schedule " << model::format_number(st.time_to_first_s, 3) << " s, best "
       << model::format_number(st.time_to_best_s, 3) << " s, total " << model::format_number(st.total_s, 3) << " s; "
       << st.nodes << " search nodes, " << st.improvements << " improvements\n";
@@ -130,7 +138,10 @@ int run_schedule(const ScheduleArgs& args, const GlobalOptions& global) {
 
   // Every schedule mend prints is judged by the independent checker first.
   const auto checked = check::check_schedule(cell, state, s);
-  const auto bounds = schedule::lower_bounds(cell, state);
+  auto bounds = schedule::lower_bounds(cell, state);
+  // The planner's own propagation bound (searched below its best schedule), not computed again.
+  bounds.propagation = result->stats.propagation_bound;
+  bounds.best = std::max(bounds.best, bounds.propagation);
   const report::PlanReport plan{.result = *result,
                                 .bounds = bounds,
                                 .state = state,
@@ -175,7 +186,7 @@ const Registration registration{Command{
       app.description(
           "Plan every remaining atomic task of a cell (optimal allocation and schedule, minimum makespan) from an "
           "execution state, check the result with the independent checker and print a summary: status (and how "
-          "optimality was proven: the lower bound met, or the exact search on cells of at most 60 tasks), "
+          "optimality was proven: the lower bound met, the exact search on cells of at most 60 tasks, or propagation on cells of at most 300), "
           "makespan, lower bound, gap, times, per-agent task lists, blocked tasks. Ctrl-C stops the search; the "
           "best schedule so far is reported and written, marked as interrupted.\n"
           "Exit codes: 0 = every task is scheduled (optimal or feasible); 1 = some work is not planned (blocked "

@@ -3,6 +3,7 @@
 #include "problem.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <numeric>
 
@@ -310,13 +311,20 @@ TickBounds compute_bounds(const model::Cell& cell, const Problem& p, bool flexib
 
 }  // namespace detail
 
-Bounds lower_bounds(const model::Cell& cell, const model::ExecutionState& state) {
+Bounds lower_bounds(const model::Cell& cell, const model::ExecutionState& state, double below) {
   auto problem = detail::compile(cell, state, 0);
   if (!problem) return {};
   const auto t = detail::compute_bounds(cell, *problem);
   const auto s = [&](detail::Time v) { return problem->seconds(v); };
-  return {s(t.critical_path), s(t.agent_load),    s(t.fractional_load), s(t.subtree),
-          s(t.weighted_load), s(t.energetic), s(t.one_machine),     s(t.best)};
+  Bounds b{s(t.critical_path), s(t.agent_load), s(t.fractional_load), s(t.subtree), s(t.weighted_load),
+           s(t.energetic),     s(t.one_machine), 0,                    s(t.best)};
+  // A schedule of `below` seconds ends by the tick at or above it.
+  const auto below_ticks = static_cast<detail::Time>(std::ceil(below / problem->resolution - 1e-9));
+  if (below_ticks > t.best) {
+    b.propagation = s(detail::propagation_bound(*problem, t.best, below_ticks, [] { return false; }));
+    b.best = std::max(b.best, b.propagation);
+  }
+  return b;
 }
 
 double critical_path_length(const model::Cell& cell) {

@@ -77,6 +77,19 @@ class Search {
   // Takes stronger bounds (the flexible-cell ones, computed after the first schedules).
   void tighten(const detail::TickBounds& bounds) { bound_ = std::max(bound_, bounds.best); }
 
+  // The destructive bound between the bound and the best schedule, on instances small enough for its
+  // shaving; it gets a fifth of the time left, at most 5 s, and proves the best schedule optimal when
+  // it refutes every shorter makespan.
+  void propagate_bound() {
+    if (p_.task_count > propagation_task_limit || finished()) return;
+    const double until = elapsed() + std::min(5.0, (options_.time_limit_s - elapsed()) / 5);
+    const std::function<bool()> stop = [&] {
+      return (options_.cancel && options_.cancel->load(std::memory_order_relaxed)) || elapsed() >= until;
+    };
+    propagation_ = detail::propagation_bound(p_, bound_, best_.makespan, stop);
+    bound_ = std::max(bound_, propagation_);
+  }
+
   // The deterministic rules: longest tail, then longest tail with most successors, then two dispatches.
   // Thread 0 builds them; the others start from the schedule they adopt after it.
   void begin() {
@@ -132,6 +145,7 @@ class Search {
     result.stats.total_s = elapsed();
     result.stats.proven = best_.makespan <= bound_;
     result.stats.exhaustive = exhaustive_;
+    result.stats.propagation_bound = p_.seconds(propagation_);
     return result;
   }
 
@@ -359,6 +373,9 @@ class Search {
   static constexpr std::uint64_t exact_after_iterations = 2000;
   static constexpr std::size_t exact_task_limit = 60;
   static constexpr std::size_t max_dispatch_tasks = 3000;
+  // Shaving costs about tasks^2 propagations; 6 flexible products (240 tasks) take seconds.
+  static constexpr std::size_t propagation_task_limit = 300;
+  Time propagation_ = 0;  // the destructive bound, 0 when not computed
   // Rounds of dispatch alone first: on load-balancing cells it meets the load bound in a few dozen
   // (another_atv N = 1-20, 31 seeds: the mean time to the proof 6-46 % lower than with rounds mixed).
   static constexpr std::uint64_t dispatch_only_iterations = 128;
@@ -442,6 +459,8 @@ std::expected<PlanResult, model::Error> plan(const model::Cell& cell, const mode
     if (!tightened) {
       const auto stronger = detail::compute_bounds(cell, *problem, true);
       for (auto& search : searches) search->tighten(stronger);
+      searches.front()->propagate_bound();
+      for (std::uint32_t k = 1; k < threads; ++k) searches[k]->adopt(*searches.front());
       tightened = true;
     }
   }

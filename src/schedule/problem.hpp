@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <expected>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -118,6 +119,11 @@ struct FlexibleBounds {
 [[nodiscard]] FlexibleBounds flexible_bounds(const Problem& problem, const std::vector<Time>& head,
                                              const std::vector<Time>& tail, const std::vector<Time>& agent_free,
                                              Time critical_path, Time known);
+
+// The destructive bound (propagation_bound.cpp): the smallest makespan in [from, below] that
+// propagation with shaving does not refute; `below` when it refutes every shorter one (a schedule of
+// makespan `below` is then optimal). `from` is a valid bound; stop() is polled between trials.
+[[nodiscard]] Time propagation_bound(const Problem& problem, Time from, Time below, const std::function<bool()>& stop);
 
 // Longest path from each job to the end of the DAG, each task at its fastest agent (own duration included).
 [[nodiscard]] std::vector<Time> tails(const Problem& problem);

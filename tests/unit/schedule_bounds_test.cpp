@@ -152,9 +152,12 @@ TEST(ScheduleBounds, OneMachineBoundOrdersTheHumansTasksByTheirHeadsAndTails) {
 }
 
 TEST(ScheduleBounds, NoBoundExceedsAProvenOptimum) {
-  // Small cells of both generators, several products, from the start and from a state with a running
-  // task: where the exact search proves the optimum, every bound is at most that optimum.
+  // Small cells of both generators, several products, from the start, from a state with a running
+  // task and with an agent away for a while: where the exact search or the other bounds prove the
+  // optimum, every bound is at most that optimum; the propagation bound is searched up to 5 s above it,
+  // so a wrongly refuted feasible makespan would show.
   int proven = 0;
+  int raised = 0;  // cells where the propagation bound is above every other bound
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     std::vector<model::Cell> cells;
     cells.push_back(schedule::generate_cell(
@@ -169,20 +172,40 @@ TEST(ScheduleBounds, NoBoundExceedsAProvenOptimum) {
       running.tasks[first] = {model::TaskStatus::running, cell.node(first).capabilities.front().agent, 0.0,
                               std::nullopt};
       states.push_back(running);
+      model::ExecutionState away;
+      away.unavailable.push_back({cell.node(first).capabilities.front().agent, 3.0, 3.0 + static_cast<double>(seed % 7)});
+      states.push_back(away);
       for (const auto& state : states) {
         const auto result = schedule::plan(cell, state, {.time_limit_s = 3600, .seed = seed, .node_limit = 2'000'000});
         ASSERT_TRUE(result.has_value()) << result.error().str();
         if (result->schedule.status != schedule::Status::optimal) continue;
-        ++proven;
         const auto b = schedule::lower_bounds(cell, state);
         const double optimum = result->schedule.makespan;
+        if (!result->stats.exhaustive && optimum > b.best) continue;  // proven by propagation itself
+        ++proven;
+        const auto with = schedule::lower_bounds(cell, state, optimum + 5);
+        raised += with.propagation > b.best;
         for (double bound : {b.critical_path, b.agent_load, b.fractional_load, b.subtree, b.weighted_load,
-                             b.energetic, b.one_machine})
+                             b.energetic, b.one_machine, with.propagation})
           EXPECT_LE(bound, optimum) << "seed " << seed << ", " << cell.atomic_tasks().size() << " tasks";
       }
     }
   }
-  EXPECT_GT(proven, 100);
+  EXPECT_GT(proven, 150);
+  EXPECT_GT(raised, 10);
+}
+
+TEST(ScheduleBounds, PropagationProvesTheTwoProductFlexibleCellOptimal) {
+  // 80 tasks, beyond the exact search; the one-machine bound stops at 541 s. Shaving the agent
+  // choices and the time windows refutes every makespan below 551 s.
+  const auto cell = *schedule::replicate_products(schedule::generate_flexible_cell({.tasks = 40, .seed = 1}), 2);
+  EXPECT_DOUBLE_EQ(schedule::lower_bounds(cell, {}).best, 541);
+  EXPECT_DOUBLE_EQ(schedule::lower_bounds(cell, {}, 600).propagation, 551);
+  const auto result = test::plan_checked(cell, {}, {.time_limit_s = 10, .seed = 1});
+  EXPECT_DOUBLE_EQ(result.schedule.makespan, 551);
+  EXPECT_EQ(result.schedule.status, schedule::Status::optimal);
+  EXPECT_FALSE(result.stats.exhaustive);
+  EXPECT_DOUBLE_EQ(result.stats.propagation_bound, 551);
 }
 
 }  // namespace

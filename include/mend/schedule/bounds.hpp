@@ -22,12 +22,16 @@ struct Bounds {
                                // mandatory part inside the window
   double one_machine = 0;      // per agent, preemptive one-machine bound (heads, tails) of the tasks
                                // only it can do
+  double propagation = 0;      // destructive: the smallest makespan that propagation with shaving does
+                               // not refute, searched below a known schedule's makespan; 0: not computed
   double best = 0;             // max of the above
 };
 
 // Bounds for the remaining work (pending and failed tasks; running tasks up to their end).
-// Tasks that are blocked (only capable agents away with no return) are left out.
-[[nodiscard]] Bounds lower_bounds(const model::Cell& cell, const model::ExecutionState& state);
+// Tasks that are blocked (only capable agents away with no return) are left out. With `below` (the
+// makespan of a known schedule) greater than the others, the propagation bound is searched up to it
+// too; it is the costly one (seconds on a few hundred flexible tasks), so it is off by default.
+[[nodiscard]] Bounds lower_bounds(const model::Cell& cell, const model::ExecutionState& state, double below = 0);
 // Each task at its fastest agent, precedence-only, from an empty state.
 [[nodiscard]] double critical_path_length(const model::Cell& cell);
 

@@ -45,6 +45,8 @@ struct PlanStats {
   std::uint64_t improvements = 0;
   bool proven = false;         // best == bound, or the exact search finished
   bool exhaustive = false;     // proven by the exact search (small instances whose bounds are not tight)
+  double propagation_bound = 0;  // the destructive bound the search computed between its bound and its
+                                 // best schedule (flexible cells of at most 300 tasks); 0: not computed
 };
 
 struct PlanResult {
