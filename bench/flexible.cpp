@@ -99,6 +99,7 @@ int main(int argc, char** argv) {
     std::string at[2] = {"-", "-"};
     double last = 0;
     double propagation = 0;  // the last run's
+    double proven = 0;       // the last run's lower bound (the exact search's or propagation's proof included)
     const double limits[2] = {1, 10};
     for (int l = 0; l < (quick ? 1 : 2); ++l) {
       auto result = schedule::plan(instance.cell, {}, {.time_limit_s = limits[l], .seed = 1});
@@ -108,6 +109,7 @@ int main(int argc, char** argv) {
       }
       last = result->schedule.makespan;
       propagation = result->stats.propagation_bound;
+      proven = result->schedule.lower_bound;
       at[l] = fixed(last, 0) + (result->schedule.status == schedule::Status::optimal ? " optimal" : "");
     }
     std::string two_threads = "-";
@@ -122,7 +124,7 @@ int main(int argc, char** argv) {
       const auto g = bench::gecode_makespan(instance.cell, gecode_limit_s);
       gecode_cell = g.makespan < 0 ? "no schedule" : std::to_string(g.makespan) + (g.proven ? " optimal" : "");
     }
-    const double best_bound = std::max(bounds.best, propagation);
+    const double best_bound = std::max(bounds.best, proven);
     std::cout << "| " << instance.name << " | " << instance.cell.atomic_tasks().size() << " | "
               << fixed(before_new_bounds(bounds), 0) << " | " << fixed(bounds.best, 0) << " | "
               << (propagation > 0 ? fixed(propagation, 0) : "-") << " | "

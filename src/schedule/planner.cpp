@@ -72,17 +72,23 @@ class Search {
     // Non-delay dispatching suits load balancing (many agents per task); it costs O(ready tasks) per
     // event, so it is used on instances of moderate size.
     use_dispatch_ = p_.task_count <= max_dispatch_tasks;
+    // After the first rounds, dispatch every other round on small cells, where it is cheap and proves
+    // load-balancing ones late too; every 8th on larger ones, where the neighbourhoods gain more (1000-task
+    // cell at 10 s, seeds 1-14: median 4003 s, at most 4005 s; every other round: median 4005 s, and 3
+    // of the 14 above 1 % of the bound).
+    dispatch_every_ = p_.task_count <= small_dispatch_tasks ? 2 : 8;
   }
 
   // Takes stronger bounds (the flexible-cell ones, computed after the first schedules).
   void tighten(const detail::TickBounds& bounds) { bound_ = std::max(bound_, bounds.best); }
 
   // The destructive bound between the bound and the best schedule, on instances small enough for its
-  // shaving; it gets a fifth of the time left, at most 5 s, and proves the best schedule optimal when
-  // it refutes every shorter makespan.
+  // shaving; it gets a twentieth of the time left, at most 1 s (the refuted trials, which raise the
+  // bound, come first and fast: on 6 flexible products it reaches its value within 50 ms), and proves
+  // the best schedule optimal when it refutes every shorter makespan.
   void propagate_bound() {
     if (p_.task_count > propagation_task_limit || finished()) return;
-    const double until = elapsed() + std::min(5.0, (options_.time_limit_s - elapsed()) / 5);
+    const double until = elapsed() + std::min(1.0, (options_.time_limit_s - elapsed()) / 20);
     const std::function<bool()> stop = [&] {
       return (options_.cancel && options_.cancel->load(std::memory_order_relaxed)) || elapsed() >= until;
     };
@@ -199,7 +205,7 @@ class Search {
     // dispatch that closes those instances, and a justification costs two serial schedules.
     if (mirrorable_ && best_.makespan != justified_ && (!use_dispatch_ || iteration % 16 == 15)) {
       justify();
-    } else if (use_dispatch_ && (iteration % 2 == 0 || iteration < dispatch_only_iterations)) {
+    } else if (use_dispatch_ && (iteration % dispatch_every_ == 0 || iteration < dispatch_only_iterations)) {
       const double noise = 0.05 + 0.5 * unit(rng_);
       for (std::size_t j = 0; j < p_.jobs.size(); ++j)
         priority[j] = static_cast<double>(tail_[j]) * (1.0 + noise * unit(rng_)) + 3 * unit(rng_);
@@ -355,6 +361,7 @@ class Search {
   detail::Neighbourhoods neighbourhoods_;
   Time mean_duration_ = 1;
   bool use_dispatch_ = false;
+  std::uint64_t dispatch_every_ = 2;
   std::uint64_t iteration_ = 0;
   std::uint64_t stale_ = 0;  // neighbourhood rounds since the last new best
   std::uint32_t thread_ = 0;
@@ -379,6 +386,7 @@ class Search {
   // Rounds of dispatch alone first: on load-balancing cells it meets the load bound in a few dozen
   // (another_atv N = 1-20, 31 seeds: the mean time to the proof 6-46 % lower than with rounds mixed).
   static constexpr std::uint64_t dispatch_only_iterations = 128;
+  static constexpr std::size_t small_dispatch_tasks = 300;
 };
 
 // A given schedule is taken when it is one for this problem: each task to schedule assigned once, to an
