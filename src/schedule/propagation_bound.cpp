@@ -105,6 +105,7 @@ class Propagator {
   }
 
   struct State {
+    Time makespan = 0;  // the trial
     std::vector<Time> est, lct;
     std::vector<char> viable;  // per job option (offset_)
   };
@@ -113,6 +114,7 @@ class Propagator {
   bool initial(Time T, State& s) const {
     const std::size_t n = p_.jobs.size();
     s.est.assign(n, 0);
+    s.makespan = T;
     s.lct.assign(n, T);
     s.viable.assign(offset_.back(), 1);
     for (std::uint32_t j = 0; j < n; ++j) {
@@ -253,8 +255,13 @@ class Propagator {
 
   bool resources(State& s, bool& changed) const {
     std::vector<std::vector<Activity>> agent(p_.agent_count);
-    for (const auto& w : p_.windows)
-      if (w.until > p_.now) agent[w.agent].push_back({w.from, w.until, w.until - w.from, no_job});
+    // A window counts up to T only (work after T is not in question; an agent away for good has an
+    // unbounded one).
+    const Time T = s.makespan;
+    for (const auto& w : p_.windows) {
+      const Time from = std::max(w.from, p_.now), until = std::min(w.until, T);
+      if (until > from) agent[w.agent].push_back({from, until, until - from, no_job});
+    }
     for (std::uint32_t j = 0; j < p_.jobs.size(); ++j) {
       const Job& job = p_.jobs[j];
       if (job.blocked) continue;

@@ -153,7 +153,7 @@ TEST(ScheduleBounds, OneMachineBoundOrdersTheHumansTasksByTheirHeadsAndTails) {
 
 TEST(ScheduleBounds, NoBoundExceedsAProvenOptimum) {
   // Small cells of both generators, several products, from the start, from a state with a running
-  // task and with an agent away for a while: where the exact search or the other bounds prove the
+  // task, with an agent away for a while and with one away for good: where the exact search or the other bounds prove the
   // optimum, every bound is at most that optimum; the propagation bound is searched up to 5 s above it,
   // so a wrongly refuted feasible makespan would show.
   int proven = 0;
@@ -175,6 +175,9 @@ TEST(ScheduleBounds, NoBoundExceedsAProvenOptimum) {
       model::ExecutionState away;
       away.unavailable.push_back({cell.node(first).capabilities.front().agent, 3.0, 3.0 + static_cast<double>(seed % 7)});
       states.push_back(away);
+      model::ExecutionState gone;  // for good: the tasks only that agent can do are blocked
+      gone.unavailable.push_back({model::AgentId(cell.agents.size() - 1), 4.0, std::nullopt});
+      states.push_back(gone);
       for (const auto& state : states) {
         const auto result = schedule::plan(cell, state, {.time_limit_s = 3600, .seed = seed, .node_limit = 2'000'000});
         ASSERT_TRUE(result.has_value()) << result.error().str();
