@@ -62,8 +62,10 @@ std::string fixed(double v, int digits) {
   return out.str();
 }
 
-Row measure(const Instance& instance, int runs) {
-  Row row{.name = instance.name, .reference = instance.reference, .target = instance.target, .runs = runs};
+// `runs` runs with seeds 1..runs; when each of them takes under 0.5 s, `fast_runs` in all: how many
+// rounds a proof needs varies with the seed, and a median of 3 is then mostly luck.
+Row measure(const Instance& instance, int runs, int fast_runs) {
+  Row row{.name = instance.name, .reference = instance.reference, .target = instance.target};
   row.tasks = instance.cell.atomic_tasks().size();
   row.agents = instance.cell.agents.size();
   std::vector<double> makespan, first, best, total;
@@ -82,6 +84,7 @@ Row measure(const Instance& instance, int runs) {
     row.bound = result->schedule.lower_bound;
     row.status = std::string(to_string(result->schedule.status));
     all_met = all_met && instance.met(*result);
+    if (r + 1 == runs && runs < fast_runs && *std::max_element(total.begin(), total.end()) < 500) runs = fast_runs;
   }
   row.makespan = median(makespan);
   row.gap = row.bound > 0 ? (row.makespan - row.bound) / row.bound : 0;
@@ -89,6 +92,7 @@ Row measure(const Instance& instance, int runs) {
   row.best_ms = median(best);
   row.total_ms = median(total);
   row.met = all_met;
+  row.runs = runs;
   return row;
 }
 
@@ -265,11 +269,11 @@ int main(int argc, char** argv) {
                        generated_limit, "-", "first schedule <= 1 s",
                        [](const schedule::PlanResult& r) { return r.stats.time_to_first_s <= 1; }});
 
-  std::cout << "| instance | tasks | agents | makespan | bound | gap | status | first (ms) | best (ms) | total (ms) | "
+  std::cout << "| instance | tasks | agents | makespan | bound | gap | status | first (ms) | best (ms) | total (ms) | runs | "
                "reference | target | met | Gecode " << gecode_limit_s << " s (ratio) |\n"
-            << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+            << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& instance : instances) {
-    Row row = measure(instance, quick ? 1 : runs);
+    Row row = measure(instance, quick ? 1 : runs, quick ? 1 : std::max(runs, 31));
     if (instance.minizinc && have_minizinc && !no_minizinc && !quick) {
       const auto [gecode, proven] = bench::gecode_makespan(instance.cell, gecode_limit_s);
       row.gecode = gecode < 0 ? "no schedule" : std::to_string(gecode) + (proven ? " optimal" : "") + " (" +
@@ -278,10 +282,11 @@ int main(int argc, char** argv) {
     std::cout << "| " << row.name << " | " << row.tasks << " | " << row.agents << " | " << seconds(row.makespan)
               << " | " << seconds(row.bound) << " | " << fixed(100 * row.gap, 2) << " % | " << row.status << " | "
               << fixed(row.first_ms, 2) << " | " << fixed(row.best_ms, 2) << " | " << fixed(row.total_ms, 1) << " | "
-              << row.reference << " | " << row.target << " | " << (row.met ? "yes" : "**no**") << " | " << row.gecode
+              << row.runs << " | " << row.reference << " | " << row.target << " | " << (row.met ? "yes" : "**no**") << " | " << row.gecode
               << " |" << std::endl;
   }
-  std::cout << "\nmedians of " << (quick ? 1 : runs) << " runs (seeds 1..), 2 cores shared; times are wall clock\n";
+  std::cout << "\nmedians of the runs column (seeds 1..; " << (quick ? 1 : runs) << " runs, " << (quick ? 1 : std::max(runs, 31))
+            << " when each takes under 0.5 s), 2 cores shared; times are wall clock\n";
   std::cout << "Gecode column: MiniZinc + Gecode on `mend export-model --format minizinc`, " << gecode_limit_s
             << " s, one run; ratio = its makespan / mend's"
             << (have_minizinc ? (quick || no_minizinc ? " (skipped: --quick / --no-minizinc)" : "") : " (minizinc is not installed)")
