@@ -384,7 +384,8 @@ class Search {
   static constexpr std::size_t propagation_task_limit = 300;
   Time propagation_ = 0;  // the destructive bound, 0 when not computed
   // Rounds of dispatch alone first: on load-balancing cells it meets the load bound in a few dozen
-  // (another_atv N = 1-20, 31 seeds: the mean time to the proof 6-46 % lower than with rounds mixed).
+  // (another_atv N = 1-20, 31 seeds: the mean time to the proof 6-44 % lower than
+  // before the neighbourhood search; docs/performance.md).
   static constexpr std::uint64_t dispatch_only_iterations = 128;
   static constexpr std::size_t small_dispatch_tasks = 300;
 };
