@@ -153,7 +153,11 @@ Time Decoder::dispatch(const std::vector<double>& priority, Time target, bool wa
   while (left > 0) {
     while (!events.empty() && events.top() <= t) events.pop();
     bool started = false;
-    for (auto it = ready.begin(); it != ready.end();) {
+    // Once every agent is busy at t, nothing more starts at t: the rest of the ready set waits for the
+    // next event (an agent's end is one).
+    std::size_t free_agents = 0;
+    for (auto f : agent_free) free_agents += f <= t;
+    for (auto it = ready.begin(); it != ready.end() && free_agents > 0;) {
       const std::uint32_t j = it->second;
       const Job& job = p_.jobs[j];
       if (est[j] > t) { ++it; continue; }
@@ -191,6 +195,7 @@ Time Decoder::dispatch(const std::vector<double>& priority, Time target, bool wa
       out.start[j] = t;
       out.agent[j] = o.agent;
       agent_free[o.agent] = chosen_end;
+      --free_agents;
       for (const auto& m : job.groups) {
         if (group_until[m.group] <= t) group_child[m.group] = m.child;
         group_until[m.group] = std::max(group_until[m.group], chosen_end);
