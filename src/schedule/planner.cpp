@@ -74,7 +74,7 @@ class Search {
     use_dispatch_ = p_.task_count <= max_dispatch_tasks;
     // After the first rounds, dispatch every other round on small cells, where it is cheap and proves
     // load-balancing ones late too; every 8th on larger ones, where the neighbourhoods gain more (1000-task
-    // cell at 10 s, seeds 1-14: median 4003 s, at most 4005 s; every other round: median 4005 s, and 3
+    // cell at 10 s, seeds 1-14: median 4003 s, at most 4005 s; every other round: median 4005 s, and 2
     // of the 14 above 1 % of the bound).
     dispatch_every_ = p_.task_count <= small_dispatch_tasks ? 2 : 8;
   }
