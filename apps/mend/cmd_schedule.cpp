@@ -55,16 +55,14 @@ void print_summary(std::ostream& out, const model::Cell& cell, const report::Pla
   const auto& s = plan.result.schedule;
   const auto& st = plan.result.stats;
   const auto& bounds = plan.bounds;
-  const double others = std::max({bounds.critical_path, bounds.agent_load, bounds.fractional_load, bounds.subtree,
-                                  bounds.weighted_load, bounds.energetic, bounds.one_machine});
   out << "cell " << cell.name << ": " << cell.atomic_tasks().size() << " atomic tasks, " << cell.agents.size()
       << " agents; planned from now = " << seconds(plan.state.now) << "\n";
   if (plan.interrupted) out << "interrupted (Ctrl-C): the search stopped early; the best schedule so far follows\n";
   out << "status " << schedule::to_string(s.status)
       << (st.exhaustive                                   ? " (proven by the exact search)"
           : s.status != schedule::Status::optimal        ? ""
-          : bounds.propagation >= s.makespan && others < s.makespan
-              ? " (proven by propagation: it refutes every shorter makespan)"
+          // The search runs the propagation bound only when the other bounds do not prove its best schedule.
+          : bounds.propagation >= s.makespan ? " (proven by propagation: it refutes every shorter makespan)"
               : " (meets the lower bound)")
       << ": makespan " << seconds(s.makespan) << ", lower bound "
       << seconds(s.lower_bound) << ", gap " << model::format_number(100 * s.gap(), 2) << " %\n";

@@ -28,9 +28,9 @@ struct Activity {
   std::uint32_t job;  // no_job: an immovable block (a running task, an unavailability)
 };
 
-// Overload checking and edge finding on one resource (O(n^3), n is small here). Raises earliest starts
-// in `est` for movable activities; false when the activities cannot all fit.
-bool edge_find(std::vector<Activity>& acts, std::vector<Time>& est) {
+// Overload checking and edge finding on one resource (O(n^3), n is small here). Raises the earliest
+// starts of movable activities; false when the activities cannot all fit.
+bool edge_find(std::vector<Activity>& acts) {
   const std::size_t n = acts.size();
   if (n < 2) return true;
   std::vector<std::size_t> by_est(n);
@@ -73,7 +73,6 @@ bool edge_find(std::vector<Activity>& acts, std::vector<Time>& est) {
     if (raised[i] == a.est) continue;
     if (a.job == no_job) return false;  // a fixed block cannot move
     a.est = raised[i];
-    est[a.job] = std::max(est[a.job], raised[i]);
   }
   return true;
 }
@@ -198,10 +197,11 @@ class Propagator {
   Time duration(const State& s, std::uint32_t j) const {
     const Job& job = p_.jobs[j];
     if (job.kind == JobKind::fixed) return job.fixed_end - job.fixed_start;
+    if (job.kind == JobKind::milestone) return 0;
     Time d = time_infinity;
     for (std::size_t k = 0; k < job.options.size(); ++k)
       if (s.viable[offset_[j] + k]) d = std::min(d, job.options[k].duration);
-    return job.kind == JobKind::milestone ? 0 : d;
+    return d;
   }
 
   bool precedence(State& s, bool& changed) const {
@@ -290,21 +290,22 @@ class Propagator {
   // Edge finding raises earliest starts; on the mirrored activities it lowers latest ends.
   bool run_both_ways(std::vector<Activity>& acts, State& s, bool& changed) const {
     if (acts.size() < 2) return true;
-    const auto before_est = s.est;
-    if (!edge_find(acts, s.est)) return false;
+    if (!edge_find(acts)) return false;
     std::vector<Activity> mirrored;
     for (const auto& a : acts) mirrored.push_back({-a.lct, -a.est, a.duration, a.job});
-    std::vector<Time> negated(s.lct.size());
-    for (std::size_t j = 0; j < s.lct.size(); ++j) negated[j] = -s.lct[j];
-    if (!edge_find(mirrored, negated)) return false;
-    for (const auto& a : acts)
-      if (a.job != no_job) {
-        if (s.est[a.job] != before_est[a.job]) changed = true;
-        if (-negated[a.job] < s.lct[a.job]) {
-          s.lct[a.job] = -negated[a.job];
-          changed = true;
-        }
+    if (!edge_find(mirrored)) return false;
+    for (std::size_t i = 0; i < acts.size(); ++i) {
+      const auto j = acts[i].job;
+      if (j == no_job) continue;
+      if (acts[i].est > s.est[j]) {
+        s.est[j] = acts[i].est;
+        changed = true;
       }
+      if (-mirrored[i].est < s.lct[j]) {
+        s.lct[j] = -mirrored[i].est;
+        changed = true;
+      }
+    }
     return true;
   }
 

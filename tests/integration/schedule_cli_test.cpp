@@ -1,6 +1,10 @@
 // mend schedule / check / export-model end to end on the authors' files and on inline cells.
 #include "cli_support.hpp"
 
+#include <mend/io/cell_io.hpp>
+#include <mend/schedule/generate.hpp>
+#include <mend/schedule/products.hpp>
+
 #include <fstream>
 #include <sstream>
 
@@ -216,8 +220,28 @@ htn:
   EXPECT_EQ(robust.at("nominal").at("makespan"), 15);
   EXPECT_EQ(robust.at("chosen").at("p90"), 17) << robust.dump();
   EXPECT_GT(robust.at("nominal").at("p90").get<double>(), 22) << "about 10 + 1.28 x 8, then 5";
-  for (const auto& a : j.at("assignments"))
-    if (a.at("task") == "fit") EXPECT_EQ(a.at("agent"), "arm");
+  for (const auto& a : j.at("assignments")) {
+    if (a.at("task") == "fit") {
+      EXPECT_EQ(a.at("agent"), "arm");
+    }
+  }
   auto text = run_mend({"schedule", cell.string(), "--robust", "500", "--time-limit", "1"});
   EXPECT_TRUE(text.out.find("chosen (planned on mean + ") != std::string::npos) << text.out;
+}
+
+TEST(ScheduleCli, SaysWhenPropagationProvesTheSchedule) {
+  // The two-product flexible cell: the other bounds stop at 541 s, propagation refutes everything below 551 s.
+  mend::test::TempDir dir;
+  const auto product = mend::schedule::generate_flexible_cell({.tasks = 40, .seed = 1});
+  const auto file = (dir.path / "flexible.yaml").string();
+  std::ofstream(file) << mend::io::write_native(*mend::schedule::replicate_products(product, 2), mend::io::Syntax::yaml);
+  const auto json = (dir.path / "s.json").string();
+  auto r = run_mend({"schedule", file, "-o", json, "--time-limit", "10"});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("status optimal (proven by propagation: it refutes every shorter makespan): makespan 551 s, "
+                       "lower bound 551 s"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("one machine 541 s, propagation 551 s"), std::string::npos) << r.out;
+  EXPECT_NE(read_text(json).find("\"bound_propagation\": 551.0"), std::string::npos);
 }
