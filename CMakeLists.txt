@@ -26,7 +26,7 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(CURL REQUIRED)
-# cpp-httplib (Debian libcpp-httplib-dev): the console's HTTP server, and the tests' loopback servers.
+# cpp-httplib (Debian libcpp-httplib-dev): the HTTP clients and loopback servers of the tests and benchmarks.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 pkg_check_modules(BROTLI REQUIRED IMPORTED_TARGET GLOBAL libbrotlidec libbrotlienc)
@@ -86,8 +86,7 @@ mend_module(evaluate    DEPENDS model procedure schedule contingency generate re
 mend_module(report      DEPENDS model schedule procedure io contingency repository)
 target_link_libraries(mend_report PUBLIC nlohmann_json::nlohmann_json)  # its header hands out nlohmann::json
 mend_module(serve       DEPENDS model schedule procedure contingency generate repository execute io viz report
-                        USES PkgConfig::HTTPLIB PkgConfig::BROTLI ZLIB::ZLIB OpenSSL::SSL OpenSSL::Crypto
-                             nlohmann_json::nlohmann_json)
+                        USES nlohmann_json::nlohmann_json Threads::Threads)
 mend_module(frontend    DEPENDS model schedule procedure io contingency)
 
 # Every folder under src/ is a module declared above, so none is left out of the layering.

@@ -1,6 +1,7 @@
 // libFuzzer target: the console's HTTP server (serve/console.hpp), over loopback. Each input is sent as raw
-// bytes on a fresh connection, as a client would; the oracle is that no answer is a 5xx and that the server
-// still answers a status request afterwards. One console lives for the whole run, seeded with the ATV
+// bytes on a fresh connection, as a client would, in pieces where it holds the line "@@pause@@" (so that
+// heads, chunk sizes and bodies arrive split, as from a slow or streaming client); the oracle is that no
+// answer is a 5xx and that the server still answers a status request afterwards. One console lives for the whole run, seeded with the ATV
 // repository entries, so inputs that start the run, approve, edit or inject events reach a live cell.
 #include "fuzz_io.hpp"
 
@@ -49,8 +50,8 @@ struct Served {
     auto scenario = io::read_scenario(MEND_SOURCE_DIR "/examples/scenarios/atv_run/scenario.yaml", cell);
     auto parsed = serve::parse_tokens(tokens, "tokens");
     fuzz::require(scenario && parsed, "the scenario or the tokens do not read");
-    serve::ConsoleOptions options{.port = 0, .speed = 5000, .tokens = *parsed, .max_body = 16 * 1024,
-                                  .threads = 16, .heartbeat_s = 0.05, .read_timeout_s = 0.05};
+    serve::ConsoleOptions options{.port = 0, .speed = 5000, .tokens = *parsed,
+                                  .limits = {.body = 16 * 1024, .request_s = 0.2}, .heartbeat_s = 0.05};
     options.run.recover.plan.time_limit_s = 0.5;
     console.emplace(cell, *scenario, repo, case_based, reader, options);
     auto started = console->start();
@@ -89,10 +90,20 @@ std::optional<std::string> exchange(int port, std::string_view bytes) {
     ::close(fd);
     return std::nullopt;
   }
-  for (std::size_t sent = 0; sent < bytes.size();) {
-    const auto n = ::send(fd, bytes.data() + sent, bytes.size() - sent, MSG_NOSIGNAL);
-    if (n <= 0) break;  // the server may close early (a refused body); what it said is still read
-    sent += static_cast<std::size_t>(n);
+  constexpr std::string_view pause = "@@pause@@\r\n";
+  for (bool open = true; open && !bytes.empty();) {
+    const auto at = bytes.find(pause);
+    const std::string_view piece = bytes.substr(0, at);
+    for (std::size_t sent = 0; sent < piece.size();) {
+      const auto n = ::send(fd, piece.data() + sent, piece.size() - sent, MSG_NOSIGNAL);
+      if (n <= 0) {
+        open = false;  // the server may close early (a refused body); what it said is still read
+        break;
+      }
+      sent += static_cast<std::size_t>(n);
+    }
+    bytes = at == std::string_view::npos ? std::string_view() : bytes.substr(at + pause.size());
+    if (!bytes.empty()) ::poll(nullptr, 0, 20);
   }
   std::string answer;
   char buffer[4096];

@@ -41,7 +41,8 @@ mend_test_suite(unit)
 target_link_libraries(mend_unit_tests PRIVATE mend_test_chat_server)
 target_sources(mend_unit_tests PRIVATE support/grammar_samples.cpp)
 mend_test_suite(integration)
-target_link_libraries(mend_integration_tests PRIVATE mend_test_chat_server)
+target_link_libraries(mend_integration_tests PRIVATE mend_test_chat_server
+  PkgConfig::HTTPLIB PkgConfig::BROTLI ZLIB::ZLIB OpenSSL::SSL OpenSSL::Crypto)  # console_test's client
 
 # A real inference engine once (tests/engine/): CTest installs node-llama-cpp from npm first (a fixture), then
 # runs the test against it; without Node.js both say so and the test is reported skipped.

@@ -38,6 +38,7 @@ int serve(const ServeArgs& a, const GlobalOptions& global) {
   const StopOnInterrupt interrupt;
   std::string token_text, token_origin;
   if (!a.tokens.empty()) {
+    if (auto exposed = serve::exposed_token_file(a.tokens)) return report_error(a.tokens, *exposed, false);
     auto text = model::read_input_text(a.tokens, 1 << 20);
     if (!text) return report_error(a.tokens, text.error(), false);
     token_text = *text;

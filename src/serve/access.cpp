@@ -1,5 +1,6 @@
 #include <mend/serve/access.hpp>
 
+#include <cstdio>
 #include <sstream>
 
 namespace mend::serve {
@@ -55,6 +56,20 @@ std::expected<std::vector<Token>, model::Error> parse_tokens(std::string_view te
   if (out.empty())
     return std::unexpected(model::Error{origin + ": no token is given", {}, model::ErrorKind::invalid});
   return out;
+}
+
+std::optional<model::Error> exposed_token_file(const std::filesystem::path& file) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(file, ec);
+  if (ec || !fs::is_regular_file(st)) return std::nullopt;
+  const auto shared = st.permissions() & (fs::perms::group_all | fs::perms::others_all);
+  if (shared == fs::perms::none) return std::nullopt;
+  char mode[8];
+  std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(st.permissions() & fs::perms::mask));
+  return model::Error{std::string("the token file may be read or written by other users (mode ") + mode +
+                          "), who could take a secret or add their own; make it private: chmod 600 " + file.string(),
+                      {}, model::ErrorKind::unreadable};
 }
 
 const Token* authenticate(const std::vector<Token>& tokens, std::string_view presented) {

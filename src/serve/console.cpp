@@ -8,9 +8,9 @@
 #include <mend/report/text.hpp>
 #include <mend/repository/examples.hpp>
 #include <mend/serve/console.hpp>
+#include <mend/serve/http_server.hpp>
 #include <mend/viz/gantt.hpp>
 
-#include <httplib.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -63,12 +63,12 @@ Json preview_json(const Preview& p) {
 // become U+FFFD rather than an exception.
 std::string text_of(const Json& body) { return body.dump(-1, ' ', false, Json::error_handler_t::replace); }
 
-void reply(httplib::Response& res, int status, const Json& body) {
+void reply(http::Response& res, int status, const Json& body) {
   res.status = status;
   res.set_content(text_of(body), "application/json");
 }
 
-void refuse(httplib::Response& res, int status, const std::string& message, const std::string& fix = {}) {
+void refuse(http::Response& res, int status, const std::string& message, const std::string& fix = {}) {
   Json body{{"error", message}};
   if (!fix.empty()) body["fix"] = fix;
   reply(res, status, body);
@@ -106,8 +106,8 @@ struct Console::State {
   const generate::Generator& instruction_reader;
   ConsoleOptions options;
 
-  httplib::Server server;
-  std::thread http, runner;
+  http::Server server;
+  std::thread runner;
   std::mutex m;
   std::condition_variable changed;
   std::string phase = "idle";  // idle | running | paused | review | finished | stopped
@@ -130,7 +130,8 @@ struct Console::State {
 
   State(model::Cell c, model::Scenario s, repository::Repository& r, const generate::Generator& g,
         const generate::Generator& i, ConsoleOptions o)
-      : cell(std::move(c)), scenario(std::move(s)), repo(r), generator(g), instruction_reader(i), options(std::move(o)) {}
+      : cell(std::move(c)), scenario(std::move(s)), repo(r), generator(g), instruction_reader(i), options(std::move(o)),
+        server(options.limits) {}
 
   // --- the run, in its own thread -------------------------------------------------------------------
 
@@ -284,7 +285,7 @@ struct Console::State {
   // --- the API ----------------------------------------------------------------------------------------
 
   // The caller's token when it may do what needs `role`; otherwise answers 401 or 403 and gives null.
-  const Token* allowed(const httplib::Request& req, httplib::Response& res, Role role) {
+  const Token* allowed(const http::Request& req, http::Response& res, Role role) {
     const std::string header = req.get_header_value("Authorization");
     const Token* t = header.starts_with("Bearer ") ? authenticate(options.tokens, header.substr(7)) : nullptr;
     if (!t) {
@@ -308,7 +309,7 @@ struct Console::State {
 
   // An expert's changed version of a waiting review, from the body's `code` (any procedure syntax): it must
   // parse, validate against the cell at detection and apply; then it is approved in place of the candidate.
-  void edit(const httplib::Request& req, httplib::Response& res) {
+  void edit(const http::Request& req, http::Response& res) {
     const Token* who = allowed(req, res, Role::expert);
     if (!who) return;
     const auto body = Json::parse(req.body, nullptr, false);
@@ -373,34 +374,23 @@ struct Console::State {
   }
 
   void routes() {
-    server.set_payload_max_length(options.max_body);
-    server.set_read_timeout(std::chrono::duration_cast<std::chrono::microseconds>(
-        std::chrono::duration<double>(options.read_timeout_s)));
-    server.new_task_queue = [n = options.threads] { return new httplib::ThreadPool(n); };
-    if (!options.web.empty()) server.set_mount_point("/", options.web.string());
-    server.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
-      refuse(res, 500, "internal error");
+    if (!options.web.empty()) server.mount(options.web);
+    // What the server refuses on its own (a limit, a malformed request, no such route) gets a JSON error too.
+    server.on_refusal([](http::Response& res, int status, const std::string& message) {
+      refuse(res, status, message, status == 404 ? "docs/openapi.yaml lists the routes" : "");
     });
-    // What the HTTP layer refuses on its own (no such route, a body over the limit, a request it cannot read)
-    // gets a JSON error too; the routes' own refusals already have their body.
-    server.set_error_handler(httplib::Server::HandlerWithResponse([this](const httplib::Request& req,
-                                                                         httplib::Response& res) {
-      if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
-      std::string path = req.path.substr(0, 80) + (req.path.size() > 80 ? "..." : "");
-      if (res.status == 404)
-        refuse(res, 404, "there is no " + req.method + " " + path, "docs/openapi.yaml lists the routes");
-      else if (res.status == 413)
-        refuse(res, 413, "the request body is larger than " + std::to_string(options.max_body) + " bytes");
-      else
-        refuse(res, res.status, "the request was refused (HTTP " + std::to_string(res.status) + ")");
-      return httplib::Server::HandlerResponse::Handled;
-    }));
-    server.Get("/api/status", [this](const httplib::Request& req, httplib::Response& res) {
+    // The token is checked from the head, before any body is read: without one only the page is served.
+    server.check_head([this](const http::Request& req) -> std::optional<http::Response> {
+      http::Response res;
+      if (!req.path.starts_with("/api/") || allowed(req, res, Role::viewer)) return std::nullopt;
+      return res;
+    });
+    server.Get("/api/status", [this](const http::Request& req, http::Response& res) {
       if (!allowed(req, res, Role::viewer)) return;
       std::lock_guard lock(m);
       reply(res, 200, status_json());
     });
-    server.Get("/api/cell", [this](const httplib::Request& req, httplib::Response& res) {
+    server.Get("/api/cell", [this](const http::Request& req, http::Response& res) {
       if (!allowed(req, res, Role::viewer)) return;
       std::lock_guard lock(m);
       const model::Cell& c = plan ? plan->cell : cell;
@@ -408,13 +398,13 @@ struct Console::State {
       for (const auto& a : c.agents) agents.push_back({{"id", a.name}, {"kind", model::to_string(a.kind)}});
       reply(res, 200, {{"name", c.name}, {"agents", agents}, {"tree", node_json(c, c.root, status)}});
     });
-    server.Get("/api/schedule", [this](const httplib::Request& req, httplib::Response& res) {
+    server.Get("/api/schedule", [this](const http::Request& req, http::Response& res) {
       if (!allowed(req, res, Role::viewer)) return;
       std::lock_guard lock(m);
       if (!plan) return refuse(res, 404, "there is no plan yet", "start the run: POST /api/run/start");
       reply(res, 200, io::schedule_document(plan->cell, plan->schedule));
     });
-    server.Get("/api/gantt.svg", [this](const httplib::Request& req, httplib::Response& res) {
+    server.Get("/api/gantt.svg", [this](const http::Request& req, http::Response& res) {
       if (!allowed(req, res, Role::viewer)) return;
       std::lock_guard lock(m);
       if (!plan) return refuse(res, 404, "there is no plan yet", "start the run: POST /api/run/start");
@@ -423,7 +413,7 @@ struct Console::State {
       res.set_content(viz::gantt_svg(plan->cell, plan->schedule, {.title = "plan in force", .state = &state}),
                       "image/svg+xml");
     });
-    server.Get("/api/events", [this](const httplib::Request& req, httplib::Response& res) {
+    server.Get("/api/events", [this](const http::Request& req, http::Response& res) {
       if (!allowed(req, res, Role::viewer)) return;
       std::size_t since = 0;
       if (req.has_param("since")) {
@@ -436,26 +426,26 @@ struct Console::State {
       for (std::size_t i = std::min(since, events.size()); i < events.size(); ++i) list.push_back(events[i]);
       reply(res, 200, {{"events", list}});
     });
-    // Server-sent events: every trace event as it happens, and the status after it.
-    server.Get("/api/stream", [this](const httplib::Request& req, httplib::Response& res) {
+    // Server-sent events: every trace event as it happens, and the status after it; the status alone at least
+    // every heartbeat. Written by the server's loop, so an open stream holds no thread.
+    server.Get("/api/stream", [this](const http::Request& req, http::Response& res) {
       if (!allowed(req, res, Role::viewer)) return;
-      auto sent = std::make_shared<std::size_t>(0);
-      res.set_chunked_content_provider("text/event-stream", [this, sent](std::size_t, httplib::DataSink& sink) {
-        std::unique_lock lock(m);
-        changed.wait_for(lock, std::chrono::duration<double>(options.heartbeat_s), [&] { return stopping || *sent < events.size(); });
-        if (stopping) {
-          sink.done();
-          return false;
-        }
+      const auto heartbeat = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.heartbeat_s));
+      res.stream = [this, heartbeat, sent = std::size_t{0},
+                    last = std::optional<Clock::time_point>()]() mutable -> std::optional<std::string> {
+        std::lock_guard lock(m);
+        if (stopping) return std::nullopt;
+        const auto at = Clock::now();
+        if (last && sent == events.size() && at - *last < heartbeat) return std::string();
         std::string out;
-        for (; *sent < events.size(); ++*sent) out += "event: trace\ndata: " + text_of(events[*sent]) + "\n\n";
+        for (; sent < events.size(); ++sent) out += "event: trace\ndata: " + text_of(events[sent]) + "\n\n";
         out += "event: status\ndata: " + text_of(status_json()) + "\n\n";
-        lock.unlock();
-        return sink.write(out.data(), out.size());
-      });
+        last = at;
+        return out;
+      };
     });
     // The contingencies so far, from the trace: when each was detected, the procedures, the re-plan.
-    server.Get("/api/contingencies", [this](const httplib::Request& req, httplib::Response& res) {
+    server.Get("/api/contingencies", [this](const http::Request& req, http::Response& res) {
       if (!allowed(req, res, Role::viewer)) return;
       std::lock_guard lock(m);
       Json list = Json::array();
@@ -479,7 +469,7 @@ struct Console::State {
       }
       reply(res, 200, {{"contingencies", list}});
     });
-    server.Get("/api/reviews", [this](const httplib::Request& req, httplib::Response& res) {
+    server.Get("/api/reviews", [this](const http::Request& req, http::Response& res) {
       if (!allowed(req, res, Role::viewer)) return;
       std::lock_guard lock(m);
       Json list = Json::array();
@@ -493,7 +483,7 @@ struct Console::State {
       }
       reply(res, 200, {{"reviews", list}});
     });
-    server.Post(R"(/api/reviews/(\d+)/(approve|reject))", [this](const httplib::Request& req, httplib::Response& res) {
+    server.Post(R"(/api/reviews/(\d+)/(approve|reject))", [this](const http::Request& req, http::Response& res) {
       const Token* who = allowed(req, res, Role::expert);
       if (!who) return;
       std::string reason;
@@ -518,9 +508,9 @@ struct Console::State {
       reply(res, 200, {{"id", id}, {"state", approve ? "approved" : "rejected"}, {"reviewer", who->name}});
     });
     server.Post(R"(/api/reviews/(\d+)/edit)",
-                [this](const httplib::Request& req, httplib::Response& res) { edit(req, res); });
+                [this](const http::Request& req, http::Response& res) { edit(req, res); });
     // The expert's instruction, when the console asks for one (status: instruction_wanted).
-    server.Post("/api/instruction", [this](const httplib::Request& req, httplib::Response& res) {
+    server.Post("/api/instruction", [this](const http::Request& req, http::Response& res) {
       if (!allowed(req, res, Role::expert)) return;
       const auto body = Json::parse(req.body, nullptr, false);
       if (body.is_discarded() || !body.is_object() || !body.contains("text") || !body["text"].is_string() ||
@@ -534,7 +524,7 @@ struct Console::State {
       changed.notify_all();
       reply(res, 202, {{"accepted", true}});
     });
-    server.Post(R"(/api/run/(start|pause|resume|stop))", [this](const httplib::Request& req, httplib::Response& res) {
+    server.Post(R"(/api/run/(start|pause|resume|stop))", [this](const http::Request& req, http::Response& res) {
       if (!allowed(req, res, Role::operator_)) return;
       const std::string what = req.matches[1];
       std::lock_guard lock(m);
@@ -553,7 +543,7 @@ struct Console::State {
       reply(res, 200, status_json());
     });
     // An event reported from outside, in the scenario's event form (docs/run.md); it takes effect at once.
-    server.Post("/api/events", [this](const httplib::Request& req, httplib::Response& res) {
+    server.Post("/api/events", [this](const http::Request& req, http::Response& res) {
       if (!allowed(req, res, Role::operator_)) return;
       auto doc = io::parse_document(req.body, io::Syntax::json, "request");
       if (!doc) return refuse(res, 400, doc.error().str(), "send one event object as JSON");
@@ -571,7 +561,7 @@ struct Console::State {
       changed.notify_all();
       reply(res, 202, {{"accepted", true}, {"at", now}});
     });
-    server.Get("/api/repository", [this](const httplib::Request& req, httplib::Response& res) {
+    server.Get("/api/repository", [this](const http::Request& req, http::Response& res) {
       if (!allowed(req, res, Role::viewer)) return;
       model::Contingency query{.name = req.get_param_value("q"), .description = req.get_param_value("q")};
       std::lock_guard lock(m);
@@ -598,21 +588,13 @@ Console::~Console() { stop(); }
 std::expected<int, model::Error> Console::start() {
   State& s = *state_;
   s.routes();
-  int port = s.options.port;
-  if (port == 0) port = s.server.bind_to_any_port(s.options.host);
-  else if (!s.server.bind_to_port(s.options.host, port)) port = -1;
-  if (port < 0)
+  const auto port = s.server.listen(s.options.host, s.options.port);
+  if (!port)
     return std::unexpected(model::Error{"cannot listen on " + s.options.host + ":" + std::to_string(s.options.port) +
                                             " (in use, or not an address of this machine)",
                                         {}, model::ErrorKind::unreadable});
-  auto ended = std::make_shared<std::atomic<bool>>(false);
-  s.http = std::thread([&s, ended] {
-    s.server.listen_after_bind();
-    *ended = true;
-  });
-  // Until the server loop runs, a stop() would be lost and the loop would never end.
-  while (!s.server.is_running() && !*ended) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  return port;
+  s.server.start();
+  return *port;
 }
 
 void Console::wait(const std::atomic<bool>* interrupted) {
@@ -630,7 +612,6 @@ void Console::stop() {
     s.changed.notify_all();
   }
   s.server.stop();
-  if (s.http.joinable()) s.http.join();
   if (s.runner.joinable()) s.runner.join();
 }
 

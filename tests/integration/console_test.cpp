@@ -55,7 +55,7 @@ struct Fixture {
                                       "tokens");
     EXPECT_TRUE(tokens) << tokens.error().str();
     serve::ConsoleOptions options{.port = 0, .speed = 2000, .tokens = *tokens,
-                                  .web = source_dir() / "web", .max_body = 4096};
+                                  .web = source_dir() / "web", .limits = {.body = 4096}};
     options.run.seed = 7;
     options.run.recover.plan.time_limit_s = 2;
     console.emplace(cell.cell, scenario, *repo, case_based, reader, options);

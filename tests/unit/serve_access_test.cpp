@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <fstream>
+
 using namespace mend::serve;
 
 TEST(ConsoleAccess, TokenLinesAreReadAndBadOnesNamedWithoutTheirSecret) {
@@ -40,4 +44,22 @@ TEST(ConsoleAccess, OnlyTheWholeSecretAuthenticatesAndRolesAreKept) {
   EXPECT_FALSE(allows(Role::viewer, Role::operator_));
   EXPECT_FALSE(allows(Role::operator_, Role::expert));
   EXPECT_FALSE(allows(Role::expert, Role::operator_));
+}
+
+TEST(ConsoleAccess, ATokenFileOthersMayReadOrWriteIsExposed) {
+  namespace fs = std::filesystem;
+  const fs::path file = fs::temp_directory_path() / ("mend-tokens-" + std::to_string(::getpid()) + ".txt");
+  std::ofstream(file) << "expert erin 0123456789abcdef01\n";
+  fs::permissions(file, fs::perms::owner_read | fs::perms::owner_write);
+  EXPECT_FALSE(exposed_token_file(file)) << "private";
+  for (const auto shared : {fs::perms::others_read, fs::perms::group_read, fs::perms::others_write}) {
+    fs::permissions(file, fs::perms::owner_read | fs::perms::owner_write | shared);
+    const auto problem = exposed_token_file(file);
+    ASSERT_TRUE(problem);
+    EXPECT_NE(problem->message.find("chmod 600 " + file.string()), std::string::npos) << problem->message;
+  }
+  fs::permissions(file, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  EXPECT_NE(exposed_token_file(file)->message.find("(mode 0640)"), std::string::npos);
+  fs::remove(file);
+  EXPECT_FALSE(exposed_token_file("/dev/stdin")) << "not a regular file";
 }

@@ -5,6 +5,8 @@
 #include <mend/model/diagnostic.hpp>
 
 #include <expected>
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,6 +26,10 @@ struct Token {
 // and lines starting with # are skipped. Errors name `origin`:line and the fix; they never show a secret.
 [[nodiscard]] std::expected<std::vector<Token>, model::Error> parse_tokens(std::string_view text,
                                                                             const std::string& origin);
+
+// Why a token file must not be used: the group or others may read it (and take the secrets) or write it
+// (and add their own). Nothing for a private file, or for what is not a regular file (a pipe, /dev/stdin).
+[[nodiscard]] std::optional<model::Error> exposed_token_file(const std::filesystem::path& file);
 
 // The token whose secret equals `presented`, or null. Every secret is compared in full, whatever matches.
 [[nodiscard]] const Token* authenticate(const std::vector<Token>& tokens, std::string_view presented);

@@ -7,6 +7,7 @@
 #include <mend/generate/generator.hpp>
 #include <mend/repository/repository.hpp>
 #include <mend/serve/access.hpp>
+#include <mend/serve/http_server.hpp>
 
 #include <atomic>
 #include <expected>
@@ -23,13 +24,11 @@ struct ConsoleOptions {
   double speed = 10;  // cell seconds per wall second
   std::vector<Token> tokens;
   std::filesystem::path web;  // the folder of the page (index.html)
-  std::size_t max_body = 64 * 1024;
-  // Worker threads: each open event stream holds one, so this bounds the streams plus concurrent requests.
-  std::size_t threads = 128;
-  // An event stream with nothing new sends the status at least this often (and notices a closed client).
+  // What a client may take of the server: head and body sizes, the time for a request to arrive, the
+  // connections in all and per address, the workers (docs/console.md, "Limits").
+  http::Limits limits;
+  // An event stream with nothing new sends the status at least this often.
   double heartbeat_s = 15;
-  // How long a connection may take to send the rest of a request before it is closed (slow clients).
-  double read_timeout_s = 5;
   execute::RunOptions run;  // seed, durations, planner options
 };
 
