@@ -7,7 +7,10 @@ info:
     One run of a cell, watched and reviewed over HTTP. Every /api call needs a bearer token of a role:
     viewer (read), operator (run control, events), expert (reviews, instructions). Errors are
     {"error": text, "fix": text}: 400 bad body or parameter, 401 no valid token, 403 wrong role,
-    404 unknown, 409 not now, 413 body over 64 KiB.
+    404 unknown, 409 not now, 413 body over 64 KiB (chunked or not); the server's own limits (docs/console.md,
+    "Limits") give 408 request not whole within 5 s, 414 request line over 8 KiB, 431 head over 16 KiB or
+    64 header lines, 501 a transfer coding other than chunked, 503 busy. The token is checked from the head,
+    before a body is read.
 servers:
   - url: http://127.0.0.1:8080
 security:

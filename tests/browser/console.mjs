@@ -21,7 +21,8 @@ const work = mkdtempSync(join(tmpdir(), 'mend-browser-'));
 const repo = join(work, 'mend.db');
 const tokens = join(work, 'tokens.txt');
 const secrets = { viewer: 'viewer-secret-0123456789', operator: 'operator-secret-0123456789', expert: 'expert-secret-0123456789' };
-writeFileSync(tokens, `viewer vera ${secrets.viewer}\noperator otto ${secrets.operator}\nexpert erin ${secrets.expert}\n`);
+// Private, as mend serve requires of a token file.
+writeFileSync(tokens, `viewer vera ${secrets.viewer}\noperator otto ${secrets.operator}\nexpert erin ${secrets.expert}\n`, { mode: 0o600 });
 const cell = join(source, 'examples/cells/atv.yaml');
 execFileSync(mend, ['repo', 'import', join(source, 'examples/repository'), '--cell', cell, '--cell',
   join(source, 'examples/procedures/screw_cell.yaml'), '--approve', '--reviewer', 'seed set', '--repo', repo]);
