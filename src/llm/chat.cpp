@@ -84,8 +84,6 @@ std::optional<double> number_header(const HttpReply& reply, std::string_view nam
   return value;
 }
 
-std::string body_excerpt(const std::string& body) { return model::excerpt(body, 200); }
-
 }  // namespace
 
 std::string_view to_string(Outcome outcome) {
@@ -94,6 +92,7 @@ std::string_view to_string(Outcome outcome) {
     case Outcome::truncated: return "truncated";
     case Outcome::refused: return "refused";
     case Outcome::malformed: return "malformed";
+    case Outcome::too_large: return "too-large";
     case Outcome::http_error: return "http-error";
     case Outcome::unauthorized: return "unauthorized";
     case Outcome::quota_exceeded: return "quota-exceeded";
@@ -136,7 +135,9 @@ RetryDecision retry_decision(const HttpReply& reply, const Config& config, int r
   if (retry >= config.max_retries) return {};
   bool retry_it = false;
   if (reply.status == 0) {
-    retry_it = !reply.timed_out;  // a timeout already spent the caller's whole budget for this attempt
+    // A timeout already spent the caller's whole budget for this attempt; a server that sent too much once
+    // will do it again.
+    retry_it = !reply.timed_out && !reply.too_large;
   } else if (const auto should = reply.header("x-should-retry"); should && (*should == "true" || *should == "false")) {
     retry_it = *should == "true";
   } else if (reply.status == 408 || reply.status == 409 || reply.status == 429 || reply.status >= 500) {
@@ -182,15 +183,24 @@ std::string request_body(const Request& request, const Config& config, std::stri
       break;
   }
   if (constraint_sent) *constraint_sent = std::string(to_string(constraint));
-  return body.dump();
+  // Text that is not UTF-8 (a cell's or an instruction's bytes) is sent with U+FFFD rather than thrown on.
+  return body.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 Response interpret(const HttpReply& reply, const Secret& key) {
+  const auto quoted = [&](std::string_view text, std::size_t max_bytes) { return key.quote(text, max_bytes); };
   Response response;
   response.http_status = reply.status;
+  if (reply.too_large) {
+    response.outcome = Outcome::too_large;
+    response.message = quoted(reply.transport_error, 300) +
+                       "; reading stopped there. A recovery procedure takes a few kilobytes: check that the "
+                       "server (OPENAI_BASE_URL or --llm-url) is a Chat Completions server that honours max_tokens";
+    return response;
+  }
   if (reply.status == 0) {
     response.outcome = reply.timed_out ? Outcome::timeout : Outcome::connection_failed;
-    response.message = key.redact(reply.transport_error);
+    response.message = quoted(reply.transport_error, 300);
     return response;
   }
   const json body = json::parse(reply.body, nullptr, false);
@@ -201,20 +211,20 @@ Response interpret(const HttpReply& reply, const Secret& key) {
                        : error && is_context_length(*error)       ? Outcome::context_too_long
                                                                   : Outcome::http_error;
     if (error) {
-      response.error_type = !error->code.empty() && error->type.empty() ? error->code : error->type;
-      response.message = key.redact(model::excerpt(error->message, 300));
+      response.error_type = quoted(!error->code.empty() && error->type.empty() ? error->code : error->type, 100);
+      response.message = quoted(error->message, 300);
     } else {
-      response.message = key.redact("HTTP " + std::to_string(reply.status) + ": " + body_excerpt(reply.body));
+      response.message = "HTTP " + std::to_string(reply.status) + ": " + quoted(reply.body, 200);
     }
     return response;
   }
   response.outcome = Outcome::malformed;
   if (body.is_discarded() || !body.is_object()) {
-    response.message = key.redact("the answer is not a JSON object: " + body_excerpt(reply.body));
+    response.message = "the answer is not a JSON object: " + quoted(reply.body, 200);
     return response;
   }
-  response.model = string_field(body, "model");
-  response.system_fingerprint = string_field(body, "system_fingerprint");
+  response.model = quoted(string_field(body, "model"), 200);
+  response.system_fingerprint = quoted(string_field(body, "system_fingerprint"), 200);
   if (const auto usage = body.find("usage"); usage != body.end() && usage->is_object())
     response.usage = {count_field(*usage, "prompt_tokens"), count_field(*usage, "completion_tokens"),
                       count_field(*usage, "total_tokens")};
@@ -224,7 +234,7 @@ Response interpret(const HttpReply& reply, const Secret& key) {
     return response;
   }
   const json& choice = (*choices)[0];
-  response.finish_reason = string_field(choice, "finish_reason");
+  response.finish_reason = quoted(string_field(choice, "finish_reason"), 100);
   const auto message = choice.find("message");
   if (message == choice.end() || !message->is_object()) {
     response.message = "the first choice has no message";
@@ -232,7 +242,7 @@ Response interpret(const HttpReply& reply, const Secret& key) {
   }
   if (const std::string refusal = string_field(*message, "refusal"); !refusal.empty()) {
     response.outcome = Outcome::refused;
-    response.message = key.redact(model::excerpt(refusal, 300));
+    response.message = quoted(refusal, 300);
     return response;
   }
   const auto content = message->find("content");
@@ -258,6 +268,12 @@ Client::Client(Config config, Log log, Sleep sleep)
 }
 
 Response Client::complete(const Request& request) const {
+  if (const auto at = control_character(config_.api_key.reveal(), false)) {
+    Response refused;  // configure() refuses such a key; a Config built otherwise must not inject headers either
+    refused.message = "the API key holds a control character or a space at byte " + std::to_string(*at + 1) +
+                      ": no request was sent (set OPENAI_API_KEY to the key alone)";
+    return refused;
+  }
   std::string constraint;
   const std::string body = request_body(request, config_, &constraint);
   thread_local std::mt19937 jitter_source{std::random_device{}()};
@@ -274,7 +290,7 @@ Response Client::complete(const Request& request) const {
       return response;
     }
     if (log_) {
-      const std::string what = reply.status == 0 ? "no connection (" + config_.api_key.redact(reply.transport_error) + ")"
+      const std::string what = reply.status == 0 ? "no connection (" + config_.api_key.quote(reply.transport_error, 300) + ")"
                                                  : "HTTP " + std::to_string(reply.status);
       log_("llm: " + what + ", retrying in " + std::to_string(next.wait.count()) + " ms (retry " +
            std::to_string(attempt + 1) + " of " + std::to_string(config_.max_retries) + ")");

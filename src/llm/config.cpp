@@ -26,11 +26,33 @@ std::size_t path_start(std::string_view url) {
   return end;
 }
 
+std::string character_name(unsigned char c) {
+  switch (c) {
+    case '\r': return "a carriage return (CR)";
+    case '\n': return "a line feed (LF)";
+    case '\t': return "a tab";
+    case ' ': return "a space";
+    default: {
+      static constexpr char hex[] = "0123456789abcdef";
+      return std::string("the control character 0x") + hex[c >> 4] + hex[c & 0xf];
+    }
+  }
+}
+
+// An error when `value` (from `source`) holds a character that must never reach a request; it names where
+// the character is, never the value itself (the key must not be printed).
+std::optional<model::Error> unsafe_text(std::string_view source, std::string_view value, bool blanks,
+                                        const std::string& hint) {
+  const auto at = control_character(value, blanks);
+  if (!at) return std::nullopt;
+  return config_error(std::string(source) + " holds " + character_name(static_cast<unsigned char>(value[*at])) +
+                          " at byte " + std::to_string(*at + 1) + "; it is not sent",
+                      hint);
+}
+
 std::expected<std::string, model::Error> normalise_url(std::string url, std::string_view source) {
-  for (char c : url)
-    if (static_cast<unsigned char>(c) <= ' ')
-      return std::unexpected(config_error(std::string(source) + " holds a blank or control character",
-                                          "give the server's base URL, e.g. http://127.0.0.1:8080/v1"));
+  if (auto bad = unsafe_text(source, url, false, "give the server's base URL, e.g. http://127.0.0.1:8080/v1"))
+    return std::unexpected(std::move(*bad));
   while (url.ends_with('/')) url.pop_back();
   const std::size_t path = path_start(url);
   if (path == std::string::npos)
@@ -61,6 +83,18 @@ std::string Secret::redact(std::string text) const {
   for (std::size_t at = text.find(value_); at != std::string::npos; at = text.find(value_, at))
     text.replace(at, value_.size(), "[redacted]");
   return text;
+}
+
+std::string Secret::quote(std::string_view text, std::size_t max_bytes) const {
+  return redact(model::excerpt(redact(std::string(text)), max_bytes));
+}
+
+std::optional<std::size_t> control_character(std::string_view text, bool blanks) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 || c == 0x7f || (!blanks && c == ' ')) return i;
+  }
+  return std::nullopt;
 }
 
 std::string_view to_string(Constraint c) {
@@ -103,7 +137,12 @@ Environment process_environment() {
 std::expected<std::optional<Config>, model::Error> configure(const Overrides& overrides, const Environment& env) {
   const auto value = [&](std::string_view name) { return env(name).value_or(std::string{}); };
   Config config;
-  config.api_key = Secret(value("OPENAI_API_KEY"));
+  const std::string key = value("OPENAI_API_KEY");
+  if (auto bad = unsafe_text("OPENAI_API_KEY", key, false,
+                             "set OPENAI_API_KEY to the key alone, without line breaks, tabs or spaces (a key file "
+                             "saved with Windows line ends holds a CR: strip it with tr -d '\\r\\n')"))
+    return std::unexpected(std::move(*bad));
+  config.api_key = Secret(key);
   std::string url = overrides.url;
   std::string_view url_source = "--llm-url";
   if (url.empty()) {
@@ -119,6 +158,9 @@ std::expected<std::optional<Config>, model::Error> configure(const Overrides& ov
   config.base_url = std::move(*base);
 
   config.model = overrides.model.empty() ? value("MEND_LLM_MODEL") : overrides.model;
+  if (auto bad = unsafe_text(overrides.model.empty() ? "MEND_LLM_MODEL" : "--llm-model", config.model, true,
+                             "give the model's name as the server lists it, on one line, e.g. gpt-4o-mini"))
+    return std::unexpected(std::move(*bad));
   if (config.model.empty())
     return std::unexpected(config_error("an LLM is configured (" + config.base_url + ") but no model is named",
                                         "set MEND_LLM_MODEL or pass --llm-model, e.g. gpt-4o-mini"));

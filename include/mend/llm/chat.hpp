@@ -2,8 +2,11 @@
 // One client for OpenAI-compatible Chat Completions (POST {base}/chat/completions): OpenAI, llama.cpp's
 // llama-server, Ollama, vLLM, LM Studio. Every call ends in a typed outcome, never an exception; transient
 // failures (408, 409, 429, 5xx, a refused connection) are retried with exponential backoff that honours the
-// server's retry-after; authentication, quota and context-length failures are not. The answer text is data
-// for the caller to parse: this module knows nothing about procedures. Nothing here logs the key.
+// server's retry-after; authentication, quota and context-length failures are not. An answer is read only up
+// to answer_limit bytes, counted both as received and as decoded (gzip, br, zstd), so a huge, endless or
+// compressed-bomb body costs at most that much memory. The answer text is data for the caller to parse: this
+// module knows nothing about procedures. Nothing here logs the key, and every text a server reports is
+// redacted of it before it leaves this module.
 #include <mend/llm/config.hpp>
 
 #include <chrono>
@@ -14,6 +17,12 @@
 #include <vector>
 
 namespace mend::llm {
+
+// The most a reply body may hold, received or decoded: the limit of a procedure file (docs/robustness.md,
+// "Limits"). A recovery procedure is a few kilobytes; a body past this is refused while it arrives.
+inline constexpr std::size_t answer_limit = std::size_t{1} << 20;
+// The most the header lines of one reply may hold together.
+inline constexpr std::size_t header_limit = std::size_t{64} << 10;
 
 struct Message {
   std::string role;  // "system" | "user" | "assistant"
@@ -36,6 +45,7 @@ enum class Outcome {
   truncated,          // finish_reason "length": the answer was cut off at the token limit
   refused,            // a refusal, or finish_reason "content_filter"
   malformed,          // HTTP 200 but not a Chat Completions answer (bad JSON, no choices, no content)
+  too_large,          // the body or the headers passed their limit while arriving; reading stopped; not retried
   http_error,         // any other HTTP failure, with its status (after the retries it allows)
   unauthorized,       // 401 / 403: a wrong or missing key, or no access; not retried
   quota_exceeded,     // 429 insufficient_quota: retrying cannot help
@@ -57,8 +67,9 @@ struct Response {
   std::string finish_reason;  // as the server sent it
   Usage usage;                // of the last attempt's answer
   int http_status = 0;        // of the last attempt; 0 when none arrived
+  // What the server reported is quoted (Secret::quote): the key redacted, control characters escaped, bounded.
   std::string error_type;     // the server's error type/code, e.g. "insufficient_quota"
-  std::string message;        // what went wrong, for people; the key is redacted from it
+  std::string message;        // what went wrong, for people
   std::string model;          // the model the server says answered
   std::string system_fingerprint;
   std::string constraint;     // what was sent: "none", "json-schema", "grammar", "structured-outputs"
@@ -73,6 +84,7 @@ struct Response {
 struct HttpReply {
   int status = 0;  // 0: no reply
   bool timed_out = false;
+  bool too_large = false;       // reading stopped at answer_limit or header_limit (status is 0 then)
   std::string transport_error;  // when status is 0
   std::string body;
   std::vector<std::pair<std::string, std::string>> headers;  // names lower-cased

@@ -23,6 +23,10 @@ class Secret {
   [[nodiscard]] const std::string& reveal() const { return value_; }
   // `text` with every occurrence of the secret replaced by "[redacted]" (servers quote a wrong key back).
   [[nodiscard]] std::string redact(std::string text) const;
+  // Text a server reported, fit to store, log or print: the secret replaced, control characters and broken
+  // UTF-8 escaped (model::excerpt), at most about `max_bytes`. Redacted before and after the cut, so neither
+  // a key split by a control character nor one cut in half survives.
+  [[nodiscard]] std::string quote(std::string_view text, std::size_t max_bytes) const;
 
  private:
   std::string value_;
@@ -61,12 +65,17 @@ struct Overrides {
 };
 
 using Environment = std::function<std::optional<std::string>(std::string_view name)>;
+// The position of the first byte of `text` below 0x20 or 0x7f (DEL), and of the first space when `blanks` is
+// false; nullopt when there is none. Such text cannot go into an HTTP header: CR and LF would end it.
+[[nodiscard]] std::optional<std::size_t> control_character(std::string_view text, bool blanks = true);
+
 // The process environment (getenv).
 [[nodiscard]] Environment process_environment();
 
 // The configuration from the environment and the overrides. No URL and no key: nullopt (no LLM is
 // configured; callers fall back to the case-based generator and say so). A key alone means OpenAI's URL.
-// Errors (a URL that is not http(s), no model, a bad MEND_LLM_* number) name the variable or option and the fix.
+// Errors (a URL that is not http(s), no model, a bad MEND_LLM_* number, a key, model or URL holding a control
+// character) name the variable or option and the fix; the key itself is never quoted.
 // Further variables: MEND_LLM_CONSTRAINT, MEND_LLM_TIMEOUT (seconds per attempt), MEND_LLM_RETRIES.
 std::expected<std::optional<Config>, model::Error> configure(const Overrides& = {},
                                                              const Environment& = process_environment());
