@@ -6,6 +6,31 @@
 namespace mend::generate {
 namespace {
 
+// The most of one answer, and of the problems found in it, that an attempt keeps and a repair prompt quotes
+// back. A recovery procedure is a few kilobytes; an answer may hold up to llm::answer_limit, which must not be
+// stored, and sent again, whole in every round.
+constexpr std::size_t kept_answer_bytes = std::size_t{64} << 10;
+constexpr std::size_t kept_problem_bytes = std::size_t{16} << 10;
+
+// `text` cut to at most `max_bytes` at a UTF-8 character boundary.
+std::string_view cut(std::string_view text, std::size_t max_bytes) {
+  if (text.size() <= max_bytes) return text;
+  std::size_t end = max_bytes;
+  while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xc0) == 0x80) --end;
+  return text.substr(0, end);
+}
+
+// The problems, with a last line saying how much was left out.
+std::string kept_problems(const std::string& problems) {
+  const std::string_view kept = cut(problems, kept_problem_bytes);
+  if (kept.size() == problems.size()) return problems;
+  return std::string(kept) + "\n... (" + std::to_string(problems.size() - kept.size()) + " more bytes of problems)\n";
+}
+
+void add_detail(model::Attempt& a, std::string_view text) {
+  a.detail += (a.detail.empty() ? "" : "; ") + std::string(text);
+}
+
 // A later round's procedure is trusted a little less: the model needed to be told what was wrong.
 double score_of(int round) { return std::max(0.5, 0.9 - 0.1 * round); }
 
@@ -104,31 +129,35 @@ std::expected<Proposal, model::Error> LlmGenerator::generate(const Request& requ
   std::string stop_reason;
   for (int round = 0; round <= options_.repair_rounds; ++round) {
     const llm::Response response = client_.complete(chat);
+    const std::string_view answer = cut(response.content, kept_answer_bytes);
     model::Attempt a{.generator = out.generator,
                      .model = response.model.empty() ? client_.config().model : response.model,
                      .prompt = conversation_text(chat.messages),
-                     .raw_answer = response.content,
+                     .raw_answer = std::string(answer),
                      .tokens = tokens_of(response.usage),
                      .latency_s = std::chrono::duration<double>(response.latency).count(),
                      .repair_round = round};
+    if (answer.size() < response.content.size())
+      add_detail(a, "the answer holds " + std::to_string(response.content.size()) + " bytes: only its first " +
+                        std::to_string(answer.size()) + " are kept here, and quoted in a repair request");
     if (round == 0 && response.usage.prompt_tokens)
       out.notes.push_back("the server counted " + std::to_string(*response.usage.prompt_tokens) + " prompt tokens");
     std::string problems;
     if (response.outcome == llm::Outcome::truncated) {
       a.outcome = model::AttemptOutcome::truncated;
       problems = "the answer was cut off at the token limit (finish_reason length): write a shorter procedure";
-      a.detail = response.summary();
+      add_detail(a, response.summary());
     } else if (!response.ok()) {
       a.outcome = model::AttemptOutcome::failed;
-      a.detail = response.summary();
-      stop_reason = "the LLM request failed: " + a.detail;
+      add_detail(a, response.summary());
+      stop_reason = "the LLM request failed: " + response.summary();
       out.attempts.push_back(std::move(a));
       break;  // the client already retried what can be retried
     } else {
       Reading reading = read_answer(response.content, request, prompt, round, out.generator);
       a.outcome = reading.outcome;
       problems = reading.problems;
-      for (const auto& n : reading.notes) a.detail += (a.detail.empty() ? "" : "; ") + n;
+      for (const auto& n : reading.notes) add_detail(a, n);
       if (!reading.valid.empty()) {
         for (auto& c : reading.valid) {
           c.attempt = out.attempts.size();
@@ -138,12 +167,13 @@ std::expected<Proposal, model::Error> LlmGenerator::generate(const Request& requ
         break;
       }
     }
+    problems = kept_problems(problems);
     a.validation = problems;
     out.attempts.push_back(std::move(a));
     stop_reason = "no valid procedure after " + std::to_string(round + 1) + " request(s); the last answer: " +
                   problems.substr(0, problems.find('\n'));
     if (round < options_.repair_rounds) {
-      chat.messages.push_back({"assistant", response.content});
+      chat.messages.push_back({"assistant", std::string(answer)});
       chat.messages.push_back({"user", repair_message(problems, prompt, format_, ops_answer)});
     }
   }
