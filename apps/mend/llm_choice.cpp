@@ -1,10 +1,32 @@
 #include "llm_choice.hpp"
 
 #include <mend/llm/config.hpp>
+#include <mend/model/number.hpp>
 
+#include <charconv>
+#include <cmath>
 #include <iostream>
 
 namespace mend::cli {
+namespace {
+
+// A finite number in [least, most]. CLI::Range lets NaN through (every comparison with it is false).
+CLI::Validator finite_range(double least, double most) {
+  const std::string range = model::format_number(least) + ".." + model::format_number(most);
+  return CLI::Validator(
+      [least, most, range](std::string& text) -> std::string {
+        const std::string shown = model::excerpt(text, 40);
+        double value = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+          return "'" + shown + "' is not a finite number: give one in " + range;
+        if (value < least || value > most) return shown + " is outside " + range;
+        return {};
+      },
+      "NUMBER in [" + range + "]");
+}
+
+}  // namespace
 
 void add_llm_options(CLI::App& app, LlmArgs& a) {
   app.add_option("--llm-url", a.url, "Chat Completions base URL (overrides OPENAI_BASE_URL), e.g. http://127.0.0.1:8080/v1");
@@ -13,7 +35,7 @@ void add_llm_options(CLI::App& app, LlmArgs& a) {
   app.add_option("--repair-rounds", a.repair_rounds, "LLM requests after the first, each sent the problems of the last answer")
       ->check(CLI::Range(0, 10))
       ->capture_default_str();
-  app.add_option("--temperature", a.temperature, "LLM sampling temperature")->check(CLI::Range(0.0, 2.0))->capture_default_str();
+  app.add_option("--temperature", a.temperature, "LLM sampling temperature")->check(finite_range(0.0, 2.0))->capture_default_str();
   app.add_option("--llm-seed", a.seed, "LLM sampling seed, for servers that honour one");
 }
 
