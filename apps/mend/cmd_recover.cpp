@@ -52,7 +52,7 @@ std::expected<std::vector<repository::Entry>, frontend::InputFailure> approved_e
   auto fail = [&](std::string message) {
     return std::unexpected(frontend::InputFailure{file, {file + ": " + message, {}, model::ErrorKind::invalid}});
   };
-  auto repo = open_repository(a.repo, repository::Repository::Open::existing);
+  auto repo = open_repository(a.repo, repository::Repository::Open::read);
   if (!repo) return std::unexpected(frontend::InputFailure{file, repo.error()});
   if (!a.entries.empty() && a.entries.size() != in.contingencies.size())
     return fail(std::to_string(a.entries.size()) + " --entry for " + std::to_string(in.contingencies.size()) +

@@ -88,6 +88,10 @@ int run_import(const RepoArgs& a, const GlobalOptions& global) {
   const std::string reviewer = reviewer_name(a.reviewer);
   if (a.approve && reviewer.empty())
     return report_usage("repo import", "an approval names its reviewer: give --reviewer NAME ($USER is not set)", a.json);
+  if (a.approve)
+    if (auto refused = reviewer_problem(a.reviewer)) return report_usage("repo import", *refused, a.json);
+  if (auto refused = text_option_problem("--reason", a.reason, repository::FreeText::reason))
+    return report_usage("repo import", *refused, a.json);
   auto files = procedure_files(a.inputs);
   if (!files) return report_error({}, files.error(), a.json);
   auto cells = load_cells(a.cells, global.compat);
@@ -202,7 +206,7 @@ std::expected<std::vector<Entry>, model::Error> chosen_entries(const Repository&
 }
 
 int run_export(const RepoArgs& a) {
-  auto repo = open_repository(a.repo, Repository::Open::existing);
+  auto repo = open_repository(a.repo, Repository::Open::read);
   if (!repo) return report_error(repository_file(a.repo), repo.error(), false);
   auto entries = chosen_entries(*repo, a);
   if (!entries) return report_error(repository_file(a.repo), entries.error(), false);
@@ -270,7 +274,7 @@ int run_search(const RepoArgs& a, const GlobalOptions& global) {
     for (const auto& w : a.words) c.name += (c.name.empty() ? "" : " ") + w;
     queries.push_back(std::move(c));
   }
-  auto repo = open_repository(a.repo, Repository::Open::existing);
+  auto repo = open_repository(a.repo, Repository::Open::read);
   if (!repo) return report_error(repository_file(a.repo), repo.error(), a.json);
   report::Json results = report::Json::array();
   for (auto& c : queries) {

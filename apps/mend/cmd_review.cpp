@@ -30,7 +30,7 @@ struct ReviewArgs {
 };
 
 int run_list(const ReviewArgs& a) {
-  auto repo = open_repository(a.repo, Repository::Open::existing);
+  auto repo = open_repository(a.repo, Repository::Open::read);
   if (!repo) return report_error(repository_file(a.repo), repo.error(), a.json);
   repository::Filter filter{.cell = a.cell_name};
   if (a.status != "all") filter.status = repository::parse_status(a.status);
@@ -62,6 +62,9 @@ int run_approve(const ReviewArgs& a, const GlobalOptions& global) {
   const std::string reviewer = reviewer_name(a.reviewer);
   if (reviewer.empty())
     return report_usage("review approve", "an approval names its reviewer: give --reviewer NAME ($USER is not set)", a.json);
+  if (auto refused = reviewer_problem(a.reviewer)) return report_usage("review approve", *refused, a.json);
+  if (auto refused = text_option_problem("--reason", a.reason, repository::FreeText::reason))
+    return report_usage("review approve", *refused, a.json);
   auto cell = one_cell(a, global, "review approve");
   if (!cell) return cell.error();
   auto repo = open_repository(a.repo, Repository::Open::existing);
@@ -86,6 +89,9 @@ int run_reject(const ReviewArgs& a) {
   const std::string reviewer = reviewer_name(a.reviewer);
   if (reviewer.empty())
     return report_usage("review reject", "a rejection names its reviewer: give --reviewer NAME ($USER is not set)", a.json);
+  if (auto refused = reviewer_problem(a.reviewer)) return report_usage("review reject", *refused, a.json);
+  if (auto refused = text_option_problem("--reason", a.reason, repository::FreeText::reason))
+    return report_usage("review reject", *refused, a.json);
   auto repo = open_repository(a.repo, Repository::Open::existing);
   if (!repo) return report_error(repository_file(a.repo), repo.error(), a.json);
   if (auto rejected = repo->reject(a.id, {reviewer, a.reason, {}}); !rejected)

@@ -279,6 +279,8 @@ int run(const RunArgs& given, const GlobalOptions& global) {
   const std::string reviewer = reviewer_name(a.reviewer);
   if (a.review_mode == "terminal" && reviewer.empty())
     return report_usage("run", "--review terminal needs the reviewer's name: --reviewer NAME (or $USER)", a.json);
+  if (a.review_mode == "terminal")
+    if (auto refused = reviewer_problem(a.reviewer)) return report_usage("run", *refused, a.json);
   execute::RepositoryPipeline pipeline(
       *repo, generator, instruction_reader,
       {.reviewer = a.review_mode == "terminal" ? execute::terminal_reviewer(std::cin, std::cerr, reviewer)

@@ -10,6 +10,7 @@
 #include <mend/contingency/recover.hpp>
 #include <mend/frontend/recovery_input.hpp>
 #include <mend/model/number.hpp>
+#include <mend/model/text_input.hpp>
 #include <mend/report/repository.hpp>
 #include <mend/report/text.hpp>
 #include <mend/repository/examples.hpp>
@@ -144,6 +145,13 @@ void add_proposal_options(CLI::App& app, ProposalArgs& a) {
 
 int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::string& command,
                  const generate::Generator& offline) {
+  if (!a.reviewer.empty())
+    if (auto refused = reviewer_problem(a.reviewer)) return report_usage(command, *refused, a.json);
+  // The instruction is stored with the attempts it leads to.
+  if (auto refused = model::free_text_problem(a.instruction, true))
+    return report_usage(command, "the instruction " + *refused + ": write it as UTF-8 text without control characters "
+                                 "other than tabs and line breaks",
+                        a.json);
   auto cells = frontend::cells(a.input, frontend::CellCount::one);
   if (!cells) return report_usage(command, cells.error().message, a.json);
   const frontend::RecoveryRequest request = detection_request(a, cells->front(), global.compat);

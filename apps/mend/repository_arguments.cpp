@@ -41,6 +41,20 @@ void add_reviewer_option(CLI::App& app, std::string& reviewer) {
 
 std::string reviewer_name(const std::string& option) { return option.empty() ? environment("USER") : option; }
 
+std::optional<std::string> text_option_problem(const std::string& option, std::string_view value,
+                                               repository::FreeText kind) {
+  auto problem = repository::stored_text_problem(value, kind);
+  if (!problem) return std::nullopt;
+  const bool name = kind == repository::FreeText::name;
+  return option + " " + *problem + ": give it as UTF-8 text" + (name ? " on one line" : "") +
+         " without control characters, of at most " +
+         std::to_string(name ? repository::max_name_bytes : repository::max_reason_bytes) + " bytes";
+}
+
+std::optional<std::string> reviewer_problem(const std::string& option) {
+  return text_option_problem(option.empty() ? "$USER" : "--reviewer", reviewer_name(option), repository::FreeText::name);
+}
+
 std::expected<std::vector<CheckedCell>, std::pair<std::string, model::Error>> load_cells(
     const std::vector<std::string>& files, io::Compat compat) {
   std::vector<CheckedCell> out;
@@ -97,7 +111,7 @@ void print_entry(std::ostream& out, const repository::Entry& e, const std::vecto
 }
 
 int show_entry(const std::string& repo, repository::EntryId id, bool texts, bool json) {
-  auto r = open_repository(repo, repository::Repository::Open::existing);
+  auto r = open_repository(repo, repository::Repository::Open::read);
   if (!r) return report_error(repository_file(repo), r.error(), json);
   auto e = r->get(id);
   if (!e) return report_error(repository_file(repo), e.error(), json);

@@ -11,7 +11,9 @@
 
 #include <expected>
 #include <iosfwd>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace mend::cli {
@@ -29,6 +31,14 @@ void add_repository_option(CLI::App& app, std::string& file);
 void add_reviewer_option(CLI::App& app, std::string& reviewer);
 // The reviewer: the option, else $USER; empty when neither says.
 [[nodiscard]] std::string reviewer_name(const std::string& option);
+
+// What the repository would refuse in a free text given with `option` (--reason, --reviewer): "--reason holds
+// the control character U+001B at byte offset 4: give it as UTF-8 text without control characters"; nullopt
+// when it is fine. Checked before anything is opened, so nothing is stored.
+[[nodiscard]] std::optional<std::string> text_option_problem(const std::string& option, std::string_view value,
+                                                             repository::FreeText kind);
+// The same for the reviewer's name: the option (named --reviewer), else $USER (named so).
+[[nodiscard]] std::optional<std::string> reviewer_problem(const std::string& option);
 
 // A cell read for checking procedures, with the file it came from.
 struct CheckedCell {

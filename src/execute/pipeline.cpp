@@ -157,7 +157,15 @@ Reviewer terminal_reviewer(std::istream& in, std::ostream& out, std::string name
     out << c.code << "approve it? [y/N, or a reason to reject] " << std::flush;
     const auto asked = std::chrono::steady_clock::now();
     std::string answer;
-    const bool read = static_cast<bool>(std::getline(in, answer));
+    // A reason is stored with the rejection: one the repository would refuse is asked for again.
+    bool read = static_cast<bool>(std::getline(in, answer));
+    while (read) {
+      const auto problem = repository::stored_text_problem(answer, repository::FreeText::reason);
+      if (!problem) break;
+      out << "that reason " << *problem
+          << ": type it again as UTF-8 text without control characters [y/N, or a reason to reject] " << std::flush;
+      read = static_cast<bool>(std::getline(in, answer));
+    }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count();
     const bool yes = answer == "y" || answer == "Y" || answer == "yes";
     return Verdict{yes, name,

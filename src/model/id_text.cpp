@@ -11,15 +11,10 @@ std::optional<std::string> id_problem(std::string_view id) {
     return "is " + std::to_string(id.size()) + " bytes long, more than the limit of " + std::to_string(max_id_bytes);
   if (const std::size_t bad = first_invalid_utf8(id); bad != std::string_view::npos)
     return "is not UTF-8 text (at byte " + std::to_string(bad) + ")";
-  for (std::size_t i = 0; i < id.size(); ++i) {
-    const auto c = static_cast<unsigned char>(id[i]);
-    unsigned code = c;
-    if (c == 0xC2 && i + 1 < id.size()) code = static_cast<unsigned char>(id[i + 1]);  // U+0080-U+00BF
-    if (code < 0x20 || code == 0x7F || (c == 0xC2 && code >= 0x80 && code <= 0x9F)) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "%04X", code);
-      return "holds the control character U+" + std::string(hex) + " at byte " + std::to_string(i);
-    }
+  if (const auto control = first_control_character(id)) {
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "%04X", control->code);
+    return "holds the control character U+" + std::string(hex) + " at byte " + std::to_string(control->offset);
   }
   return std::nullopt;
 }

@@ -104,6 +104,31 @@ std::size_t first_invalid_utf8(std::string_view s) {
   return std::string_view::npos;
 }
 
+std::optional<ControlCharacter> first_control_character(std::string_view text, std::string_view allowed) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    unsigned code = c;
+    if (c == 0xC2 && i + 1 < text.size()) code = static_cast<unsigned char>(text[i + 1]);  // U+0080-U+00BF
+    const bool control = code < 0x20 || code == 0x7F || (c == 0xC2 && code >= 0x80 && code <= 0x9F);
+    if (control && !(code < 0x80 && allowed.find(static_cast<char>(code)) != std::string_view::npos))
+      return ControlCharacter{i, code};
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> free_text_problem(std::string_view text, bool lines) {
+  char hex[8];
+  if (const std::size_t bad = first_invalid_utf8(text); bad != std::string_view::npos) {
+    std::snprintf(hex, sizeof hex, "%02x", static_cast<unsigned>(static_cast<unsigned char>(text[bad])));
+    return "is not UTF-8 (byte 0x" + std::string(hex) + " at byte offset " + std::to_string(bad) + ")";
+  }
+  if (const auto control = first_control_character(text, lines ? "\t\n" : "\t")) {
+    std::snprintf(hex, sizeof hex, "%04X", control->code);
+    return "holds the control character U+" + std::string(hex) + " at byte offset " + std::to_string(control->offset);
+  }
+  return std::nullopt;
+}
+
 SourceMark mark_at(std::string_view text, std::size_t offset, const std::string& file) {
   SourceMark m{file, 1, 1};
   for (std::size_t i = 0; i < offset && i < text.size(); ++i) {

@@ -12,6 +12,7 @@ inline constexpr std::string_view now_sql = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now
 struct Repository::Database {
   detail::Connection db;
   int depth = 0;  // nested transactions are savepoints
+  bool read_only = false;  // Repository::Open::read: transaction() refuses
 };
 
 }  // namespace mend::repository

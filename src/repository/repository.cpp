@@ -1,8 +1,10 @@
 #include <mend/repository/repository.hpp>
 
 #include "database.hpp"
+#include "inspect.hpp"
 #include "schema.hpp"
 
+#include <mend/model/text_input.hpp>
 #include <mend/procedure/syntax.hpp>
 
 #include <array>
@@ -110,6 +112,21 @@ std::expected<void, model::Error> record_review(const Connection& db, EntryId id
   return {};
 }
 
+// The error for a free text the repository refuses, naming it ("the reviewer is not UTF-8 (...)").
+std::optional<model::Error> refused_text(const std::filesystem::path& file, std::string_view what, std::string_view text,
+                                         FreeText kind) {
+  auto problem = stored_text_problem(text, kind);
+  if (!problem) return std::nullopt;
+  return detail::file_error(file, ErrorKind::invalid,
+                            "the " + std::string(what) + " " + *problem + "; nothing was stored: give it as UTF-8 text" +
+                                (kind == FreeText::name ? " on one line" : "") + " without control characters");
+}
+
+std::optional<model::Error> refused_review(const std::filesystem::path& file, const Review& review) {
+  if (auto e = refused_text(file, "reviewer", review.reviewer, FreeText::name)) return e;
+  return refused_text(file, "reason", review.reason, FreeText::reason);
+}
+
 // Why an entry in this status cannot be reviewed, and what to do instead.
 std::string not_proposed(const Entry& e) {
   std::string why = entry_name(e.id) + " is " + std::string(to_string(e.status));
@@ -129,6 +146,13 @@ std::string source_names() {
   std::string out;
   for (auto w : source_words) out += (out.empty() ? "" : ", ") + std::string(w);
   return out;
+}
+
+std::optional<std::string> stored_text_problem(std::string_view text, FreeText kind) {
+  const std::size_t limit = kind == FreeText::name ? max_name_bytes : max_reason_bytes;
+  if (text.size() > limit)
+    return "is " + std::to_string(text.size()) + " bytes long, more than the limit of " + std::to_string(limit);
+  return model::free_text_problem(text, kind == FreeText::reason);
 }
 
 Signals signals(const model::Contingency& contingency, const model::Cell& cell) {
@@ -155,35 +179,81 @@ Repository::~Repository() = default;
 
 const std::filesystem::path& Repository::file() const { return db_->db.file(); }
 
+namespace {
+
+// Why a command that does not create repositories found none at the path.
+model::Error no_repository(const std::filesystem::path& file, detail::Found found) {
+  return detail::file_error(file, ErrorKind::unreadable,
+                            found == detail::Found::absent
+                                ? "no repository here; create one with `mend repo import` (or name another with "
+                                  "--repo FILE or $MEND_REPO)"
+                                : "is an empty SQLite database, not yet a mend repository; `mend repo import` makes "
+                                  "it one (or name another with --repo FILE or $MEND_REPO)");
+}
+
+// The first row's first column of a statement without parameters, as text.
+std::expected<std::string, model::Error> sql_text(const Connection& db, std::string_view sql, ErrorKind kind) {
+  auto s = db.prepare(sql, kind);
+  if (!s) return std::unexpected(s.error());
+  auto row = s->step();
+  if (!row) return std::unexpected(row.error());
+  return *row ? s->text(0) : std::string();
+}
+
+}  // namespace
+
 std::expected<Repository, model::Error> Repository::open(const std::filesystem::path& file, Open mode) {
-  if (mode == Open::existing && !std::filesystem::exists(file))
-    return std::unexpected(detail::file_error(file, ErrorKind::unreadable,
-                                 "no repository here; create one with `mend repo import` (or name "
-                                                 "another with --repo FILE or $MEND_REPO)"));
-  auto connection = Connection::open(file, mode == Open::create);
+  auto found = detail::inspect(file);
+  if (!found) return std::unexpected(found.error());
+  if (*found != detail::Found::repository && mode != Open::create) return std::unexpected(no_repository(file, *found));
+  if (mode == Open::read) {
+    // A reader writes nothing and takes no write lock: in WAL mode it never waits for a writer. Where nobody can
+    // create files, no writer can exist (WAL needs its -wal file beside the database), so the file is read
+    // without locks, which needs no -wal or -shm file either.
+    const bool locked_folder = detail::folder_is_read_only(file) && !detail::has_wal_file(file);
+    auto connection = Connection::open(file, locked_folder ? detail::Access::immutable : detail::Access::read);
+    if (!connection) return std::unexpected(connection.error());
+    auto current = detail::up_to_date(*connection);
+    if (!current) return std::unexpected(current.error());
+    if (*current) {
+      Repository repo(std::make_unique<Database>(Database{std::move(*connection)}));
+      repo.db_->read_only = true;
+      return repo;
+    }
+    // An older schema: migrated once, as by any command, and then read.
+  }
+  auto connection = Connection::open(file, *found == detail::Found::absent ? detail::Access::create : detail::Access::write);
   if (!connection) return std::unexpected(connection.error());
   Repository repo(std::make_unique<Database>(Database{std::move(*connection)}));
+  repo.db_->read_only = mode == Open::read;
   const auto& db = repo.db_->db;
-  // WAL: readers never block the writer and a killed writer leaves the last commit intact. FULL makes each
-  // commit durable on disk before it returns.
-  {
-    auto mode_row = db.prepare("PRAGMA journal_mode = WAL", ErrorKind::unreadable);
-    if (!mode_row) return std::unexpected(mode_row.error());
-    auto stepped = mode_row->step();
-    if (!stepped) return std::unexpected(stepped.error());
-    if (!*stepped || mode_row->text(0) != "wal")
-      return std::unexpected(detail::file_error(file, ErrorKind::unreadable, "cannot switch the file to WAL mode"));
-  }  // finished before the migration's transaction, which cannot commit while a statement is open
+  // WAL: readers never block the writer and a killed writer leaves the last commit intact. The mode is kept in
+  // the file, so it is set once, on a new file. FULL makes each commit durable on disk before it returns.
+  auto journal = sql_text(db, "PRAGMA journal_mode", ErrorKind::unreadable);
+  if (!journal) return std::unexpected(journal.error());
+  if (*journal != "wal") {
+    auto switched = sql_text(db, "PRAGMA journal_mode = WAL", ErrorKind::unwritable);
+    if (!switched) return std::unexpected(switched.error());
+    if (*switched != "wal")
+      return std::unexpected(detail::file_error(file, ErrorKind::unwritable, "cannot switch the file to WAL mode"));
+  }
   if (auto set = db.exec("PRAGMA synchronous = FULL; PRAGMA foreign_keys = ON", ErrorKind::unreadable); !set)
     return std::unexpected(set.error());
-  if (auto migrated = repo.transaction([&] { return detail::migrate(db); }); !migrated)
-    return std::unexpected(migrated.error());
+  // Only a file that needs migrating is written to (and locked) by opening it.
+  auto current = detail::up_to_date(db);
+  if (!current) return std::unexpected(current.error());
+  if (!*current)
+    if (auto migrated = repo.transaction([&] { return detail::migrate(db); }); !migrated)
+      return std::unexpected(migrated.error());
   return repo;
 }
 
 std::expected<void, model::Error> Repository::transaction(
     const std::function<std::expected<void, model::Error>()>& work) {
   auto& d = *db_;
+  if (d.read_only)
+    return std::unexpected(detail::file_error(file(), ErrorKind::unwritable,
+                                              "was opened for reading only; nothing was written"));
   const bool outermost = d.depth == 0;
   if (auto begun = d.db.exec(outermost ? "BEGIN IMMEDIATE" : "SAVEPOINT nested", ErrorKind::unwritable); !begun)
     return begun;
@@ -210,6 +280,7 @@ std::expected<EntryId, model::Error> Repository::propose(const Proposal& proposa
   const auto& p = proposal.procedure;
   if (proposal.cell.empty())
     return std::unexpected(detail::file_error(file(), ErrorKind::invalid, "procedure '" + p.name + "' names no cell: say which cell it is for"));
+  if (auto refused = refused_text(file(), "cell name", proposal.cell, FreeText::name)) return std::unexpected(*refused);
   if (!procedure::is_identifier(p.name))
     return std::unexpected(detail::file_error(file(), ErrorKind::invalid, "'" + model::excerpt(p.name) +
                                                          "' is not a procedure name: use letters, digits and _"));
@@ -260,6 +331,7 @@ std::expected<model::Diagnostics, model::Error> Repository::approve(EntryId id, 
     return std::unexpected(detail::file_error(file(), ErrorKind::invalid, "an approval names its reviewer"));
   if (!approval.cell)
     return std::unexpected(detail::file_error(file(), ErrorKind::invalid, "an approval checks the procedure against its cell: give the cell"));
+  if (auto refused = refused_review(file(), approval.review)) return std::unexpected(*refused);
   model::Diagnostics found;
   auto approved = transaction([&]() -> std::expected<void, model::Error> {
     auto entry = get(id);
@@ -302,6 +374,7 @@ std::expected<model::Diagnostics, model::Error> Repository::approve(EntryId id, 
 std::expected<void, model::Error> Repository::reject(EntryId id, Review review) {
   if (review.reviewer.empty()) return std::unexpected(detail::file_error(file(), ErrorKind::invalid, "a rejection names its reviewer"));
   if (review.reason.empty()) return std::unexpected(detail::file_error(file(), ErrorKind::invalid, "a rejection says why: give a reason"));
+  if (auto refused = refused_review(file(), review)) return std::unexpected(*refused);
   return transaction([&]() -> std::expected<void, model::Error> {
     auto entry = get(id);
     if (!entry) return std::unexpected(entry.error());

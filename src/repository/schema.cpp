@@ -1,5 +1,7 @@
 #include "schema.hpp"
 
+#include "inspect.hpp"
+
 #include <mend/procedure/syntax.hpp>
 #include <mend/repository/repository.hpp>
 
@@ -9,9 +11,6 @@ namespace mend::repository::detail {
 namespace {
 
 using model::ErrorKind;
-
-// PRAGMA application_id of a mend repository ("mend" in ASCII): tells our files from other SQLite files.
-constexpr long long application_id = 0x6d656e64;
 
 // Version 1: procedures with their contingency, source and review. Nothing is ever deleted, approved rows
 // are never rewritten, and a status only moves forward; the triggers hold that even against a buggy writer.
@@ -153,7 +152,7 @@ std::expected<void, model::Error> index_stored_procedures(const Connection& db) 
 
 }  // namespace
 
-std::expected<void, model::Error> migrate(const Connection& db) {
+std::expected<bool, model::Error> up_to_date(const Connection& db) {
   auto app = pragma_value(db, "application_id");
   if (!app) return std::unexpected(app.error());
   auto version = pragma_value(db, "user_version");
@@ -165,17 +164,24 @@ std::expected<void, model::Error> migrate(const Connection& db) {
   if (*version > Repository::schema_version)
     return std::unexpected(unreadable(db, "has schema version " + std::to_string(*version) + "; this mend reads up to " +
                                               std::to_string(Repository::schema_version) + ": use a newer mend"));
+  return *version == Repository::schema_version && *app == application_id;
+}
+
+std::expected<void, model::Error> migrate(const Connection& db) {
+  auto current = up_to_date(db);
+  if (!current) return std::unexpected(current.error());
+  if (*current) return {};  // another process migrated it first
+  auto version = pragma_value(db, "user_version");
+  if (!version) return std::unexpected(version.error());
   const std::array<std::string_view, 3> steps{version_1, version_2, version_3};
   for (long long v = *version; v < Repository::schema_version; ++v) {
     if (auto done = db.exec(steps.at(static_cast<std::size_t>(v)), ErrorKind::unwritable); !done) return done;
     if (v + 1 == 2)
       if (auto indexed = index_stored_procedures(db); !indexed) return indexed;
   }
-  if (*version != Repository::schema_version || *app != application_id)
-    return db.exec("PRAGMA application_id = " + std::to_string(application_id) + "; PRAGMA user_version = " +
-                       std::to_string(Repository::schema_version),
-                   ErrorKind::unwritable);
-  return {};
+  return db.exec("PRAGMA application_id = " + std::to_string(application_id) + "; PRAGMA user_version = " +
+                     std::to_string(Repository::schema_version),
+                 ErrorKind::unwritable);
 }
 
 }  // namespace mend::repository::detail

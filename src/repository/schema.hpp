@@ -6,6 +6,10 @@
 
 namespace mend::repository::detail {
 
+// Checks that the file is a mend repository (or empty): true when it is at Repository::schema_version, false
+// when it needs migrating; a read that takes no lock beyond a reader's. Errors as migrate's.
+[[nodiscard]] std::expected<bool, model::Error> up_to_date(const Connection& db);
+
 // Checks that the file is a mend repository (or empty) and migrates it to Repository::schema_version inside
 // the caller's transaction. Errors are `unreadable`: another program's file, a newer schema.
 [[nodiscard]] std::expected<void, model::Error> migrate(const Connection& db);

@@ -2,11 +2,40 @@
 
 #include <sqlite3.h>
 
+#include <cctype>
+
 namespace mend::repository::detail {
 namespace {
 
 model::Error failure(const std::string& file, std::string_view what, const char* message, model::ErrorKind kind) {
   return file_error(file, kind, std::string(what) + ": " + (message ? message : "unknown SQLite error"));
+}
+
+// SQLite's "database is locked", said so that the operator knows who holds the lock and what to do.
+model::Error failure(const std::string& file, int rc, std::string_view what, const char* message,
+                     model::ErrorKind kind) {
+  if ((rc & 0xff) != SQLITE_BUSY) return failure(file, what, message, kind);
+  return file_error(file, model::ErrorKind::unwritable,
+                    "another process is writing to the repository and kept its write lock for more than " +
+                        std::to_string(busy_timeout_ms / 1000) +
+                        " s (a `mend run --review terminal` holds it while its reviewer decides, an import while it "
+                        "stores): nothing was written; run this again when that process has finished, or end it");
+}
+
+// The file as an SQLite URI (every byte that could be read as URI syntax percent-encoded).
+std::string file_uri(const std::filesystem::path& file, std::string_view query) {
+  static constexpr char hex[] = "0123456789ABCDEF";
+  std::string out = "file:";
+  for (unsigned char c : std::filesystem::absolute(file).string()) {
+    if (std::isalnum(c) || c == '/' || c == '.' || c == '-' || c == '_' || c == '~') {
+      out += static_cast<char>(c);
+    } else {
+      out += '%';
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out + "?" + std::string(query);
 }
 
 }  // namespace
@@ -43,7 +72,7 @@ std::expected<bool, model::Error> Statement::step() {
   if (rc == SQLITE_ROW) return true;
   if (rc == SQLITE_DONE) return false;
   const auto kind = sqlite3_stmt_readonly(s_) ? model::ErrorKind::unreadable : model::ErrorKind::unwritable;
-  return std::unexpected(failure(file_, sqlite3_stmt_readonly(s_) ? "cannot read" : "cannot write",
+  return std::unexpected(failure(file_, rc, sqlite3_stmt_readonly(s_) ? "cannot read" : "cannot write",
                                  sqlite3_errmsg(sqlite3_db_handle(s_)), kind));
 }
 
@@ -70,10 +99,20 @@ std::optional<double> Statement::optional_real(int column) const {
   return is_null(column) ? std::nullopt : std::optional(real(column));
 }
 
-std::expected<Connection, model::Error> Connection::open(const std::filesystem::path& file, bool create) {
+std::expected<Connection, model::Error> Connection::open(const std::filesystem::path& file, Access access) {
   sqlite3* db = nullptr;
-  const int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0) | SQLITE_OPEN_NOMUTEX;
-  const int rc = sqlite3_open_v2(file.c_str(), &db, flags, nullptr);
+  int flags = SQLITE_OPEN_NOMUTEX;
+  std::string name = file.string();
+  switch (access) {
+    case Access::read: flags |= SQLITE_OPEN_READONLY; break;
+    case Access::immutable:
+      flags |= SQLITE_OPEN_READONLY | SQLITE_OPEN_URI;
+      name = file_uri(file, "mode=ro&immutable=1");
+      break;
+    case Access::write: flags |= SQLITE_OPEN_READWRITE; break;
+    case Access::create: flags |= SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE; break;
+  }
+  const int rc = sqlite3_open_v2(name.c_str(), &db, flags, nullptr);
   if (rc != SQLITE_OK) {
     const std::string message = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
     sqlite3_close(db);
@@ -81,7 +120,7 @@ std::expected<Connection, model::Error> Connection::open(const std::filesystem::
                                    model::ErrorKind::unreadable));
   }
   sqlite3_extended_result_codes(db, 1);
-  sqlite3_busy_timeout(db, 5000);  // another mend writing: wait for it rather than fail at once
+  sqlite3_busy_timeout(db, busy_timeout_ms);  // another mend writing: wait for it rather than fail at once
   return Connection(db, file);
 }
 
@@ -98,8 +137,9 @@ std::expected<Statement, model::Error> Connection::prepare(std::string_view sql,
 
 std::expected<void, model::Error> Connection::exec(std::string_view sql, model::ErrorKind kind) const {
   char* message = nullptr;
-  if (sqlite3_exec(db_, std::string(sql).c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
-    auto e = failure(file_.string(), kind == model::ErrorKind::unwritable ? "cannot write" : "cannot read", message, kind);
+  if (const int rc = sqlite3_exec(db_, std::string(sql).c_str(), nullptr, nullptr, &message); rc != SQLITE_OK) {
+    auto e = failure(file_.string(), rc, kind == model::ErrorKind::unwritable ? "cannot write" : "cannot read", message,
+                     kind);
     sqlite3_free(message);
     return std::unexpected(e);
   }

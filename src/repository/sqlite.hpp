@@ -56,10 +56,18 @@ class Statement {
   std::string file_;  // for messages
 };
 
+// How a connection opens its file. `read` never writes and never takes the write lock; `immutable` is a read
+// that takes no lock at all and needs no -wal or -shm file: only right for a file nobody can be writing, such as
+// one in a folder nobody can create files in.
+enum class Access { read, immutable, write, create };
+
+// How long a writer waits for another process's write lock before it gives up with a message that says so.
+inline constexpr int busy_timeout_ms = 5000;
+
 class Connection {
  public:
-  // Opens (creating when asked) the file; nothing is read yet, so a file that is not SQLite fails later.
-  static std::expected<Connection, model::Error> open(const std::filesystem::path& file, bool create);
+  // Opens (creating with `create`) the file; nothing is read yet, so a file that is not SQLite fails later.
+  static std::expected<Connection, model::Error> open(const std::filesystem::path& file, Access access);
   Connection(Connection&& other) noexcept : db_(other.db_), file_(std::move(other.file_)) { other.db_ = nullptr; }
   Connection(const Connection&) = delete;
   Connection& operator=(const Connection&) = delete;

@@ -20,6 +20,21 @@ std::expected<std::string, Error> read_input_text(const std::string& path, std::
 // U+10FFFF included), or npos when the whole text is UTF-8.
 [[nodiscard]] std::size_t first_invalid_utf8(std::string_view text);
 
+// The first control character (U+0000-U+001F, U+007F, U+0080-U+009F) of UTF-8 text that is not one of
+// `allowed` (ASCII characters such as "\t\n"): its byte offset and code point.
+struct ControlCharacter {
+  std::size_t offset = 0;
+  unsigned code = 0;
+};
+[[nodiscard]] std::optional<ControlCharacter> first_control_character(std::string_view text,
+                                                                      std::string_view allowed = {});
+
+// What keeps a short free text (a name, a reason, an instruction) from being stored and written back into a
+// file mend reads: not UTF-8, or a control character other than a tab (and a line break, with `lines`).
+// "is not UTF-8 (byte 0xff at byte offset 3)", "holds the control character U+001B at byte offset 5"; nullopt
+// when the text is fine.
+[[nodiscard]] std::optional<std::string> free_text_problem(std::string_view text, bool lines);
+
 // The error for `text` when it is not plain text: `not-utf8` when it is not UTF-8, `nul-byte` when it holds a
 // NUL (mark: the offending byte's line and column in `file`).
 [[nodiscard]] std::optional<Error> plain_text_error(std::string_view text, const std::string& file);

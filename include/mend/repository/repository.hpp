@@ -49,6 +49,17 @@ struct Review {
   std::string time;  // ISO 8601 UTC, set by the repository
 };
 
+// The free texts an entry keeps beside its code, which `repo export` writes into procedure files: a name (the
+// reviewer, the cell) is one line of at most 256 bytes, a reason may break lines and holds at most 2000 bytes
+// (so that its exported line stays under the 4096 characters a procedure file's line may have). Both are UTF-8
+// without control characters other than a tab (and, in a reason, a line break).
+enum class FreeText { name, reason };
+inline constexpr std::size_t max_name_bytes = 256;
+inline constexpr std::size_t max_reason_bytes = 2000;
+// What the repository refuses in such a text ("is not UTF-8 (byte 0xff at byte offset 3)", "holds the control
+// character U+001B at byte offset 5", "is 300 bytes long, more than the limit of 256"), or nullopt.
+[[nodiscard]] std::optional<std::string> stored_text_problem(std::string_view text, FreeText kind);
+
 // One stored procedure.
 struct Entry {
   EntryId id = 0;
@@ -134,11 +145,16 @@ class Repository {
   // The schema version this build writes; older files are migrated when opened.
   static constexpr int schema_version = 3;
 
-  // `create` makes a new repository when the file is absent; `existing` refuses to (for commands that only read
-  // or review, so a mistyped name is an error, not a new empty file).
-  enum class Open { create, existing };
-  // Opens the file and migrates an older schema (in one transaction). Errors (unreadable) name the file: absent
-  // (with `existing`), not an SQLite file, a file of another program, a newer schema.
+  // `create` makes a new repository when the file is absent; `existing` refuses to (for commands that review or
+  // run, so a mistyped name is an error, not a new empty file); `read` refuses to as well, and opens the file
+  // read-only: it writes nothing, never takes the write lock, so it never waits for a writer, and reads a file
+  // in a read-only folder too. Its write methods fail.
+  enum class Open { create, existing, read };
+  // Opens the file and migrates an older schema (in one transaction); opening a file of the current schema writes
+  // nothing and takes no lock, also with `create` and `existing` (a write method takes the write lock). Nothing
+  // is written to a file that is not a repository. Errors (unreadable) name the file: absent or an SQLite
+  // database without tables (unless `create`), not a regular file, an empty file (also with `create`: it may be
+  // a repository lost in a failed copy), not an SQLite file, a file of another program, a newer schema.
   [[nodiscard]] static std::expected<Repository, model::Error> open(const std::filesystem::path& file,
                                                                    Open mode = Open::create);
   Repository(Repository&&) noexcept;
@@ -159,7 +175,8 @@ class Repository {
                                                     const std::vector<model::Attempt>& attempts);
 
   // Approves a proposed entry after validating it against its cell (errors: `invalid`, with every finding);
-  // returns the validation's warnings. An edit's approval supersedes the entry it edits.
+  // returns the validation's warnings. An edit's approval supersedes the entry it edits. The review's reviewer
+  // and reason, the proposal's cell name: what stored_text_problem refuses is `invalid`, and nothing is stored.
   std::expected<model::Diagnostics, model::Error> approve(EntryId id, const Approval& approval);
   std::expected<void, model::Error> reject(EntryId id, Review review);
 
