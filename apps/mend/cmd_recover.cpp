@@ -1,6 +1,7 @@
 // mend recover CELL --contingency C (--procedure FILE | --from-repo | --entry ID) (--state S | --at T): split,
 // derived disassembly and redo, the procedures applied, and a re-plan of everything left from now
-// (docs/contingency.md). From the repository only approved procedures are taken.
+// (docs/contingency.md). From the repository only approved procedures are taken, never those a simulated
+// reviewer approved.
 #include "cell_arguments.hpp"
 #include "detection_request.hpp"
 #include "formats.hpp"
@@ -44,6 +45,14 @@ struct RecoverArgs {
   bool json = false;
 };
 
+// Why an entry approved by a simulated reviewer is not applied, and how a person makes it usable.
+std::string simulated_only(const repository::Entry& e) {
+  const std::string id = std::to_string(e.id);
+  return "entry " + id + " was approved by a simulated reviewer (" + e.review->reviewer +
+         "), which serves simulations only: review it yourself (mend repo export --id " + id +
+         " > FILE; mend review edit " + id + " FILE; mend review approve the new entry)";
+}
+
 // The approved entry each contingency takes: the one named with --entry (in contingency order), else the
 // best approved match for the same cell and category that validates in the state at detection.
 std::expected<std::vector<repository::Entry>, frontend::InputFailure> approved_entries(
@@ -70,15 +79,22 @@ std::expected<std::vector<repository::Entry>, frontend::InputFailure> approved_e
       if (e->cell != in.cell.name)
         return fail("entry " + std::to_string(e->id) + " was approved for cell '" + e->cell + "', not '" +
                     in.cell.name + "'");
+      if (e->review->simulated) return fail(simulated_only(*e));
       out.push_back(std::move(*e));
       continue;
     }
-    auto chosen = repository::best_approved(*repo, c, in.cell, in.state, in.options.validate);
+    auto chosen = repository::best_approved(*repo, c, in.cell, in.state, in.options.validate, repository::Use::real);
     if (!chosen) return std::unexpected(frontend::InputFailure{file, chosen.error()});
-    if (!*chosen)
+    if (!*chosen) {
+      // Say so when only a simulated reviewer's approval would fit: it is there, but not for real use.
+      auto simulated = repository::best_approved(*repo, c, in.cell, in.state, in.options.validate,
+                                                 repository::Use::simulation);
+      if (!simulated) return std::unexpected(frontend::InputFailure{file, simulated.error()});
+      if (*simulated) return fail("no approved procedure for " + which + " fits; " + simulated_only(**simulated));
       return fail("no approved procedure for " + which + " fits cell '" + in.cell.name +
                   "' (same cell and category, shared words, valid now): propose one with mend propose and "
                   "approve it, or name one with --entry ID");
+    }
     out.push_back(std::move(**chosen));
   }
   return out;
@@ -225,9 +241,10 @@ const Registration registration{Command{
       app.add_option("--procedure", a->procedure, "Procedure file ('-' = standard input)");
       app.add_flag("--from-repo", a->from_repo,
                    "Take each contingency's procedure from the repository: the best approved match for the same "
-                   "cell and category that is valid now (docs/repository.md)");
+                   "cell and category that is valid now; approvals of simulated reviewers are not applied "
+                   "(docs/repository.md)");
       app.add_option("--entry", a->entries, "Take the procedures from these approved repository entries, one per "
-                                            "contingency in order (repeatable)");
+                                            "contingency in order (repeatable; not one a simulated reviewer approved)");
       add_repository_option(app, a->repo);
       app.add_option("--from", a->from, "Procedure syntax")
           ->check(CLI::IsMember({"auto", "code", "tree", "ops", "raw"}))

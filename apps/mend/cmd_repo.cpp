@@ -39,6 +39,7 @@ struct RepoArgs {
   std::size_t k = 3;
   long long id = 0;
   bool texts = false;
+  bool simulation = false;  // search: as a simulation does, approvals of simulated reviewers included
   bool json = false;
 };
 
@@ -241,6 +242,7 @@ void print_match(std::size_t rank, const repository::Match& m) {
   std::cout << rank << ". entry " << m.entry.id << "  score " << model::format_number(m.score, 2) << " (" << why
             << ")  " << m.entry.procedure.name << "  (cell " << m.entry.cell << ")";
   if (!m.entry.procedure.contingency.name.empty()) std::cout << "  \"" << m.entry.procedure.contingency.name << "\"";
+  if (m.entry.review && m.entry.review->simulated) std::cout << "  [simulated review: simulations only]";
   std::cout << "\n";
   if (!m.shared_words.empty()) {
     std::string shared;
@@ -275,7 +277,7 @@ int run_search(const RepoArgs& a, const GlobalOptions& global) {
   report::Json results = report::Json::array();
   for (auto& c : queries) {
     if (category) c.category = category;
-    repository::Query q{c, {}, {}, a.k};
+    repository::Query q{c, {}, {}, a.k, a.simulation ? repository::Use::simulation : repository::Use::real};
     if (!cells->empty()) {
       q.cell = cells->front().loaded.cell.name;
       q.signals = repository::signals(c, cells->front().loaded.cell);
@@ -337,6 +339,9 @@ const Registration registration{Command{
       search->add_option("--cell", a->cells, "The cell the contingency happened in (for its signals)")->expected(1);
       search->add_option("--category", a->category, "The contingency's category: agent, task, motion, part or misc");
       search->add_option("-k", a->k, "How many to list")->check(CLI::Range(1, 1000))->capture_default_str();
+      search->add_flag("--simulation", a->simulation,
+                       "Search as a simulation does: also the approvals of simulated reviewers, which real use "
+                       "never retrieves");
       search->add_flag("--json", a->json, "Machine-readable output on stdout");
 
       auto* show = app.add_subcommand("show", "One entry: its contingency, review, attempts and code");

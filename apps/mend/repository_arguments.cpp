@@ -62,6 +62,7 @@ void print_entry_line(std::ostream& out, const repository::Entry& e) {
   out << "entry " << e.id << "  " << repository::to_string(e.status) << "  " << e.procedure.name << "  (cell "
       << e.cell << ", " << repository::to_string(e.source);
   if (e.procedure.contingency.category) out << ", " << model::to_string(*e.procedure.contingency.category);
+  if (e.review && e.review->simulated) out << ", simulated review: simulations only";
   out << ")";
   if (!e.procedure.contingency.name.empty()) out << "  " << e.procedure.contingency.name;
   out << "\n";
@@ -73,8 +74,10 @@ void print_entry(std::ostream& out, const repository::Entry& e, const std::vecto
   out << "  created " << e.created << "\n";
   if (e.review)
     out << "  " << (e.status == repository::Status::rejected ? "rejected" : "approved") << " by "
-        << e.review->reviewer << " at " << e.review->time
+        << (e.review->simulated ? "a simulated reviewer, " : "") << e.review->reviewer << " at " << e.review->time
         << (e.review->reason.empty() ? std::string() : ": " + e.review->reason) << "\n";
+  if (e.review && e.review->simulated && e.status == repository::Status::approved)
+    out << "  served to simulations only: a run reviewed by a person and mend recover --from-repo never apply it\n";
   if (e.edits) out << "  an edit of entry " << *e.edits << "\n";
   if (e.superseded_by) out << "  superseded by entry " << *e.superseded_by << "\n";
   if (!e.signals.agent_kind.empty() || !e.signals.station.empty())

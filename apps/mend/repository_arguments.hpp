@@ -41,7 +41,8 @@ struct CheckedCell {
 // The cell named `name` among them, or null.
 [[nodiscard]] const CheckedCell* cell_named(const std::vector<CheckedCell>& cells, const std::string& name);
 
-// One line: "entry 3  approved  recovery_x  (cell atv_line, seed) contingency name".
+// One line: "entry 3  approved  recovery_x  (cell atv_line, seed) contingency name" (a simulated reviewer's
+// decision says so in the parentheses).
 void print_entry_line(std::ostream& out, const repository::Entry& entry);
 // The entry with its review and its attempts (the prompts and answers too when `texts`), then its code.
 void print_entry(std::ostream& out, const repository::Entry& entry,

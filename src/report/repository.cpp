@@ -26,7 +26,9 @@ Json entry(const repository::Entry& e) {
   out["contingency"] = contingency(e.procedure.contingency);
   out["signals"] = {{"agent_kind", e.signals.agent_kind}, {"station", e.signals.station}};
   out["created"] = e.created;
-  if (e.review) out["review"] = {{"reviewer", e.review->reviewer}, {"reason", e.review->reason}, {"time", e.review->time}};
+  if (e.review)
+    out["review"] = {{"reviewer", e.review->reviewer}, {"reason", e.review->reason}, {"time", e.review->time},
+                     {"simulated", e.review->simulated}};
   if (e.edits) out["edits"] = *e.edits;
   if (e.superseded_by) out["superseded_by"] = *e.superseded_by;
   out["operations"] = e.procedure.operations.size();

@@ -27,8 +27,8 @@ std::expected<std::optional<Entry>, model::Error> best_approved(const Repository
                                                                const model::Contingency& contingency,
                                                                const model::Cell& cell,
                                                                const model::ExecutionState& state,
-                                                               const procedure::ValidateOptions& options) {
-  auto found = repo.search({contingency, cell.name, signals(contingency, cell), 20});
+                                                               const procedure::ValidateOptions& options, Use use) {
+  auto found = repo.search({contingency, cell.name, signals(contingency, cell), 20, use});
   if (!found) return std::unexpected(found.error());
   for (auto& m : *found)
     if (m.same_cell && m.text > 0 && (!contingency.category || m.same_category) &&

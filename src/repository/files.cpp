@@ -128,6 +128,8 @@ std::string write_procedure_file(const std::vector<Entry>& entries) {
       out += "# repository.reviewer: " + quote_value(e.review->reviewer) + "\n";
       out += "# repository.reason: " + quote_value(e.review->reason) + "\n";
       out += "# repository.reviewed: " + e.review->time + "\n";
+      // Informative, like the status: an import is reviewed anew.
+      if (e.review->simulated) out += "# repository.review: simulated\n";
     }
     if (e.edits) out += "# repository.edits: " + std::to_string(*e.edits) + "\n";
     out += e.code;

@@ -30,7 +30,7 @@ std::optional<Enum> parse_word(const std::array<std::string_view, N>& words, std
 // The columns of an entry, in the order entry_from reads them.
 constexpr std::string_view entry_columns =
     "id, cell, code, source, status, reviewer, reason, reviewed_at, edits, superseded_by, created_at, agent_kind, "
-    "station";
+    "station, simulated";
 
 
 std::string entry_name(EntryId id) { return "entry " + std::to_string(id); }
@@ -47,7 +47,7 @@ std::expected<Entry, model::Error> entry_from(const Statement& s, const Connecti
   e.procedure = std::move(parsed->front());
   e.source = parse_source(s.text(3)).value_or(Source::human);  // the schema's CHECK admits only known words
   e.status = parse_status(s.text(4)).value_or(Status::proposed);
-  if (!s.is_null(5)) e.review = Review{s.text(5), s.text(6), s.text(7)};
+  if (!s.is_null(5)) e.review = Review{s.text(5), s.text(6), s.text(7), s.integer(13) != 0};
   e.edits = s.optional_integer(8);
   e.superseded_by = s.optional_integer(9);
   e.created = s.text(10);
@@ -99,11 +99,12 @@ std::expected<bool, model::Error> move_status(const Connection& db, EntryId id, 
 }
 
 std::expected<void, model::Error> record_review(const Connection& db, EntryId id, Status to, const Review& review) {
-  auto s = db.prepare("UPDATE procedures SET status = ?1, reviewer = ?2, reason = ?3, reviewed_at = " +
+  auto s = db.prepare("UPDATE procedures SET status = ?1, reviewer = ?2, reason = ?3, simulated = ?5, reviewed_at = " +
                           std::string(now_sql) + " WHERE id = ?4 AND status = 'proposed'",
                       ErrorKind::unwritable);
   if (!s) return std::unexpected(s.error());
   s->bind(1, to_string(to)).bind(2, review.reviewer).bind(3, review.reason).bind(4, id);
+  s->bind(5, static_cast<long long>(review.simulated));
   if (auto done = s->run(); !done) return done;
   if (db.changes() != 1)
     return std::unexpected(detail::file_error(db.file(), ErrorKind::invalid, entry_name(id) + " is no longer proposed (another review came first)"));

@@ -114,6 +114,24 @@ CREATE TRIGGER runs_are_kept BEFORE DELETE ON runs
 BEGIN SELECT RAISE(ABORT, 'a run is never deleted'); END;
 )sql";
 
+// Version 4 marks the reviews of simulated reviewers (a delay model, an auto-approve policy): such an approval
+// serves simulations only (docs/repository.md, "Simulated approvals"). The reviews older versions stored by
+// mend's own simulated reviewer and auto-approve policy are recognised by the reviewer and reason those wrote;
+// every other review, a person's, stays as it was. The column joins those a reviewed row never changes.
+constexpr std::string_view version_4 = R"sql(
+ALTER TABLE procedures ADD COLUMN simulated INTEGER NOT NULL DEFAULT 0 CHECK (simulated IN (0, 1));
+UPDATE procedures SET simulated = 1
+WHERE status <> 'proposed'
+  AND ((reviewer = 'simulated reviewer' AND reason GLOB 'simulated review: *')
+       OR reason GLOB 'auto-approve policy (simulation): *');
+DROP TRIGGER reviewed_procedures_stay;
+CREATE TRIGGER reviewed_procedures_stay BEFORE UPDATE OF
+  cell, name, code, contingency_name, category, failed, agent, part, description, source, reviewer, reason,
+  reviewed_at, edits, created_at, simulated ON procedures
+WHEN old.status <> 'proposed'
+BEGIN SELECT RAISE(ABORT, 'a reviewed procedure is never rewritten: store an edit as a new proposal'); END;
+)sql";
+
 std::expected<long long, model::Error> pragma_value(const Connection& db, std::string_view pragma) {
   auto s = db.prepare("PRAGMA " + std::string(pragma), ErrorKind::unreadable);
   if (!s) return std::unexpected(s.error());
@@ -165,7 +183,7 @@ std::expected<void, model::Error> migrate(const Connection& db) {
   if (*version > Repository::schema_version)
     return std::unexpected(unreadable(db, "has schema version " + std::to_string(*version) + "; this mend reads up to " +
                                               std::to_string(Repository::schema_version) + ": use a newer mend"));
-  const std::array<std::string_view, 3> steps{version_1, version_2, version_3};
+  const std::array<std::string_view, 4> steps{version_1, version_2, version_3, version_4};
   for (long long v = *version; v < Repository::schema_version; ++v) {
     if (auto done = db.exec(steps.at(static_cast<std::size_t>(v)), ErrorKind::unwritable); !done) return done;
     if (v + 1 == 2)

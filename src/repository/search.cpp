@@ -99,10 +99,11 @@ std::expected<std::vector<Match>, model::Error> Repository::search(const Query& 
     // bm25 is lower for better matches; the names weigh twice the other columns.
     auto s = db_->db.prepare(
         "SELECT p.id, -bm25(procedure_words, 2.0, 1.0, 1.0, 1.0) FROM procedure_words "
-        "JOIN procedures p ON p.id = procedure_words.rowid WHERE procedure_words MATCH ?1 AND p.status = 'approved'",
+        "JOIN procedures p ON p.id = procedure_words.rowid WHERE procedure_words MATCH ?1 AND p.status = 'approved' "
+        "AND (?2 OR p.simulated = 0)",
         ErrorKind::unreadable);
     if (!s) return std::unexpected(s.error());
-    s->bind(1, match);
+    s->bind(1, match).bind(2, static_cast<long long>(query.use == Use::simulation));
     for (;;) {
       auto row = s->step();
       if (!row) return std::unexpected(row.error());
@@ -115,6 +116,7 @@ std::expected<std::vector<Match>, model::Error> Repository::search(const Query& 
   if (!approved) return std::unexpected(approved.error());
   std::vector<Match> found;
   for (auto& e : *approved) {
+    if (query.use == Use::real && e.review && e.review->simulated) continue;
     Match m;
     const auto r = relevance.find(e.id);
     m.text = r != relevance.end() && best > 0 ? r->second / best : 0;

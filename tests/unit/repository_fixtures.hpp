@@ -10,6 +10,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 // A namespace of their own: other suites' fixtures use the same short names.
 namespace mend::test::repo {
@@ -92,6 +93,49 @@ inline std::string sql_exec(const std::filesystem::path& file, const std::string
   sqlite3_free(message);
   sqlite3_close(db);
   return out;
+}
+
+// Text as an SQL string literal.
+inline std::string sql_text(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+// A repository file as the first schema wrote it (no attempts, no search index, no simulated reviews), with
+// these rows of `procedures`, each "(id, cell, name, code, contingency_name, category, failed, agent, part,
+// description, source, status, reviewer, reason, reviewed_at, edits, superseded_by, created_at)".
+inline void write_version_one(const std::filesystem::path& file, const std::vector<std::string>& rows) {
+  const std::string v1 = R"sql(
+CREATE TABLE procedures (
+  id INTEGER PRIMARY KEY, cell TEXT NOT NULL, name TEXT NOT NULL, code TEXT NOT NULL,
+  contingency_name TEXT NOT NULL,
+  category TEXT CHECK (category IN ('agent', 'task', 'motion', 'part', 'misc')),
+  failed TEXT NOT NULL, agent TEXT NOT NULL, part TEXT NOT NULL, description TEXT NOT NULL,
+  source TEXT NOT NULL CHECK (source IN ('seed', 'case-based', 'llm-code', 'llm-tree', 'llm-language', 'human')),
+  status TEXT NOT NULL CHECK (status IN ('proposed', 'approved', 'rejected', 'superseded')),
+  reviewer TEXT, reason TEXT, reviewed_at TEXT,
+  edits INTEGER REFERENCES procedures (id), superseded_by INTEGER REFERENCES procedures (id),
+  created_at TEXT NOT NULL,
+  CHECK (status NOT IN ('approved', 'rejected') OR (reviewer IS NOT NULL AND reviewed_at IS NOT NULL)));
+CREATE INDEX procedures_by_status ON procedures (status, cell);
+CREATE TRIGGER procedures_are_kept BEFORE DELETE ON procedures
+BEGIN SELECT RAISE(ABORT, 'a stored procedure is never deleted'); END;
+CREATE TRIGGER reviewed_procedures_stay BEFORE UPDATE OF
+  cell, name, code, contingency_name, category, failed, agent, part, description, source, reviewer, reason,
+  reviewed_at, edits, created_at ON procedures
+WHEN old.status <> 'proposed'
+BEGIN SELECT RAISE(ABORT, 'a reviewed procedure is never rewritten: store an edit as a new proposal'); END;
+CREATE TRIGGER status_moves_forward BEFORE UPDATE OF status ON procedures
+WHEN NOT (new.status = old.status
+          OR (old.status = 'proposed' AND new.status IN ('approved', 'rejected', 'superseded'))
+          OR (old.status = 'approved' AND new.status = 'superseded'))
+BEGIN SELECT RAISE(ABORT, 'a review status only moves forward'); END;
+PRAGMA application_id = 1835363940;
+PRAGMA user_version = 1;
+)sql";
+  ASSERT_EQ(sql_exec(file, v1), "");
+  for (const auto& row : rows) ASSERT_EQ(sql_exec(file, "INSERT INTO procedures VALUES " + row), "") << row;
 }
 
 }  // namespace mend::test::repo

@@ -353,43 +353,10 @@ TEST(Repository, FilesCarryCellAndSourceAndReadAsProcedureFiles) {
 TEST(Repository, MigratesAVersionOneFile) {
   test::TempDir dir;
   const auto file = dir.path / "v1.db";
-  const std::string code = procedure::print_code({parsed(screw_missing)});
-  std::string quoted_code;
-  for (char c : code) quoted_code += c == '\'' ? std::string("''") : std::string(1, c);
-  const std::string v1 = R"sql(
-CREATE TABLE procedures (
-  id INTEGER PRIMARY KEY, cell TEXT NOT NULL, name TEXT NOT NULL, code TEXT NOT NULL,
-  contingency_name TEXT NOT NULL,
-  category TEXT CHECK (category IN ('agent', 'task', 'motion', 'part', 'misc')),
-  failed TEXT NOT NULL, agent TEXT NOT NULL, part TEXT NOT NULL, description TEXT NOT NULL,
-  source TEXT NOT NULL CHECK (source IN ('seed', 'case-based', 'llm-code', 'llm-tree', 'llm-language', 'human')),
-  status TEXT NOT NULL CHECK (status IN ('proposed', 'approved', 'rejected', 'superseded')),
-  reviewer TEXT, reason TEXT, reviewed_at TEXT,
-  edits INTEGER REFERENCES procedures (id), superseded_by INTEGER REFERENCES procedures (id),
-  created_at TEXT NOT NULL,
-  CHECK (status NOT IN ('approved', 'rejected') OR (reviewer IS NOT NULL AND reviewed_at IS NOT NULL)));
-CREATE INDEX procedures_by_status ON procedures (status, cell);
-CREATE TRIGGER procedures_are_kept BEFORE DELETE ON procedures
-BEGIN SELECT RAISE(ABORT, 'a stored procedure is never deleted'); END;
-CREATE TRIGGER reviewed_procedures_stay BEFORE UPDATE OF
-  cell, name, code, contingency_name, category, failed, agent, part, description, source, reviewer, reason,
-  reviewed_at, edits, created_at ON procedures
-WHEN old.status <> 'proposed'
-BEGIN SELECT RAISE(ABORT, 'a reviewed procedure is never rewritten: store an edit as a new proposal'); END;
-CREATE TRIGGER status_moves_forward BEFORE UPDATE OF status ON procedures
-WHEN NOT (new.status = old.status
-          OR (old.status = 'proposed' AND new.status IN ('approved', 'rejected', 'superseded'))
-          OR (old.status = 'approved' AND new.status = 'superseded'))
-BEGIN SELECT RAISE(ABORT, 'a review status only moves forward'); END;
-PRAGMA application_id = 1835363940;
-PRAGMA user_version = 1;
-)sql";
-  ASSERT_EQ(sql_exec(file, v1), "");
-  ASSERT_EQ(sql_exec(file, "INSERT INTO procedures VALUES (7, 'screw_cell', 'recovery_screw_missing', '" + quoted_code +
-                               "', 'screw missing from the feeder', 'part', 'insert_screw1', '', 'screw1', '', 'seed', "
-                               "'approved', 'carol', 'seed set', '2025-06-01T10:00:00.000Z', NULL, NULL, "
-                               "'2025-06-01T09:00:00.000Z')"),
-            "");
+  write_version_one(file, {"(7, 'screw_cell', 'recovery_screw_missing', " + sql_text(procedure::print_code({parsed(screw_missing)})) +
+                           ", 'screw missing from the feeder', 'part', 'insert_screw1', '', 'screw1', '', 'seed', "
+                           "'approved', 'carol', 'seed set', '2025-06-01T10:00:00.000Z', NULL, NULL, "
+                           "'2025-06-01T09:00:00.000Z')"});
   auto repo = open_repo(file);
   EXPECT_EQ(sql_value(file, "PRAGMA user_version"), std::to_string(repository::Repository::schema_version));
   auto e = repo.get(7);

@@ -23,9 +23,10 @@ namespace mend::repository {
 
 // The approved entry to apply for a contingency without asking anyone (`mend recover --from-repo`, the
 // executor's first step): the best match written for the same cell and, when the contingency has a category,
-// the same category, that shares words with it and validates in `state`; nullopt when there is none.
+// the same category, that shares words with it and validates in `state`; nullopt when there is none. Real use
+// never gets an approval of a simulated reviewer.
 [[nodiscard]] std::expected<std::optional<Entry>, model::Error> best_approved(
     const Repository& repo, const model::Contingency& contingency, const model::Cell& cell,
-    const model::ExecutionState& state, const procedure::ValidateOptions& options);
+    const model::ExecutionState& state, const procedure::ValidateOptions& options, Use use);
 
 }  // namespace mend::repository

@@ -47,7 +47,14 @@ struct Review {
   std::string reviewer;
   std::string reason;
   std::string time;  // ISO 8601 UTC, set by the repository
+  // Made by a simulated reviewer (a delay model, an auto-approve policy), not a person: such an approval
+  // serves simulations only (Use).
+  bool simulated = false;
 };
+
+// Who asks for approved procedures. Approvals of simulated reviewers are served to simulations only; real
+// use (a run a person reviews, mend recover --from-repo, a proposal for review) never sees them.
+enum class Use { real, simulation };
 
 // One stored procedure.
 struct Entry {
@@ -93,6 +100,7 @@ struct Query {
   std::string cell;  // the cell it happened in (same-cell entries rank higher)
   Signals signals;
   std::size_t k = 3;
+  Use use = Use::real;
 };
 
 // One approved entry found, with how its score came about (docs/repository.md, "Retrieval").
@@ -132,7 +140,7 @@ struct Approval {
 class Repository {
  public:
   // The schema version this build writes; older files are migrated when opened.
-  static constexpr int schema_version = 3;
+  static constexpr int schema_version = 4;
 
   // `create` makes a new repository when the file is absent; `existing` refuses to (for commands that only read
   // or review, so a mistyped name is an error, not a new empty file).
@@ -169,7 +177,8 @@ class Repository {
   [[nodiscard]] std::expected<std::optional<EntryId>, model::Error> find(const std::string& cell,
                                                                        const std::string& code) const;
   [[nodiscard]] std::expected<std::vector<StoredAttempt>, model::Error> attempts(EntryId id) const;
-  // The k approved entries most like the query, best first; only entries that share a word or a signal.
+  // The k approved entries most like the query, best first; only entries that share a word or a signal, and
+  // approvals of simulated reviewers only for a simulation (Query::use).
   [[nodiscard]] std::expected<std::vector<Match>, model::Error> search(const Query& query) const;
 
   // The run log (docs/run.md). The header holds what the run was started with; records follow in the order
