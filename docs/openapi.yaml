@@ -54,6 +54,10 @@ components:
         code: {type: string}
         score: {type: number}
         notes: {type: array, items: {type: string}}
+        implausible:
+          description: plausibility findings against the cell's own ranges (review.md, "Plausibility"); empty when plausible
+          type: array
+          items: {type: string}
         state: {type: string, enum: [waiting, approved, rejected, edited]}
         diff: {type: array, items: {type: string}}
         makespan_before: {type: number}

@@ -102,6 +102,13 @@ async function drawInbox() {
     diff.textContent = r.diff.join('\n');
     const notes = document.createElement('ul');
     r.notes.forEach((n) => { const li = document.createElement('li'); li.textContent = n; notes.appendChild(li); });
+    // Plausibility findings against the cell's own ranges: the expert weighs them before approving.
+    (r.implausible || []).forEach((n) => {
+      const li = document.createElement('li');
+      li.className = 'implausible error';
+      li.textContent = 'WARNING: ' + n;
+      notes.appendChild(li);
+    });
     const findings = document.createElement('ul');
     findings.className = 'findings error';
     const approve = button('Approve', 'approve', () => decide(r.id, 'approve'));

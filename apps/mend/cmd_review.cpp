@@ -3,6 +3,7 @@
 #include "output.hpp"
 #include "repository_arguments.hpp"
 
+#include <mend/contingency/plausibility.hpp>
 #include <mend/procedure/source.hpp>
 #include <mend/procedure/validate.hpp>
 #include <mend/report/repository.hpp>
@@ -25,6 +26,7 @@ struct ReviewArgs {
   std::string reason;
   std::string file;  // edit: the changed procedure
   std::string name;  // edit: which procedure of the file
+  bool accept_implausible = false;  // approve: the reviewer read the plausibility warnings and approves anyway
   bool texts = false;
   bool json = false;
 };
@@ -66,8 +68,27 @@ int run_approve(const ReviewArgs& a, const GlobalOptions& global) {
   if (!cell) return cell.error();
   auto repo = open_repository(a.repo, Repository::Open::existing);
   if (!repo) return report_error(repository_file(a.repo), repo.error(), a.json);
+  // The plausibility findings a reviewer must have read: an implausible entry is approved only on purpose,
+  // and the reason then says what was accepted.
+  std::string reason = a.reason;
+  if (auto entry = repo->get(a.id); entry && entry->status == repository::Status::proposed) {
+    const model::Cell& c = cell->loaded.cell;
+    auto nominal = contingency::plan_nominal(c, {});
+    const auto findings = contingency::implausibilities(
+        entry->procedure, c, contingency::cell_ranges(c, nominal ? nominal->schedule.makespan : 0), {}, {});
+    std::string joined;
+    for (const auto& f : findings) joined += (joined.empty() ? "" : "; ") + f;
+    if (!findings.empty() && !a.accept_implausible) {
+      model::Error e{"entry " + std::to_string(a.id) + " is implausible for cell '" + c.name + "': " + joined +
+                         ". Nothing was approved: reject it, correct it in an edit (mend review edit " +
+                         std::to_string(a.id) + " FILE), or approve it knowingly with --accept-implausible",
+                     {}, model::ErrorKind::invalid};
+      return report_error(repository_file(a.repo), e, a.json);
+    }
+    if (!findings.empty()) reason += (reason.empty() ? "" : "; ") + std::string("accepted as plausible despite: ") + joined;
+  }
   auto warnings = repo->approve(
-      a.id, {{reviewer, a.reason, {}}, &cell->loaded.cell, frontend::validate_options(global.compat)});
+      a.id, {{reviewer, reason, {}}, &cell->loaded.cell, frontend::validate_options(global.compat)});
   if (!warnings) return report_error(repository_file(a.repo), warnings.error(), a.json);
   auto e = repo->get(a.id);
   if (!e) return report_error(repository_file(a.repo), e.error(), a.json);
@@ -172,6 +193,10 @@ const Registration registration{Command{
       approve->add_option("--cell", a->cells, "The cell file the entry is for")->expected(1);
       add_reviewer_option(*approve, a->reviewer);
       approve->add_option("--reason", a->reason, "Why it is approved (recorded)");
+      approve->add_flag("--accept-implausible", a->accept_implausible,
+                        "Approve although the plausibility checks warn (an added task far longer than its agent's "
+                        "tasks in the cell, a wait longer than the cell's nominal plan); the warnings join the "
+                        "reason");
       approve->add_flag("--json", a->json, "Machine-readable output on stdout");
 
       auto* reject = app.add_subcommand("reject", "Reject a proposed entry, saying why");

@@ -279,11 +279,16 @@ int run(const RunArgs& given, const GlobalOptions& global) {
   const std::string reviewer = reviewer_name(a.reviewer);
   if (a.review_mode == "terminal" && reviewer.empty())
     return report_usage("run", "--review terminal needs the reviewer's name: --reviewer NAME (or $USER)", a.json);
+  // With the simulated reviewer the run is a simulation: its approvals serve simulations only, and only it
+  // may take those of earlier simulations. A run a person reviews takes only approvals of persons.
+  const bool simulated = a.review_mode != "terminal";
   execute::RepositoryPipeline pipeline(
       *repo, generator, instruction_reader,
-      {.reviewer = a.review_mode == "terminal" ? execute::terminal_reviewer(std::cin, std::cerr, reviewer)
-                                               : execute::simulated_reviewer(a.review, "simulated reviewer", options.seed),
-       .validate = options.recover.validate});
+      {.reviewer = simulated ? execute::simulated_reviewer(a.review, "simulated reviewer", options.seed)
+                             : execute::terminal_reviewer(std::cin, std::cerr, reviewer),
+       .validate = options.recover.validate,
+       .plan = options.recover.plan,
+       .use = simulated ? repository::Use::simulation : repository::Use::real});
 
   if (!resuming) {
     const report::Json header{{"args", args_json(a)}, {"compat", frontend::compat_name(compat)},
@@ -390,7 +395,10 @@ const Registration registration{Command{
           "generator when an LLM is configured (code-to-code, language-to-code for an event with an instruction;\n"
           "see mend propose), else of the case-based generator or the instruction reader, stored as proposed and\n"
           "reviewed (--review: the simulated reviewer after a lognormal delay, or you at the terminal); the cell\n"
-          "waits meanwhile.\n"
+          "waits meanwhile. Each candidate is first checked for plausibility against the cell (added task\n"
+          "durations, waits, the re-plan's makespan): the simulated reviewer rejects an implausible one, you see\n"
+          "the warnings. The simulated reviewer's approvals are stored as simulated: only simulated runs reuse\n"
+          "them; a run reviewed at the terminal and mend recover --from-repo never do.\n"
           "Every event, plan and approval is logged in the repository before it takes effect, so a run that\n"
           "is killed or interrupted (Ctrl-C) continues with --resume N.\n"
           "Progress goes to standard error. Exit codes: 0 every task done, 1 the run stopped (the reason is\n"

@@ -7,6 +7,7 @@
 #include "repository_arguments.hpp"
 #include "seconds_option.hpp"
 
+#include <mend/contingency/plausibility.hpp>
 #include <mend/contingency/recover.hpp>
 #include <mend/frontend/recovery_input.hpp>
 #include <mend/model/number.hpp>
@@ -14,6 +15,7 @@
 #include <mend/report/text.hpp>
 #include <mend/repository/examples.hpp>
 
+#include <algorithm>
 #include <iostream>
 
 namespace mend::cli {
@@ -31,6 +33,7 @@ struct Offer {
   const generate::Candidate* candidate = nullptr;
   Outcome outcome;
   std::optional<repository::EntryId> entry;  // stored as proposed (valid candidates only)
+  std::vector<std::string> implausible;      // plausibility findings against the cell (valid candidates only)
 };
 
 void print_offer(std::size_t rank, const Offer& o) {
@@ -40,6 +43,7 @@ void print_offer(std::size_t rank, const Offer& o) {
             << (c.example_id.empty() ? std::string() : "  adapted from " + c.example_id) << "\n";
   for (const auto& n : c.notes) std::cout << "   note: " << n << "\n";
   std::cout << c.diagnostics.str();
+  for (const auto& f : o.implausible) std::cout << "   WARNING: " << f << "\n";
   if (!o.outcome.recovery) {
     std::cout << "   not re-planned: " << o.outcome.error << "\n";
     return;
@@ -93,6 +97,7 @@ report::Json offer_json(std::size_t rank, const Offer& o) {
                    {"valid", c.valid()},
                    {"example", c.example_id},
                    {"notes", c.notes},
+                   {"implausible", o.implausible},
                    {"code", c.code},
                    {"diagnostics", report::diagnostics(c.diagnostics)}};
   if (o.outcome.recovery) {
@@ -129,8 +134,9 @@ void add_proposal_options(CLI::App& app, ProposalArgs& a) {
   app.add_option("--example-cell", a.example_cells,
                  "The cell file of examples written for another cell (their agents are mapped by kind and station)");
   app.add_flag("--auto-approve", a.auto_approve,
-               "Policy for simulation: approve the best candidate whose re-plan is complete (off by default: "
-               "everything stays proposed for review)");
+               "Policy for simulation: approve the best plausible candidate whose re-plan is complete, as a "
+               "simulated approval that only simulations reuse (off by default: everything stays proposed for "
+               "review)");
   add_reviewer_option(app, a.reviewer);
   app.add_option("--time-limit", a.time_limit, "Planner time limit per candidate, seconds")
       ->check(seconds_option(0, 1e6))
@@ -163,7 +169,9 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
   auto repo = open_repository(a.repo, Repository::Open::existing);
   if (!repo) return report_error(repository_file(a.repo), repo.error(), a.json);
   const auto signals = repository::signals(wanted, cell);
-  auto matches = repo->search({wanted, cell.name, signals, a.k});
+  // The auto-approve policy is a simulation: it may learn from simulated approvals, and its own are simulated.
+  const auto use = a.auto_approve ? repository::Use::simulation : repository::Use::real;
+  auto matches = repo->search({wanted, cell.name, signals, a.k, use});
   if (!matches) return report_error(repository_file(a.repo), matches.error(), a.json);
 
   generate::Request req{.cell = &cell,
@@ -197,12 +205,16 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
     options.nominal_makespan = nominal->schedule.makespan;
   }
   std::vector<Offer> offers;
+  const auto ranges = contingency::cell_ranges(cell, options.nominal_makespan);
   for (const auto& c : proposal->candidates) {
-    Offer o{&c, {}, {}};
+    Offer o{&c, {}, {}, {}};
     if (c.valid()) {
       auto r = contingency::recover(cell, inputs->state, {{wanted, c.procedure}}, options);
       if (r) o.outcome.recovery = std::move(*r);
       else o.outcome.error = r.error().message;
+      o.implausible = contingency::implausibilities(
+          c.procedure, cell, ranges, inputs->state.now,
+          o.outcome.recovery ? std::optional(o.outcome.recovery->plan.schedule.makespan) : std::nullopt);
     } else {
       o.outcome.error = "the candidate does not validate";
     }
@@ -246,11 +258,11 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
       if (!id) return std::unexpected(id.error());
       o.entry = *id;
       const bool complete = o.outcome.recovery && report::complete(o.outcome.recovery->plan.schedule, {});
-      if (a.auto_approve && !approved && complete) {
+      if (a.auto_approve && !approved && complete && o.implausible.empty()) {
         const std::string reason = "auto-approve policy (simulation): best of " + std::to_string(offers.size()) +
                                    " candidate(s), re-planned makespan " +
                                    model::format_number(o.outcome.recovery->plan.schedule.makespan) + " s";
-        auto ok = repo->approve(*id, {{reviewer, reason, {}}, &cell, inputs->options.validate});
+        auto ok = repo->approve(*id, {{reviewer, reason, {}, true}, &cell, inputs->options.validate});
         if (!ok) return std::unexpected(ok.error());
         approved = *id;
       }
@@ -290,7 +302,10 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
   if (!proposal->confident()) std::cout << "no confident procedure: " << proposal->no_confident_reason << "\n";
   for (std::size_t i = 0; i < offers.size(); ++i) print_offer(i + 1, offers[i]);
   if (approved)
-    std::cout << "auto-approved entry " << *approved << " (policy for simulation, reviewer '" << reviewer << "')\n";
+    std::cout << "auto-approved entry " << *approved << " (policy for simulation, reviewer '" << reviewer
+              << "'; a simulated approval: only simulations reuse it)\n";
+  else if (a.auto_approve && std::any_of(offers.begin(), offers.end(), [](const Offer& o) { return !o.implausible.empty(); }))
+    std::cout << "nothing auto-approved: the policy never approves an implausible candidate (see the warnings)\n";
   else if (proposal->confident())
     std::cout << "nothing is applied until approved: mend review approve ID --cell CELL, then mend recover ... "
                  "--from-repo\n";

@@ -62,12 +62,21 @@ class ScenarioRun {
     execute::Reviewer reviewer = [&](const generate::Candidate& c, const model::Contingency&) {
       const double delay = draw(options_.review, review_rng);
       reviewed_s += delay;
-      auto findings = judge_procedure(s_, *at_cell, *at_state, c.procedure, options_.validate);
-      return execute::Verdict{findings.empty(), "suite reviewer", findings.empty() ? "has the scenario's properties" : findings.front(),
-                              delay};
+      // An automatic reviewer: an implausible candidate is rejected whatever its properties.
+      auto findings = c.implausible;
+      if (findings.empty()) findings = judge_procedure(s_, *at_cell, *at_state, c.procedure, options_.validate);
+      return execute::Verdict{.approve = findings.empty(),
+                              .reviewer = "suite reviewer",
+                              .reason = findings.empty() ? "has the scenario's properties" : findings.front(),
+                              .delay_s = delay,
+                              .simulated = true};
     };
     execute::RepositoryPipeline pipeline(repo_, *generators_.main, *generators_.instruction_reader,
-                                         {.k = options_.k, .reviewer = reviewer, .validate = options_.validate});
+                                         {.k = options_.k,
+                                          .reviewer = reviewer,
+                                          .validate = options_.validate,
+                                          .plan = run_options().recover.plan,
+                                          .use = repository::Use::simulation});
     execute::Procure procure = [&](const model::Cell& c, const model::ExecutionState& state,
                                    const model::Contingency& contingency,
                                    const std::string&) -> std::expected<execute::Approval, model::Error> {

@@ -1,3 +1,4 @@
+#include <mend/contingency/plausibility.hpp>
 #include <mend/execute/pipeline.hpp>
 #include <mend/model/number.hpp>
 #include <mend/model/seed.hpp>
@@ -38,7 +39,8 @@ std::expected<generate::Request, model::Error> RepositoryPipeline::request(const
                                                                          const model::ExecutionState& state,
                                                                          const model::Contingency& contingency,
                                                                          const std::string& instruction) const {
-  auto matches = repo_.search({contingency, cell.name, repository::signals(contingency, cell), options_.k});
+  auto matches =
+      repo_.search({contingency, cell.name, repository::signals(contingency, cell), options_.k, options_.use});
   if (!matches) return std::unexpected(matches.error());
   return generate::Request{.cell = &cell,
                            .state = &state,
@@ -59,13 +61,24 @@ std::expected<Approval, model::Error> RepositoryPipeline::operator()(const model
                                                                      const model::ExecutionState& state,
                                                                      const model::Contingency& contingency,
                                                                      const std::string& instruction) {
+  // Candidates and simulated approvals are measured against the cell's nominal plan, planned once when needed
+  // (check_plausibility plans it while nominal_makespan is 0).
+  contingency::RecoverOptions plausible{.plan = options_.plan, .validate = options_.validate};
+  auto implausible = [&](const procedure::Procedure& p) {
+    if (plausible.nominal_makespan <= 0)
+      if (auto nominal = contingency::plan_nominal(cell, options_.plan); nominal)
+        plausible.nominal_makespan = nominal->schedule.makespan;
+    return contingency::check_plausibility(cell, state, contingency, p, plausible);
+  };
   if (instruction.empty()) {
-    auto approved = repository::best_approved(repo_, contingency, cell, state, options_.validate);
+    auto approved = repository::best_approved(repo_, contingency, cell, state, options_.validate, options_.use);
     if (!approved) return std::unexpected(approved.error());
-    if (*approved && same_contingency((*approved)->procedure.contingency, contingency))
+    // A person's approval stands; a simulated one (a simulation's own) is applied only while plausible.
+    if (*approved && same_contingency((*approved)->procedure.contingency, contingency) &&
+        !((*approved)->review->simulated && !implausible((*approved)->procedure).empty()))
       return Approval{(*approved)->procedure, 0,
-                      "approved entry " + std::to_string((*approved)->id) +
-                          ((*approved)->review ? " (" + (*approved)->review->reviewer + ")" : std::string())};
+                      "approved entry " + std::to_string((*approved)->id) + " (" + (*approved)->review->reviewer +
+                          ((*approved)->review->simulated ? ", simulated" : "") + ")"};
   }
   const auto signals = repository::signals(contingency, cell);
   auto request_made = request(cell, state, contingency, instruction);
@@ -101,7 +114,10 @@ std::expected<Approval, model::Error> RepositoryPipeline::operator()(const model
   const auto source = repository::parse_source(proposal->generator).value_or(repository::Source::human);
   double waited = 0;
   std::string refusals;
-  for (const generate::Candidate* c : valid) {
+  for (const generate::Candidate* valid_candidate : valid) {
+    generate::Candidate checked = *valid_candidate;
+    checked.implausible = implausible(checked.procedure);
+    const generate::Candidate* c = &checked;
     const Verdict v = options_.reviewer(*c, contingency);
     waited += v.delay_s;
     std::optional<repository::EntryId> entry, edit;
@@ -110,7 +126,8 @@ std::expected<Approval, model::Error> RepositoryPipeline::operator()(const model
                               {generate::candidate_attempt(*proposal, *c, instruction)});
       if (!id) return std::unexpected(id.error());
       entry = *id;
-      if (!v.approve) return repo_.reject(*id, {v.reviewer, v.reason, {}});
+      const repository::Review review{v.reviewer, v.reason, {}, v.simulated};
+      if (!v.approve) return repo_.reject(*id, review);
       if (v.edited) {
         // The candidate stays as proposed; approving its edit supersedes it, so both are kept.
         auto edit_id = repo_.propose(
@@ -118,7 +135,7 @@ std::expected<Approval, model::Error> RepositoryPipeline::operator()(const model
         if (!edit_id) return std::unexpected(edit_id.error());
         edit = *edit_id;
       }
-      auto ok = repo_.approve(edit.value_or(*id), {{v.reviewer, v.reason, {}}, &cell, options_.validate});
+      auto ok = repo_.approve(edit.value_or(*id), {review, &cell, options_.validate});
       if (!ok) return std::unexpected(ok.error());
       return {};
     });
@@ -141,11 +158,17 @@ Reviewer simulated_reviewer(ReviewDelay delay, std::string name, std::uint64_t s
   return [delay, name = std::move(name), seed](const generate::Candidate& c, const model::Contingency& contingency) {
     std::mt19937_64 rng(model::text_seed(seed, contingency.name + '\n' + contingency.failed + '\n' + c.code));
     const double s = std::min(delay.cap_s, std::lognormal_distribution<double>(std::log(delay.median_s), delay.sigma)(rng));
-    return Verdict{true, name,
-                   "simulated review: " + model::format_number(s, 1) + " s (lognormal, median " +
-                       model::format_number(delay.median_s) + " s, sigma " + model::format_number(delay.sigma) +
-                       ", capped at " + model::format_number(delay.cap_s) + " s)",
-                   s};
+    const std::string model_text = "simulated review: " + model::format_number(s, 1) + " s (lognormal, median " +
+                                   model::format_number(delay.median_s) + " s, sigma " +
+                                   model::format_number(delay.sigma) + ", capped at " +
+                                   model::format_number(delay.cap_s) + " s)";
+    if (!c.implausible.empty()) {
+      std::string why;
+      for (const auto& f : c.implausible) why += (why.empty() ? "" : "; ") + f;
+      return Verdict{.approve = false, .reviewer = name, .reason = "rejected as implausible: " + why + " (" + model_text + ")",
+                     .delay_s = s, .simulated = true};
+    }
+    return Verdict{.approve = true, .reviewer = name, .reason = model_text, .delay_s = s, .simulated = true};
   };
 }
 
@@ -154,6 +177,8 @@ Reviewer terminal_reviewer(std::istream& in, std::ostream& out, std::string name
     out << "\n== review: a procedure for contingency '" << contingency.name << "' (score "
         << model::format_number(c.score, 2) << ")\n";
     for (const auto& n : c.notes) out << "   note: " << n << "\n";
+    for (const auto& f : c.implausible) out << "   WARNING: " << f << "\n";
+    if (!c.implausible.empty()) out << "   (approve only if you know the cell needs this)\n";
     out << c.code << "approve it? [y/N, or a reason to reject] " << std::flush;
     const auto asked = std::chrono::steady_clock::now();
     std::string answer;

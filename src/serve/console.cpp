@@ -44,6 +44,7 @@ struct Review {
   std::string code;
   double score = 0;
   std::vector<std::string> notes;
+  std::vector<std::string> implausible;  // plausibility findings, for the expert to weigh
   std::optional<execute::Verdict> verdict;
   Clock::time_point asked;
   double makespan_before = 0;
@@ -186,6 +187,7 @@ struct Console::State {
     r.code = c.code;
     r.score = c.score;
     r.notes = c.notes;
+    r.implausible = c.implausible;
     r.asked = Clock::now();
     const std::size_t id = r.id;
     phase = "review";
@@ -485,7 +487,8 @@ struct Console::State {
       Json list = Json::array();
       for (const auto& r : reviews) {
         Json j{{"id", r.id}, {"contingency", r.contingency.name}, {"code", r.code}, {"score", r.score},
-               {"notes", r.notes}, {"state", state_of(r)}, {"makespan_before", r.makespan_before}};
+               {"notes", r.notes}, {"implausible", r.implausible}, {"state", state_of(r)},
+               {"makespan_before", r.makespan_before}};
         j.update(preview_json(r.preview));
         if (r.verdict) j["reviewer"] = r.verdict->reviewer, j["reason"] = r.verdict->reason;
         if (!r.edited_code.empty()) j["edited"] = Json{{"code", r.edited_code}}, j["edited"].update(preview_json(r.edited_preview));

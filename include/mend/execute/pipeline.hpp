@@ -1,9 +1,11 @@
 #pragma once
 // The recovery pipeline the executor calls on a contingency (docs/run.md): an approved procedure of the
 // repository written for this very contingency (same name, or same failed node and category) that is valid
-// now (no review needed), else a generator's valid candidates, best first, each stored as proposed with its
-// attempt and shown to the reviewer until one is approved: the simulated reviewer (a stated model: a lognormal
-// delay capped like the paper's human model) or a person at the terminal. Every verdict is recorded.
+// now (no review needed), else a generator's valid candidates, best first, each checked for plausibility
+// against the cell (contingency/plausibility.hpp), stored as proposed with its attempt and shown to the
+// reviewer until one is approved: the simulated reviewer (a stated model: a lognormal delay capped like the
+// paper's human model; it rejects an implausible candidate) or a person at the terminal, who sees the
+// findings and decides. Every verdict is recorded, a simulated reviewer's marked so: it serves simulations only.
 #include <mend/execute/executor.hpp>
 #include <mend/generate/generator.hpp>
 #include <mend/repository/repository.hpp>
@@ -33,21 +35,29 @@ struct Verdict {
   std::string reason;
   double delay_s = 0;
   std::optional<procedure::Procedure> edited;  // only with approve
+  // Given by a model of a reviewer (or a policy), not a person: the repository serves its approval to
+  // simulations only (repository::Use).
+  bool simulated = false;
 };
 using Reviewer = std::function<Verdict(const generate::Candidate& candidate, const model::Contingency& contingency)>;
 
-// Approves every candidate after a lognormal delay, drawn from a generator seeded by `seed` and what is
-// reviewed (the contingency, the candidate), so the same review always takes the same time.
+// Approves every plausible candidate after a lognormal delay, drawn from a generator seeded by `seed` and what
+// is reviewed (the contingency, the candidate), so the same review always takes the same time; rejects an
+// implausible one (Candidate::implausible) with the findings as the reason. Its verdicts are simulated.
 [[nodiscard]] Reviewer simulated_reviewer(ReviewDelay delay = {}, std::string name = "simulated reviewer",
                                           std::uint64_t seed = 1);
-// Shows the candidate on `out` and reads one line from `in`: "y" approves, anything else rejects (a word other
-// than "n" is the reason). The wait is the real time the person took.
+// Shows the candidate with its plausibility findings on `out` and reads one line from `in`: "y" approves,
+// anything else rejects (a word other than "n" is the reason). The wait is the real time the person took.
 [[nodiscard]] Reviewer terminal_reviewer(std::istream& in, std::ostream& out, std::string name);
 
 struct PipelineOptions {
   std::size_t k = 3;  // examples retrieved for a generator
   Reviewer reviewer = simulated_reviewer();
   procedure::ValidateOptions validate;
+  schedule::PlanOptions plan;  // how a candidate is re-planned for its plausibility check
+  // Whether the run is a simulation: only a simulation retrieves (as answers and as examples) the
+  // approvals of simulated reviewers. A run a person reviews is real.
+  repository::Use use = repository::Use::real;
 };
 
 class RepositoryPipeline {
@@ -61,8 +71,8 @@ class RepositoryPipeline {
                                                    const std::string& instruction);
   // As the executor takes it.
   [[nodiscard]] Procure procure();
-  // The request the pipeline hands a generator: the k approved entries most like the contingency as examples
-  // (the cell must outlive the request).
+  // The request the pipeline hands a generator: the k approved entries most like the contingency as examples,
+  // as options.use may see them (the cell must outlive the request).
   [[nodiscard]] std::expected<generate::Request, model::Error> request(const model::Cell& cell,
                                                                        const model::ExecutionState& state,
                                                                        const model::Contingency& contingency,

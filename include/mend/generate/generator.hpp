@@ -43,6 +43,9 @@ struct Candidate {
   std::vector<std::string> notes;    // how it was made: the example adapted, renames, durations estimated
   std::string example_id;            // the example it was adapted from; empty when none
   std::optional<std::size_t> attempt;  // the Proposal::attempts entry that produced it, when the generator kept one
+  // What is implausible about it against the cell's own ranges (contingency/plausibility.hpp): set by the
+  // review pipeline before a reviewer sees it; empty = plausible, or not checked (generators leave it empty).
+  std::vector<std::string> implausible;
   [[nodiscard]] bool valid() const { return !diagnostics.has_errors(); }
 };
 
