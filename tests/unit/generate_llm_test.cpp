@@ -97,7 +97,7 @@ TEST(LlmGenerator, CleanCodeIsOneValidAttemptSentWithTheCellGrammar) {
   const json body = s.request_body(0);
   const std::string user = body["messages"][1]["content"];
   for (const char* part : {"toolset.add_node(", "- r1: robot at station A", "insert_screw1 (atomic: r1 5 s)",
-                           "<- the contingency was detected here", "### Example 1", "failed task: insert_screw1"})
+                           "<- the contingency was detected here", "### Example 1", "failed task: \"insert_screw1\""})
     EXPECT_NE(user.find(part), std::string::npos) << part;
   EXPECT_TRUE(user.ends_with("def recovery_screw_not_found():\n")) << user.substr(user.size() - 200);
   ASSERT_TRUE(body.contains("grammar")) << "127.0.0.1 is not OpenAI: the GBNF grammar is sent";
@@ -301,7 +301,8 @@ TEST(LlmGenerator, LanguageToCodeSendsTheInstructionAndFallsBackToTheOfflineRead
   auto p = generator.generate(s.request);
   ASSERT_TRUE(p) << p.error().str();
   const std::string user = s.request_body(0)["messages"][1]["content"];
-  EXPECT_NE(user.find("## The expert's instruction\n" + s.request.instruction), std::string::npos);
+  EXPECT_NE(user.find("## The expert's instruction\n"), std::string::npos);
+  EXPECT_NE(user.find("\n\"" + s.request.instruction + "\"\n"), std::string::npos) << "quoted, as data";
   EXPECT_EQ(p->attempts.at(0).generator, "llm-language");
   EXPECT_EQ(p->generator, "instruction");
   ASSERT_TRUE(p->confident()) << test::notes_of(*p);
