@@ -47,6 +47,9 @@ struct Review {
   std::string reviewer;
   std::string reason;
   std::string time;  // ISO 8601 UTC, set by the repository
+  // Made by a simulated reviewer (a delay model, an auto-approve policy), not a person: such an approval
+  // serves simulations only (Use).
+  bool simulated = false;
 };
 
 // The free texts an entry keeps beside its code, which `repo export` writes into procedure files: a name (the
@@ -59,6 +62,9 @@ inline constexpr std::size_t max_reason_bytes = 2000;
 // What the repository refuses in such a text ("is not UTF-8 (byte 0xff at byte offset 3)", "holds the control
 // character U+001B at byte offset 5", "is 300 bytes long, more than the limit of 256"), or nullopt.
 [[nodiscard]] std::optional<std::string> stored_text_problem(std::string_view text, FreeText kind);
+// Who asks for approved procedures. Approvals of simulated reviewers are served to simulations only; real
+// use (a run a person reviews, mend recover --from-repo, a proposal for review) never sees them.
+enum class Use { real, simulation };
 
 // One stored procedure.
 struct Entry {
@@ -104,6 +110,7 @@ struct Query {
   std::string cell;  // the cell it happened in (same-cell entries rank higher)
   Signals signals;
   std::size_t k = 3;
+  Use use = Use::real;
 };
 
 // One approved entry found, with how its score came about (docs/repository.md, "Retrieval").
@@ -143,7 +150,7 @@ struct Approval {
 class Repository {
  public:
   // The schema version this build writes; older files are migrated when opened.
-  static constexpr int schema_version = 3;
+  static constexpr int schema_version = 4;
 
   // `create` makes a new repository when the file is absent; `existing` refuses to (for commands that review or
   // run, so a mistyped name is an error, not a new empty file); `read` refuses to as well, and opens the file
@@ -186,7 +193,8 @@ class Repository {
   [[nodiscard]] std::expected<std::optional<EntryId>, model::Error> find(const std::string& cell,
                                                                        const std::string& code) const;
   [[nodiscard]] std::expected<std::vector<StoredAttempt>, model::Error> attempts(EntryId id) const;
-  // The k approved entries most like the query, best first; only entries that share a word or a signal.
+  // The k approved entries most like the query, best first; only entries that share a word or a signal, and
+  // approvals of simulated reviewers only for a simulation (Query::use).
   [[nodiscard]] std::expected<std::vector<Match>, model::Error> search(const Query& query) const;
 
   // The run log (docs/run.md). The header holds what the run was started with; records follow in the order
