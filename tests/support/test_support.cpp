@@ -65,24 +65,32 @@ RunResult run_mend(const std::vector<std::string>& args, const std::string& stdi
       const rlimit limit{setup.file_size_limit, setup.file_size_limit};
       ::setrlimit(RLIMIT_FSIZE, &limit);
     }
+#ifndef MEND_SANITIZED
+    if (setup.address_space_limit > 0) {
+      const rlimit limit{setup.address_space_limit, setup.address_space_limit};
+      ::setrlimit(RLIMIT_AS, &limit);
+    }
+#endif
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
   int status = 0;
+  rusage usage{};
   if (setup.kill_after_s > 0) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(setup.kill_after_s);
-    while (::waitpid(pid, &status, WNOHANG) == 0) {
+    while (::wait4(pid, &status, WNOHANG, &usage) == 0) {
       if (std::chrono::steady_clock::now() >= deadline) {
         ::kill(pid, SIGKILL);
-        ::waitpid(pid, &status, 0);
+        ::wait4(pid, &status, 0, &usage);
         break;
       }
       std::this_thread::sleep_for(std::chrono::microseconds(200));
     }
   } else {
-    ::waitpid(pid, &status, 0);
+    ::wait4(pid, &status, 0, &usage);
   }
   RunResult result;
+  result.peak_rss_kib = usage.ru_maxrss;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   int fd = ::open(out_path.c_str(), O_RDONLY);
   result.out = read_all(fd);

@@ -19,6 +19,7 @@ struct RunResult {
   int exit_code = -1;
   std::string out;
   std::string err;
+  long peak_rss_kib = 0;  // the child's peak resident memory (getrusage's ru_maxrss)
 };
 // How the child runs beyond the defaults: a file-size limit (RLIMIT_FSIZE, so writes past it fail), and
 // standard output sent to a file such as /dev/full instead of captured in RunResult::out.
@@ -31,6 +32,9 @@ struct RunSetup {
   // Sends SIGKILL (kill -9) this many seconds after the start, unless the child has ended by then; 0 = never.
   // The exit code of a killed child is 128 + 9.
   double kill_after_s = 0;
+  // An address-space cap (RLIMIT_AS) in bytes, so a runaway allocation fails in the child; 0 = none. A
+  // sanitizer build (MEND_SANITIZED) ignores it: AddressSanitizer's shadow memory alone is larger.
+  std::uintmax_t address_space_limit = 0;
 };
 // Runs the built `mend` binary with the arguments (no shell involved) and captures its output.
 RunResult run_mend(const std::vector<std::string>& args, const std::string& stdin_text = {},

@@ -261,6 +261,38 @@ TEST(LlmGenerator, ACutOffAnswerIsTruncatedAndRepaired) {
   EXPECT_NE(repair.find("token limit"), std::string::npos) << repair;
 }
 
+// An answer close to the client's limit (here 900 000 bytes of prose, then cut off at the token limit) is
+// neither kept whole in its attempt nor sent back whole in the repair requests: the first 64 KiB are, and the
+// attempt says so. Three rounds of it add a bounded amount to the stored attempts, not three answers' worth.
+TEST(LlmGenerator, AnAnswerNearTheLimitIsKeptAndQuotedBackOnlyInPart) {
+  Loopback s;
+  std::string prose;
+  while (prose.size() < 900'000) prose += "This line is prose that holds no procedure, as a runaway model writes.\n";
+  s.server.answer(prose);
+  s.server.answer_with({.content = prose, .finish_reason = "length"});
+  s.server.answer(prose);
+  const auto p = s.run(LlmFormat::code, 2);
+  ASSERT_GE(p.attempts.size(), 3u) << test::notes_of(p);  // three LLM requests, then the case-based fallback
+  std::size_t stored = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto& a = p.attempts[i];
+    EXPECT_EQ(a.generator, "llm-code");
+    EXPECT_EQ(a.raw_answer.size(), 65536u);
+    EXPECT_TRUE(prose.starts_with(a.raw_answer));
+    EXPECT_NE(a.detail.find("the answer holds " + std::to_string(prose.size()) + " bytes: only its first 65536 are kept"),
+              std::string::npos)
+        << a.detail;
+    stored += a.raw_answer.size() + a.prompt.size() + a.validation.size() + a.detail.size();
+  }
+  EXPECT_EQ(p.attempts[1].outcome, AttemptOutcome::truncated);
+  EXPECT_LT(stored, std::size_t{600} << 10) << "the attempts must not hold the answers whole";
+  for (std::size_t i = 1; i < 3; ++i) {
+    const json body = s.request_body(i);
+    EXPECT_EQ(body["messages"][2]["content"], prose.substr(0, 65536));
+    EXPECT_LT(s.server.requests()[i].body.size(), std::size_t{200} << 10);
+  }
+}
+
 TEST(LlmGenerator, TheTreeBaselineReadsJsonAndPythonDictionaries) {
   for (const char* file : {"tree.md", "tree_python.md"}) {
     SCOPED_TRACE(file);

@@ -77,7 +77,7 @@ TEST(LlmConfig, MistakesNameTheVariableAndTheFix) {
       {{}, {{"OPENAI_BASE_URL", "ftp://host/v1"}, {"MEND_LLM_MODEL", "m"}}, "OPENAI_BASE_URL is not an http"},
       {{.url = "localhost:8080"}, {{"MEND_LLM_MODEL", "m"}}, "--llm-url is not an http"},
       {{.url = "http:///v1"}, {{"MEND_LLM_MODEL", "m"}}, "--llm-url is not an http"},
-      {{}, {{"OPENAI_BASE_URL", "http://host /v1"}, {"MEND_LLM_MODEL", "m"}}, "blank or control character"},
+      {{}, {{"OPENAI_BASE_URL", "http://host /v1"}, {"MEND_LLM_MODEL", "m"}}, "OPENAI_BASE_URL holds a space at byte 12"},
       {{}, {{"OPENAI_API_KEY", "sk-x"}}, "no model is named"},
       {{}, {{"OPENAI_BASE_URL", "http://h/v1"}, {"MEND_LLM_MODEL", "m"}, {"MEND_LLM_CONSTRAINT", "gbnf"}},
        "MEND_LLM_CONSTRAINT is not one of"},
@@ -98,6 +98,42 @@ TEST(LlmConfig, MistakesNameTheVariableAndTheFix) {
   const auto config = configure({}, env({{"OPENAI_API_KEY", "sk-secret-123"}}));
   ASSERT_FALSE(config.has_value());
   EXPECT_EQ(config.error().str().find("sk-secret-123"), std::string::npos);
+}
+
+// A key, model or URL with a CR, LF or other control character would add header lines to the request (or
+// break its body): each is refused naming the variable, the character and its place, and never the key.
+TEST(LlmConfig, ControlCharactersAreRefusedNamingTheVariable) {
+  struct Case {
+    Overrides overrides;
+    std::map<std::string, std::string> vars;
+    std::string says;
+  };
+  const std::string key_tail = "secret-tail-77";
+  const std::vector<Case> cases = {
+      {{}, {{"OPENAI_API_KEY", "sk-a\r\nX-Injected: " + key_tail}, {"MEND_LLM_MODEL", "m"}},
+       "OPENAI_API_KEY holds a carriage return (CR) at byte 5; it is not sent"},
+      {{}, {{"OPENAI_API_KEY", "sk-a\n" + key_tail}, {"MEND_LLM_MODEL", "m"}},
+       "OPENAI_API_KEY holds a line feed (LF) at byte 5"},
+      {{}, {{"OPENAI_API_KEY", "sk-a " + key_tail}, {"MEND_LLM_MODEL", "m"}}, "OPENAI_API_KEY holds a space at byte 5"},
+      {{}, {{"OPENAI_API_KEY", "sk-a\x7f" + key_tail}, {"MEND_LLM_MODEL", "m"}},
+       "OPENAI_API_KEY holds the control character 0x7f at byte 5"},
+      {{}, {{"OPENAI_BASE_URL", "http://h/v1"}, {"MEND_LLM_MODEL", "m\r\nX: y"}},
+       "MEND_LLM_MODEL holds a carriage return (CR) at byte 2"},
+      {{.model = "m\tx"}, {{"OPENAI_BASE_URL", "http://h/v1"}}, "--llm-model holds a tab at byte 2"},
+      {{}, {{"OPENAI_BASE_URL", "http://h/v1\r\nX: y"}, {"MEND_LLM_MODEL", "m"}},
+       "OPENAI_BASE_URL holds a carriage return (CR) at byte 12"},
+  };
+  for (const Case& c : cases) {
+    const auto config = configure(c.overrides, env(c.vars));
+    ASSERT_FALSE(config.has_value()) << c.says;
+    EXPECT_NE(config.error().message.find(c.says), std::string::npos) << config.error().message;
+    EXPECT_EQ(config.error().str().find(key_tail), std::string::npos) << config.error().str();
+    ASSERT_EQ(config.error().details.items.size(), 1u);
+    EXPECT_FALSE(config.error().details.items[0].hint.empty());
+  }
+  // A model name may hold spaces (only the key may not).
+  const auto config = configure({}, env({{"OPENAI_BASE_URL", "http://h/v1"}, {"MEND_LLM_MODEL", "my model"}}));
+  ASSERT_TRUE(config.has_value() && config->has_value());
 }
 
 TEST(LlmConfig, RedactReplacesEveryOccurrence) {
