@@ -1,6 +1,7 @@
 // The Chat Completions client against the loopback test server: every scripted exchange ends in its typed
 // outcome, retries follow the server's retry-after, and the key never appears in anything the client says.
 #include "chat_server.hpp"
+#include "llm_loopback.hpp"
 
 #include <mend/llm/chat.hpp>
 
@@ -17,17 +18,7 @@ using nlohmann::json;
 
 constexpr std::string_view test_key = "sk-test-3f9a1c77e2b14d0c9e5a";
 
-Config loopback(const test::ChatServer& server) {
-  Config config;
-  config.base_url = server.base_url();
-  config.model = "test-model";
-  config.api_key = Secret(std::string(test_key));
-  config.request_timeout = 2s;
-  config.max_retries = 2;
-  config.initial_backoff = 100ms;
-  config.max_backoff = 400ms;
-  return config;
-}
+Config loopback(const test::ChatServer& server) { return test::loopback_config(server, test_key); }
 
 // A client whose waits are recorded instead of slept, and whose log lines are kept.
 struct Recorder {

@@ -3,6 +3,7 @@
 // reports is quoted without the key, without control characters and bounded; a key that would inject header
 // lines is never sent.
 #include "chat_server.hpp"
+#include "llm_loopback.hpp"
 
 #include <mend/llm/chat.hpp>
 
@@ -20,14 +21,8 @@ using namespace std::chrono_literals;
 constexpr std::string_view test_key = "sk-hostile-5d1e9b27c04f8a3e";
 
 Config loopback(const test::ChatServer& server) {
-  Config config;
-  config.base_url = server.base_url();
-  config.model = "test-model";
-  config.api_key = Secret(std::string(test_key));
+  Config config = test::loopback_config(server, test_key);
   config.request_timeout = 60s;  // the limits, not the timeout, must end these
-  config.max_retries = 2;
-  config.initial_backoff = 1ms;
-  config.max_backoff = 1ms;
   return config;
 }
 
