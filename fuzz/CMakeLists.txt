@@ -1,5 +1,5 @@
-# libFuzzer targets (MEND_FUZZ=ON), each on the module whose readers it tries: the procedure parsers and the
-# io readers (cells, state, schedules, contingencies). They are built with clang++ whatever compiler builds the
+# libFuzzer targets (MEND_FUZZ=ON), each on the module whose readers it tries: the procedure parsers, the
+# io readers (cells, state, schedules, contingencies), the LLM client's answer reader and the console. They are built with clang++ whatever compiler builds the
 # rest, through custom commands, with -fsanitize=fuzzer,address,undefined; each module's sources, include root
 # and libraries come from its mend_module() declaration, so a target compiles exactly the modules it links.
 # Run one with a memory cap, e.g.
@@ -119,6 +119,8 @@ mend_fuzz_target(schedule_json io)
 mend_fuzz_target(schedule_csv io)
 mend_fuzz_target(contingency io)
 mend_fuzz_target(scenario io)
+# The LLM client's reader of Chat Completions replies (what a server reports is quoted without the key).
+mend_fuzz_target(llm_answer llm)
 # The console's HTTP server, over loopback (raw requests; no 5xx, still answering).
 mend_fuzz_target(console serve)
 
