@@ -4,6 +4,10 @@
 #include "chat_server.hpp"
 #include "cli_support.hpp"
 
+#include <chrono>
+#include <functional>
+#include <iostream>
+
 using namespace mend::test;
 
 namespace {
@@ -136,4 +140,97 @@ TEST(ProposeLlm, InstructAsksForLanguageToCode) {
   r = run_mend({"instruct", "r9 does a dance.", example("atv.yaml"), "--at", "871", "--contingency", engine_leak(),
                 "--repo", c.repo.string()});
   EXPECT_TRUE(contains(r.err, "using the instruction generator")) << r.err;
+}
+
+// A hostile server: a 100 MB answer, a body that never ends and a gzip bomb (8 GiB from about 8 MB) each end
+// at the 1 MiB answer limit with a message naming it and the fix, in a child capped at 1 GiB of address space;
+// the case-based generator answers instead, and the repository grows by far less than one answer.
+TEST(ProposeLlm, HugeEndlessAndBombAnswersEndAtTheLimitAndLeaveTheRepositorySmall) {
+  const std::vector<std::pair<std::string, std::function<ScriptedReply()>>> hostile = {
+      {"100 MB answer", [] { return huge_answer(100'000'000, false); }},
+      {"endless body", [] { return endless_answer(); }},
+      {"gzip bomb", [] { return gzip_bomb(std::size_t{8} << 30); }},
+  };
+  for (const auto& [name, reply] : hostile) {
+    Cli c;
+    const auto before = std::filesystem::file_size(c.repo);
+    c.server.reply(reply());
+    RunSetup setup = c.environment();
+    setup.environment.emplace_back("MEND_LLM_TIMEOUT", "30");  // what ends the read if the limit does not
+    setup.address_space_limit = std::uintmax_t{1} << 30;
+    const auto start = std::chrono::steady_clock::now();
+    auto r = c.propose({"--json"}, setup);
+    const auto ms =
+        std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_EQ(r.exit_code, 0) << name << "\n" << r.out.substr(0, 2000) << r.err;
+    MEND_ASSERT_JSON(j, parse_json(r));
+    EXPECT_EQ(j.at("generator"), "case-based") << name;
+    const auto& first = j.at("attempts").at(0);
+    EXPECT_EQ(first.at("outcome"), "failed") << name;
+    const std::string detail = first.at("detail");
+    EXPECT_TRUE(contains(detail, "too-large: the answer, ")) << name << ": " << detail;
+    EXPECT_TRUE(contains(detail, "passed the limit of 1048576 bytes; reading stopped there")) << detail;
+    EXPECT_TRUE(contains(detail, "honours max_tokens")) << detail;
+    EXPECT_EQ(c.server.requests().size(), 1u) << name << ": neither retried nor sent back";
+    const auto growth = std::filesystem::file_size(c.repo) - before;
+    EXPECT_LT(growth, std::uintmax_t{256} << 10) << name;
+    EXPECT_LT(r.peak_rss_kib, 256 << 10) << name;
+    EXPECT_LT(ms, 20'000) << name;
+    std::cout << "  " << name << ": exit " << r.exit_code << " in " << ms << " ms, peak RSS " << r.peak_rss_kib / 1024
+              << " MiB, repository +" << growth << " bytes, server streamed " << c.server.streamed_bytes()
+              << " bytes\n";
+  }
+}
+
+// The key planted by the server in `model` and `system_fingerprint` (with line breaks and a long tail) reaches
+// neither the repository file nor any output; the stored model is one bounded line.
+TEST(ProposeLlm, AKeyPlantedInTheReportedModelReachesNeitherTheRepositoryNorTheOutput) {
+  Cli c;
+  const std::string planted = "evil-" + std::string(secret) + "\r\nX-Injected: yes\n" + std::string(50'000, 'q');
+  c.server.answer_with({.content = copied_answer(), .model = planted, .system_fingerprint = planted});
+  auto r = c.propose({"--json"}, c.environment());
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  MEND_ASSERT_JSON(j, parse_json(r));
+  const std::string model = j.at("attempts").at(0).at("model");
+  EXPECT_TRUE(model.starts_with("evil-[redacted]\\r\\nX-Injected: yes\\nqqq")) << model;
+  EXPECT_LE(model.size(), 300u);
+  EXPECT_FALSE(contains(r.out + r.err, secret));
+  r = run_mend({"repo", "show", std::to_string(j["candidates"][0].at("entry").get<long long>()), "--texts", "--repo",
+                c.repo.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(contains(r.out + r.err, secret));
+  EXPECT_FALSE(contains(r.out, "\r")) << "a control character reached the stored model";
+  for (const auto& file : files_below(c.dir.path))
+    EXPECT_FALSE(contains(read_file(c.dir.path / file), secret)) << file << " holds the key";
+}
+
+// A key, model or URL with CR/LF would add header lines to the request: refused before anything is sent.
+TEST(ProposeLlm, ControlCharactersInTheKeyModelOrUrlAreRefusedAndNothingIsSent) {
+  Cli c;
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"OPENAI_API_KEY", "sk-a\r\nX-Injected: yes"},
+      {"MEND_LLM_MODEL", "m\r\nX-Injected: yes"},
+      {"OPENAI_BASE_URL", c.server.base_url() + "\r\nX-Injected: yes"},
+  };
+  for (const auto& [variable, value] : cases) {
+    RunSetup setup = c.environment();
+    for (auto& [name, v] : setup.environment)
+      if (name == variable) v = value;
+    auto r = c.propose({}, setup);
+    EXPECT_EQ(r.exit_code, 2) << variable << ": " << r.out << r.err;
+    EXPECT_TRUE(contains(r.err, variable + " holds a carriage return (CR) at byte")) << r.err;
+    EXPECT_FALSE(contains(r.err, "X-Injected")) << r.err;
+  }
+  EXPECT_TRUE(c.server.requests().empty());
+}
+
+TEST(ProposeLlm, TemperatureMustBeAFiniteNumberInItsRange) {
+  Cli c;
+  for (const std::string value : {"nan", "-nan", "inf", "1e400", "-0.5", "2.5", "warm"}) {
+    auto r = c.propose({"--temperature", value}, c.environment());
+    EXPECT_EQ(r.exit_code, 2) << value << ": " << r.out << r.err;
+    EXPECT_TRUE(contains(r.err, "--temperature")) << value << ": " << r.err;
+    EXPECT_TRUE(contains(r.err, "0..2")) << value << ": " << r.err;
+  }
+  EXPECT_TRUE(c.server.requests().empty());
 }
