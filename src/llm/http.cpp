@@ -14,8 +14,9 @@
 namespace mend::llm {
 namespace {
 
-// What one exchange has received so far. Returning less than it was given from a callback makes libcurl stop
-// the transfer (CURLE_WRITE_ERROR): that is how a limit ends it while the bytes arrive.
+// What one exchange has received so far. A write or header callback that returns less than it was given, or
+// a progress callback that returns non-zero, makes libcurl stop the transfer: that is how a limit ends it
+// while the bytes arrive.
 struct Receiver {
   HttpReply& reply;
   std::size_t header_bytes = 0;
