@@ -128,6 +128,16 @@ TEST(LlmClient, ConstraintFieldsFollowTheConfiguredServerKind) {
   EXPECT_FALSE(body.contains("grammar"));
 }
 
+// Bytes that are not UTF-8 (a cell's or an instruction's) are sent as U+FFFD: the body is still JSON, and
+// building it never throws.
+TEST(LlmClient, RequestTextThatIsNotUtf8IsSentWithReplacementCharacters) {
+  Config config;
+  config.base_url = "http://127.0.0.1:8080/v1";
+  config.model = "m";
+  const json body = json::parse(request_body(ask("caf\xff"), config));
+  EXPECT_EQ(body["messages"][1]["content"], "caf\xef\xbf\xbd");
+}
+
 TEST(LlmClient, RateLimitIsRetriedAfterTheServersRetryAfter) {
   test::ChatServer server;
   server.error(429, "rate_limit_exceeded", "Rate limit reached for requests", {{"retry-after", "1"}});
