@@ -87,6 +87,10 @@ std::expected<Found, model::Error> inspect(const std::filesystem::path& file) {
   return look_inside(file);
 }
 
+bool writable(const std::filesystem::path& file) {
+  return ::access(file.c_str(), W_OK) == 0 && !folder_is_read_only(file);
+}
+
 bool has_wal_file(const std::filesystem::path& file) {
   std::error_code ec;
   return std::filesystem::exists(file.string() + "-wal", ec);

@@ -26,6 +26,9 @@ enum class Found {
 // mode, which needs its -wal file there).
 [[nodiscard]] bool folder_is_read_only(const std::filesystem::path& file);
 
+// True when this process may write the file and create its -wal and -shm files beside it.
+[[nodiscard]] bool writable(const std::filesystem::path& file);
+
 // True when the file's -wal file is there (a writer has it open, or left commits in it).
 [[nodiscard]] bool has_wal_file(const std::filesystem::path& file);
 

@@ -222,6 +222,11 @@ std::expected<Repository, model::Error> Repository::open(const std::filesystem::
     }
     // An older schema: migrated once, as by any command, and then read.
   }
+  if (*found != detail::Found::absent && mode != Open::read && !detail::writable(file))
+    return std::unexpected(detail::file_error(
+        file, ErrorKind::unwritable,
+        "cannot be written (the file, or its folder, where the -wal file goes, is read-only): this command stores "
+        "in it; the commands that only read (review list|show, repo search|show|export) still work"));
   auto connection = Connection::open(file, *found == detail::Found::absent ? detail::Access::create : detail::Access::write);
   if (!connection) return std::unexpected(connection.error());
   Repository repo(std::make_unique<Database>(Database{std::move(*connection)}));

@@ -163,12 +163,14 @@ TEST(RepositoryOpen, AFileInAReadOnlyFolderOrAReadOnlyFileCanBeRead) {
   ASSERT_EQ(::chmod(folder.c_str(), 0555), 0);
   EXPECT_EQ(as_unprivileged([&] { return read_everything(file); }), 0);
   EXPECT_EQ(files_below(folder), std::vector<std::string>{"mend.db"});
-  // A command that writes says it cannot.
+  // A command that writes says it cannot, and why.
   EXPECT_EQ(as_unprivileged([&]() -> std::string {
               auto repo = Repository::open(file, Repository::Open::existing);
-              if (!repo) return "";
-              auto id = repo->propose(proposal(collision));
-              return id ? "a proposal was stored in a read-only file" : "";
+              if (repo) return "a read-only file was opened to write";
+              return repo.error().message.find("mend.db: cannot be written (the file, or its folder") ==
+                             std::string::npos
+                         ? repo.error().message
+                         : "";
             }),
             0);
   ::chmod(folder.c_str(), 0755);
