@@ -46,7 +46,9 @@ inline const model::Cell& atv_cell() {
 
 // What mend writes, mend reads: a cell that loads is written natively, and that file loads and writes the same.
 inline void native_round_trip(const model::Cell& cell, io::Syntax syntax) {
-  const std::string text = io::write_native(cell, syntax);
+  const auto written = io::write_native(cell, syntax);
+  require(written.has_value(), "a cell that loads cannot be written");
+  const std::string& text = *written;
   auto back = io::load_cell(put(syntax == io::Syntax::json ? "again.json" : "again.yaml", text));
   require(back.has_value(), "a cell mend wrote does not load back");
   require(io::write_native(back->cell, syntax) == text, "a cell mend wrote loads back different");

@@ -1,5 +1,6 @@
 // mend convert CELL [--format FORMAT] [-o OUT]: rewrites a cell in the native format (YAML or JSON) or the
 // authors' three files.
+#include "activity.hpp"
 #include "cell_arguments.hpp"
 #include "formats.hpp"
 #include "output.hpp"
@@ -16,13 +17,14 @@ struct ConvertOptions {
   std::string format;
   std::string out;
   std::string stem;
+  bool stem_given = false;  // an empty --stem is refused, not taken for none
   bool json = false;
 };
 
 // The authors' files are named after the cell: an explicit --stem (the writer refuses one that is not a plain
 // file name), else the cell's name, else the input's stem, made safe so that no cell chooses where files go.
 std::string authors_stem(const ConvertOptions& o, const model::Cell& cell, const frontend::CellFiles& files) {
-  if (!o.stem.empty()) return o.stem;
+  if (o.stem_given) return o.stem;
   if (std::string stem = io::file_stem_of(cell.name); !stem.empty()) return stem;
   if (std::string stem = io::file_stem_of(std::filesystem::path(files.label()).stem().string()); !stem.empty())
     return stem;
@@ -40,9 +42,21 @@ int run(const ConvertOptions& o, const GlobalOptions& global) {
     return report_usage("convert", "--format authors writes three files: name their directory with -o DIR", o.json);
   if (o.json && o.out.empty())
     return report_usage("convert", "--json reports what was written: name the output with -o OUT", o.json);
+  if (o.stem_given)
+    if (const std::string why = io::unsafe_stem(o.stem); !why.empty())
+      return report_usage("convert",
+                          "--stem '" + model::excerpt(o.stem) + "' cannot name the files: " + why +
+                              "; give a stem of letters, digits, '-', '_' and '.', or leave --stem out to use the "
+                              "cell's name",
+                          o.json);
   const frontend::CellFiles& files = cells->front();
-  auto loaded = frontend::load(files, global.compat);
+  auto loaded = [&] {
+    const Activity reading("reading '" + files.label() + "'");
+    return frontend::load(files, global.compat);
+  }();
   if (!loaded) return report_error(files.label(), loaded.error(), o.json);
+  const Activity writing("writing '" + (o.out.empty() ? std::string("standard output") : o.out) + "' from '" +
+                         files.label() + "'");
 
   model::Diagnostics warnings = loaded->diagnostics;
   std::vector<std::string> written;
@@ -64,12 +78,13 @@ int run(const ConvertOptions& o, const GlobalOptions& global) {
     for (const char* suffix : {"_htn.yaml", "_task_model.yaml", "_problem_description.yaml"})
       written.push_back((std::filesystem::path(o.out) / (stem + suffix)).string());
   } else {
-    const std::string text =
+    auto text =
         io::write_native(loaded->cell, *format == CellFormat::native_json ? io::Syntax::json : io::Syntax::yaml);
+    if (!text) return report_error(o.out.empty() ? files.label() : o.out, text.error(), o.json);
     if (o.out.empty()) {
-      std::cout << text;
+      std::cout << *text;
     } else {
-      auto w = write_files({{o.out, text}}, loaded->files, {});
+      auto w = write_files({{o.out, std::move(*text)}}, loaded->files, {});
       if (!w) return report_error(o.out, w.error(), o.json);
       written.push_back(o.out);
     }
@@ -97,7 +112,8 @@ const Registration registration{Command{
       add_format_option(app, o->format, cell_formats(),
                         "Output format: native-yaml, native-json or authors (--to is its older name)", "--format,--to");
       app.add_option("-o,--output", o->out, "Output file (native formats) or directory (authors)");
-      app.add_option("--stem", o->stem, "File name stem for --format authors (default: the cell's name)");
+      app.add_option("--stem", o->stem, "File name stem for --format authors (default: the cell's name)")
+          ->each([o](const std::string&) { o->stem_given = true; });
       app.add_flag("--json", o->json, "Print one JSON object: {cell, ok, to, written: [files], diagnostics, exit_code}");
       return [o, &global] { return run(*o, global); };
     },

@@ -1,4 +1,5 @@
 // mend export-model CELL [--format minizinc|lp]: the same scheduling problem for other solvers.
+#include "activity.hpp"
 #include "cell_arguments.hpp"
 #include "formats.hpp"
 #include "output.hpp"
@@ -32,8 +33,13 @@ int run_export(const ExportArgs& args, const GlobalOptions& global) {
   auto format = choose_format(args.format, args.out, model_formats(), exporter::ModelFormat::minizinc);
   if (!format) return report_usage("export-model", format.error(), false);
   const frontend::CellFiles& files = cells->front();
-  auto loaded = frontend::load(files, global.compat);
+  auto loaded = [&] {
+    const Activity reading("reading '" + files.label() + "'");
+    return frontend::load(files, global.compat);
+  }();
   if (!loaded) return report_error(files.label(), loaded.error(), false);
+  const Activity writing("writing '" + (args.out.empty() ? std::string("standard output") : args.out) +
+                         "', the model of '" + files.label() + "'");
   model::Cell cell = std::move(loaded->cell);
   if (args.products > 0) {
     auto many = schedule::replicate_products(cell, args.products);

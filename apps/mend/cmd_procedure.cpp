@@ -140,7 +140,9 @@ int run_apply(const ProcedureArgs& args, const GlobalOptions& global) {
   if (!args.out.empty()) {
     const auto format = *choose_format({}, args.out, cell_formats(), CellFormat::native_yaml);
     const auto syntax = format == CellFormat::native_json ? io::Syntax::json : io::Syntax::yaml;
-    files.push_back({args.out, io::write_native(applied->cell, syntax)});
+    auto text = io::write_native(applied->cell, syntax);
+    if (!text) return report_error(args.out, text.error(), args.json);
+    files.push_back({args.out, std::move(*text)});
   }
   if (!args.state_out.empty()) {
     const auto syntax = *choose_format({}, args.state_out, state_formats(), io::Syntax::yaml);

@@ -130,8 +130,9 @@ std::expected<void, std::pair<std::string, model::Error>> write_outputs(const Re
     files.emplace_back(a.gantt, viz::gantt_html(r.cell, r.plan.schedule, {.title = title, .state = &r.state}));
   if (!a.out.empty()) {
     const auto format = *choose_format({}, a.out, cell_formats(), CellFormat::native_yaml);
-    files.emplace_back(a.out, io::write_native(r.cell, format == CellFormat::native_json ? io::Syntax::json
-                                                                                          : io::Syntax::yaml));
+    auto text = io::write_native(r.cell, format == CellFormat::native_json ? io::Syntax::json : io::Syntax::yaml);
+    if (!text) return std::unexpected(std::pair{a.out, std::move(text.error())});
+    files.emplace_back(a.out, std::move(*text));
   }
   if (!a.state_out.empty())
     files.emplace_back(a.state_out,

@@ -287,7 +287,7 @@ int run(const RunArgs& given, const GlobalOptions& global) {
 
   if (!resuming) {
     const report::Json header{{"args", args_json(a)}, {"compat", frontend::compat_name(compat)},
-                              {"cell", io::write_native(cell, io::Syntax::json)}, {"events_text", events_text}};
+                              {"cell", io::write_native(cell, io::Syntax::json).value()}, {"events_text", events_text}};
     auto started = execute::Journal::start(*repo, header.dump());
     if (!started) return report_error(repo_file, started.error(), a.json);
     journal.emplace(std::move(*started));

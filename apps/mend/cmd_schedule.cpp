@@ -1,5 +1,6 @@
 // mend schedule CELL: plans every remaining task from an execution state, checks the result with the
 // independent checker, prints a summary and writes the requested files (JSON, CSV, authors' YAML, Gantt).
+#include "activity.hpp"
 #include "cell_arguments.hpp"
 #include "formats.hpp"
 #include "interrupt.hpp"
@@ -105,8 +106,13 @@ int run_schedule(const ScheduleArgs& args, const GlobalOptions& global) {
   auto out_format = choose_format(args.format, args.out, schedule_formats(), ScheduleFormat::json);
   if (!out_format) return report_usage("schedule", out_format.error(), args.json);
   const frontend::CellFiles& files = cells->front();
-  auto loaded = frontend::load(files, global.compat);
+  auto loaded = [&] {
+    const Activity reading("reading '" + files.label() + "'");
+    return frontend::load(files, global.compat);
+  }();
   if (!loaded) return report_error(files.label(), loaded.error(), args.json);
+  const Activity planning("planning '" + files.label() + "'" +
+                          (args.products > 0 ? " for " + std::to_string(args.products) + " products" : std::string()));
   model::Cell cell = std::move(loaded->cell);
   if (args.products > 0) {
     auto many = schedule::replicate_products(cell, args.products);
@@ -155,9 +161,13 @@ int run_schedule(const ScheduleArgs& args, const GlobalOptions& global) {
   if (!args.allocation.empty()) files_out.emplace_back(args.allocation, ScheduleFormat::allocation);
   if (!args.gantt.empty()) files_out.emplace_back(args.gantt, ScheduleFormat::gantt);
   std::vector<io::OutputFile> outputs;
-  for (const auto& [path, format] : files_out) outputs.push_back({path, schedule_text(format, cell, s, facts, gantt)});
+  for (const auto& [path, format] : files_out) {
+    const Activity writing("writing '" + path + "', the schedule of '" + files.label() + "'");
+    outputs.push_back({path, schedule_text(format, cell, s, facts, gantt)});
+  }
   if (auto written = write_files(outputs, loaded->files, {args.state}); !written)
     return report_error(files.label(), written.error(), args.json);
+  const Activity printing("printing the schedule of '" + files.label() + "'");
 
   const int code = report::complete(s, checked) ? Exit::ok : Exit::problems;
   if (args.json) {

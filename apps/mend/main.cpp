@@ -1,4 +1,5 @@
 // mend: keeps human-robot assembly cells running when things go wrong.
+#include "activity.hpp"
 #include "command.hpp"
 
 #include <mend/frontend/cell_input.hpp>
@@ -9,6 +10,7 @@
 #include <csignal>
 #include <iostream>
 #include <map>
+#include <new>
 #include <optional>
 
 namespace mend::cli {
@@ -99,6 +101,8 @@ int dispatch(int argc, char** argv) {
     if (sub->parsed()) {
       try {
         return run();
+      } catch (const std::bad_alloc&) {
+        return report_out_of_memory();
       } catch (const std::exception& e) {
         std::cerr << "mend: internal error: " << e.what() << "\n";
         return bad_input;
@@ -111,6 +115,7 @@ int dispatch(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  mend::cli::handle_out_of_memory();
   // A write past the file-size limit then fails, and is reported, instead of killing mend half-way.
   std::signal(SIGXFSZ, SIG_IGN);
   const int code = dispatch(argc, argv);

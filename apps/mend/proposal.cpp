@@ -2,6 +2,7 @@
 
 #include "detection_request.hpp"
 
+#include "activity.hpp"
 #include "cell_arguments.hpp"
 #include "output.hpp"
 #include "repository_arguments.hpp"
@@ -147,7 +148,10 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
   auto cells = frontend::cells(a.input, frontend::CellCount::one);
   if (!cells) return report_usage(command, cells.error().message, a.json);
   const frontend::RecoveryRequest request = detection_request(a, cells->front(), global.compat);
-  auto inputs = frontend::read_detection_inputs(request);
+  auto inputs = [&] {
+    const Activity reading("reading '" + request.cell.label() + "' and '" + a.contingency + "'");
+    return frontend::read_detection_inputs(request);
+  }();
   if (!inputs) return report_error(inputs.error().input, inputs.error().error, a.json);
   if (inputs->contingencies.size() != 1)
     return report_usage(command,
@@ -180,6 +184,7 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
                         .max_candidates = a.candidates};
   if (a.show_prompt) return print_prompt(generate::build_prompt(req, a.format), a.json);
 
+  const Activity proposing("proposing procedures for '" + a.contingency + "' on '" + request.cell.label() + "'");
   GeneratorChoice choice;
   if (auto configured = choice.configure(a.llm); !configured)
     return report_usage(command, configured.error().str(), a.json);
@@ -221,6 +226,7 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
     if (owner[*c.attempt] != &c) return {};
     return {proposal->attempts[*c.attempt]};
   };
+  const Activity storing("storing the candidates in '" + repository_file(a.repo) + "'");
   auto stored = repo->transaction([&]() -> std::expected<void, model::Error> {
     std::vector<model::Attempt> unowned;
     for (std::size_t i = 0; i < owner.size(); ++i)

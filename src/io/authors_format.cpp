@@ -442,6 +442,8 @@ std::expected<model::Diagnostics, model::Error> write_authors(const model::Cell&
   problem["task_model_id"] = tm_file;
   problem["htn_model_id"] = htn_file;
 
+  const Json htn = authors_node(cell, cell.root);
+  if (auto nested = detail::check_nesting(htn, cell); !nested) return std::unexpected(std::move(nested.error()));
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) {
@@ -449,7 +451,7 @@ std::expected<model::Diagnostics, model::Error> write_authors(const model::Cell&
     failure.message = "cannot create the directory '" + dir.string() + "': " + ec.message();
     return std::unexpected(failure);
   }
-  auto written = write_outputs({{dir / htn_file, detail::emit_yaml(authors_node(cell, cell.root))},
+  auto written = write_outputs({{dir / htn_file, detail::emit_yaml(htn)},
                                  {dir / tm_file, detail::emit_yaml(task_model)},
                                  {dir / pd_file, detail::emit_yaml(problem)}},
                                 inputs);

@@ -70,6 +70,10 @@ void read_rule_sections(Reading& r, const Value& doc);
 Json native_json(const model::Cell& cell);
 // Emits JSON data as YAML (block style, small scalar-only collections in flow style).
 std::string emit_yaml(const Json& data);
+// Refuses a document that the readers would not take back for its nesting (DocumentLimits::max_depth maps
+// and lists, the same in YAML and JSON), naming the deepest node of the cell's HTN and the fix; checked by
+// every cell writer before anything is written.
+std::expected<void, model::Error> check_nesting(const Json& document, const model::Cell& cell);
 
 // Reads the authors' three files; problem_description may be empty (agents are then taken from the task model).
 std::expected<Reading, model::Error> read_authors(const std::filesystem::path& htn,

@@ -11,6 +11,7 @@
 #include <iterator>
 #include <istream>
 #include <streambuf>
+#include <system_error>
 #include <thread>
 #include <unordered_map>
 
@@ -544,7 +545,8 @@ std::expected<Value, model::Error> parse_document(std::string_view text, Syntax 
     return std::unexpected(unreadable(e.message, e.mark, e.code, e.hint));
   } catch (const std::bad_alloc&) {
     return std::unexpected(unreadable("not enough memory to read the input", {file, 0, 0}, "limit",
-                                      "split it into smaller files"));
+                                      "give mend more memory (a higher `ulimit -v`) or split the input into "
+                                      "smaller files"));
   }
 }
 
@@ -557,7 +559,12 @@ std::expected<Value, model::Error> read_document(const std::filesystem::path& pa
   // taken from an allocator arena of their own: once the tree is freed, that arena is empty and its pages
   // can go back to the system, instead of being pinned by whatever the caller built in the meantime.
   std::optional<std::expected<Value, model::Error>> parsed;
-  std::thread([&] { parsed = parse_file_text(*text, path, limits); }).join();
+  try {
+    std::thread([&] { parsed = parse_file_text(*text, path, limits); }).join();
+  } catch (const std::system_error&) {
+    // No thread to be had (no memory left for its stack): parse here, sharing the caller's arena.
+    return parse_file_text(*text, path, limits);
+  }
   return std::move(*parsed);
 }
 

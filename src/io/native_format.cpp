@@ -468,6 +468,37 @@ Json native_json(const model::Cell& cell) {
   return j;
 }
 
+std::expected<void, model::Error> check_nesting(const Json& document, const model::Cell& cell) {
+  // The deepest chain of maps and lists, walked without recursion.
+  const std::size_t limit = DocumentLimits{}.max_depth;
+  std::size_t deepest = 0;
+  std::vector<std::pair<const Json*, std::size_t>> open{{&document, 1}};
+  while (!open.empty()) {
+    const auto [j, depth] = open.back();
+    open.pop_back();
+    if (!j->is_structured()) continue;
+    deepest = std::max(deepest, depth);
+    for (const auto& item : *j) open.emplace_back(&item, depth + 1);
+  }
+  if (deepest <= limit) return {};
+  // The HTN makes the depth: name its deepest node.
+  std::vector<std::size_t> level(cell.nodes.size(), 0);
+  model::NodeId bottom = cell.root;
+  for (model::NodeId id : cell.preorder())
+    for (model::NodeId child : cell.node(id).children) {
+      level[child.index()] = level[id.index()] + 1;
+      if (level[child.index()] > level[bottom.index()]) bottom = child;
+    }
+  const std::string levels = std::to_string(level[bottom.index()] + 1);
+  model::Error e{"the HTN is " + levels + " levels deep: written, the file would nest " + std::to_string(deepest) +
+                     " maps and lists, more than the " + std::to_string(limit) + " mend reads back",
+                 {}, model::ErrorKind::unwritable};
+  e.details.error("too-deep-to-write", e.message, cell.node(bottom).mark, cell.path(bottom),
+                  "flatten the HTN (merge nested sequential or parallel nodes): mend reads about " +
+                      std::to_string((limit - 2) / 2) + " HTN levels back");
+  return std::unexpected(std::move(e));
+}
+
 std::string emit_yaml(const Json& data) {
   YAML::Emitter out;
   out.SetIndent(2);
@@ -479,8 +510,9 @@ std::string emit_yaml(const Json& data) {
 
 namespace mend::io {
 
-std::string write_native(const model::Cell& cell, Syntax syntax) {
+std::expected<std::string, model::Error> write_native(const model::Cell& cell, Syntax syntax) {
   const detail::Json data = detail::native_json(cell);
+  if (auto nested = detail::check_nesting(data, cell); !nested) return std::unexpected(std::move(nested.error()));
   if (syntax == Syntax::json) return data.dump(2) + "\n";
   return detail::emit_yaml(data);
 }

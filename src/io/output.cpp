@@ -73,10 +73,18 @@ struct Pending {
   fs::path temporary;
 };
 
-void remove_temporaries(const std::vector<Pending>& pending) {
-  for (const auto& p : pending)
-    if (!p.temporary.empty()) ::unlink(p.temporary.c_str());
-}
+// The temporaries not renamed yet are removed however writing ends: an error, or an exception such as
+// std::bad_alloc on the way.
+struct PendingFiles {
+  std::vector<Pending> files;
+  explicit PendingFiles(std::size_t n) : files(n) {}
+  PendingFiles(const PendingFiles&) = delete;
+  PendingFiles& operator=(const PendingFiles&) = delete;
+  ~PendingFiles() {
+    for (const auto& p : files)
+      if (!p.temporary.empty()) ::unlink(p.temporary.c_str());
+  }
+};
 
 // What makes an output unacceptable before anything is written.
 Problem refusal(const std::vector<OutputFile>& files, std::size_t i, const std::vector<fs::path>& inputs) {
@@ -166,18 +174,14 @@ std::expected<void, model::Error> write_outputs(const std::vector<OutputFile>& f
   for (std::size_t i = 0; i < files.size(); ++i)
     if (Problem refused = refusal(files, i, inputs); refused.found()) return std::unexpected(failure(refused));
 
-  std::vector<Pending> pending(files.size());
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    if (Problem failed = write_one(files[i], pending[i]); failed.found()) {
-      remove_temporaries(pending);
-      return std::unexpected(failure(failed));
-    }
-  }
+  PendingFiles written(files.size());
+  std::vector<Pending>& pending = written.files;
+  for (std::size_t i = 0; i < files.size(); ++i)
+    if (Problem failed = write_one(files[i], pending[i]); failed.found()) return std::unexpected(failure(failed));
   for (std::size_t i = 0; i < pending.size(); ++i) {
     if (pending[i].temporary.empty()) continue;
     if (::rename(pending[i].temporary.c_str(), pending[i].target.c_str()) != 0) {
       const int error = errno;
-      remove_temporaries(pending);
       return std::unexpected(failure({"output-failed", "cannot replace " + quoted(files[i].path) + " (" + cause(error) + ")",
                                       "check that the folder is writable"}));
     }

@@ -4,6 +4,7 @@
 #include <mend/model/text_input.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace mend::io {
 namespace {
@@ -34,8 +35,14 @@ void read_event(const Value& v, const model::Cell& cell, double previous, model:
   const Value* at = v.find("at");
   const auto seconds = at ? at->number() : std::nullopt;
   if (!seconds) {
-    problems.error(at ? "wrong-type" : "missing-time", "an event needs its time `at` in seconds", at ? mark_of(*at) : e.mark,
-                   {}, "add at: SECONDS (on the cell clock, from 0)");
+    problems.error(at ? "wrong-type" : "missing-time",
+                   at ? "event time '" + model::excerpt(at->text) + "' is not a number of seconds"
+                      : std::string("an event needs its time `at` in seconds"),
+                   at ? mark_of(*at) : e.mark, {}, "add at: SECONDS (on the cell clock, from 0)");
+  } else if (!std::isfinite(*seconds)) {
+    // Like .nan, an infinity is no number of seconds at all: the file cannot be read as a scenario (exit 2).
+    problems.error("wrong-type", "event time '" + model::excerpt(at->text) + "' is not a finite number of seconds",
+                   mark_of(*at), {}, model::time_range_hint());
   } else if (auto bad = model::time_range_problem(*seconds); bad || *seconds < 0) {
     problems.error("time-range", "event time " + model::format_number(*seconds) + " " + (bad ? *bad : "is negative"),
                    mark_of(*at), {}, model::time_range_hint());

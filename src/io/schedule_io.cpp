@@ -19,11 +19,25 @@ using schedule::Schedule;
 
 using Json = nlohmann::ordered_json;
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
+// A spreadsheet opening the CSV takes a text field starting with one of these as a formula (OWASP, "CSV
+// Injection"); the escape quote itself is among them, so that the escape reads back without ambiguity.
+constexpr std::string_view formula_starts = "=+-@\t\r'";
+
+// A text field (an id, a path, a reason) as a CSV field: one starting like a formula gets a leading ' and is
+// quoted, so a spreadsheet shows it as text; fields holding a comma, quote or line break are quoted (RFC 4180).
+std::string csv_text_field(const std::string& s) {
+  const bool formula = !s.empty() && formula_starts.find(s.front()) != std::string_view::npos;
+  if (!formula && s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = formula ? "\"'" : "\"";
   for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
+}
+
+// The text csv_text_field wrote: the escape quote before a formula start is dropped.
+std::string csv_text(std::string field) {
+  if (field.size() >= 2 && field.front() == '\'' && formula_starts.find(field[1]) != std::string_view::npos)
+    field.erase(0, 1);
+  return field;
 }
 
 // A file that is not a schedule at all (the wrong shape, no CSV header) is unreadable, like any input that
@@ -261,13 +275,13 @@ std::expected<LoadedSchedule, model::Error> from_csv(std::string_view text, cons
       auto it = column.find(name);
       return it != column.end() && it->second < fields.size() ? fields[it->second] : std::string();
     };
-    auto id = b.task(field("task"), mark);
+    auto id = b.task(csv_text(field("task")), mark);
     if (!id) continue;
     if (field("origin") == "blocked") {
-      loaded.schedule.blocked.push_back({*id, field("reason")});
+      loaded.schedule.blocked.push_back({*id, csv_text(field("reason"))});
       continue;
     }
-    auto ag = b.agent(field("agent"), mark);
+    auto ag = b.agent(csv_text(field("agent")), mark);
     Value st, en;
     st.kind = en.kind = Value::Kind::scalar;
     st.text = field("start");
@@ -343,14 +357,14 @@ std::string write_schedule_csv(const model::Cell& cell, const Schedule& s) {
   std::string out = "task,path,agent,start,end,duration,origin,reason\n";
   for (std::size_t i : by_start(s)) {
     const auto& a = s.assignments[i];
-    out += csv_field(cell.node(a.task).name) + "," + csv_field(cell.path(a.task)) + "," +
-           csv_field(cell.agent(a.agent).name) + "," + model::exact_number(a.start) + "," +
+    out += csv_text_field(cell.node(a.task).name) + "," + csv_text_field(cell.path(a.task)) + "," +
+           csv_text_field(cell.agent(a.agent).name) + "," + model::exact_number(a.start) + "," +
            model::exact_number(a.end) + "," + model::format_number(a.end - a.start) + "," +
            std::string(model::to_string(a.origin)) + ",\n";
   }
   for (const auto& b : s.blocked)
-    out += csv_field(cell.node(b.task).name) + "," + csv_field(cell.path(b.task)) + ",,,,,blocked," +
-           csv_field(b.reason) + "\n";
+    out += csv_text_field(cell.node(b.task).name) + "," + csv_text_field(cell.path(b.task)) + ",,,,,blocked," +
+           csv_text_field(b.reason) + "\n";
   return out;
 }
 

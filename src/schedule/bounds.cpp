@@ -23,9 +23,10 @@ Time integer_load(const std::vector<std::pair<Time, Time>>& free_and_duration, s
   }
   auto fits = [&](Time t) {
     std::int64_t count = 0;
+    // Stops once n fit: on many fast agents the full sum could pass the range of std::int64_t.
     for (const auto& [free, p] : free_and_duration)
-      if (t > free) count += (t - free) / p;
-    return count >= n;
+      if (t > free && (count += (t - free) / p) >= n) return true;
+    return false;
   };
   while (lo < hi) {
     const Time mid = lo + (hi - lo) / 2;

@@ -16,6 +16,8 @@ std::vector<Time> spread(std::vector<Time> v, std::size_t count) {
   std::sort(v.begin(), v.end());
   v.erase(std::unique(v.begin(), v.end()), v.end());
   if (v.size() <= count) return v;
+  // One value is the smallest alone (the spread below divides by count - 1).
+  if (count <= 1) return {v.front()};
   std::vector<Time> picked;
   for (std::size_t i = 0; i < count; ++i) picked.push_back(v[i * (v.size() - 1) / (count - 1)]);
   picked.erase(std::unique(picked.begin(), picked.end()), picked.end());

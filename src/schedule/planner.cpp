@@ -5,6 +5,8 @@
 #include "neighbourhood.hpp"
 #include "problem.hpp"
 
+#include <mend/model/number.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <memory>
@@ -420,6 +422,20 @@ std::expected<PlanResult, model::Error> take_given(const model::Cell& cell, cons
   return PlanResult{given, {}};
 }
 
+// Every time mend reads is within ±model::max_time_s, so a schedule ending later could be written but not read
+// back (by `mend check`, a resume, another tool): refused, whether the lower bound says so before the search or
+// the schedule found ends there.
+std::optional<model::Error> ends_beyond_time_range(double end, const char* what) {
+  if (end <= model::max_time_s) return std::nullopt;
+  model::Error e;
+  e.message = std::string(what) + " ends at " + model::format_number(end) + " s, " +
+              *model::time_range_problem(end) + ": a schedule file holding it could not be read back";
+  e.details.error("schedule-out-of-range", e.message, {}, {},
+                  "plan fewer products or tasks, or shorter durations, so that the work ends within " +
+                      model::format_number(model::max_time_s) + " s");
+  return e;
+}
+
 }  // namespace
 
 std::expected<PlanResult, model::Error> plan(const model::Cell& cell, const model::ExecutionState& state,
@@ -431,6 +447,8 @@ std::expected<PlanResult, model::Error> plan(const model::Cell& cell, const mode
   // The flexible-cell bounds cost about as much as a first schedule; on cells that the first schedules
   // already prove (the authors' ATV cells) they are not needed.
   const auto bounds = detail::compute_bounds(cell, *problem, false);
+  if (auto beyond = ends_beyond_time_range(problem->seconds(bounds.best), "every schedule of this cell"))
+    return std::unexpected(std::move(*beyond));
   const std::uint32_t threads = std::clamp<std::uint32_t>(options.threads, 1, 64);
   std::vector<std::unique_ptr<Search>> searches;
   for (std::uint32_t k = 0; k < threads; ++k)
@@ -475,7 +493,11 @@ std::expected<PlanResult, model::Error> plan(const model::Cell& cell, const mode
   }
   std::vector<const Search*> all;
   for (const auto& search : searches) all.push_back(search.get());
-  return searches.front()->result(all);
+  auto result = searches.front()->result(all);
+  double end = 0;
+  for (const auto& a : result.schedule.assignments) end = std::max(end, a.end);
+  if (auto beyond = ends_beyond_time_range(end, "the best schedule found")) return std::unexpected(std::move(*beyond));
+  return result;
 }
 
 }  // namespace mend::schedule

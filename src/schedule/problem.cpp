@@ -32,10 +32,12 @@ double pick_resolution(const model::Cell& cell, const model::ExecutionState& sta
     values.push_back(window.from);
     if (window.until) values.push_back(*window.until);
   }
-  for (double resolution : {1.0, 0.1, 0.01, 0.001})
+  // Down to a microsecond: a clock of milliseconds made sub-millisecond durations 0 and failed the checker.
+  // Rounded to a microsecond, a time is off by at most 0.5 µs, inside the checker's tolerance of 1 µs.
+  for (double resolution : {1.0, 0.1, 0.01, 0.001, 1e-4, 1e-5, 1e-6})
     if (std::all_of(values.begin(), values.end(), [&](double v) { return representable(v, resolution); }))
       return resolution;
-  return 0.001;
+  return 1e-6;
 }
 
 model::Error error_at(const model::Cell& cell, model::NodeId node, std::string code, std::string message,

@@ -87,8 +87,8 @@ struct Problem {
   }
 };
 
-// Builds the problem; the resolution 0 picks the coarsest of 1, 0.1, 0.01, 0.001 s that represents
-// every duration and time of the input exactly (else 0.001 s, rounded). Errors name a time or duration
+// Builds the problem; the resolution 0 picks the coarsest of 1, 0.1, ..., 0.000001 s that represents
+// every duration and time of the input exactly (else 0.000001 s, rounded). Errors name a time or duration
 // outside the model's range (model/number.hpp) and a horizon beyond max_horizon ticks.
 [[nodiscard]] std::expected<Problem, model::Error> compile(const model::Cell& cell, const model::ExecutionState& state,
                                                            double resolution);

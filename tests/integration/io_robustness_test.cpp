@@ -178,7 +178,7 @@ TEST(IoRobustness, DeepestReadableCellRoundTrips) {
   ASSERT_TRUE(original) << original.error().str();
   for (auto syntax : {io::Syntax::yaml, io::Syntax::json}) {
     auto back = io::load_cell(dir.file(syntax == io::Syntax::yaml ? "back.yaml" : "back.json",
-                                       io::write_native(original->cell, syntax)));
+                                       io::write_native(original->cell, syntax).value()));
     ASSERT_TRUE(back) << deepest << " levels: " << back.error().str();
     EXPECT_EQ(back->cell.nodes.size(), original->cell.nodes.size());
   }

@@ -234,7 +234,7 @@ TEST(ScheduleCli, SaysWhenPropagationProvesTheSchedule) {
   mend::test::TempDir dir;
   const auto product = mend::schedule::generate_flexible_cell({.tasks = 40, .seed = 1});
   const auto file = (dir.path / "flexible.yaml").string();
-  std::ofstream(file) << mend::io::write_native(*mend::schedule::replicate_products(product, 2), mend::io::Syntax::yaml);
+  std::ofstream(file) << mend::io::write_native(*mend::schedule::replicate_products(product, 2), mend::io::Syntax::yaml).value();
   const auto json = (dir.path / "s.json").string();
   auto r = run_mend({"schedule", file, "-o", json, "--time-limit", "10"});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;

@@ -229,7 +229,7 @@ TEST(IoAuthors, AuthorsNativeAuthorsRoundTrips) {
     // authors -> native -> authors
     for (auto syntax : {io::Syntax::yaml, io::Syntax::json}) {
       auto native = io::load_cell(dir.file(syntax == io::Syntax::yaml ? "n.yaml" : "n.json",
-                                           io::write_native(original->cell, syntax)),
+                                           io::write_native(original->cell, syntax).value()),
                                   c.options);
       ASSERT_TRUE(native) << c.file << ": " << native.error().str();
       EXPECT_EQ(test::cell_difference(original->cell, native->cell), "") << c.file;

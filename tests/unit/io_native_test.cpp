@@ -110,16 +110,16 @@ TEST(IoNative, YamlJsonYamlRoundTripIsLossless) {
   TempDir dir;
   auto original = io::load_cell(dir.file("small.yaml", small_cell));
   ASSERT_TRUE(original) << original.error().str();
-  const std::string json = io::write_native(original->cell, io::Syntax::json);
+  const std::string json = io::write_native(original->cell, io::Syntax::json).value();
   auto from_json = io::load_cell(dir.file("small.json", json));
   ASSERT_TRUE(from_json) << from_json.error().str() << "\n" << json;
   EXPECT_EQ(test::cell_difference(original->cell, from_json->cell), "");
-  const std::string yaml = io::write_native(from_json->cell, io::Syntax::yaml);
+  const std::string yaml = io::write_native(from_json->cell, io::Syntax::yaml).value();
   auto from_yaml = io::load_cell(dir.file("again.yaml", yaml));
   ASSERT_TRUE(from_yaml) << from_yaml.error().str() << "\n" << yaml;
   EXPECT_EQ(test::cell_difference(original->cell, from_yaml->cell), "");
   // Writing is deterministic: the same cell gives the same text.
-  EXPECT_EQ(io::write_native(from_yaml->cell, io::Syntax::yaml), yaml);
+  EXPECT_EQ(io::write_native(from_yaml->cell, io::Syntax::yaml).value(), yaml);
 }
 
 TEST(IoNative, AwkwardNamesAndNumbersSurviveTheRoundTrip) {
@@ -134,7 +134,7 @@ TEST(IoNative, AwkwardNamesAndNumbersSurviveTheRoundTrip) {
   cell.node(t2).capabilities.push_back({h, model::Duration{model::Duration::Kind::uniform, 1.0 / 3, 2.5}, {}});
   TempDir dir;
   for (auto syntax : {io::Syntax::yaml, io::Syntax::json}) {
-    const std::string text = io::write_native(cell, syntax);
+    const std::string text = io::write_native(cell, syntax).value();
     auto back = io::load_cell(dir.file(syntax == io::Syntax::yaml ? "c.yaml" : "c.json", text));
     ASSERT_TRUE(back) << back.error().str() << "\n" << text;
     EXPECT_EQ(test::cell_difference(cell, back->cell), "") << text;
@@ -276,7 +276,7 @@ TEST(IoNative, DocumentedExampleLoadsAndAgreesWithTheSchema) {
   const auto schema = nlohmann::json::parse(read_text(test::source_dir() / "docs" / "cell.schema.json"));
   EXPECT_EQ(schema["$schema"], "https://json-schema.org/draft/2020-12/schema");
   // The example, as JSON, has every required key and no key the schema does not know, at each level checked.
-  const auto cell = nlohmann::json::parse(io::write_native(loaded->cell, io::Syntax::json));
+  const auto cell = nlohmann::json::parse(io::write_native(loaded->cell, io::Syntax::json).value());
   auto agrees = [](const nlohmann::json& object, const nlohmann::json& def, const std::string& where) {
     ASSERT_TRUE(def.contains("properties")) << where;
     for (const auto& key : def.value("required", nlohmann::json::array()))

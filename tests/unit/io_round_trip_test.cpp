@@ -63,7 +63,7 @@ TEST(IoRoundTrip, WhatMendWritesMendReads) {
 
     for (auto syntax : {io::Syntax::yaml, io::Syntax::json}) {
       const std::string name = syntax == io::Syntax::yaml ? "cell.yaml" : "cell.json";
-      auto back = io::load_cell(dir.file(name, io::write_native(cell, syntax)));
+      auto back = io::load_cell(dir.file(name, io::write_native(cell, syntax).value()));
       ASSERT_TRUE(back) << name << ": " << back.error().str();
       EXPECT_EQ(test::cell_difference(cell, back->cell), "") << name;
     }

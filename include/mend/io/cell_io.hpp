@@ -42,11 +42,14 @@ std::expected<LoadedCell, model::Error> load_authors_cell(const std::filesystem:
 // directory, not YAML/JSON...).
 std::expected<LoadedCell, model::Error> check_cell(const std::filesystem::path& path, const LoadOptions& = {});
 
-std::string write_native(const model::Cell&, Syntax);
+// The cell as native YAML or JSON; refused (an `unwritable` error naming the deepest node) when its HTN is
+// nested deeper than mend's readers take back (about 239 levels, docs/robustness.md).
+std::expected<std::string, model::Error> write_native(const model::Cell&, Syntax);
 
 // Writes <dir>/<stem>_htn.yaml, <stem>_task_model.yaml, <stem>_problem_description.yaml through
 // write_outputs (none of them may replace one of `inputs`); error if the cell holds content the authors'
-// format cannot express, or if the stem is not a plain file name (io::unsafe_stem); what is lost
+// format cannot express, if the stem is not a plain file name (io::unsafe_stem), or if the HTN is nested deeper
+// than the readers take back; what is lost
 // (non-deterministic durations, parts, stations, agent kinds) is listed as warnings in the returned Diagnostics.
 std::expected<model::Diagnostics, model::Error> write_authors(const model::Cell&, const std::filesystem::path& dir,
                                                               const std::string& stem,

@@ -3,7 +3,7 @@
 // rules of docs/semantics.md, minimising the makespan, with a lower bound that proves optimality when met.
 //
 // Time is integral inside the engine: durations and times are multiples of PlanOptions::resolution_s
-// (by default the coarsest of 1, 0.1, 0.01, 0.001 s that is exact for the input; the authors' files
+// (by default the coarsest of 1, 0.1, ..., 0.000001 s that is exact for the input; the authors' files
 // use whole seconds), so schedules are exact in that unit.
 #include <mend/model/cell.hpp>
 #include <mend/model/diagnostic.hpp>
