@@ -62,13 +62,12 @@ int run(const ConvertOptions& o, const GlobalOptions& global) {
   std::vector<std::string> written;
   if (*format == CellFormat::authors) {
     const std::string stem = authors_stem(o, loaded->cell, files);
+    // The writer creates the directory once the files' text is made, so a failure before leaves no folder.
     std::error_code ec;
-    std::filesystem::create_directories(o.out, ec);
-    if (ec || !std::filesystem::is_directory(o.out))
+    if (std::filesystem::exists(o.out, ec) && !std::filesystem::is_directory(o.out, ec))
       return report_error(o.out,
-                          model::Error{"cannot create the output directory (" +
-                                           (ec ? ec.message() : std::string("a file of that name exists")) +
-                                           "); choose another -o DIR",
+                          model::Error{"cannot create the output directory (a file of that name exists); choose "
+                                       "another -o DIR",
                                        {},
                                        model::ErrorKind::unreadable},
                           o.json);

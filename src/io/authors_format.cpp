@@ -444,6 +444,9 @@ std::expected<model::Diagnostics, model::Error> write_authors(const model::Cell&
 
   const Json htn = authors_node(cell, cell.root);
   if (auto nested = detail::check_nesting(htn, cell); !nested) return std::unexpected(std::move(nested.error()));
+  std::vector<OutputFile> files{{dir / htn_file, detail::emit_yaml(htn)},
+                                {dir / tm_file, detail::emit_yaml(task_model)},
+                                {dir / pd_file, detail::emit_yaml(problem)}};
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) {
@@ -451,10 +454,7 @@ std::expected<model::Diagnostics, model::Error> write_authors(const model::Cell&
     failure.message = "cannot create the directory '" + dir.string() + "': " + ec.message();
     return std::unexpected(failure);
   }
-  auto written = write_outputs({{dir / htn_file, detail::emit_yaml(htn)},
-                                 {dir / tm_file, detail::emit_yaml(task_model)},
-                                 {dir / pd_file, detail::emit_yaml(problem)}},
-                                inputs);
+  auto written = write_outputs(files, inputs);
   if (!written) return std::unexpected(written.error());
   model::Diagnostics warnings;
   losses.report(warnings);

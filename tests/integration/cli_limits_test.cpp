@@ -91,4 +91,37 @@ TEST(CliLimits, CsvScheduleOfFormulaLikeIdsReadsBack) {
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
 }
 
+// `recover --out` wrote a 238-level HTN made deeper by the recovery, past what the readers take back (480
+// nested maps and lists); the writer now refuses it, naming the deepest node, and writes nothing.
+TEST(CliLimits, RecoverRefusesToWriteACellTooDeepToReadBack) {
+  TempDir tmp;
+  std::string htn;
+  const int levels = 238;
+  for (int i = 0; i + 1 < levels; ++i) htn += "{id: n" + std::to_string(i) + ", type: sequential, children: [";
+  htn += "{id: first, type: atomic, agents: {arm1: 5}}, {id: leaf, type: atomic, agents: {arm1: 5}}";
+  for (int i = 0; i + 1 < levels; ++i) htn += "]}";
+  const auto cell = tmp.file("deep.yaml", "mend: 1\nname: deep\nagents:\n  - {id: arm1, kind: robot}\n"
+                                          "  - {id: tech, kind: human}\nhtn: " + htn + "\n");
+  ASSERT_EQ(run_mend({"validate", cell.string()}).exit_code, 0) << "the cell itself reads";
+  const auto contingency =
+      tmp.file("c.yaml", "name: jam\ncategory: part\nfailed: leaf\nagent: arm1\nprocedure: recovery_jam\n");
+  const auto procedure = tmp.file("p.py", "def recovery_jam():\n"
+                                          "    toolset.add_node(planning_node, \"recovery-jam\", \"sequential\")\n"
+                                          "    toolset.add_node(\"recovery-jam\", \"recovery-clear\", \"atomic\", "
+                                          "agent=\"tech\", duration=10)\n");
+  for (const std::string name : {"out.yaml", "out.json"}) {
+    const auto out = tmp.path / name;
+    RunResult r = run_mend({"recover", cell.string(), "--contingency", contingency.string(), "--procedure",
+                            procedure.string(), "--at", "6", "--time-limit", "1", "--out", out.string()});
+    EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+    EXPECT_TRUE(contains(r.err, "the HTN is 241 levels deep: written, the file would nest 483 maps and lists, more "
+                                "than the 480 mend reads back"))
+        << r.err;
+    EXPECT_TRUE(contains(r.err, "[at n0/n1/n2/")) << "the deepest node's path: " << r.err;
+    EXPECT_TRUE(contains(r.err, "flatten the HTN")) << r.err;
+    EXPECT_TRUE(contains(r.err, name + ": output not written (exit 2)")) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+}
+
 }  // namespace
