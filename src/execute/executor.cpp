@@ -55,6 +55,10 @@ class Simulation {
 
   std::expected<RunResult, model::Error> run(const model::Cell& cell, const model::Scenario& scenario) {
     auto nominal = contingency::plan_nominal(cell, plan_options());
+    if (cut_short()) {  // before the first plan: nothing has run, there is no cell to count the tasks of
+      emit({.kind = "end", .detail = result_.stopped});
+      return std::move(result_);
+    }
     if (!nominal) return std::unexpected(nominal.error());
     if (auto kept = planned(nominal->schedule); !kept) return std::unexpected(kept.error());
     adopt(cell, {}, nominal->schedule);
@@ -95,9 +99,8 @@ class Simulation {
   void play(const model::Scenario& scenario) {
     std::size_t next_event = 0;
     while (result_.stopped.empty()) {
-      if (const auto* cancel = options_.recover.plan.cancel; cancel && cancel->load()) {
-        result_.interrupted = true;
-        result_.stopped = "interrupted";
+      if (cancelled()) {
+        interrupt("interrupted");
         return;
       }
       start_ready();
@@ -118,8 +121,7 @@ class Simulation {
       if (options_.advance) {
         const auto reached = options_.advance(now_, next);
         if (!reached) {
-          result_.interrupted = true;
-          result_.stopped = "stopped";
+          interrupt("stopped");
           return;
         }
         next = std::min(next, *reached);
@@ -267,8 +269,15 @@ class Simulation {
 
   void handle(const model::ScenarioEvent& event) {
     if (!event.agent_back.empty()) {
+      const auto ongoing = [&](const Away& a) { return a.agent == event.agent_back && (!a.until || *a.until > now_); };
+      // Back from nothing: there is no time away to end and nothing to plan again.
+      if (std::none_of(away_.begin(), away_.end(), ongoing)) {
+        emit({.time = now_, .kind = "ignored", .agent = event.agent_back,
+              .detail = "agent " + event.agent_back + " is back but was not away"});
+        return;
+      }
       for (auto& a : away_)
-        if (a.agent == event.agent_back && (!a.until || *a.until > now_)) a.until = now_;
+        if (ongoing(a)) a.until = now_;
       emit({.time = now_, .kind = "agent_back", .agent = event.agent_back});
       replan("agent " + event.agent_back + " is back");
       return;
@@ -304,6 +313,10 @@ class Simulation {
     double delay = 0;
     for (auto& h : handlings) {
       auto approval = procure_(cell_, at_detection, h.contingency, event.instruction);
+      if (!approval && cancelled()) {
+        interrupt("interrupted");  // no procedure because of Ctrl-C (a review cut off): the resumed run asks again
+        return;
+      }
       if (!approval) {
         result_.stopped = "no procedure for contingency '" + h.contingency.name + "': " + approval.error().str();
         return;
@@ -322,6 +335,7 @@ class Simulation {
     options.plan = plan_options();
     options.nominal_makespan = plan_makespan_;
     auto recovery = contingency::recover(cell_, snapshot(), handlings, options);
+    if (cut_short()) return;
     if (!recovery) {
       result_.stopped = "the recovery could not be applied: " + recovery.error().str();
       return;
@@ -354,6 +368,7 @@ class Simulation {
 
   void replan(const std::string& why) {
     auto made = schedule::plan(cell_, snapshot(), plan_options());
+    if (cut_short()) return;
     if (!made) {
       result_.stopped = "re-planning failed: " + made.error().str();
       return;
@@ -366,6 +381,26 @@ class Simulation {
     adopt(cell_, state, made->schedule);
     emit({.time = now_, .kind = "replan", .detail = why + "; " + std::string(schedule::to_string(made->schedule.status)),
           .makespan = plan_makespan_});
+  }
+
+  [[nodiscard]] bool cancelled() const {
+    const auto* cancel = options_.recover.plan.cancel;
+    return cancel && cancel->load();
+  }
+
+  // Stopped from outside the cell (Ctrl-C, the console): the run has not ended, and can be resumed.
+  void interrupt(std::string why) {
+    result_.interrupted = true;
+    result_.stopped = std::move(why);
+  }
+
+  // A new plan made while Ctrl-C came may have been cut short by it (a worse plan, or one not proven
+  // optimal): the run stops there as interrupted, neither taking nor logging it, so that a resumed run makes
+  // it anew as the uninterrupted run did. A logged plan is taken as it was.
+  bool cut_short() {
+    if (plans_made_ < options_.logged_plans.size() || !cancelled()) return false;
+    interrupt("interrupted");
+    return true;
   }
 
   // The planner options of the next plan: a resumed run takes the plan it logged.

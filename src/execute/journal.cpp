@@ -16,6 +16,17 @@ model::Error log_error(std::string message) {
   return e;
 }
 
+// The run's end, which is logged with its outcome (Journal::finish). An end in the log of a run that did not
+// finish was written by an older mend when the run was interrupted; the run goes on past it.
+bool is_end(std::string_view line) {
+  try {
+    const auto j = ordered_json::parse(line);
+    return j.is_object() && j.value("event", "") == "end";
+  } catch (const nlohmann::json::exception&) {
+    return false;  // compared as it is, and reported where it differs
+  }
+}
+
 std::optional<schedule::Status> parse_schedule_status(std::string_view text) {
   for (auto s : {schedule::Status::optimal, schedule::Status::feasible, schedule::Status::infeasible,
                  schedule::Status::none})
@@ -77,12 +88,24 @@ std::expected<Approval, model::Error> read_approval_record(std::string_view body
 }
 
 std::expected<Journal, model::Error> Journal::start(repository::Repository& repo, std::string header) {
-  auto id = repo.start_run(header);
-  if (!id) return std::unexpected(id.error());
-  return Journal(repo, *id, std::move(header));
+  // Locked before the new run is committed, so no other process can take it up first.
+  std::optional<Journal> started;
+  auto stored = repo.transaction([&]() -> std::expected<void, model::Error> {
+    auto id = repo.start_run(header);
+    if (!id) return std::unexpected(id.error());
+    auto lock = repo.lock_run(*id);
+    if (!lock) return std::unexpected(lock.error());
+    started.emplace(Journal(repo, *id, std::move(header), std::move(*lock)));
+    return {};
+  });
+  if (!stored) return std::unexpected(stored.error());
+  return std::move(*started);
 }
 
 std::expected<Journal, model::Error> Journal::resume(repository::Repository& repo, repository::RunId id) {
+  // Held before the log is read: a second process resuming the run stops here, before it reads or writes.
+  auto lock = repo.lock_run(id);
+  if (!lock) return std::unexpected(lock.error());
   auto stored = repo.run(id);
   if (!stored) return std::unexpected(stored.error());
   if (stored->finished_at) {
@@ -92,11 +115,11 @@ std::expected<Journal, model::Error> Journal::resume(repository::Repository& rep
                 "): there is nothing to resume; start a new run instead";
     return std::unexpected(std::move(e));
   }
-  Journal j(repo, id, std::move(stored->header));
+  Journal j(repo, id, std::move(stored->header), std::move(*lock));
   for (auto& r : stored->records) {
     const std::string where = "run " + std::to_string(id) + ", record " + std::to_string(r.seq) + ": ";
     if (r.kind == "event") {
-      j.events_.push_back(std::move(r.body));
+      if (!is_end(r.body)) j.events_.push_back(std::move(r.body));
     } else if (r.kind == "plan") {
       auto plan = read_plan_record(r.body);
       if (!plan) return std::unexpected(log_error(where + plan.error().message));
@@ -117,6 +140,7 @@ std::expected<void, model::Error> Journal::append(std::string_view kind, const s
 }
 
 void Journal::prepare(RunOptions& options) {
+  cancel_ = options.recover.plan.cancel;
   options.logged_plans = plans_;
   options.on_plan = [this](const schedule::Schedule& s) { return append("plan", plan_record(s)); };
 }
@@ -129,8 +153,12 @@ Procure Journal::procure(Procure inner) {
     std::optional<std::expected<Approval, model::Error>> answer;
     auto stored = repo_->transaction([&]() -> std::expected<void, model::Error> {
       answer = inner(cell, state, contingency, instruction);
-      // No procedure: what the pipeline recorded about its attempts is kept all the same.
-      if (!*answer) return {};
+      if (!*answer) {
+        // Ctrl-C came meanwhile and may be why (a person's review cut off): nothing of it is kept, and the
+        // resumed run asks again. Otherwise what the pipeline recorded about its attempts is kept all the same.
+        if (cancel_ && cancel_->load()) return std::unexpected(answer->error());
+        return {};
+      }
       return append("approval", approval_record(**answer));
     });
     if (!stored) return std::unexpected(stored.error());
@@ -142,6 +170,12 @@ Procure Journal::procure(Procure inner) {
 void Journal::on(const TraceEvent& event) {
   if (failure_) return;
   const std::string line = trace_line(event);
+  // The end waits for the outcome (finish): a run stopped before its end (Ctrl-C, an output that failed)
+  // has not ended, and its resumed run goes on from there.
+  if (event.kind == "end") {
+    end_ = line;
+    return;
+  }
   if (events_seen_ < events_.size()) {
     if (events_[events_seen_] != line)
       failure_ = "the resumed run differs from its log at event " + std::to_string(events_seen_ + 1) + ": logged " +
@@ -161,7 +195,11 @@ std::expected<void, model::Error> Journal::finish(const RunResult& result) {
     return std::unexpected(log_error("the resumed run ended after " + std::to_string(events_seen_) +
                                      " events, but its log holds " + std::to_string(events_.size()) +
                                      "; the log is left as it was"));
-  return repo_->finish_run(id_, result.complete ? "every task done" : "stopped: " + result.stopped);
+  return repo_->transaction([&]() -> std::expected<void, model::Error> {
+    if (end_)
+      if (auto appended = append("event", *end_); !appended) return appended;
+    return repo_->finish_run(id_, result.complete ? "every task done" : "stopped: " + result.stopped);
+  });
 }
 
 }  // namespace mend::execute

@@ -7,6 +7,7 @@
 #include <mend/execute/executor.hpp>
 #include <mend/repository/repository.hpp>
 
+#include <atomic>
 #include <expected>
 #include <optional>
 #include <string>
@@ -16,9 +17,11 @@ namespace mend::execute {
 
 class Journal final : public Observer {
  public:
-  // A new run: its header (what it was started with, for resuming) is stored.
+  // A new run: its header (what it was started with, for resuming) is stored. Each journal holds its run
+  // (repository::Repository::lock_run) while it lives: one run, one live process.
   [[nodiscard]] static std::expected<Journal, model::Error> start(repository::Repository& repo, std::string header);
-  // A run that did not finish, to be replayed and continued. A finished run is refused (`unreadable`).
+  // A run that did not finish, to be replayed and continued. A finished run is refused (`unreadable`), and so
+  // is one another process holds (`unwritable`), before its log is read.
   [[nodiscard]] static std::expected<Journal, model::Error> resume(repository::Repository& repo,
                                                                    repository::RunId id);
 
@@ -33,29 +36,35 @@ class Journal final : public Observer {
   void prepare(RunOptions& options);
   // Each call returns the logged approval of that contingency, or, past the log, asks `inner` and logs its
   // answer in the same repository transaction as everything `inner` stores: both are kept, or neither.
+  // No answer while Ctrl-C is set keeps nothing (the resumed run asks again).
   [[nodiscard]] Procure procure(Procure inner);
 
-  // Before the log's end: checks the event against the logged one. After it: appends the event.
+  // Before the log's end: checks the event against the logged one. After it: appends the event. The end
+  // event is kept for finish: a run stopped by Ctrl-C has not ended.
   void on(const TraceEvent& event) override;
   [[nodiscard]] std::optional<std::string> failure() const override { return failure_; }
 
-  // Marks the run finished with a one-line outcome; a run that diverged from its log is not marked.
+  // Logs the end event and marks the run finished with a one-line outcome (one transaction); a run that
+  // diverged from its log is not marked.
   std::expected<void, model::Error> finish(const RunResult& result);
 
  private:
-  Journal(repository::Repository& repo, repository::RunId id, std::string header)
-      : repo_(&repo), id_(id), header_(std::move(header)) {}
+  Journal(repository::Repository& repo, repository::RunId id, std::string header, repository::RunLock lock)
+      : repo_(&repo), id_(id), header_(std::move(header)), lock_(std::move(lock)) {}
   std::expected<void, model::Error> append(std::string_view kind, const std::string& body);
 
   repository::Repository* repo_;
   repository::RunId id_;
   std::string header_;
+  repository::RunLock lock_;  // this process's hold on the run, for as long as the journal lives
   std::vector<std::string> events_;  // logged trace lines
   std::vector<schedule::Schedule> plans_;
   std::vector<Approval> approvals_;
   std::size_t events_seen_ = 0;
   std::size_t approvals_given_ = 0;
   std::optional<std::string> failure_;
+  std::optional<std::string> end_;  // the end event, logged by finish
+  const std::atomic<bool>* cancel_ = nullptr;  // Ctrl-C (RunOptions::recover.plan.cancel)
 };
 
 // A plan and an approval as the run log stores them (JSON; times exact), and back.

@@ -122,6 +122,23 @@ struct StoredRun {
   std::vector<RunRecord> records;
 };
 
+// A run held by this process (lock_run): while it lives, no other process can hold the same run. The kernel
+// releases it when the process ends, however it ends.
+class RunLock {
+ public:
+  RunLock(RunLock&& other) noexcept;
+  RunLock& operator=(RunLock&& other) noexcept;
+  ~RunLock();
+  struct File;  // the repository file as this process locks it (run_lock.cpp)
+
+ private:
+  friend class Repository;
+  RunLock(File* file, RunId run) : file_(file), run_(run) {}
+  void release();
+  File* file_ = nullptr;
+  RunId run_ = 0;
+};
+
 // What approval checks the procedure against: the cell it was written for.
 struct Approval {
   Review review;
@@ -179,6 +196,9 @@ class Repository {
   std::expected<void, model::Error> finish_run(RunId run, std::string_view outcome);
   // The run with its records; an unknown id is `unreadable` and names the runs there are.
   [[nodiscard]] std::expected<StoredRun, model::Error> run(RunId run) const;
+  // Holds the run for this process, at once or not at all: when another process holds it, the error
+  // (`unwritable`) names the run, that process's pid and what to do. Nothing is written to the file.
+  [[nodiscard]] std::expected<RunLock, model::Error> lock_run(RunId run) const;
 
  private:
   struct Database;
