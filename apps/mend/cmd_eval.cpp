@@ -20,7 +20,9 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -382,16 +384,12 @@ int run(const EvalArgs& a, const GlobalOptions& global) {
   const model::Cell& cell = loaded->cell;
 
   // A repository of its own, holding only the suite's seeds: the user's repository is never touched.
-  char folder_template[] = "/tmp/mend-eval-XXXXXX";
-  if (!mkdtemp(folder_template)) return report_usage("eval", "cannot make a temporary folder in /tmp", a.json);
-  const std::filesystem::path folder = folder_template;
-  struct Cleanup {
-    std::filesystem::path folder;
-    ~Cleanup() {
-      std::error_code ignored;
-      std::filesystem::remove_all(folder, ignored);
-    }
-  } cleanup{folder};
+  const TemporaryFolder scratch("mend-eval");
+  if (scratch.path().empty())
+    return report_usage("eval", std::string("cannot make a temporary folder in $TMPDIR or /tmp (") +
+                                    std::strerror(errno) + ")",
+                        a.json);
+  const std::filesystem::path& folder = scratch.path();
   auto repo = repository::Repository::open(folder / "eval.db");
   if (!repo) return report_error((folder / "eval.db").string(), repo.error(), a.json);
   evaluate::EvalOptions options;

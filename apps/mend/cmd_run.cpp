@@ -24,7 +24,6 @@
 #include <mend/viz/gantt.hpp>
 #include <mend/viz/report.hpp>
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <unistd.h>
@@ -52,8 +51,21 @@ struct RunArgs {
   std::optional<long long> resume;
 };
 
+// A path as the log keeps it: absolute, so that --resume finds the same files from any folder ("-" and
+// empty stay as they are).
+std::string absolute(const std::string& path) {
+  if (path.empty() || path == "-") return path;
+  std::error_code ec;
+  const auto full = std::filesystem::absolute(path, ec);
+  return ec ? path : full.lexically_normal().string();
+}
+
 // What a run was started with, as its log's header keeps it: --resume starts the run again the same way.
-report::Json args_json(const RunArgs& a) {
+report::Json args_json(RunArgs a) {
+  for (auto& p : a.input.paths) p = absolute(p);
+  for (auto* p : {&a.input.htn, &a.input.task_model, &a.input.problem, &a.scenario, &a.events, &a.trace, &a.gantt,
+                  &a.report})
+    *p = absolute(*p);
   return {{"paths", a.input.paths}, {"htn", a.input.htn}, {"task_model", a.input.task_model},
           {"problem", a.input.problem}, {"scenario", a.scenario}, {"events", a.events}, {"repo", a.repo},
           {"seed", a.seed ? report::Json(*a.seed) : report::Json()}, {"mean_durations", a.mean_durations},
@@ -202,6 +214,18 @@ report::Json handled_json(const execute::HandledContingency& h) {
           {"undo", h.undo}, {"redo", h.redo}, {"recovery", h.recovery}};
 }
 
+// --resume N: a run's number as `mend run` printed it when the run started.
+CLI::Validator run_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        long long n = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), n);
+        if (ec == std::errc() && end == text.data() + text.size() && n >= 1) return {};
+        return "'" + option_text::shown(text) + "' is not a run number: runs are numbered from 1 up, as `mend run` says when it starts one";
+      },
+      "RUN (1, 2, ...)");
+}
+
 int run(const RunArgs& given, const GlobalOptions& global) {
   const StopOnInterrupt interrupt;
   const bool resuming = given.resume.has_value();
@@ -285,6 +309,20 @@ int run(const RunArgs& given, const GlobalOptions& global) {
                                                : execute::simulated_reviewer(a.review, "simulated reviewer", options.seed),
        .validate = options.recover.validate});
 
+  // The outputs, refused before the run if one of them would replace an input (the repository, the cell);
+  // the trace is opened first, so that a run is logged only when its trace can be written.
+  std::vector<std::filesystem::path> inputs(a.input.paths.begin(), a.input.paths.end());
+  inputs.insert(inputs.end(), {a.input.htn, a.input.task_model, a.input.problem, a.scenario, a.events, repo_file});
+  std::vector<std::filesystem::path> outputs;
+  for (const auto* out : {&a.trace, &a.gantt, &a.report})
+    if (!out->empty() && *out != "-") outputs.emplace_back(*out);
+  if (auto checked = io::check_outputs(outputs, inputs); !checked) return report_error("", checked.error(), a.json);
+  std::optional<execute::JsonLinesTrace> trace;
+  if (!a.trace.empty()) {
+    trace.emplace(a.trace);
+    if (auto failed = trace->failure()) return report_error("", {*failed, {}, model::ErrorKind::unwritable}, a.json);
+  }
+
   if (!resuming) {
     const report::Json header{{"args", args_json(a)}, {"compat", frontend::compat_name(compat)},
                               {"cell", io::write_native(cell, io::Syntax::json)}, {"events_text", events_text}};
@@ -292,34 +330,35 @@ int run(const RunArgs& given, const GlobalOptions& global) {
     if (!started) return report_error(repo_file, started.error(), a.json);
     journal.emplace(std::move(*started));
   }
+  const std::string resume_command = "mend run --resume " + std::to_string(journal->id()) + " --repo " + repo_file;
   std::cerr << "run " << journal->id() << " is logged in " << repo_file;
   if (resuming)
     std::cerr << "; it resumes: its " << journal->logged_events() << " logged events are replayed first\n";
   else
-    std::cerr << "; if it stops, continue it with: mend run --resume " << journal->id() << " --repo " << repo_file << "\n";
+    std::cerr << "; if it stops, continue it with: " << resume_command << "\n";
   journal->prepare(options);
 
   // The log sees each event first: it is stored before anything else happens.
   std::vector<execute::Observer*> observers{&*journal};
   execute::ProgressLine progress(std::cerr, isatty(STDERR_FILENO) != 0);
   observers.push_back(&progress);
-  std::ofstream trace_file;
-  std::optional<execute::JsonLinesTrace> trace;
-  if (!a.trace.empty()) {
-    trace_file.open(a.trace);
-    if (!trace_file) return report_usage("run", "cannot write the trace to " + a.trace, a.json);
-    trace.emplace(trace_file);
-    observers.push_back(&*trace);
-  }
+  if (trace) observers.push_back(&*trace);
   auto result = execute::run(cell, *scenario, journal->procure(pipeline.procure()), options, observers);
   if (!result) return report_error(cells->front().label(), result.error(), a.json);
   if (auto failed = journal->failure()) return report_error(repo_file, {*failed, {}, model::ErrorKind::unreadable}, a.json);
+  // A trace cut short is lost data: the run is not finished, so that it can be resumed with another trace.
+  if (trace)
+    if (auto failed = trace->close())
+      return report_error("",
+                          {*failed + "; the run stopped at " + model::format_number(result->makespan, 1) +
+                               " s and is kept in its log: continue it with " + resume_command + " --trace FILE",
+                           {}, model::ErrorKind::unwritable},
+                          a.json);
   if (result->interrupted) {
     std::cerr << "run " << journal->id() << " interrupted at " << model::format_number(result->makespan, 1)
-              << " s; continue it with: mend run --resume " << journal->id() << " --repo " << repo_file << "\n";
+              << " s; continue it with: " << resume_command << "\n";
     return Exit::problems;
   }
-  if (auto finished = journal->finish(*result); !finished) return report_error(repo_file, finished.error(), a.json);
   const int code = result->complete ? Exit::ok : Exit::problems;
   // How each plan's makespan spreads under sampled durations: the nominal plan, then each re-plan.
   std::vector<std::pair<std::string, execute::Distribution>> spread;
@@ -340,12 +379,16 @@ int run(const RunArgs& given, const GlobalOptions& global) {
                                                         std::to_string(options.seed) + ")"})});
   if (!a.report.empty())
     files.push_back({a.report, run_report(cell, *scenario, options.seed, *result, as_run, spread)});
-  if (!files.empty()) {
-    std::vector<std::filesystem::path> inputs(a.input.paths.begin(), a.input.paths.end());
-    inputs.insert(inputs.end(), {a.scenario, a.events, repo_file});
+  // Written before the run is marked finished: a run whose chart or report could not be written is resumed
+  // to write them elsewhere.
+  if (!files.empty())
     if (auto written = io::write_outputs(files, inputs); !written)
-      return report_error(files.front().path.string(), written.error(), a.json);
-  }
+      return report_error("",
+                          {written.error().message + "; the run is kept in its log: continue it with " +
+                               resume_command + " and other output paths",
+                           {}, model::ErrorKind::unwritable},
+                          a.json);
+  if (auto finished = journal->finish(*result); !finished) return report_error(repo_file, finished.error(), a.json);
   if (a.json) {
     report::Json handled = report::Json::array();
     for (const auto& h : result->handled) handled.push_back(handled_json(h));
@@ -419,7 +462,7 @@ const Registration registration{Command{
           ->check(seconds_option(0.001, 1e6))
           ->capture_default_str();
       app.add_option("--review-sigma", a->review.sigma, "Simulated reviewer: log-standard-deviation of the delay")
-          ->check(CLI::Range(0.0, 5.0))
+          ->check(number_option(0, 5))
           ->capture_default_str();
       app.add_option("--review-cap", a->review.cap_s, "Simulated reviewer: longest delay, seconds")
           ->check(seconds_option(0, 1e6))
@@ -436,7 +479,7 @@ const Registration registration{Command{
       app.add_option("--resume", a->resume,
                      "Continue run N of the repository's run log after it was killed or interrupted: the same cell "
                      "(its files unchanged), scenario and options; it ends as the uninterrupted run would have")
-          ->check(CLI::PositiveNumber);
+          ->check(run_number());
       add_llm_options(app, a->llm);
       return [a, &global] { return run(*a, global); };
     },

@@ -5,6 +5,8 @@
 // once (the default action), except while an output file is being written: a HoldInterrupt keeps Ctrl-C
 // back until the file is whole, so no half-written file is left behind.
 #include <atomic>
+#include <filesystem>
+#include <string_view>
 
 #include <signal.h>
 
@@ -33,6 +35,22 @@ class HoldInterrupt {
 
  private:
   sigset_t previous_{};
+};
+
+// A folder of the command's own (mend eval's scratch repository) in $TMPDIR, else /tmp, removed with the
+// files in it when the command ends: normally, or by a signal that ends it (SIGTERM, SIGHUP, SIGQUIT, a
+// second Ctrl-C). Only kill -9 can leave it behind. One at a time.
+class TemporaryFolder {
+ public:
+  explicit TemporaryFolder(std::string_view prefix);  // empty path() when it could not be made
+  ~TemporaryFolder();
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+  struct sigaction previous_[3] {};  // of SIGTERM, SIGHUP, SIGQUIT
 };
 
 }  // namespace mend::cli

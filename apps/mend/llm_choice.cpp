@@ -1,5 +1,7 @@
 #include "llm_choice.hpp"
 
+#include "seconds_option.hpp"
+
 #include <mend/llm/config.hpp>
 
 #include <iostream>
@@ -13,7 +15,7 @@ void add_llm_options(CLI::App& app, LlmArgs& a) {
   app.add_option("--repair-rounds", a.repair_rounds, "LLM requests after the first, each sent the problems of the last answer")
       ->check(CLI::Range(0, 10))
       ->capture_default_str();
-  app.add_option("--temperature", a.temperature, "LLM sampling temperature")->check(CLI::Range(0.0, 2.0))->capture_default_str();
+  app.add_option("--temperature", a.temperature, "LLM sampling temperature")->check(number_option(0, 2))->capture_default_str();
   app.add_option("--llm-seed", a.seed, "LLM sampling seed, for servers that honour one");
 }
 

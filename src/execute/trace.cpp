@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cerrno>
+#include <system_error>
 #include <map>
 
 namespace mend::execute {
@@ -19,9 +21,32 @@ std::string trace_line(const TraceEvent& e) {
   return line.dump();
 }
 
+JsonLinesTrace::JsonLinesTrace(const std::filesystem::path& file) : name_(file.string()) {
+  errno = 0;
+  out_.open(file);
+  if (!out_) fail();
+}
+
 void JsonLinesTrace::on(const TraceEvent& e) {
+  if (failure_) return;
+  errno = 0;
   out_ << trace_line(e) << '\n';
   out_.flush();  // a trace that is read while the run goes on, or after a crash, is whole up to its last line
+  if (!out_) fail();
+}
+
+std::optional<std::string> JsonLinesTrace::close() {
+  if (failure_) return failure_;
+  errno = 0;
+  out_.close();
+  if (!out_) fail();
+  return failure_;
+}
+
+void JsonLinesTrace::fail() {
+  const int error = errno;
+  failure_ = "cannot write the trace to '" + name_ + "'" +
+             (error != 0 ? " (" + std::generic_category().message(error) + ")" : std::string());
 }
 
 std::vector<std::string> check_run(const RunResult& r, const std::vector<TraceEvent>& events) {

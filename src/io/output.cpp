@@ -11,6 +11,7 @@
 #include <random>
 #include <string_view>
 #include <system_error>
+#include <utility>
 
 namespace mend::io {
 namespace {
@@ -67,31 +68,60 @@ int finish(int fd, bool sync) {
   return error;
 }
 
-// A target written through a temporary beside it; `temporary` stays empty for one written in place.
+// A target written through a temporary beside it: an unnamed file (O_TMPFILE), given a name only for the
+// moment of the rename, so that a process killed while writing leaves nothing behind; or, on a file system
+// without unnamed files, a hidden named one. Both stay empty for a target written in place.
 struct Pending {
   fs::path target;
   fs::path temporary;
+  int unnamed = -1;  // the written and synced unnamed file, still open
 };
 
-void remove_temporaries(const std::vector<Pending>& pending) {
-  for (const auto& p : pending)
+void remove_temporaries(std::vector<Pending>& pending) {
+  for (auto& p : pending) {
     if (!p.temporary.empty()) ::unlink(p.temporary.c_str());
+    if (p.unnamed >= 0) ::close(p.unnamed);
+    p.temporary.clear();
+    p.unnamed = -1;
+  }
+}
+
+fs::path folder_of(const fs::path& target) { return target.has_parent_path() ? target.parent_path() : fs::path("."); }
+
+// The hidden name of a temporary beside the target: .NAME.mend-N.tmp.
+fs::path temporary_name(const fs::path& target, std::random_device& random) {
+  return folder_of(target) / ("." + target.filename().string() + ".mend-" + std::to_string(random() % 1000000) + ".tmp");
+}
+
+// Gives the unnamed file a temporary name beside its target; 0 or the errno. Through /proc, else by the
+// descriptor itself (AT_EMPTY_PATH, which needs a privilege).
+int name_unnamed(Pending& p) {
+  std::random_device random;
+  const std::string by_proc = "/proc/self/fd/" + std::to_string(p.unnamed);
+  int error = EEXIST;
+  for (int attempt = 0; attempt < 100 && error == EEXIST; ++attempt) {
+    p.temporary = temporary_name(p.target, random);
+    error = ::linkat(AT_FDCWD, by_proc.c_str(), AT_FDCWD, p.temporary.c_str(), AT_SYMLINK_FOLLOW) == 0 ? 0 : errno;
+    if (error == ENOENT) error = ::linkat(p.unnamed, "", AT_FDCWD, p.temporary.c_str(), AT_EMPTY_PATH) == 0 ? 0 : errno;
+  }
+  if (error != 0) p.temporary.clear();
+  return error;
 }
 
 // What makes an output unacceptable before anything is written.
-Problem refusal(const std::vector<OutputFile>& files, std::size_t i, const std::vector<fs::path>& inputs) {
-  const fs::path& out = files[i].path;
+Problem refusal(const std::vector<fs::path>& outputs, std::size_t i, const std::vector<fs::path>& inputs) {
+  const fs::path& out = outputs[i];
   if (!names_a_file(out)) return {"output-path-empty", "an output path is empty", "name a file"};
   std::error_code ec;
   const fs::file_status status = fs::status(out, ec);
   if (fs::is_directory(status))
     return {"output-is-directory", "cannot write " + quoted(out) + ": it is a directory", "name a file"};
   for (std::size_t j = 0; j < i; ++j)
-    if (same_file(files[j].path, out))
+    if (same_file(outputs[j], out))
       return {"outputs-collide",
               "refusing to write " + quoted(out) + ": " +
-                  (files[j].path == out ? "it is named as two outputs"
-                                        : "it is the same file as the output " + quoted(files[j].path)),
+                  (outputs[j] == out ? "it is named as two outputs"
+                                     : "it is the same file as the output " + quoted(outputs[j])),
               "give each output its own path"};
   // Devices and pipes (/dev/stdout, a terminal) may well be inputs too: only files can be replaced.
   if (fs::exists(status) && !fs::is_regular_file(status)) return {};
@@ -122,15 +152,15 @@ Problem write_one(const OutputFile& file, Pending& pending) {
   // Through a symbolic link the file it points to is replaced, not the link.
   pending.target = fs::is_symlink(fs::symlink_status(file.path, ec)) ? fs::canonical(file.path, ec) : file.path;
   if (ec) pending.target = file.path;
-  const fs::path folder = pending.target.has_parent_path() ? pending.target.parent_path() : fs::path(".");
+  const fs::path folder = folder_of(pending.target);
   struct stat existing {};
   const bool replaces = ::stat(pending.target.c_str(), &existing) == 0;
 
+  int fd = ::open(folder.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+  const bool unnamed = fd >= 0;
   std::random_device random;
-  int fd = -1;
   for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-    pending.temporary = folder / ("." + pending.target.filename().string() + ".mend-" +
-                                  std::to_string(random() % 1000000) + ".tmp");
+    pending.temporary = temporary_name(pending.target, random);
     fd = ::open(pending.temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0 && errno != EEXIST) break;
   }
@@ -144,7 +174,9 @@ Problem write_one(const OutputFile& file, Pending& pending) {
   }
   int error = replaces && ::fchmod(fd, existing.st_mode & 07777) != 0 ? errno : 0;
   if (error == 0) error = write_all(fd, file.text);
-  if (const int closed = finish(fd, true); error == 0) error = closed;
+  if (unnamed && error == 0 && ::fsync(fd) != 0) error = errno;
+  if (unnamed && error == 0) pending.unnamed = fd;  // named at the rename
+  else if (const int closed = finish(fd, !unnamed); error == 0) error = closed;
   if (error == 0) return {};
   return {"output-failed", "cannot write " + quoted(file.path) + " (" + cause(error) + "); no output file was changed",
           "free space on the disk, or write elsewhere"};
@@ -152,8 +184,7 @@ Problem write_one(const OutputFile& file, Pending& pending) {
 
 // Makes the renames in a folder durable; a filesystem that cannot sync folders is not an error.
 void sync_folder(const fs::path& target) {
-  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  const int fd = ::open(folder_of(target).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return;
   ::fsync(fd);
   ::close(fd);
@@ -161,10 +192,18 @@ void sync_folder(const fs::path& target) {
 
 }  // namespace
 
+std::expected<void, model::Error> check_outputs(const std::vector<fs::path>& outputs,
+                                                const std::vector<fs::path>& inputs) {
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+    if (Problem refused = refusal(outputs, i, inputs); refused.found()) return std::unexpected(failure(refused));
+  return {};
+}
+
 std::expected<void, model::Error> write_outputs(const std::vector<OutputFile>& files,
                                                 const std::vector<fs::path>& inputs) {
-  for (std::size_t i = 0; i < files.size(); ++i)
-    if (Problem refused = refusal(files, i, inputs); refused.found()) return std::unexpected(failure(refused));
+  std::vector<fs::path> outputs;
+  for (const auto& f : files) outputs.push_back(f.path);
+  if (auto checked = check_outputs(outputs, inputs); !checked) return checked;
 
   std::vector<Pending> pending(files.size());
   for (std::size_t i = 0; i < files.size(); ++i) {
@@ -174,6 +213,15 @@ std::expected<void, model::Error> write_outputs(const std::vector<OutputFile>& f
     }
   }
   for (std::size_t i = 0; i < pending.size(); ++i) {
+    if (pending[i].unnamed >= 0) {
+      const int error = name_unnamed(pending[i]);
+      ::close(std::exchange(pending[i].unnamed, -1));
+      if (error != 0) {
+        remove_temporaries(pending);
+        return std::unexpected(failure({"output-failed", "cannot replace " + quoted(files[i].path) + " (" + cause(error) + ")",
+                                        "check that the folder is writable"}));
+      }
+    }
     if (pending[i].temporary.empty()) continue;
     if (::rename(pending[i].temporary.c_str(), pending[i].target.c_str()) != 0) {
       const int error = errno;

@@ -4,7 +4,11 @@
 // each contingency and re-plan elsewhere.
 #include <mend/execute/executor.hpp>
 
+#include <filesystem>
+#include <fstream>
+#include <optional>
 #include <ostream>
+#include <string>
 
 namespace mend::execute {
 
@@ -12,14 +16,22 @@ namespace mend::execute {
 // (times as the shortest text that reads back to the same double).
 [[nodiscard]] std::string trace_line(const TraceEvent& event);
 
-// trace_line() per line.
+// trace_line() per line into a file, each line flushed as it is written. A file that cannot be opened or
+// a line that cannot be written (a full disk, a file-size limit, /dev/full) is a failure naming the file and
+// the cause: the run stops there.
 class JsonLinesTrace final : public Observer {
  public:
-  explicit JsonLinesTrace(std::ostream& out) : out_(out) {}
+  explicit JsonLinesTrace(const std::filesystem::path& file);  // truncates it
   void on(const TraceEvent& event) override;
+  [[nodiscard]] std::optional<std::string> failure() const override { return failure_; }
+  // Closes the file: the failure of any write or of the close itself.
+  [[nodiscard]] std::optional<std::string> close();
 
  private:
-  std::ostream& out_;
+  void fail();  // from errno
+  std::ofstream out_;
+  std::string name_;
+  std::optional<std::string> failure_;
 };
 
 // Keeps every event, for checking a run afterwards.

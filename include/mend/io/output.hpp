@@ -26,6 +26,11 @@ struct OutputFile {
 [[nodiscard]] std::expected<void, model::Error> write_outputs(const std::vector<OutputFile>& files,
                                                               const std::vector<std::filesystem::path>& inputs);
 
+// The refusals of write_outputs alone, before anything is written: for outputs written another way too (a
+// run's trace, written line by line as the run goes on).
+[[nodiscard]] std::expected<void, model::Error> check_outputs(const std::vector<std::filesystem::path>& outputs,
+                                                              const std::vector<std::filesystem::path>& inputs);
+
 // Names taken from data (a cell's name) become file names only through these, so that no input can choose
 // where a file goes. file_stem_of keeps ASCII letters, digits, '-', '_', '.' and non-ASCII characters, turns
 // every other byte (separators, NUL, spaces, control characters) into '_' and drops leading dots; empty when
