@@ -1,7 +1,7 @@
 // `mend run`: the ATV example cell through the example scenario with the seed set as its repository; the
 // result as JSON, the JSON-lines trace and the Gantt chart of the run; bad scenarios refused at their place.
 #include "chat_server.hpp"
-#include "cli_support.hpp"
+#include "run_support.hpp"
 
 #include <chrono>
 #include <random>
@@ -9,25 +9,13 @@
 
 using namespace mend::test;
 
-namespace {
-
-std::string scenario() { return (source_dir() / "examples/scenarios/atv_run/scenario.yaml").string(); }
-
-void seed(const std::filesystem::path& repo) {
-  auto r = run_mend({"repo", "import", (source_dir() / "examples/repository").string(), "--cell", example("atv.yaml"),
-                     "--cell", (source_dir() / "examples/procedures/screw_cell.yaml").string(), "--approve",
-                     "--reviewer", "lead", "--repo", repo.string()});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-}
-
-}  // namespace
 
 TEST(RunCli, TheExampleScenarioRunsToTheEndWithItsTraceAndChart) {
   TempDir dir;
   const auto repo = dir.path / "mend.db";
-  seed(repo);
+  seed_repository(repo);
   const auto trace = dir.path / "trace.jsonl", gantt = dir.path / "run.html", report = dir.path / "report.html";
-  auto r = run_mend({"run", example("atv.yaml"), "--scenario", scenario(), "--repo", repo.string(), "--trace",
+  auto r = run_mend({"run", example("atv.yaml"), "--scenario", run_scenario(), "--repo", repo.string(), "--trace",
                      trace.string(), "--gantt", gantt.string(), "--report", report.string(), "--time-limit", "2",
                      "--samples", "200", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
@@ -79,12 +67,12 @@ TEST(RunCli, TheExampleScenarioRunsToTheEndWithItsTraceAndChart) {
 TEST(RunCli, ABadScenarioIsRefusedAtItsPlaceAndNothingRuns) {
   TempDir dir;
   const auto repo = dir.path / "mend.db";
-  seed(repo);
+  seed_repository(repo);
   const auto bad = dir.file("bad.yaml", "name: bad\nevents:\n  - at: -5\n    agent_back: arm_C1\n");
   auto r = run_mend({"run", example("atv.yaml"), "--scenario", bad.string(), "--repo", repo.string()});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_TRUE(contains(r.err, "bad.yaml:3:9: error: event time -5 is negative")) << r.err;
-  r = run_mend({"run", example("atv.yaml"), "--scenario", scenario(), "--repo", (dir.path / "none.db").string()});
+  r = run_mend({"run", example("atv.yaml"), "--scenario", run_scenario(), "--repo", (dir.path / "none.db").string()});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "no repository here")) << r.err;
 }
@@ -92,13 +80,13 @@ TEST(RunCli, ABadScenarioIsRefusedAtItsPlaceAndNothingRuns) {
 TEST(RunCli, AConfiguredLlmWritesTheProcedureTheRepositoryLacks) {
   TempDir dir;
   const auto repo = dir.path / "mend.db";
-  seed(repo);
+  seed_repository(repo);
   ChatServer server;
   server.answer("def recovery_front_caliper_misaligned():\n"
                 "    toolset.add_node(planning_node, \"recovery-front_caliper_misaligned\", \"sequential\")\n"
                 "    toolset.add_node(\"recovery-front_caliper_misaligned\", \"recovery-align_front_calipers\", "
                 "\"atomic\", agent=\"arm_G1\", duration=9)\n");
-  auto r = run_mend({"run", example("atv.yaml"), "--scenario", scenario(), "--repo", repo.string(), "--time-limit", "2",
+  auto r = run_mend({"run", example("atv.yaml"), "--scenario", run_scenario(), "--repo", repo.string(), "--time-limit", "2",
                      "--json"},
                     {}, {.environment = {{"OPENAI_BASE_URL", server.base_url()}, {"MEND_LLM_MODEL", "loopback"}}});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
@@ -111,7 +99,7 @@ TEST(RunCli, AConfiguredLlmWritesTheProcedureTheRepositoryLacks) {
 TEST(RunCli, EventsCanComeAsJsonLinesOnStandardInput) {
   TempDir dir;
   const auto repo = dir.path / "mend.db";
-  seed(repo);
+  seed_repository(repo);
   const std::string events =
       "{\"at\": 120, \"contingency\": {\"name\": \"arm_C1 gripper fault\", \"category\": \"agent\", \"agent\": \"arm_C1\"}}\n"
       "\n"
@@ -134,8 +122,8 @@ TEST(RunCli, EventsCanComeAsJsonLinesOnStandardInput) {
 TEST(RunCli, APersonAtTheTerminalRejectsOneCandidateAndApprovesTheNext) {
   TempDir dir;
   const auto repo = dir.path / "mend.db";
-  seed(repo);
-  auto r = run_mend({"run", example("atv.yaml"), "--scenario", scenario(), "--repo", repo.string(), "--review",
+  seed_repository(repo);
+  auto r = run_mend({"run", example("atv.yaml"), "--scenario", run_scenario(), "--repo", repo.string(), "--review",
                      "terminal", "--reviewer", "alice", "--time-limit", "2", "--json"},
                     "the arm should not back off\ny\n");
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
@@ -148,8 +136,8 @@ TEST(RunCli, APersonAtTheTerminalRejectsOneCandidateAndApprovesTheNext) {
   EXPECT_TRUE(contains(rejected.dump(), "the arm should not back off")) << rejected.dump(2);
   // With nothing to read, every candidate is rejected and the run stops, saying so.
   TempDir other;
-  seed(other.path / "mend.db");
-  r = run_mend({"run", example("atv.yaml"), "--scenario", scenario(), "--repo", (other.path / "mend.db").string(),
+  seed_repository(other.path / "mend.db");
+  r = run_mend({"run", example("atv.yaml"), "--scenario", run_scenario(), "--repo", (other.path / "mend.db").string(),
                 "--review", "terminal", "--reviewer", "alice", "--time-limit", "2"});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_TRUE(contains(r.out, "every candidate was rejected")) << r.out;
@@ -160,10 +148,10 @@ TEST(RunCli, APersonAtTheTerminalRejectsOneCandidateAndApprovesTheNext) {
 TEST(RunCli, AKilledRunResumesToTheTraceOfAnUninterruptedRun) {
   TempDir dir;
   const auto seeded = dir.path / "seed.db";
-  seed(seeded);
+  seed_repository(seeded);
   auto run_to = [&](const std::filesystem::path& repo, const std::filesystem::path& trace, double kill_after_s) {
     std::filesystem::copy_file(seeded, repo, std::filesystem::copy_options::overwrite_existing);
-    return run_mend({"run", example("atv.yaml"), "--scenario", scenario(), "--repo", repo.string(), "--trace",
+    return run_mend({"run", example("atv.yaml"), "--scenario", run_scenario(), "--repo", repo.string(), "--trace",
                      trace.string(), "--time-limit", "2"},
                     {}, {.kill_after_s = kill_after_s});
   };
@@ -220,17 +208,17 @@ TEST(RunCli, AResumedRunRefusesACellThatChanged) {
   const auto repo = dir.path / "mend.db";
   const std::string original = read_text(example("atv.yaml"));
   const auto cell = dir.file("atv.yaml", original);
-  const std::vector<std::string> args = {"run", cell.string(), "--scenario", scenario(), "--repo", repo.string(),
+  const std::vector<std::string> args = {"run", cell.string(), "--scenario", run_scenario(), "--repo", repo.string(),
                                          "--time-limit", "2"};
   // The kill moments are fractions of a whole run, measured here: a sanitizer build runs many times slower.
-  seed(repo);
+  seed_repository(repo);
   const auto started = std::chrono::steady_clock::now();
   ASSERT_EQ(run_mend(args).exit_code, 0);
   const double run_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   bool unfinished = false;
   for (int attempt = 0; attempt < 20 && !unfinished; ++attempt) {
     std::filesystem::remove(repo);
-    seed(repo);
+    seed_repository(repo);
     auto killed = run_mend(args, {}, {.kill_after_s = run_s * (0.3 + 0.03 * attempt)});
     unfinished = killed.exit_code == 128 + 9 && contains(killed.err, "run 1 is logged");
   }

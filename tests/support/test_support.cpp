@@ -65,6 +65,7 @@ RunResult run_mend(const std::vector<std::string>& args, const std::string& stdi
       const rlimit limit{setup.file_size_limit, setup.file_size_limit};
       ::setrlimit(RLIMIT_FSIZE, &limit);
     }
+    if (!setup.working_directory.empty() && ::chdir(setup.working_directory.c_str()) != 0) ::_exit(126);
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
@@ -73,7 +74,7 @@ RunResult run_mend(const std::vector<std::string>& args, const std::string& stdi
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(setup.kill_after_s);
     while (::waitpid(pid, &status, WNOHANG) == 0) {
       if (std::chrono::steady_clock::now() >= deadline) {
-        ::kill(pid, SIGKILL);
+        ::kill(pid, setup.kill_signal);
         ::waitpid(pid, &status, 0);
         break;
       }

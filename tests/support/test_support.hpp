@@ -2,6 +2,7 @@
 // Shared helpers for mend's test suites: where the data is, and running the `mend` binary.
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <cstdint>
 #include <utility>
 #include <filesystem>
@@ -28,9 +29,12 @@ struct RunSetup {
   // Variables set in the child. The LLM variables (OPENAI_BASE_URL, OPENAI_API_KEY, MEND_LLM_*) are cleared
   // first, so a key in the developer's environment never makes a test talk to a real server.
   std::vector<std::pair<std::string, std::string>> environment;
-  // Sends SIGKILL (kill -9) this many seconds after the start, unless the child has ended by then; 0 = never.
-  // The exit code of a killed child is 128 + 9.
+  // Sends kill_signal (SIGKILL, kill -9, unless set) this many seconds after the start, unless the child has
+  // ended by then; 0 = never. The exit code of a child the signal ended is 128 + the signal.
   double kill_after_s = 0;
+  int kill_signal = SIGKILL;
+  // The child's working directory; empty = the test's.
+  std::filesystem::path working_directory;
 };
 // Runs the built `mend` binary with the arguments (no shell involved) and captures its output.
 RunResult run_mend(const std::vector<std::string>& args, const std::string& stdin_text = {},

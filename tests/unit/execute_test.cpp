@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <map>
 #include <set>
 
@@ -217,6 +218,69 @@ TEST(Scenario, ProblemsAreNamedAtTheirPlace) {
   ASSERT_FALSE(first_not_a_map);
   EXPECT_NE(first_not_a_map.error().details.str().find("n.yaml:2:5: error: an event must be a map"), std::string::npos)
       << first_not_a_map.error().details.str();
+}
+
+// The executor at its edges: a plan made while Ctrl-C came is neither taken nor logged (a resumed run makes
+// it anew), a logged plan is taken all the same, and an agent coming back that was never away changes nothing.
+std::size_t count(const execute::TraceRecorder& trace, const std::string& kind) {
+  return static_cast<std::size_t>(
+      std::count_if(trace.events.begin(), trace.events.end(), [&](const auto& e) { return e.kind == kind; }));
+}
+
+TEST(ExecutorEdges, APlanMadeWhileCtrlCCameIsNeitherTakenNorLogged) {
+  std::atomic<bool> cancel{true};  // Ctrl-C came while the first plan was made
+  std::vector<schedule::Schedule> logged;
+  execute::RunOptions options{.sample_durations = false};
+  options.recover.plan.cancel = &cancel;
+  options.on_plan = [&](const schedule::Schedule& s) -> std::expected<void, model::Error> {
+    logged.push_back(s);
+    return {};
+  };
+  execute::TraceRecorder trace;
+  auto r = execute::run(atv(), {.name = "quiet"}, no_procedures(), options, {&trace});
+  ASSERT_TRUE(r) << r.error().str();
+  EXPECT_TRUE(r->interrupted);
+  EXPECT_FALSE(r->complete);
+  EXPECT_TRUE(logged.empty()) << "a plan the planner may have cut short was logged";
+  EXPECT_EQ(count(trace, "replan"), 0u);
+  EXPECT_EQ(count(trace, "start"), 0u);
+}
+
+TEST(ExecutorEdges, AResumedRunTakesItsLoggedPlanEvenAfterCtrlC) {
+  std::vector<schedule::Schedule> logged;
+  execute::RunOptions first{.sample_durations = false};
+  first.on_plan = [&](const schedule::Schedule& s) -> std::expected<void, model::Error> {
+    logged.push_back(s);
+    return {};
+  };
+  ASSERT_TRUE(execute::run(atv(), {.name = "quiet"}, no_procedures(), first));
+  ASSERT_EQ(logged.size(), 1u);
+
+  std::atomic<bool> cancel{true};
+  execute::RunOptions resumed{.sample_durations = false, .logged_plans = logged};
+  resumed.recover.plan.cancel = &cancel;
+  execute::TraceRecorder trace;
+  auto r = execute::run(atv(), {.name = "quiet"}, no_procedures(), resumed, {&trace});
+  ASSERT_TRUE(r) << r.error().str();
+  EXPECT_TRUE(r->interrupted);
+  EXPECT_EQ(count(trace, "replan"), 1u) << "the logged nominal plan is taken";
+}
+
+TEST(ExecutorEdges, AnAgentBackThatWasNeverAwayIsIgnored) {
+  model::Scenario late{.name = "late"};
+  late.events.push_back({.at = 1e5, .agent_back = "arm_C1"});  // after every task is done
+  late.events.push_back({.at = 2e5, .agent_back = "arm_C1"});
+  execute::TraceRecorder trace;
+  auto r = execute::run(atv(), late, no_procedures(), {.sample_durations = false}, {&trace});
+  ASSERT_TRUE(r) << r.error().str();
+  EXPECT_TRUE(r->complete) << r->stopped;
+  EXPECT_EQ(count(trace, "replan"), 1u) << "only the nominal plan";
+  EXPECT_EQ(count(trace, "agent_back"), 0u);
+  ASSERT_EQ(count(trace, "ignored"), 2u);
+  const auto ignored = std::find_if(trace.events.begin(), trace.events.end(), [](const auto& e) { return e.kind == "ignored"; });
+  EXPECT_EQ(ignored->agent, "arm_C1");
+  EXPECT_EQ(ignored->detail, "agent arm_C1 is back but was not away");
+  EXPECT_DOUBLE_EQ(r->makespan, r->nominal.schedule.makespan) << "the late events change nothing";
 }
 
 }  // namespace
