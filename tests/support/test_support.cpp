@@ -71,6 +71,7 @@ RunResult run_mend(const std::vector<std::string>& args, const std::string& stdi
       ::setrlimit(RLIMIT_AS, &limit);
     }
 #endif
+    if (!setup.working_directory.empty() && ::chdir(setup.working_directory.c_str()) != 0) ::_exit(126);
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
@@ -80,7 +81,7 @@ RunResult run_mend(const std::vector<std::string>& args, const std::string& stdi
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(setup.kill_after_s);
     while (::wait4(pid, &status, WNOHANG, &usage) == 0) {
       if (std::chrono::steady_clock::now() >= deadline) {
-        ::kill(pid, SIGKILL);
+        ::kill(pid, setup.kill_signal);
         ::wait4(pid, &status, 0, &usage);
         break;
       }
