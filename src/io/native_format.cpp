@@ -490,7 +490,8 @@ std::expected<void, model::Error> check_nesting(const Json& document, const mode
       if (level[child.index()] > level[bottom.index()]) bottom = child;
     }
   const std::string levels = std::to_string(level[bottom.index()] + 1);
-  model::Error e{"the HTN is " + levels + " levels deep: written, the file would nest " + std::to_string(deepest) +
+  model::Error e{"the HTN is " + levels + " levels deep (down to '" + model::excerpt(cell.node(bottom).name) +
+                     "'): written, the file would nest " + std::to_string(deepest) +
                      " maps and lists, more than the " + std::to_string(limit) + " mend reads back",
                  {}, model::ErrorKind::unwritable};
   e.details.error("too-deep-to-write", e.message, cell.node(bottom).mark, cell.path(bottom),

@@ -114,7 +114,7 @@ TEST(CliLimits, RecoverRefusesToWriteACellTooDeepToReadBack) {
     RunResult r = run_mend({"recover", cell.string(), "--contingency", contingency.string(), "--procedure",
                             procedure.string(), "--at", "6", "--time-limit", "1", "--out", out.string()});
     EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
-    EXPECT_TRUE(contains(r.err, "the HTN is 241 levels deep: written, the file would nest 483 maps and lists, more "
+    EXPECT_TRUE(contains(r.err, "the HTN is 241 levels deep (down to 'recovery-clear'): written, the file would nest 483 maps and lists, more "
                                 "than the 480 mend reads back"))
         << r.err;
     EXPECT_TRUE(contains(r.err, "[at n0/n1/n2/")) << "the deepest node's path: " << r.err;

@@ -38,11 +38,11 @@ TEST(IoLimits, NativeWriterRefusesWhatTheReaderWouldRefuse) {
     ASSERT_FALSE(refused);
     EXPECT_EQ(refused.error().kind, model::ErrorKind::unwritable);
     const std::string all = refused.error().str();
-    EXPECT_NE(all.find("the HTN is 240 levels deep: written, the file would nest 481 maps and lists, more than the "
+    EXPECT_NE(all.find("the HTN is 240 levels deep (down to 'leaf'): written, the file would nest 481 maps and lists, more than the "
                        "480 mend reads back"),
               std::string::npos)
         << all;
-    EXPECT_NE(all.find("n238/leaf"), std::string::npos) << "the deepest node's path: " << all;
+    EXPECT_NE(all.find("[at n0/n1/n2/"), std::string::npos) << "the deepest node's path: " << all;
     EXPECT_NE(all.find("flatten the HTN"), std::string::npos) << all;
   }
 }
@@ -57,7 +57,7 @@ TEST(IoLimits, AuthorsWriterRefusesWhatTheReaderWouldRefuse) {
 
   auto refused = io::write_authors(chain_of_levels(241), dir.path / "refused", "deep");
   ASSERT_FALSE(refused);
-  EXPECT_NE(refused.error().str().find("the HTN is 241 levels deep"), std::string::npos) << refused.error().str();
+  EXPECT_NE(refused.error().str().find("the HTN is 241 levels deep (down to 'leaf')"), std::string::npos) << refused.error().str();
   EXPECT_FALSE(std::filesystem::exists(dir.path / "refused" / "deep_htn.yaml")) << "nothing is written";
 }
 

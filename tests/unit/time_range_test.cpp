@@ -154,7 +154,8 @@ TEST(TimeRange, ThePlannerRefusesCellsBuiltOutsideTheRange) {
 TEST(TimeRange, ThePlannersSumsStayExactAtTheEdgeOfTheRange) {
   // 200 tasks of almost the largest duration on a 1 ms clock: each is about 1e12 ticks, their sums 2e14;
   // every bound is exact and no sum overflows (UBSan aborts the sanitizer build if one does). The clock
-  // keeps the last millisecond: large values are not rounded to whole seconds.
+  // keeps the last millisecond: large values are not rounded to whole seconds. A plan ending there could not
+  // be read back (times are within 1e9 s), so the planner refuses it, from the bound, before searching.
   model::Cell cell;
   const AgentId r1 = cell.add_agent({.name = "r1"});
   const AgentId r2 = cell.add_agent({.name = "r2"});
@@ -164,9 +165,9 @@ TEST(TimeRange, ThePlannersSumsStayExactAtTheEdgeOfTheRange) {
   const auto bounds = schedule::lower_bounds(cell, {});
   EXPECT_DOUBLE_EQ(bounds.critical_path, 200 * longest);  // independent: the children's work adds up
   EXPECT_DOUBLE_EQ(bounds.best, 200 * longest);
-  auto result = test::plan_checked(cell, {}, {.time_limit_s = 1});
-  EXPECT_DOUBLE_EQ(result.schedule.makespan, 200 * longest);
-  EXPECT_EQ(result.schedule.status, schedule::Status::optimal);
+  auto refused = schedule::plan(cell, {}, {.time_limit_s = 1});
+  ASSERT_FALSE(refused.has_value());
+  EXPECT_TRUE(has_code(refused.error().details, "schedule-out-of-range")) << refused.error().str();
 }
 
 TEST(TimeRange, LargeTimesKeepTheirFractionOnThePlannersClock) {
