@@ -199,7 +199,8 @@ const Registration registration{Command{
           "best schedule so far is reported and written, marked as interrupted.\n"
           "Exit codes: 0 = every task is scheduled (optimal or feasible); 1 = some work is not planned (blocked "
           "tasks, infeasible, no schedule within the limit) or the checker found a violation; the files are still "
-          "written; 2 = bad usage or unreadable input.");
+          "written, except for a plan that would end past 1000000000 s (no reader takes it back): refused, "
+          "nothing written; 2 = bad usage or unreadable input.");
       auto args = std::make_shared<ScheduleArgs>();
       add_cell_arguments(app, args->input, frontend::CellCount::one);
       app.add_option("--state", args->state, "Execution state to plan from (docs/state-format.md); default: start");
