@@ -45,7 +45,7 @@ int run(const ConvertOptions& o, const GlobalOptions& global) {
   if (o.stem_given)
     if (const std::string why = io::unsafe_stem(o.stem); !why.empty())
       return report_usage("convert",
-                          "--stem '" + model::excerpt(o.stem) + "' cannot name the files: " + why +
+                          "--stem '" + model::excerpt(o.stem) + "' cannot name files inside '" + o.out + "': " + why +
                               "; give a stem of letters, digits, '-', '_' and '.', or leave --stem out to use the "
                               "cell's name",
                           o.json);

@@ -16,12 +16,12 @@ TEST(CliLimits, AnEmptyStemIsRefusedByName) {
   const auto out = tmp.path / "out";
   RunResult r = run_mend({"convert", example("toy.yaml"), "--format", "authors", "-o", out.string(), "--stem", ""});
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_TRUE(contains(r.err, "--stem '' cannot name the files: it is empty")) << r.err;
+  EXPECT_TRUE(contains(r.err, "--stem '' cannot name files inside '" + out.string() + "': it is empty")) << r.err;
   EXPECT_TRUE(contains(r.err, "leave --stem out")) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out)) << "nothing is written";
   r = run_mend({"convert", example("toy.yaml"), "--format", "authors", "-o", out.string(), "--stem", "../x"});
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_TRUE(contains(r.err, "--stem '../x' cannot name the files: it holds a path separator")) << r.err;
+  EXPECT_TRUE(contains(r.err, "--stem '../x' cannot name files inside '" + out.string() + "': it holds a path separator")) << r.err;
 }
 
 // `schedule` wrote times past 1e9 s that `check` then refused; now it refuses to write them.
