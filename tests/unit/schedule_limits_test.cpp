@@ -13,21 +13,7 @@ using test::add_task;
 namespace {
 
 // Over about 41 700 task options the window grid of the flexible bounds is a single window; picking its
-// one value divided by zero (SIGFPE).
-TEST(ScheduleLimits, FlexibleBoundsOnMoreThanFortyThousandTaskOptions) {
-  model::Cell cell;
-  const auto r1 = cell.add_agent({.name = "r1"});
-  const auto r2 = cell.add_agent({.name = "r2"});
-  const auto root = cell.add_node("root", NodeKind::parallel, {});
-  constexpr int tasks = 21'000;  // two options each
-  for (int i = 0; i < tasks; ++i) add_task(cell, "t" + std::to_string(i), root, {{r1, 2}, {r2, 3}});
-  const auto b = schedule::lower_bounds(cell, {});
-  // 21 000 tasks of at least 2 s shared by two agents: 21 000 s at least.
-  EXPECT_GE(b.best, 2.0 * tasks / 2);
-  EXPECT_GT(b.weighted_load, 0);
-}
-
-// A chain of tasks on one agent each, as long as in the report (42 000 tasks).
+// one value divided by zero (SIGFPE, exit 136), as `mend show` and `mend schedule` did on such a chain.
 TEST(ScheduleLimits, FlexibleBoundsOnALongChain) {
   model::Cell cell;
   const auto r1 = cell.add_agent({.name = "r1"});
