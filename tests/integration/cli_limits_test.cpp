@@ -16,12 +16,12 @@ TEST(CliLimits, AnEmptyStemIsRefusedByName) {
   const auto out = tmp.path / "out";
   RunResult r = run_mend({"convert", example("toy.yaml"), "--format", "authors", "-o", out.string(), "--stem", ""});
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_TRUE(contains(r.err, "--stem '' cannot name the files: it is empty")) << r.err;
+  EXPECT_TRUE(contains(r.err, "--stem '' cannot name files inside '" + out.string() + "': it is empty")) << r.err;
   EXPECT_TRUE(contains(r.err, "leave --stem out")) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out)) << "nothing is written";
   r = run_mend({"convert", example("toy.yaml"), "--format", "authors", "-o", out.string(), "--stem", "../x"});
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_TRUE(contains(r.err, "--stem '../x' cannot name the files: it holds a path separator")) << r.err;
+  EXPECT_TRUE(contains(r.err, "--stem '../x' cannot name files inside '" + out.string() + "': it holds a path separator")) << r.err;
 }
 
 // `schedule` wrote times past 1e9 s that `check` then refused; now it refuses to write them.
@@ -114,7 +114,7 @@ TEST(CliLimits, RecoverRefusesToWriteACellTooDeepToReadBack) {
     RunResult r = run_mend({"recover", cell.string(), "--contingency", contingency.string(), "--procedure",
                             procedure.string(), "--at", "6", "--time-limit", "1", "--out", out.string()});
     EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
-    EXPECT_TRUE(contains(r.err, "the HTN is 241 levels deep: written, the file would nest 483 maps and lists, more "
+    EXPECT_TRUE(contains(r.err, "the HTN is 241 levels deep (down to 'recovery-clear'): written, the file would nest 483 maps and lists, more "
                                 "than the 480 mend reads back"))
         << r.err;
     EXPECT_TRUE(contains(r.err, "[at n0/n1/n2/")) << "the deepest node's path: " << r.err;
