@@ -53,7 +53,7 @@ inline CLI::Validator number_option(double least, double most) {
       [least, most](std::string& text) -> std::string {
         const std::string shown = option_text::shown(text);
         const auto value = option_text::number(text);
-        if (!value) return "'" + shown + "' is not a number";
+        if (!value) return "'" + shown + "' is not a number: give one in " + option_text::range(least, most);
         if (!std::isfinite(*value) || *value < least || *value > most)
           return shown + " is not a finite number in " + option_text::range(least, most);
         return {};
