@@ -44,8 +44,10 @@ struct Served {
   Served() {
     const auto repo = dir.path / "mend.db";
     auto imported = run_mend({"repo", "import", (source_dir() / "examples/repository").string(), "--cell",
-                              example("atv.yaml"), "--approve", "--reviewer", "lead", "--repo", repo.string()});
+                              example("atv.yaml"), "--cell", (source_dir() / "examples/procedures/screw_cell.yaml").string(),
+                              "--approve", "--reviewer", "lead", "--repo", repo.string()});
     EXPECT_EQ(imported.exit_code, 0) << imported.err;
+    if (imported.exit_code != 0) return;
     const auto tokens = dir.file("tokens.txt", token_lines());
     std::filesystem::permissions(tokens, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
     const auto err = dir.path / "stderr";
@@ -223,10 +225,10 @@ TEST(ConsoleHostile, UnauthenticatedFloodsAreRefusedBeforeTheyAreBuffered) {
                                  "Authorization: Bearer " + operator_ + "\r\n\r\n", chunk, 64u << 20);
   EXPECT_EQ(first_line(big.answer), "HTTP/1.1 413 Payload Too Large");
   EXPECT_LT(big.sent, 16u << 20);
-  const std::string event = R"({"agent_back": "arm_G1"})";
+  const std::string event = R"({"agent_back": "arm_G1"})";  // 24 bytes: chunks of 5 and 0x13
   const auto small = ask(s.port, "POST /api/events HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: chunked\r\n"
                                       "Connection: close\r\nAuthorization: Bearer " + operator_ + "\r\n\r\n" +
-                                          "5\r\n" + event.substr(0, 5) + "\r\n" + std::to_string(event.size() - 5) +
+                                          "5\r\n" + event.substr(0, 5) + "\r\n" + std::string("13") +
                                           "\r\n" + event.substr(5) + "\r\n0\r\n\r\n");
   EXPECT_TRUE(small.starts_with("HTTP/1.1 409")) << "read, then refused as the run is not going: " << small;
   EXPECT_LT(s.memory_mb("VmHWM"), 100);
@@ -243,14 +245,25 @@ TEST(ConsoleHostile, AnOperatorIsAnsweredWhileSlowClientsAndStreamsAreConnected)
     if (fd >= 0 && send_all(fd, "GET /api/status HTTP/1.1\r\nHost: x\r\nX-Slow: ")) slow.push_back(fd);
   }
   const double with_slow = operator_wait(s.port);
-  std::size_t streaming = 0;
   for (int i = 0; i < 130; ++i) {
     const int fd = connect_to(s.port);
-    if (fd < 0) continue;
-    streams.push_back(fd);
-    if (send_all(fd, get("/api/stream", viewer))) {
-      const auto head = receive(fd, 3, [](const std::string& got) { return got.find("event: status") != std::string::npos; });
-      streaming += head.starts_with("HTTP/1.1 200") && head.find("event: status") != std::string::npos;
+    if (fd >= 0 && send_all(fd, get("/api/stream", viewer))) streams.push_back(fd);
+  }
+  // Every stream's first part (its head and a status), all within 5 s.
+  std::vector<std::string> heads(streams.size());
+  std::size_t streaming = 0;
+  for (const auto start = Clock::now(); streaming < streams.size() && seconds_since(start) < 5;) {
+    std::vector<pollfd> waiting;
+    for (int fd : streams) waiting.push_back({fd, POLLIN, 0});
+    if (::poll(waiting.data(), waiting.size(), 50) <= 0) continue;
+    streaming = 0;
+    for (std::size_t i = 0; i < streams.size(); ++i) {
+      char buffer[4096];
+      if (waiting[i].revents & POLLIN) {
+        const auto n = ::recv(streams[i], buffer, sizeof buffer, 0);
+        if (n > 0) heads[i].append(buffer, static_cast<std::size_t>(n));
+      }
+      streaming += heads[i].starts_with("HTTP/1.1 200") && heads[i].find("event: status") != std::string::npos;
     }
   }
   double worst = 0;
