@@ -1,7 +1,8 @@
 // libFuzzer target: the console's HTTP server (serve/console.hpp), over loopback. Each input is sent as raw
 // bytes on a fresh connection, as a client would, in pieces where it holds the line "@@pause@@" (so that
 // heads, chunk sizes and bodies arrive split, as from a slow or streaming client); the oracle is that no
-// answer is a 5xx and that the server still answers a status request afterwards. One console lives for the whole run, seeded with the ATV
+// answer is a 5xx (but 501 for a transfer coding it does not take) and that the server still answers a
+// status request afterwards. One console lives for the whole run, seeded with the ATV
 // repository entries, so inputs that start the run, approve, edit or inject events reach a live cell.
 #include "fuzz_io.hpp"
 
@@ -127,7 +128,9 @@ extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, std::size_t siz
   Served& s = served();
   const auto answer = exchange(s.port, {reinterpret_cast<const char*>(data), size});
   fuzz::require(answer.has_value(), "the console stopped accepting connections");
-  fuzz::require(answer->compare(0, 10, "HTTP/1.1 5") != 0, "the console answered with a 5xx");
+  // 501 is the answer RFC 9112 asks for a transfer coding the server does not take; any other 5xx is a fault.
+  fuzz::require(answer->compare(0, 10, "HTTP/1.1 5") != 0 || answer->starts_with("HTTP/1.1 501"),
+                "the console answered with a 5xx");
   const auto status = exchange(s.port, "GET /api/status HTTP/1.1\r\nHost: x\r\nConnection: close\r\n"
                                        "Authorization: Bearer viewer-secret-0123456789\r\n\r\n");
   fuzz::require(status && status->starts_with("HTTP/1.1 200"), "the console no longer answers a status request");
