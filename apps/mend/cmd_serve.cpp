@@ -89,7 +89,8 @@ const Registration registration{Command{
     [](CLI::App& app, const GlobalOptions& global) -> std::function<int()> {
       app.description("Serve the cell console: a JSON API and a browser page to watch a run, review and approve");
       app.footer(
-          "Tokens (--tokens FILE, else $MEND_CONSOLE_TOKENS with ';' between lines) are lines ROLE NAME SECRET:\n"
+          "Tokens (--tokens FILE, else $MEND_CONSOLE_TOKENS with ';' between lines) are lines ROLE NAME SECRET\n"
+          "(a token file must be private: chmod 600 FILE):\n"
           "a viewer reads, an operator also starts, pauses and reports events, an expert also approves,\n"
           "rejects and edits procedures and writes the instruction the console asks for when none was accepted.\n"
           "Requests send Authorization: Bearer SECRET. The API is described in docs/console.md and\n"
