@@ -206,7 +206,7 @@ TEST(RepositoryOpen, DevicesFifosAndFoldersAreRefusedWithNothingCreated) {
   const auto before = files_below(dir.path);
   const std::vector<std::pair<std::filesystem::path, std::string>> cases{
       {"/dev/null", "is a character device"}, {"/dev/zero", "is a character device"},
-      {fifo, "is a FIFO"}, {folder, "is a directory"}};
+      {fifo, "is a FIFO (named pipe)"}, {folder, "is a directory"}};
   for (const auto& [file, kind] : cases)
     for (auto mode : all_modes) {
       auto repo = Repository::open(file, mode);
