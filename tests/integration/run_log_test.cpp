@@ -23,6 +23,14 @@ std::vector<std::string> log_of(const std::filesystem::path& repo) {
   return lines;
 }
 
+// Whether the file holds run 1, not finished.
+bool unfinished(const std::filesystem::path& repo) {
+  auto opened = mend::repository::Repository::open(repo, mend::repository::Repository::Open::existing);
+  if (!opened) return false;
+  auto run = opened->run(1);
+  return run && !run->finished_at;
+}
+
 // The run with the example scenario, once whole, as the reference of every test here.
 struct Reference {
   TempDir dir;
@@ -56,7 +64,7 @@ struct Reference {
     std::uniform_real_distribution<double> moment(0.1 * run_s, 0.9 * run_s);
     for (int attempt = 0; attempt < 20; ++attempt) {
       auto stopped = run_to(repo, dir.path / "stopped.jsonl", moment(rng), signal);
-      if (stopped.exit_code != 0 && contains(stopped.err, "run 1 is logged")) return true;
+      if (stopped.exit_code != 0 && unfinished(repo)) return true;
     }
     return false;
   }
@@ -152,9 +160,9 @@ TEST(RunLog, TwoResumesOfOneRunAtOnceGiveOneWinnerAndAnIntactLog) {
   EXPECT_GE(refused_while_held, 7u) << "the two resumes seldom overlapped";
 }
 
-// A trace that cannot be written: /dev/full, and a file-size limit (as on a full file system). The run stops
-// with an error naming the trace file and the cause (exit 2), stays unfinished in its log, and resumes with
-// another trace to the uninterrupted run's.
+// A trace that cannot be written (/dev/full, as a full file system): the run stops with an error naming the
+// trace file and the cause (exit 2), stays unfinished in its log, and resumes with another trace to the
+// uninterrupted run's. (A file-size limit would stop the repository's own writes first.)
 TEST(RunLog, ATraceThatCannotBeWrittenStopsTheRunNamingTheFile) {
   const Reference reference;
   const auto repo = reference.dir.path / "full.db";
@@ -166,12 +174,12 @@ TEST(RunLog, ATraceThatCannotBeWrittenStopsTheRunNamingTheFile) {
   EXPECT_TRUE(contains(full.err, "continue it with mend run --resume 1 --repo " + repo.string() + " --trace FILE"))
       << full.err;
 
-  const auto limited = reference.dir.path / "limited.jsonl";
-  auto cut = run_mend({"run", "--resume", "1", "--repo", repo.string(), "--trace", limited.string()}, {},
-                      {.file_size_limit = 16384});
-  EXPECT_EQ(cut.exit_code, 2) << cut.err;
-  EXPECT_TRUE(contains(cut.err, "cannot write the trace to '" + limited.string() + "' (File too large)")) << cut.err;
-  EXPECT_LE(std::filesystem::file_size(limited), 16384u);
+  // Resumed onto /dev/full too: the replay stops at its first line, and the log is left as it was.
+  const auto logged = log_of(repo);
+  auto again = run_mend({"run", "--resume", "1", "--repo", repo.string(), "--trace", "/dev/full"});
+  EXPECT_EQ(again.exit_code, 2) << again.err;
+  EXPECT_TRUE(contains(again.err, "cannot write the trace to '/dev/full'")) << again.err;
+  EXPECT_EQ(log_of(repo), logged);
 
   const auto trace = reference.dir.path / "whole_again.jsonl";
   auto resumed = run_mend({"run", "--resume", "1", "--repo", repo.string(), "--trace", trace.string()});
@@ -211,7 +219,7 @@ TEST(RunLog, ARunStartedWithRelativePathsResumesFromAnotherFolder) {
   for (int attempt = 0; attempt < 20 && !stopped; ++attempt) {
     std::filesystem::copy_file(reference.seeded, folder / "mend.db", std::filesystem::copy_options::overwrite_existing);
     auto killed = run_mend(args, {}, {.kill_after_s = moment(rng), .working_directory = folder});
-    stopped = killed.exit_code == 128 + SIGKILL && contains(killed.err, "run 1 is logged");
+    stopped = killed.exit_code == 128 + SIGKILL && unfinished(folder / "mend.db");
   }
   ASSERT_TRUE(stopped) << "no kill landed inside the run";
   const auto elsewhere = reference.dir.path / "elsewhere";
