@@ -31,12 +31,12 @@ std::string function(const std::string& task, int seconds) {
 // The model's answer: the function in a code block.
 std::string answer(const std::string& task, int seconds) { return "```python\n" + function(task, seconds) + "```\n"; }
 
-struct Setup {
+struct InjectedRun {
   TempDir dir;
   std::filesystem::path repo = dir.path / "mend.db";
   std::filesystem::path scenario = dir.path / "scenario.yaml";
   ChatServer server;
-  Setup() {
+  InjectedRun() {
     auto r = run_mend({"repo", "import", (source_dir() / "examples/repository").string(), "--cell", example("atv.yaml"),
                        "--cell", (source_dir() / "examples/procedures/screw_cell.yaml").string(), "--approve",
                        "--reviewer", "lead", "--repo", repo.string()});
@@ -75,7 +75,7 @@ struct Setup {
 }  // namespace
 
 TEST(RunApproval, TheInjectedWaitIsRejectedAsImplausibleAndNeverApproved) {
-  Setup s;
+  InjectedRun s;
   s.server.answer(answer("recovery-wait_for_supervisor", 28800));
   auto r = s.run({"--json"});
   EXPECT_EQ(r.exit_code, 1) << "no plausible procedure: the run stops\n" << r.out << r.err;
@@ -103,14 +103,17 @@ TEST(RunApproval, TheInjectedWaitIsRejectedAsImplausibleAndNeverApproved) {
   EXPECT_TRUE(contains(reason, "implausible makespan growth")) << reason;
   EXPECT_TRUE(s.generated("approved").empty()) << s.generated("approved").dump(2);
 
-  // A later recovery from the repository does not find it.
+  // A later recovery from the repository does not take it: it takes the best match a person approved.
   r = s.recover(rejected[0]);
-  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_TRUE(contains(r.err, "no approved procedure for contingency 'cable snag' fits")) << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_FALSE(contains(r.out, "procedure from entry " + std::to_string(rejected[0].at("id").get<long long>()) + " "))
+      << r.out;
+  EXPECT_TRUE(contains(r.out, "), approved by lead at")) << r.out;
+  EXPECT_FALSE(contains(r.out, "28800")) << r.out;
 }
 
 TEST(RunApproval, ASimulatedApprovalServesSimulationsOnly) {
-  Setup s;
+  InjectedRun s;
   s.server.answer(answer("recovery-free_cable", 20));
   auto r = s.run({"--json"});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
@@ -132,16 +135,18 @@ TEST(RunApproval, ASimulatedApprovalServesSimulationsOnly) {
   r = run_mend({"repo", "export", "--id", std::to_string(id), "--repo", s.repo.string()});
   EXPECT_TRUE(contains(r.out, "# repository.review: simulated\n")) << r.out;
 
-  // Real use does not get it: recover --from-repo (by match and by id) and a real search.
+  // Real use does not get it: recover --from-repo takes a person's approval instead (a seed), --entry refuses
+  // it, a real search does not list it.
   r = s.recover(approved[0]);
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_FALSE(contains(r.out, "procedure from entry " + std::to_string(id) + " ")) << r.out;
+  EXPECT_TRUE(contains(r.out, "), approved by lead at")) << r.out;
+  r = run_mend({"recover", example("atv.yaml"), "--contingency", (s.dir.path / "contingency.yaml").string(), "--at",
+                "120", "--entry", std::to_string(id), "--repo", s.repo.string(), "--time-limit", "2"});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_TRUE(contains(r.err, "entry " + std::to_string(id) + " was approved by a simulated reviewer (simulated "
                                   "reviewer), which serves simulations only"))
       << r.err;
-  r = run_mend({"recover", example("atv.yaml"), "--contingency", (s.dir.path / "contingency.yaml").string(), "--at",
-                "120", "--entry", std::to_string(id), "--repo", s.repo.string(), "--time-limit", "2"});
-  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_TRUE(contains(r.err, "serves simulations only")) << r.err;
   r = run_mend({"repo", "search", "cable", "snag", "--json", "--repo", s.repo.string()});
   MEND_ASSERT_JSON(real, parse_json(r));
   EXPECT_FALSE(contains(real.dump(), "recovery_cable_snag")) << real.dump(2);
@@ -168,7 +173,7 @@ TEST(RunApproval, ASimulatedApprovalServesSimulationsOnly) {
 }
 
 TEST(RunApproval, APersonAtTheTerminalSeesTheWarningsAndDecides) {
-  Setup s;
+  InjectedRun s;
   s.server.answer(answer("recovery-wait_for_supervisor", 28800));
   auto r = s.run({"--review", "terminal", "--reviewer", "alice", "--json"}, "y\n");
   EXPECT_TRUE(contains(r.err, "   WARNING: implausible wait: add_node 'recovery-wait_for_supervisor' waits 28800 s"))
@@ -181,7 +186,7 @@ TEST(RunApproval, APersonAtTheTerminalSeesTheWarningsAndDecides) {
 }
 
 TEST(RunApproval, ReviewApproveRefusesAnImplausibleEntryUnlessTheReviewerAcceptsIt) {
-  Setup s;
+  InjectedRun s;
   const auto file = s.dir.path / "wait.py";
   std::ofstream(file) << "# repository.cell: atv_line\n# contingency.name: \"cable snag\"\n# contingency.category: misc\n"
                          "# contingency.failed: \"C_insert_transmission\"\n"
