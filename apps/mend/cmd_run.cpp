@@ -314,7 +314,9 @@ int run(const RunArgs& given, const GlobalOptions& global) {
                              : execute::terminal_reviewer(std::cin, std::cerr, reviewer),
        .validate = options.recover.validate,
        .plan = options.recover.plan,
-       .use = simulated ? repository::Use::simulation : repository::Use::real});
+       .use = simulated ? repository::Use::simulation : repository::Use::real,
+       .on_approval = [&journal](const execute::Approval& approval) { return journal->record_approval(approval); },
+       .cancel = options.recover.plan.cancel});
 
   // The outputs, refused before the run if one of them would replace an input (the repository, the cell);
   // the trace is opened first, so that a run is logged only when its trace can be written.

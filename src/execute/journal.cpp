@@ -140,7 +140,6 @@ std::expected<void, model::Error> Journal::append(std::string_view kind, const s
 }
 
 void Journal::prepare(RunOptions& options) {
-  cancel_ = options.recover.plan.cancel;
   options.logged_plans = plans_;
   options.on_plan = [this](const schedule::Schedule& s) { return append("plan", plan_record(s)); };
 }
@@ -150,21 +149,14 @@ Procure Journal::procure(Procure inner) {
                                           const model::Contingency& contingency,
                                           const std::string& instruction) -> std::expected<Approval, model::Error> {
     if (approvals_given_ < approvals_.size()) return approvals_[approvals_given_++];
-    std::optional<std::expected<Approval, model::Error>> answer;
-    auto stored = repo_->transaction([&]() -> std::expected<void, model::Error> {
-      answer = inner(cell, state, contingency, instruction);
-      if (!*answer) {
-        // Ctrl-C came meanwhile and may be why (a person's review cut off): nothing of it is kept, and the
-        // resumed run asks again. Otherwise what the pipeline recorded about its attempts is kept all the same.
-        if (cancel_ && cancel_->load()) return std::unexpected(answer->error());
-        return {};
-      }
-      return append("approval", approval_record(**answer));
-    });
-    if (!stored) return std::unexpected(stored.error());
-    if (*answer) ++approvals_given_;
-    return std::move(*answer);
+    return inner(cell, state, contingency, instruction);
   };
+}
+
+std::expected<void, model::Error> Journal::record_approval(const Approval& approval) {
+  if (auto appended = append("approval", approval_record(approval)); !appended) return appended;
+  ++approvals_given_;
+  return {};
 }
 
 void Journal::on(const TraceEvent& event) {

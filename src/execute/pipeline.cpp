@@ -11,6 +11,7 @@
 #include <istream>
 #include <ostream>
 #include <random>
+#include <utility>
 
 namespace mend::execute {
 namespace {
@@ -27,6 +28,14 @@ std::string normalised(std::string_view name) {
 bool same_contingency(const model::Contingency& stored, const model::Contingency& wanted) {
   if (!stored.name.empty() && normalised(stored.name) == normalised(wanted.name)) return true;
   return !stored.failed.empty() && stored.failed == wanted.failed && stored.category == wanted.category;
+}
+
+// Ctrl-C came before what the pipeline found was stored: nothing of it is kept, the resumed run asks again.
+model::Error cancelled() {
+  model::Error e;
+  e.kind = model::ErrorKind::invalid;
+  e.message = "interrupted before the answer was stored";
+  return e;
 }
 
 }  // namespace
@@ -75,10 +84,14 @@ std::expected<Approval, model::Error> RepositoryPipeline::operator()(const model
     if (!approved) return std::unexpected(approved.error());
     // A person's approval stands; a simulated one (a simulation's own) is applied only while plausible.
     if (*approved && same_contingency((*approved)->procedure.contingency, contingency) &&
-        !((*approved)->review->simulated && !implausible((*approved)->procedure).empty()))
-      return Approval{(*approved)->procedure, 0,
-                      "approved entry " + std::to_string((*approved)->id) + " (" + (*approved)->review->reviewer +
-                          ((*approved)->review->simulated ? ", simulated" : "") + ")"};
+        !((*approved)->review->simulated && !implausible((*approved)->procedure).empty())) {
+      Approval taken{(*approved)->procedure, 0,
+                     "approved entry " + std::to_string((*approved)->id) + " (" + (*approved)->review->reviewer +
+                         ((*approved)->review->simulated ? ", simulated" : "") + ")"};
+      if (options_.on_approval)
+        if (auto logged = options_.on_approval(taken); !logged) return std::unexpected(logged.error());
+      return taken;
+    }
   }
   const auto signals = repository::signals(contingency, cell);
   auto request_made = request(cell, state, contingency, instruction);
@@ -91,6 +104,7 @@ std::expected<Approval, model::Error> RepositoryPipeline::operator()(const model
   for (const auto& c : proposal->candidates)
     if (c.valid()) valid.push_back(&c);
   if (valid.empty()) {
+    if (options_.cancel && options_.cancel->load()) return std::unexpected(cancelled());
     auto recorded = repo_.record_attempts(cell.name, contingency,
                                           {{.generator = proposal->generator,
                                             .prompt = instruction,
@@ -102,13 +116,11 @@ std::expected<Approval, model::Error> RepositoryPipeline::operator()(const model
     e.message = proposal->generator + " found no confident procedure: " + proposal->no_confident_reason;
     return std::unexpected(std::move(e));
   }
-  // LLM requests that gave no offered candidate are kept on their own.
+  // LLM requests that gave no offered candidate are kept on their own, with the first verdict.
   std::vector<model::Attempt> others;
   for (std::size_t i = 0; i < proposal->attempts.size(); ++i)
     if (std::none_of(valid.begin(), valid.end(), [&](const generate::Candidate* c) { return c->attempt == i; }))
       others.push_back(proposal->attempts[i]);
-  if (!others.empty())
-    if (auto kept = repo_.record_attempts(cell.name, contingency, others); !kept) return std::unexpected(kept.error());
 
   // The reviewer sees the candidates best first until one is approved; each is stored with its verdict.
   const auto source = repository::parse_source(proposal->generator).value_or(repository::Source::human);
@@ -121,7 +133,12 @@ std::expected<Approval, model::Error> RepositoryPipeline::operator()(const model
     const Verdict v = options_.reviewer(*c, contingency);
     waited += v.delay_s;
     std::optional<repository::EntryId> entry, edit;
+    std::optional<Approval> approval;
+    // The review ran outside any transaction (it may take minutes); what it decided is stored in one.
     auto stored = repo_.transaction([&]() -> std::expected<void, model::Error> {
+      if (options_.cancel && options_.cancel->load()) return std::unexpected(cancelled());
+      if (!others.empty())
+        if (auto kept = repo_.record_attempts(cell.name, contingency, std::exchange(others, {})); !kept) return kept;
       auto id = repo_.propose({c->procedure, cell.name, source, signals, {}},
                               {generate::candidate_attempt(*proposal, *c, instruction)});
       if (!id) return std::unexpected(id.error());
@@ -137,15 +154,15 @@ std::expected<Approval, model::Error> RepositoryPipeline::operator()(const model
       }
       auto ok = repo_.approve(edit.value_or(*id), {review, &cell, options_.validate});
       if (!ok) return std::unexpected(ok.error());
-      return {};
+      approval = Approval{v.edited.value_or(c->procedure), waited,
+                          proposal->generator + " as entry " + std::to_string(*id) +
+                              (edit ? ", edited by " + v.reviewer + " as entry " + std::to_string(*edit) + " and approved"
+                                    : ", approved by " + v.reviewer) +
+                              " after " + model::format_number(waited, 1) + " s"};
+      return options_.on_approval ? options_.on_approval(*approval) : std::expected<void, model::Error>{};
     });
     if (!stored) return std::unexpected(stored.error());
-    if (v.approve)
-      return Approval{v.edited.value_or(c->procedure), waited,
-                      proposal->generator + " as entry " + std::to_string(*entry) +
-                          (edit ? ", edited by " + v.reviewer + " as entry " + std::to_string(*edit) + " and approved"
-                                : ", approved by " + v.reviewer) +
-                          " after " + model::format_number(waited, 1) + " s"};
+    if (approval) return std::move(*approval);
     refusals += (refusals.empty() ? "" : "; ") + ("entry " + std::to_string(*entry) + ": " + v.reason);
   }
   model::Error e;

@@ -109,17 +109,16 @@ TEST(RepositoryOpenCli, ReadersAnswerWhileARunWaitsForItsReviewer) {
     EXPECT_EQ(r.exit_code, 0) << args[0] << " " << args[1] << ": " << r.err;
     EXPECT_LT(took, 1.0) << args[0] << " " << args[1] << " waited for the writer";
   }
-  // Another run reads the cell and the repository, then cannot start its log: it says who holds the lock.
+  // Another run (simulated reviewer) logs, stores and finishes meanwhile: the waiting run holds no write lock
+  // while its reviewer thinks.
   const auto start = Clock::now();
   auto r = run_repo(repo, {"run", atv(), "--scenario", (source_dir() / "examples/scenarios/atv_run/scenario.yaml").string(),
                            "--time-limit", "2"});
-  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
-  EXPECT_TRUE(contains(r.err, repo.string() + ": error: another process is writing to the repository and kept its "
-                                              "write lock for more than 5 s"))
-      << r.err;
-  EXPECT_TRUE(contains(r.err, "run this again when that process has finished")) << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_FALSE(contains(r.err, "database is locked")) << r.err;
+  EXPECT_FALSE(contains(r.err, "write lock")) << r.err;
   EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), 30.0);
+  EXPECT_TRUE(contains(run.err(), "approve it?")) << run.err();
 }
 
 TEST(RepositoryOpenCli, PathsThatAreNotRepositoriesAreRefusedWithNothingCreated) {

@@ -34,10 +34,13 @@ class Journal final : public Observer {
 
   // The logged plans for the executor to take, and the hook that logs each new one.
   void prepare(RunOptions& options);
-  // Each call returns the logged approval of that contingency, or, past the log, asks `inner` and logs its
-  // answer in the same repository transaction as everything `inner` stores: both are kept, or neither.
-  // No answer while Ctrl-C is set keeps nothing (the resumed run asks again).
+  // Each call returns the logged approval of that contingency, or, past the log, asks `inner`. No
+  // transaction spans `inner`: a person's review may take minutes, and other processes must meanwhile read
+  // and write the repository. The answer is logged by record_approval instead, which `inner` (the pipeline's
+  // PipelineOptions::on_approval) calls in the transaction that stores the approval: both are kept, or neither.
   [[nodiscard]] Procure procure(Procure inner);
+  // Appends an approval past the logged ones.
+  std::expected<void, model::Error> record_approval(const Approval& approval);
 
   // Before the log's end: checks the event against the logged one. After it: appends the event. The end
   // event is kept for finish: a run stopped by Ctrl-C has not ended.
@@ -64,7 +67,6 @@ class Journal final : public Observer {
   std::size_t approvals_given_ = 0;
   std::optional<std::string> failure_;
   std::optional<std::string> end_;  // the end event, logged by finish
-  const std::atomic<bool>* cancel_ = nullptr;  // Ctrl-C (RunOptions::recover.plan.cancel)
 };
 
 // A plan and an approval as the run log stores them (JSON; times exact), and back.

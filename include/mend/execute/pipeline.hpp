@@ -10,6 +10,7 @@
 #include <mend/generate/generator.hpp>
 #include <mend/repository/repository.hpp>
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
@@ -58,6 +59,12 @@ struct PipelineOptions {
   // Whether the run is a simulation: only a simulation retrieves (as answers and as examples) the
   // approvals of simulated reviewers. A run a person reviews is real.
   repository::Use use = repository::Use::real;
+  // Called, when set, in the transaction that stores an approval (or for an approved entry taken as it is),
+  // so that what it writes commits with the approval (the run log's record): an error undoes both.
+  std::function<std::expected<void, model::Error>(const Approval&)> on_approval;
+  // Ctrl-C: a verdict given once it is set (a review it cut off) is not stored, nor are the attempts
+  // of the contingency; the resumed run asks again.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 class RepositoryPipeline {
