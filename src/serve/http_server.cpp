@@ -549,6 +549,14 @@ void Server::advance(Connection& c) {
 void Server::read_body(Connection& c) {
   using C = Connection::Chunk;
   std::string& body = c.request.body;
+  // Moves what has arrived of the current stretch (c.remaining bytes) into the body; true once it is whole.
+  const auto take_stretch = [&] {
+    const std::size_t take = std::min(c.remaining, c.in.size());
+    body.append(c.in, 0, take);
+    c.in.erase(0, take);
+    c.remaining -= take;
+    return c.remaining == 0;
+  };
   while (c.chunked) {
     if (c.chunk == C::size || c.chunk == C::trailer || c.chunk == C::data_end) {
       const auto eol = c.in.find('\n');
@@ -578,26 +586,16 @@ void Server::read_body(Connection& c) {
         c.chunk = size == 0 ? C::trailer : C::data;
       }
     } else {
-      const std::size_t take = std::min(c.remaining, c.in.size());
-      body.append(c.in, 0, take);
-      c.in.erase(0, take);
-      c.remaining -= take;
-      if (c.remaining > 0) {
+      if (!take_stretch()) {
         watch(c);
         return;
       }
       c.chunk = C::data_end;
     }
   }
-  if (!c.chunked) {
-    const std::size_t take = std::min(c.remaining, c.in.size());
-    body.append(c.in, 0, take);
-    c.in.erase(0, take);
-    c.remaining -= take;
-    if (c.remaining > 0) {
-      watch(c);
-      return;
-    }
+  if (!c.chunked && !take_stretch()) {
+    watch(c);
+    return;
   }
   // Whole: to a worker, unless too many already wait.
   {
