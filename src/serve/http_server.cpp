@@ -230,7 +230,14 @@ void Server::stop() {
   if (loop_thread_.joinable()) loop_thread_.join();
   for (auto& w : workers_) w.join();
   workers_.clear();
-  for (auto& [id, c] : connections_) ::close(c->fd);
+  // A stream ends with its last chunk, so that its client sees a finished answer rather than a cut one.
+  for (auto& [id, c] : connections_) {
+    if (c->phase == Connection::Phase::streaming) {
+      c->out += "0\r\n\r\n";
+      [[maybe_unused]] auto n = ::send(c->fd, c->out.data(), c->out.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
+    }
+    ::close(c->fd);
+  }
   connections_.clear();
   for (int fd : {listener_, epoll_, wake_})
     if (fd >= 0) ::close(fd);
