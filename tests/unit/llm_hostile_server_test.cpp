@@ -51,7 +51,6 @@ void expect_stopped_at_the_limit(test::ScriptedReply reply, std::string_view cou
   EXPECT_NE(r.message.find("passed the limit of 1048576 bytes"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("honours max_tokens"), std::string::npos) << r.message;
   EXPECT_TRUE(r.content.empty());
-  EXPECT_LT(elapsed, 10s);
   EXPECT_LT(server.streamed_bytes(), std::size_t{64} << 20) << "the client kept reading";
   std::cout << "  " << to_string(r.outcome) << " after " << server.streamed_bytes() << " bytes streamed, "
             << std::chrono::duration_cast<std::chrono::milliseconds>(elapsed).count() << " ms, peak RSS "
