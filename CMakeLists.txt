@@ -85,9 +85,10 @@ mend_module(execute     DEPENDS model schedule procedure contingency generate re
 mend_module(evaluate    DEPENDS model procedure schedule contingency generate repository execute)
 mend_module(report      DEPENDS model schedule procedure io contingency repository)
 target_link_libraries(mend_report PUBLIC nlohmann_json::nlohmann_json)  # its header hands out nlohmann::json
-mend_module(serve       DEPENDS model schedule procedure contingency generate repository execute io viz report
+# The use cases every front end calls (the command line, the console): typed requests in, typed results out.
+mend_module(usecase     DEPENDS model schedule procedure io contingency llm generate repository execute evaluate report)
+mend_module(serve       DEPENDS model schedule procedure contingency generate repository execute io viz report usecase
                         USES nlohmann_json::nlohmann_json Threads::Threads)
-mend_module(frontend    DEPENDS model schedule procedure io contingency)
 
 # Every folder under src/ is a module declared above, so none is left out of the layering.
 get_property(MEND_MODULES GLOBAL PROPERTY MEND_MODULES)

@@ -2,15 +2,15 @@
 
 namespace mend::cli {
 
-void add_cell_arguments(CLI::App& app, frontend::CellInput& input, frontend::CellCount count, CellArgument form) {
+void add_cell_arguments(CLI::App& app, usecase::CellInput& input, usecase::CellCount count, CellArgument form) {
   const std::string what = "native (.yaml/.yml/.json) or the authors' problem description (its HTN and task model "
                            "are read from beside it)";
   if (form == CellArgument::option) {
     app.add_option("--cell", input.paths, "The cell file: " + what)->expected(1);
   } else {
     auto* positional =
-        app.add_option("CELL", input.paths, (count == frontend::CellCount::many ? "Cell files: " : "Cell file: ") + what);
-    if (count == frontend::CellCount::one) positional->expected(0, 1);
+        app.add_option("CELL", input.paths, (count == usecase::CellCount::many ? "Cell files: " : "Cell file: ") + what);
+    if (count == usecase::CellCount::one) positional->expected(0, 1);
   }
   const std::string instead = form == CellArgument::option ? "--cell" : "CELL";
   app.add_option("--htn", input.htn, "The authors' HTN file (with --task-model and --problem, instead of " + instead + ")");

@@ -1,7 +1,7 @@
 #pragma once
 // The command-line forms of a cell, the same on every command that reads one: a CELL file (native, or the
 // authors' problem description) or --htn/--task-model/--problem, the authors' three files.
-#include <mend/frontend/cell_input.hpp>
+#include <mend/usecase/cell_input.hpp>
 
 #include <CLI/CLI.hpp>
 
@@ -12,7 +12,7 @@ namespace mend::cli {
 enum class CellArgument { positional, option };
 
 // Adds the cell's arguments to a sub-command.
-void add_cell_arguments(CLI::App& app, frontend::CellInput& input, frontend::CellCount count,
+void add_cell_arguments(CLI::App& app, usecase::CellInput& input, usecase::CellCount count,
                         CellArgument form = CellArgument::positional);
 
 }  // namespace mend::cli

@@ -15,7 +15,7 @@ namespace mend::cli {
 namespace {
 
 struct CheckArgs {
-  frontend::CellInput input;
+  usecase::CellInput input;
   std::string schedule;
   std::string state;
   std::string gantt;
@@ -29,10 +29,10 @@ int run_check(CheckArgs args, const GlobalOptions& global) {
     args.input.paths.pop_back();
   }
   if (args.schedule.empty()) return report_usage("check", "no SCHEDULE given: mend check CELL SCHEDULE", args.json);
-  auto cells = frontend::cells(args.input, frontend::CellCount::one);
+  auto cells = usecase::cells(args.input, usecase::CellCount::one);
   if (!cells) return report_usage("check", cells.error().message, args.json);
-  const frontend::CellFiles& files = cells->front();
-  auto loaded = frontend::load(files, global.compat);
+  const usecase::CellFiles& files = cells->front();
+  auto loaded = usecase::load(files, global.compat);
   if (!loaded) return report_error(files.label(), loaded.error(), args.json);
   const model::Cell& cell = loaded->cell;
 
@@ -79,7 +79,7 @@ const Registration registration{Command{
           "--state) now, done and running tasks, unavailability and blocked tasks. SCHEDULE is mend's JSON or CSV "
           "or the authors' allocation YAML. Exit 0 feasible, 1 violations found, 2 unreadable input.");
       auto args = std::make_shared<CheckArgs>();
-      add_cell_arguments(app, args->input, frontend::CellCount::one);
+      add_cell_arguments(app, args->input, usecase::CellCount::one);
       // CELL and SCHEDULE share the positional slot (CLI11 fills one vector), split in run_check.
       app.get_option("CELL")->expected(0, 2)->description(
           "CELL SCHEDULE: the cell file (native, or the authors' problem description) and the schedule file");

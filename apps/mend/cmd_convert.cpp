@@ -13,7 +13,7 @@ namespace mend::cli {
 namespace {
 
 struct ConvertOptions {
-  frontend::CellInput input;
+  usecase::CellInput input;
   std::string format;
   std::string out;
   std::string stem;
@@ -23,7 +23,7 @@ struct ConvertOptions {
 
 // The authors' files are named after the cell: an explicit --stem (the writer refuses one that is not a plain
 // file name), else the cell's name, else the input's stem, made safe so that no cell chooses where files go.
-std::string authors_stem(const ConvertOptions& o, const model::Cell& cell, const frontend::CellFiles& files) {
+std::string authors_stem(const ConvertOptions& o, const model::Cell& cell, const usecase::CellFiles& files) {
   if (o.stem_given) return o.stem;
   if (std::string stem = io::file_stem_of(cell.name); !stem.empty()) return stem;
   if (std::string stem = io::file_stem_of(std::filesystem::path(files.label()).stem().string()); !stem.empty())
@@ -32,7 +32,7 @@ std::string authors_stem(const ConvertOptions& o, const model::Cell& cell, const
 }
 
 int run(const ConvertOptions& o, const GlobalOptions& global) {
-  auto cells = frontend::cells(o.input, frontend::CellCount::one);
+  auto cells = usecase::cells(o.input, usecase::CellCount::one);
   if (!cells) return report_usage("convert", cells.error().message, o.json);
   // Without -o the cell goes to standard output, as native YAML unless --format says otherwise.
   auto format = choose_format(o.format, o.out, cell_formats(),
@@ -49,10 +49,10 @@ int run(const ConvertOptions& o, const GlobalOptions& global) {
                               "; give a stem of letters, digits, '-', '_' and '.', or leave --stem out to use the "
                               "cell's name",
                           o.json);
-  const frontend::CellFiles& files = cells->front();
+  const usecase::CellFiles& files = cells->front();
   auto loaded = [&] {
     const Activity reading("reading '" + files.label() + "'");
-    return frontend::load(files, global.compat);
+    return usecase::load(files, global.compat);
   }();
   if (!loaded) return report_error(files.label(), loaded.error(), o.json);
   const Activity writing("writing '" + (o.out.empty() ? std::string("standard output") : o.out) + "' from '" +
@@ -107,7 +107,7 @@ const Registration registration{Command{
           "Exit codes: 0 written, 1 the cell has problems (run `mend validate`), 2 unreadable input, unwritable "
           "output or bad usage.");
       auto o = std::make_shared<ConvertOptions>();
-      add_cell_arguments(app, o->input, frontend::CellCount::one);
+      add_cell_arguments(app, o->input, usecase::CellCount::one);
       add_format_option(app, o->format, cell_formats(),
                         "Output format: native-yaml, native-json or authors (--to is its older name)", "--format,--to");
       app.add_option("-o,--output", o->out, "Output file (native formats) or directory (authors)");

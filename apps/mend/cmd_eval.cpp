@@ -7,7 +7,7 @@
 #include "seconds_option.hpp"
 
 #include <mend/evaluate/evaluation.hpp>
-#include <mend/frontend/cell_input.hpp>
+#include <mend/usecase/cell_input.hpp>
 #include <mend/generate/case_based.hpp>
 #include <mend/generate/instruction.hpp>
 #include <mend/io/output.hpp>
@@ -53,7 +53,7 @@ struct EvalArgs {
   std::string report;
   bool json = false;
   std::vector<std::string> only;
-  LlmArgs llm;
+  usecase::LlmSettings llm;
 };
 
 struct MeanSd {
@@ -367,7 +367,7 @@ int run(const EvalArgs& a, const GlobalOptions& global) {
   const StopOnInterrupt interrupt;
   std::optional<io::LoadedCell> loaded;
   auto suite = io::read_suite(a.suite, [&](const std::filesystem::path& path) -> std::expected<const model::Cell*, model::Error> {
-    auto cell = frontend::load({.path = path.string()}, global.compat);
+    auto cell = usecase::load({.path = path.string()}, global.compat);
     if (!cell) {
       model::Error e = cell.error();
       e.message = path.string() + ": " + e.message;
@@ -397,21 +397,21 @@ int run(const EvalArgs& a, const GlobalOptions& global) {
   options.samples = a.samples;
   options.sample_durations = a.sampled;
   options.time_limit_s = a.time_limit;
-  options.validate = frontend::validate_options(global.compat);
+  options.validate = usecase::validate_options(global.compat);
   options.cancel = interrupt.flag();
   auto seeded = evaluate::seed_repository(*repo, *suite, cell, options.validate);
   if (!seeded) return report_error(a.suite, seeded.error(), a.json);
 
   const generate::CaseBasedGenerator case_based;
   const generate::InstructionReader reader;
-  GeneratorChoice choice;
+  usecase::GeneratorChoice choice;
   if (auto configured = choice.configure(a.llm); !configured) return report_usage("eval", configured.error().str(), a.json);
   evaluate::Generators generators{.main = &choice.generator(generate::LlmFormat::code, case_based),
                                   .instruction_reader = &choice.generator(generate::LlmFormat::language, reader),
                                   .scored = {{"case-based", &case_based}}};
   if (const auto* code = choice.llm_only(generate::LlmFormat::code)) generators.scored.emplace_back("llm-code", code);
   if (const auto* tree = choice.llm_only(generate::LlmFormat::tree)) generators.scored.emplace_back("llm-tree", tree);
-  choice.announce("eval");
+  announce(choice, "eval");
   const bool terminal = isatty(STDERR_FILENO) != 0;
   options.progress = [&](std::size_t i, std::size_t n, const std::string& name) {
     if (terminal)

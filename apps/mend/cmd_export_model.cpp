@@ -14,7 +14,7 @@ namespace mend::cli {
 namespace {
 
 struct ExportArgs {
-  frontend::CellInput input;
+  usecase::CellInput input;
   std::string format;
   int products = 0;
   std::string out;
@@ -28,14 +28,14 @@ const FormatTable<exporter::ModelFormat>& model_formats() {
 }
 
 int run_export(const ExportArgs& args, const GlobalOptions& global) {
-  auto cells = frontend::cells(args.input, frontend::CellCount::one);
+  auto cells = usecase::cells(args.input, usecase::CellCount::one);
   if (!cells) return report_usage("export-model", cells.error().message, false);
   auto format = choose_format(args.format, args.out, model_formats(), exporter::ModelFormat::minizinc);
   if (!format) return report_usage("export-model", format.error(), false);
-  const frontend::CellFiles& files = cells->front();
+  const usecase::CellFiles& files = cells->front();
   auto loaded = [&] {
     const Activity reading("reading '" + files.label() + "'");
-    return frontend::load(files, global.compat);
+    return usecase::load(files, global.compat);
   }();
   if (!loaded) return report_error(files.label(), loaded.error(), false);
   const Activity writing("writing '" + (args.out.empty() ? std::string("standard output") : args.out) +
@@ -71,7 +71,7 @@ const Registration registration{Command{
           "model.mzn`) or CPLEX-LP text (a MILP for CBC, GLPK, HiGHS...). The format is --format, else the suffix of -o (.mzn, .lp), else minizinc. "
           "Exit 0 written, 1 the cell cannot be exported, 2 bad usage or input.");
       auto args = std::make_shared<ExportArgs>();
-      add_cell_arguments(app, args->input, frontend::CellCount::one);
+      add_cell_arguments(app, args->input, usecase::CellCount::one);
       add_format_option(app, args->format, model_formats(), "minizinc or lp");
       app.add_option("--products", args->products, "N copies with the authors' multi-product convention")
           ->check(CLI::Range(1, 100000));

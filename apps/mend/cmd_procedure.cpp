@@ -26,7 +26,7 @@ using procedure::Procedure;
 struct ProcedureArgs {
   std::string file;
   std::string from = "auto";  // auto | code | tree | ops | raw
-  frontend::CellInput cell;
+  usecase::CellInput cell;
   std::string state;
   std::string name;           // one procedure of a file with several
   std::string planning_node;
@@ -61,12 +61,12 @@ struct Context {
 // The cell (in any of its forms) and the state; on failure the input it concerns and the error.
 std::expected<Context, std::pair<std::string, model::Error>> read_context(const ProcedureArgs& args,
                                                                           const GlobalOptions& global) {
-  auto cells = frontend::cells(args.cell, frontend::CellCount::one);
+  auto cells = usecase::cells(args.cell, usecase::CellCount::one);
   if (!cells) return std::unexpected(std::pair{std::string(), cells.error()});
   Context c;
   c.label = cells->front().label();
-  c.options = frontend::validate_options(global.compat);
-  auto loaded = frontend::load(cells->front(), global.compat);
+  c.options = usecase::validate_options(global.compat);
+  auto loaded = usecase::load(cells->front(), global.compat);
   if (!loaded) return std::unexpected(std::pair{c.label, loaded.error()});
   c.cell = std::move(loaded->cell);
   c.cell_warnings = std::move(loaded->diagnostics);
@@ -228,7 +228,7 @@ const Registration registration{Command{
         sub->add_option("--name", args->name, "Only the procedure with this name (files may hold several)");
       };
       auto cell_options = [&](CLI::App* sub) {
-        add_cell_arguments(*sub, args->cell, frontend::CellCount::one, CellArgument::option);
+        add_cell_arguments(*sub, args->cell, usecase::CellCount::one, CellArgument::option);
         sub->add_option("--state", args->state, "Execution state (done/running tasks, agents away)");
         sub->add_option("--planning-node", args->planning_node,
                         "The node planning_node stands for (default: the failed node's parent, else the root)");
@@ -255,7 +255,7 @@ const Registration registration{Command{
                         "Print the procedures in this syntax (default code; --to is its older name)", "--format,--to");
       extract->add_flag("--json", args->json, "Machine-readable output on stdout");
       auto contingency_options = [&](CLI::App* sub, const std::string& what) {
-        add_cell_arguments(*sub, args->cell, frontend::CellCount::one, CellArgument::option);
+        add_cell_arguments(*sub, args->cell, usecase::CellCount::one, CellArgument::option);
         sub->add_option("--contingency", args->contingency, "Contingency file (one contingency; needs --cell): " + what);
         sub->add_option("--state", args->state, "With --contingency: the execution state at detection");
         sub->add_option("--planning-node", args->planning_node,

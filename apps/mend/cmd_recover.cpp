@@ -12,7 +12,7 @@
 
 #include <mend/check/check.hpp>
 #include <mend/contingency/recover.hpp>
-#include <mend/frontend/recovery_input.hpp>
+#include <mend/usecase/recovery_input.hpp>
 #include <mend/io/state_io.hpp>
 #include <mend/model/number.hpp>
 #include <mend/report/text.hpp>
@@ -25,7 +25,7 @@ namespace mend::cli {
 namespace {
 
 struct RecoverArgs {
-  frontend::CellInput input;
+  usecase::CellInput input;
   std::string state;
   double at = -1;       // < 0: not given
   std::string nominal;  // with --at: the plan whose state at that time is used (default: mend's own)
@@ -55,14 +55,14 @@ std::string simulated_only(const repository::Entry& e) {
 
 // The approved entry each contingency takes: the one named with --entry (in contingency order), else the
 // best approved match for the same cell and category that validates in the state at detection.
-std::expected<std::vector<repository::Entry>, frontend::InputFailure> approved_entries(
-    const RecoverArgs& a, const frontend::DetectionInputs& in) {
+std::expected<std::vector<repository::Entry>, usecase::InputFailure> approved_entries(
+    const RecoverArgs& a, const usecase::DetectionInputs& in) {
   const std::string file = repository_file(a.repo);
   auto fail = [&](std::string message) {
-    return std::unexpected(frontend::InputFailure{file, {file + ": " + message, {}, model::ErrorKind::invalid}});
+    return std::unexpected(usecase::InputFailure{file, {file + ": " + message, {}, model::ErrorKind::invalid}});
   };
   auto repo = open_repository(a.repo, repository::Repository::Open::read);
-  if (!repo) return std::unexpected(frontend::InputFailure{file, repo.error()});
+  if (!repo) return std::unexpected(usecase::InputFailure{file, repo.error()});
   if (!a.entries.empty() && a.entries.size() != in.contingencies.size())
     return fail(std::to_string(a.entries.size()) + " --entry for " + std::to_string(in.contingencies.size()) +
                 " contingencies: give one per contingency, in the contingency file's order");
@@ -72,7 +72,7 @@ std::expected<std::vector<repository::Entry>, frontend::InputFailure> approved_e
     const std::string which = "contingency '" + (c.name.empty() ? c.failed : c.name) + "'";
     if (!a.entries.empty()) {
       auto e = repo->get(a.entries[i]);
-      if (!e) return std::unexpected(frontend::InputFailure{file, e.error()});
+      if (!e) return std::unexpected(usecase::InputFailure{file, e.error()});
       if (e->status != repository::Status::approved)
         return fail("entry " + std::to_string(e->id) + " is " + std::string(repository::to_string(e->status)) +
                     ": only approved procedures are applied (mend review approve " + std::to_string(e->id) + ")");
@@ -84,12 +84,12 @@ std::expected<std::vector<repository::Entry>, frontend::InputFailure> approved_e
       continue;
     }
     auto chosen = repository::best_approved(*repo, c, in.cell, in.state, in.options.validate, repository::Use::real);
-    if (!chosen) return std::unexpected(frontend::InputFailure{file, chosen.error()});
+    if (!chosen) return std::unexpected(usecase::InputFailure{file, chosen.error()});
     if (!*chosen) {
       // Say so when only a simulated reviewer's approval would fit: it is there, but not for real use.
       auto simulated = repository::best_approved(*repo, c, in.cell, in.state, in.options.validate,
                                                  repository::Use::simulation);
-      if (!simulated) return std::unexpected(frontend::InputFailure{file, simulated.error()});
+      if (!simulated) return std::unexpected(usecase::InputFailure{file, simulated.error()});
       if (*simulated) return fail("no approved procedure for " + which + " fits; " + simulated_only(**simulated));
       return fail("no approved procedure for " + which + " fits cell '" + in.cell.name +
                   "' (same cell and category, shared words, valid now): propose one with mend propose and "
@@ -169,26 +169,26 @@ std::expected<void, std::pair<std::string, model::Error>> write_outputs(const Re
 
 int run(const RecoverArgs& a, const GlobalOptions& global) {
   const StopOnInterrupt interrupt;
-  auto cells = frontend::cells(a.input, frontend::CellCount::one);
+  auto cells = usecase::cells(a.input, usecase::CellCount::one);
   if (!cells) return report_usage("recover", cells.error().message, a.json);
-  frontend::RecoveryRequest request = detection_request(a, cells->front(), global.compat);
+  usecase::RecoveryRequest request = detection_request(a, cells->front(), global.compat);
   request.procedure_file = a.procedure;
   request.procedure_syntax = a.from;
   request.plan.cancel = interrupt.flag();
-  if (auto usable = frontend::check(request.detection); !usable)
+  if (auto usable = usecase::check(request.detection); !usable)
     return report_usage("recover", usable.error().message, a.json);
   const bool from_repo = a.from_repo || !a.entries.empty();
   if (from_repo == !a.procedure.empty())
     return report_usage("recover", "give the procedure with --procedure FILE, or take it from the repository with "
                                    "--from-repo or --entry ID", a.json);
-  std::expected<frontend::RecoveryInputs, frontend::InputFailure> inputs;
+  std::expected<usecase::RecoveryInputs, usecase::InputFailure> inputs;
   std::vector<std::string> chosen;  // which entries the procedures came from
   if (from_repo) {
-    auto detected = frontend::read_detection_inputs(request);
+    auto detected = usecase::read_detection_inputs(request);
     if (!detected) return report_error(detected.error().input, detected.error().error, a.json);
     auto entries = approved_entries(a, *detected);
     if (!entries) return report_error(entries.error().input, entries.error().error, a.json);
-    frontend::RecoveryInputs in{.cell = std::move(detected->cell),
+    usecase::RecoveryInputs in{.cell = std::move(detected->cell),
                                 .state = std::move(detected->state),
                                 .options = std::move(detected->options)};
     for (std::size_t i = 0; i < entries->size(); ++i) {
@@ -199,7 +199,7 @@ int run(const RecoverArgs& a, const GlobalOptions& global) {
     }
     inputs = std::move(in);
   } else {
-    inputs = frontend::read_recovery_inputs(request);
+    inputs = usecase::read_recovery_inputs(request);
   }
   if (!inputs) return report_error(inputs.error().input, inputs.error().error, a.json);
 
@@ -231,7 +231,7 @@ const Registration registration{Command{
           "was rejected, some work is not planned (blocked tasks, infeasible, no schedule within the limit) or the\n"
           "check failed; the files are still written; 2 unreadable input or bad usage.");
       auto a = std::make_shared<RecoverArgs>();
-      add_cell_arguments(app, a->input, frontend::CellCount::one);
+      add_cell_arguments(app, a->input, usecase::CellCount::one);
       app.add_option("--state", a->state, "Execution state at detection (docs/state-format.md)");
       app.add_option("--at", a->at, "Instead of --state: the detection time; the state is read off the nominal plan")
           ->check(seconds_option(0));

@@ -97,7 +97,7 @@ int run_import(const RepoArgs& a, const GlobalOptions& global) {
   if (!files) return report_error({}, files.error(), a.json);
   auto cells = load_cells(a.cells, global.compat);
   if (!cells) return report_error(cells.error().first, cells.error().second, a.json);
-  const auto options = frontend::validate_options(global.compat);
+  const auto options = usecase::validate_options(global.compat);
 
   // Everything is read and checked before the repository is opened: bad input leaves it untouched.
   std::vector<Import> imports;

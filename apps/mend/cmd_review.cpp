@@ -91,7 +91,7 @@ int run_approve(const ReviewArgs& a, const GlobalOptions& global) {
     if (!findings.empty()) reason += (reason.empty() ? "" : "; ") + std::string("accepted as plausible despite: ") + joined;
   }
   auto warnings = repo->approve(
-      a.id, {{reviewer, reason, {}}, &cell->loaded.cell, frontend::validate_options(global.compat)});
+      a.id, {{reviewer, reason, {}}, &cell->loaded.cell, usecase::validate_options(global.compat)});
   if (!warnings) return report_error(repository_file(a.repo), warnings.error(), a.json);
   auto e = repo->get(a.id);
   if (!e) return report_error(repository_file(a.repo), e.error(), a.json);
@@ -150,7 +150,7 @@ int run_edit(const ReviewArgs& a, const GlobalOptions& global) {
                               cell->loaded.cell.name + "'",
                           a.json);
     auto found = procedure::validate(proposal.procedure, cell->loaded.cell, nullptr,
-                                     frontend::validate_options(global.compat));
+                                     usecase::validate_options(global.compat));
     if (found.has_errors())
       return report_error(a.file, {a.file + ": the edit does not validate against cell '" + edited->cell +
                                        "'; nothing was stored",

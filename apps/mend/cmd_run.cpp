@@ -10,7 +10,7 @@
 #include <mend/execute/journal.hpp>
 #include <mend/execute/pipeline.hpp>
 #include <mend/execute/trace.hpp>
-#include <mend/frontend/cell_input.hpp>
+#include <mend/usecase/cell_input.hpp>
 #include <mend/generate/case_based.hpp>
 #include <mend/generate/instruction.hpp>
 #include <mend/io/cell_io.hpp>
@@ -32,7 +32,7 @@ namespace mend::cli {
 namespace {
 
 struct RunArgs {
-  frontend::CellInput input;
+  usecase::CellInput input;
   std::string scenario;
   std::string events;
   std::string repo;
@@ -47,7 +47,7 @@ struct RunArgs {
   double time_limit = 10;
   std::size_t samples = 0;
   bool json = false;
-  LlmArgs llm;
+  usecase::LlmSettings llm;
   std::optional<long long> resume;
 };
 
@@ -120,7 +120,7 @@ std::expected<Resumed, std::string> resumed_args(const execute::Journal& journal
     Resumed r{args_from_json(header.at("args")), io::Compat::strict, header.at("cell").get<std::string>(),
               header.at("events_text").get<std::string>()};
     const auto compat = header.at("compat").get<std::string>();
-    for (const auto& [name, value] : frontend::compat_names())
+    for (const auto& [name, value] : usecase::compat_names())
       if (name == compat) r.compat = value;
     if (!given.trace.empty()) r.args.trace = given.trace;
     if (!given.gantt.empty()) r.args.gantt = given.gantt;
@@ -261,9 +261,9 @@ int run(const RunArgs& given, const GlobalOptions& global) {
     logged_cell = std::move(logged->cell);
     events_text = std::move(logged->events_text);
   }
-  auto cells = frontend::cells(a.input, frontend::CellCount::one);
+  auto cells = usecase::cells(a.input, usecase::CellCount::one);
   if (!cells) return report_usage("run", cells.error().message, a.json);
-  auto loaded = frontend::load(cells->front(), compat);
+  auto loaded = usecase::load(cells->front(), compat);
   if (!loaded) return report_error(cells->front().label(), loaded.error(), a.json);
   const model::Cell& cell = loaded->cell;
   if (resuming && io::write_native(cell, io::Syntax::json) != logged_cell)
@@ -290,14 +290,14 @@ int run(const RunArgs& given, const GlobalOptions& global) {
   options.sample_durations = !a.mean_durations;
   options.recover.plan.time_limit_s = a.time_limit;
   options.recover.plan.cancel = interrupt.flag();
-  options.recover.validate = frontend::validate_options(global.compat);
+  options.recover.validate = usecase::validate_options(global.compat);
   const generate::CaseBasedGenerator case_based;
   const generate::InstructionReader reader;
-  GeneratorChoice choice;
+  usecase::GeneratorChoice choice;
   if (auto configured = choice.configure(a.llm); !configured) return report_usage("run", configured.error().str(), a.json);
   const generate::Generator& generator = choice.generator(generate::LlmFormat::code, case_based);
   const generate::Generator& instruction_reader = choice.generator(generate::LlmFormat::language, reader);
-  choice.announce("run");
+  announce(choice, "run");
   if (a.review_mode == "terminal" && a.events == "-")
     return report_usage("run", "--review terminal reads the answers from standard input, which --events - takes", a.json);
   const std::string reviewer = reviewer_name(a.reviewer);
@@ -333,7 +333,7 @@ int run(const RunArgs& given, const GlobalOptions& global) {
   }
 
   if (!resuming) {
-    const report::Json header{{"args", args_json(a)}, {"compat", frontend::compat_name(compat)},
+    const report::Json header{{"args", args_json(a)}, {"compat", usecase::compat_name(compat)},
                               {"cell", io::write_native(cell, io::Syntax::json).value()}, {"events_text", events_text}};
     auto started = execute::Journal::start(*repo, header.dump());
     if (!started) return report_error(repo_file, started.error(), a.json);
@@ -451,7 +451,7 @@ const Registration registration{Command{
           "Progress goes to standard error. Exit codes: 0 every task done, 1 the run stopped (the reason is\n"
           "printed), 2 bad usage or unreadable input.");
       auto a = std::make_shared<RunArgs>();
-      add_cell_arguments(app, a->input, frontend::CellCount::one);
+      add_cell_arguments(app, a->input, usecase::CellCount::one);
       app.add_option("--scenario", a->scenario, "Scenario file (docs/run.md)");
       app.add_option("--events", a->events,
                      "Instead of --scenario: events as JSON lines, one event object per line (- for standard input, "

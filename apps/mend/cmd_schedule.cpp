@@ -22,7 +22,7 @@ namespace mend::cli {
 namespace {
 
 struct ScheduleArgs {
-  frontend::CellInput input;
+  usecase::CellInput input;
   std::string state;
   int products = 0;  // 0 = the cell as it is; N >= 1 = the authors' N-product convention
   double time_limit = 10;
@@ -101,14 +101,14 @@ void print_summary(std::ostream& out, const model::Cell& cell, const report::Pla
 
 int run_schedule(const ScheduleArgs& args, const GlobalOptions& global) {
   const StopOnInterrupt interrupt;
-  auto cells = frontend::cells(args.input, frontend::CellCount::one);
+  auto cells = usecase::cells(args.input, usecase::CellCount::one);
   if (!cells) return report_usage("schedule", cells.error().message, args.json);
   auto out_format = choose_format(args.format, args.out, schedule_formats(), ScheduleFormat::json);
   if (!out_format) return report_usage("schedule", out_format.error(), args.json);
-  const frontend::CellFiles& files = cells->front();
+  const usecase::CellFiles& files = cells->front();
   auto loaded = [&] {
     const Activity reading("reading '" + files.label() + "'");
-    return frontend::load(files, global.compat);
+    return usecase::load(files, global.compat);
   }();
   if (!loaded) return report_error(files.label(), loaded.error(), args.json);
   const Activity planning("planning '" + files.label() + "'" +
@@ -202,7 +202,7 @@ const Registration registration{Command{
           "written, except for a plan that would end past 1000000000 s (no reader takes it back): refused, "
           "nothing written; 2 = bad usage or unreadable input.");
       auto args = std::make_shared<ScheduleArgs>();
-      add_cell_arguments(app, args->input, frontend::CellCount::one);
+      add_cell_arguments(app, args->input, usecase::CellCount::one);
       app.add_option("--state", args->state, "Execution state to plan from (docs/state-format.md); default: start");
       app.add_option("--products", args->products,
                      "Plan N copies of the cell with the authors' convention (ids p1_..pN_, product k before k+1 "

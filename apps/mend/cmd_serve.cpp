@@ -6,7 +6,7 @@
 #include "repository_arguments.hpp"
 #include "seconds_option.hpp"
 
-#include <mend/frontend/cell_input.hpp>
+#include <mend/usecase/cell_input.hpp>
 #include <mend/generate/case_based.hpp>
 #include <mend/generate/instruction.hpp>
 #include <mend/io/scenario_io.hpp>
@@ -21,7 +21,7 @@ namespace mend::cli {
 namespace {
 
 struct ServeArgs {
-  frontend::CellInput input;
+  usecase::CellInput input;
   std::string scenario;
   std::string repo;
   std::string tokens;
@@ -56,9 +56,9 @@ int serve(const ServeArgs& a, const GlobalOptions& global) {
   }
   auto tokens = serve::parse_tokens(token_text, token_origin);
   if (!tokens) return report_error(token_origin, tokens.error(), false);
-  auto cells = frontend::cells(a.input, frontend::CellCount::one);
+  auto cells = usecase::cells(a.input, usecase::CellCount::one);
   if (!cells) return report_usage("serve", cells.error().message, false);
-  auto loaded = frontend::load(cells->front(), global.compat);
+  auto loaded = usecase::load(cells->front(), global.compat);
   if (!loaded) return report_error(cells->front().label(), loaded.error(), false);
   if (a.scenario.empty()) return report_usage("serve", "give the scenario: --scenario FILE (docs/run.md)", false);
   auto scenario = io::read_scenario(a.scenario, loaded->cell);
@@ -71,7 +71,7 @@ int serve(const ServeArgs& a, const GlobalOptions& global) {
   options.run.seed = a.seed.value_or(scenario->seed.value_or(1));
   options.run.sample_durations = !a.mean_durations;
   options.run.recover.plan.time_limit_s = a.time_limit;
-  options.run.recover.validate = frontend::validate_options(global.compat);
+  options.run.recover.validate = usecase::validate_options(global.compat);
   const generate::CaseBasedGenerator case_based;
   const generate::InstructionReader reader;
   serve::Console console(loaded->cell, *scenario, *repo, case_based, reader, std::move(options));
@@ -96,7 +96,7 @@ const Registration registration{Command{
           "Requests send Authorization: Bearer SECRET. The API is described in docs/console.md and\n"
           "docs/openapi.yaml. Exit codes: 0 stopped, 2 bad usage or unreadable input.");
       auto a = std::make_shared<ServeArgs>();
-      add_cell_arguments(app, a->input, frontend::CellCount::one);
+      add_cell_arguments(app, a->input, usecase::CellCount::one);
       app.add_option("--scenario", a->scenario, "Scenario file (docs/run.md)");
       add_repository_option(app, a->repo);
       app.add_option("--tokens", a->tokens, "Token file: lines ROLE NAME SECRET");

@@ -16,7 +16,7 @@ namespace mend::cli {
 namespace {
 
 struct ShowOptions {
-  frontend::CellInput input;
+  usecase::CellInput input;
   bool json = false;
   bool summary_only = false;
   int max_depth = -1;  // -1: the whole tree
@@ -65,10 +65,10 @@ void print_tree(std::ostream& out, const model::Cell& cell, int max_depth, const
 }
 
 int run(const ShowOptions& o, const GlobalOptions& global) {
-  auto cells = frontend::cells(o.input, frontend::CellCount::one);
+  auto cells = usecase::cells(o.input, usecase::CellCount::one);
   if (!cells) return report_usage("show", cells.error().message, o.json);
-  const frontend::CellFiles& files = cells->front();
-  auto loaded = frontend::load(files, global.compat);
+  const usecase::CellFiles& files = cells->front();
+  auto loaded = usecase::load(files, global.compat);
   if (!loaded) return report_error(files.label(), loaded.error(), o.json);
   const model::Cell& cell = loaded->cell;
   std::optional<model::ExecutionState> state;
@@ -114,7 +114,7 @@ const Registration registration{Command{
           "(fastest agent per task), critical path.\n"
           "Exit codes: 0 shown, 1 the cell has problems (run `mend validate`), 2 unreadable input or bad usage.");
       auto o = std::make_shared<ShowOptions>();
-      add_cell_arguments(app, o->input, frontend::CellCount::one);
+      add_cell_arguments(app, o->input, usecase::CellCount::one);
       app.add_flag("--json", o->json, "Print one JSON object: {cell, name, ok, summary, agents, nodes (pre-order, with "
                                       "depth, path, parent, capable agents), state, diagnostics, exit_code}");
       app.add_flag("-s,--summary", o->summary_only, "Print only the summary line");

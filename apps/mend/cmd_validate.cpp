@@ -10,19 +10,19 @@ namespace mend::cli {
 namespace {
 
 struct ValidateOptions {
-  frontend::CellInput input;
+  usecase::CellInput input;
   bool json = false;
   bool quiet = false;
 };
 
 int run(const ValidateOptions& o, const GlobalOptions& global) {
-  auto cells = frontend::cells(o.input, frontend::CellCount::many);
+  auto cells = usecase::cells(o.input, usecase::CellCount::many);
   if (!cells) return report_usage("validate", cells.error().message, o.json);
   int worst = ok;
   report::Json reports = report::Json::array();
   model::Diagnostics all;  // every cell's, so that the object has the diagnostics array every command has
-  for (const frontend::CellFiles& cell : *cells) {
-    auto checked = frontend::check(cell, global.compat);
+  for (const usecase::CellFiles& cell : *cells) {
+    auto checked = usecase::check(cell, global.compat);
     const model::Diagnostics& found = checked ? checked->diagnostics : checked.error().details;
     const int code = !checked ? exit_code(checked.error()) : found.has_errors() ? problems : ok;
     worst = std::max(worst, code);
@@ -54,7 +54,7 @@ const Registration registration{Command{
           "Check cells and list every problem, each with file:line:column and/or the HTN node path and a fix.\n"
           "Exit codes: 0 no errors (warnings allowed), 1 problems found, 2 unreadable input or bad usage.");
       auto o = std::make_shared<ValidateOptions>();
-      add_cell_arguments(app, o->input, frontend::CellCount::many);
+      add_cell_arguments(app, o->input, usecase::CellCount::many);
       app.add_flag("--json", o->json, "Print one JSON object: {ok, cells: [{cell, ok, errors, warnings, diagnostics: "
                                       "[{severity, code, message, file, line, column, node_path, hint}], exit_code}], "
                                       "diagnostics: every cell's, exit_code}");

@@ -1,14 +1,14 @@
 #pragma once
 // The recovery request `recover`, `propose` and `instruct` start from: the cell, the detection inputs
 // (--state / --at / --nominal), the contingency file, the rules and the planner's limits, from their options.
-#include <mend/frontend/recovery_input.hpp>
+#include <mend/usecase/recovery_input.hpp>
 
 #include <optional>
 
 namespace mend::cli {
 
 template <class Args>  // RecoverArgs or ProposalArgs: the same option names
-frontend::RecoveryRequest detection_request(const Args& a, const frontend::CellFiles& cell, io::Compat compat) {
+usecase::RecoveryRequest detection_request(const Args& a, const usecase::CellFiles& cell, io::Compat compat) {
   return {.cell = cell,
           .compat = compat,
           .rules = a.rules,

@@ -2,7 +2,7 @@
 #include "activity.hpp"
 #include "command.hpp"
 
-#include <mend/frontend/cell_input.hpp>
+#include <mend/usecase/cell_input.hpp>
 #include <mend/io/output.hpp>
 #include <mend/model/diagnostic.hpp>
 
@@ -60,14 +60,14 @@ int dispatch(int argc, char** argv) {
       "Run `mend COMMAND --help` for a command's options.");
   GlobalOptions global;
   std::string readings;  // "strict|authors"
-  for (const auto& [name, compat] : mend::frontend::compat_names()) readings += (readings.empty() ? "" : "|") + name;
+  for (const auto& [name, compat] : mend::usecase::compat_names()) readings += (readings.empty() ? "" : "|") + name;
   app.add_option("--compat", global.compat,
                  "Reading of cell files: 'strict' (the default) refuses the paper authors' known defects; "
                  "'authors' reads their files the way their solver did (duplicate ids renamed, missing "
                  "durations = 0 s, task model wins), reporting each deviation as a warning")
       ->transform(CLI::Validator(
           [readings](std::string& value) -> std::string {
-            for (const auto& [name, compat] : mend::frontend::compat_names())
+            for (const auto& [name, compat] : mend::usecase::compat_names())
               if (value == name) {
                 value = std::to_string(static_cast<int>(compat));  // what CLI11 turns into the enum
                 return {};

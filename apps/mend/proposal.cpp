@@ -10,7 +10,7 @@
 
 #include <mend/contingency/plausibility.hpp>
 #include <mend/contingency/recover.hpp>
-#include <mend/frontend/recovery_input.hpp>
+#include <mend/usecase/recovery_input.hpp>
 #include <mend/model/number.hpp>
 #include <mend/model/text_input.hpp>
 #include <mend/report/repository.hpp>
@@ -119,7 +119,7 @@ report::Json offer_json(std::size_t rank, const Offer& o) {
 }  // namespace
 
 void add_proposal_options(CLI::App& app, ProposalArgs& a) {
-  add_cell_arguments(app, a.input, frontend::CellCount::one);
+  add_cell_arguments(app, a.input, usecase::CellCount::one);
   app.add_option("--contingency", a.contingency, "Contingency file (docs/contingency.md), one contingency")->required();
   app.add_option("--state", a.state, "Execution state at detection (docs/state-format.md)");
   app.add_option("--at", a.at, "Instead of --state: the detection time; the state is read off the nominal plan")
@@ -159,12 +159,12 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
     return report_usage(command, "the instruction " + *refused + ": write it as UTF-8 text without control characters "
                                  "other than tabs and line breaks",
                         a.json);
-  auto cells = frontend::cells(a.input, frontend::CellCount::one);
+  auto cells = usecase::cells(a.input, usecase::CellCount::one);
   if (!cells) return report_usage(command, cells.error().message, a.json);
-  const frontend::RecoveryRequest request = detection_request(a, cells->front(), global.compat);
+  const usecase::RecoveryRequest request = detection_request(a, cells->front(), global.compat);
   auto inputs = [&] {
     const Activity reading("reading '" + request.cell.label() + "' and '" + a.contingency + "'");
-    return frontend::read_detection_inputs(request);
+    return usecase::read_detection_inputs(request);
   }();
   if (!inputs) return report_error(inputs.error().input, inputs.error().error, a.json);
   if (inputs->contingencies.size() != 1)
@@ -201,11 +201,11 @@ int run_proposal(const ProposalArgs& a, const GlobalOptions& global, const std::
   if (a.show_prompt) return print_prompt(generate::build_prompt(req, a.format), a.json);
 
   const Activity proposing("proposing procedures for '" + a.contingency + "' on '" + request.cell.label() + "'");
-  GeneratorChoice choice;
+  usecase::GeneratorChoice choice;
   if (auto configured = choice.configure(a.llm); !configured)
     return report_usage(command, configured.error().str(), a.json);
   const generate::Generator& generator = choice.generator(a.format, offline);
-  choice.announce(command);
+  announce(choice, command);
   auto proposal = generator.generate(req);
   if (!proposal) return report_error(a.contingency, proposal.error(), a.json);
 

@@ -7,7 +7,7 @@
 #include "command.hpp"
 #include "llm_choice.hpp"
 
-#include <mend/frontend/cell_input.hpp>
+#include <mend/usecase/cell_input.hpp>
 #include <mend/generate/generator.hpp>
 #include <mend/generate/prompt.hpp>
 
@@ -22,7 +22,7 @@
 namespace mend::cli {
 
 struct ProposalArgs {
-  frontend::CellInput input;
+  usecase::CellInput input;
   std::string state;
   double at = -1;  // < 0: not given
   std::string nominal;
@@ -38,7 +38,7 @@ struct ProposalArgs {
   std::uint64_t seed = 1;
   std::string instruction;
   bool json = false;
-  LlmArgs llm;  // the LLM, when one is configured and --offline is not given
+  usecase::LlmSettings llm;  // the LLM, when one is configured and --offline is not given
   generate::LlmFormat format = generate::LlmFormat::code;
   bool show_prompt = false;
 };

@@ -59,7 +59,7 @@ std::expected<std::vector<CheckedCell>, std::pair<std::string, model::Error>> lo
     const std::vector<std::string>& files, io::Compat compat) {
   std::vector<CheckedCell> out;
   for (const auto& file : files) {
-    auto loaded = frontend::load({.path = file}, compat);
+    auto loaded = usecase::load({.path = file}, compat);
     if (!loaded) return std::unexpected(std::pair{file, loaded.error()});
     out.push_back({file, std::move(*loaded)});
   }

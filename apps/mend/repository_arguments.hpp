@@ -4,7 +4,7 @@
 // procedures are checked against, and how an entry is shown.
 #include "command.hpp"
 
-#include <mend/frontend/cell_input.hpp>
+#include <mend/usecase/cell_input.hpp>
 #include <mend/repository/repository.hpp>
 
 #include <CLI/CLI.hpp>

@@ -1,4 +1,4 @@
-#include <mend/frontend/recovery_input.hpp>
+#include <mend/usecase/recovery_input.hpp>
 
 #include <mend/io/cell_overlay.hpp>
 #include <mend/io/schedule_io.hpp>
@@ -8,7 +8,7 @@
 
 #include <algorithm>
 
-namespace mend::frontend {
+namespace mend::usecase {
 namespace {
 
 model::Error usage(std::string message) { return {std::move(message), {}, model::ErrorKind::unreadable}; }
@@ -119,4 +119,4 @@ std::expected<RecoveryInputs, InputFailure> read_recovery_inputs(const RecoveryR
                         .options = std::move(detected->options)};
 }
 
-}  // namespace mend::frontend
+}  // namespace mend::usecase

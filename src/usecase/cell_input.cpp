@@ -1,6 +1,6 @@
-#include <mend/frontend/cell_input.hpp>
+#include <mend/usecase/cell_input.hpp>
 
-namespace mend::frontend {
+namespace mend::usecase {
 namespace {
 
 model::Error usage(std::string message) { return {std::move(message), {}, model::ErrorKind::unreadable}; }
@@ -55,4 +55,4 @@ std::expected<io::LoadedCell, model::Error> check(const CellFiles& cell, io::Com
   return io::check_cell(cell.path, {.compat = compat});
 }
 
-}  // namespace mend::frontend
+}  // namespace mend::usecase

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-namespace mend::frontend {
+namespace mend::usecase {
 
 // The names of the readings, for options and messages: "strict" and "authors".
 [[nodiscard]] const std::vector<std::pair<std::string, io::Compat>>& compat_names();
@@ -52,4 +52,4 @@ enum class CellCount { one, many };
 // loader, whose error then carries every content problem (kind invalid).
 [[nodiscard]] std::expected<io::LoadedCell, model::Error> check(const CellFiles& cell, io::Compat compat);
 
-}  // namespace mend::frontend
+}  // namespace mend::usecase

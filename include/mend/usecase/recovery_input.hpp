@@ -4,7 +4,7 @@
 // file, or a time on the nominal plan: a schedule file, or mend's own plan of the cell), the contingencies
 // and the procedures that handle them.
 #include <mend/contingency/recover.hpp>
-#include <mend/frontend/cell_input.hpp>
+#include <mend/usecase/cell_input.hpp>
 #include <mend/io/contingency_io.hpp>
 #include <mend/model/state.hpp>
 #include <mend/procedure/procedure.hpp>
@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace mend::frontend {
+namespace mend::usecase {
 
 // The state at detection: a state file, or a time on the nominal plan.
 struct Detection {
@@ -85,4 +85,4 @@ struct DetectionInputs {
 // Everything contingency::recover needs: read_detection_inputs, then the procedures and their pairing.
 [[nodiscard]] std::expected<RecoveryInputs, InputFailure> read_recovery_inputs(const RecoveryRequest& request);
 
-}  // namespace mend::frontend
+}  // namespace mend::usecase
