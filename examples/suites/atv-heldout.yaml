@@ -11,6 +11,10 @@
 # inside the failed task's own run, which is where a cell's monitor notices a fault. `expect` states what an
 # acceptable procedure must have with the keys docs/eval.md lists; what each scenario requires beyond that
 # (verb + object, agents, duration ranges) is in atv-heldout-requirements.yaml.
+#
+# No scenario has a `seed`, so when this file is run on its own (`mend eval examples/suites/atv-heldout.yaml`)
+# the run's repository is empty and the case-based generator has no examples: the held-back split is meant to
+# be scored against the seeds of atv.yaml (its nine approved procedures), which a suite file cannot name today.
 suite: atv line held-back contingencies
 cell: ../cells/atv.yaml
 
