@@ -28,7 +28,33 @@ struct Away {
   std::optional<double> until;
 };
 
+// The nodes a recovery added, by name (its lists hold node paths in the recovered cell).
+std::vector<std::pair<std::string, NodeRole>> added_nodes(const contingency::Recovery& r) {
+  std::map<std::string, NodeRole> by_path;
+  for (const auto& p : r.parents) by_path[p] = NodeRole::recovery;
+  for (const auto& p : r.recovery) by_path[p] = NodeRole::recovery;
+  for (const auto& p : r.undo) by_path[p] = NodeRole::undo;
+  for (const auto& p : r.redo) by_path[p] = NodeRole::redo;
+  std::vector<std::pair<std::string, NodeRole>> out;
+  for (std::uint32_t i = 0; i < r.cell.nodes.size(); ++i) {
+    const auto role = by_path.find(r.cell.path(NodeId(i)));
+    if (role != by_path.end()) out.emplace_back(r.cell.nodes[i].name, role->second);
+  }
+  return out;
+}
+
 }  // namespace
+
+std::string_view to_string(NodeRole role) {
+  switch (role) {
+    case NodeRole::original: return "original";
+    case NodeRole::failed: return "failed";
+    case NodeRole::undo: return "undo";
+    case NodeRole::redo: return "redo";
+    case NodeRole::recovery: return "recovery";
+  }
+  return "original";
+}
 
 double sample_duration(const model::Duration& d, std::mt19937_64& rng) {
   const double mean = d.mean();
@@ -356,6 +382,7 @@ class Simulation {
     handled.undo = recovery->undo.size();
     handled.redo = recovery->redo.size();
     handled.recovery = recovery->recovery.size();
+    handled.added = added_nodes(*recovery);
     adopt(std::move(recovery->cell), recovery->state, recovery->plan.schedule);
     handled.after = current_;
     emit({.time = now_, .kind = "replan",
@@ -363,6 +390,7 @@ class Simulation {
                     std::to_string(handled.recovery) + " recovery tasks; " +
                     std::string(schedule::to_string(recovery->plan.schedule.status)),
           .makespan = plan_makespan_});
+    if (options_.on_handled) options_.on_handled(handled);
     result_.handled.push_back(std::move(handled));
   }
 

@@ -34,6 +34,15 @@ std::optional<schedule::Status> parse_schedule_status(std::string_view text) {
   return std::nullopt;
 }
 
+std::expected<Journal::Input, model::Error> read_input_record(std::string_view body) {
+  try {
+    const auto j = ordered_json::parse(body);
+    return Journal::Input{j.at("step").get<std::size_t>(), j.at("at").get<double>(), j.at("text").get<std::string>()};
+  } catch (const nlohmann::json::exception& e) {
+    return std::unexpected(log_error(std::string("a logged event from outside cannot be read: ") + e.what()));
+  }
+}
+
 }  // namespace
 
 std::string plan_record(const schedule::Schedule& s) {
@@ -128,6 +137,10 @@ std::expected<Journal, model::Error> Journal::resume(repository::Repository& rep
       auto approval = read_approval_record(r.body);
       if (!approval) return std::unexpected(log_error(where + approval.error().message));
       j.approvals_.push_back(std::move(*approval));
+    } else if (r.kind == "input") {
+      auto input = read_input_record(r.body);
+      if (!input) return std::unexpected(log_error(where + input.error().message));
+      j.inputs_.push_back(std::move(*input));
     } else {
       return std::unexpected(log_error(where + "unknown kind '" + r.kind + "' (written by a newer mend?)"));
     }
@@ -157,6 +170,10 @@ std::expected<void, model::Error> Journal::record_approval(const Approval& appro
   if (auto appended = append("approval", approval_record(approval)); !appended) return appended;
   ++approvals_given_;
   return {};
+}
+
+std::expected<void, model::Error> Journal::record_input(const Input& input) {
+  return append("input", ordered_json{{"step", input.step}, {"at", input.at}, {"text", input.text}}.dump());
 }
 
 void Journal::on(const TraceEvent& event) {

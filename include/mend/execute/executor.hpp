@@ -17,6 +17,8 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace mend::execute {
@@ -61,6 +63,8 @@ struct PlanSnapshot {
   schedule::Schedule schedule;
 };
 
+struct HandledContingency;
+
 struct RunOptions {
   std::uint64_t seed = 1;               // durations; the same seed gives the same run
   bool sample_durations = true;         // false: every task takes its mean
@@ -77,7 +81,15 @@ struct RunOptions {
   std::function<std::vector<model::ScenarioEvent>(double now)> incoming;
   // Called with each plan the run takes up (the nominal plan, each re-plan), for views of the plan in force.
   std::function<void(const PlanSnapshot&)> on_adopt;
+  // Called with each contingency handled, once its re-plan is in force (for views of the recovered cell).
+  std::function<void(const HandledContingency&)> on_handled;
 };
+
+// What a node of a run's cell is to the run: one of the cell it started with, the task a contingency failed,
+// or added by a recovery: its derived disassembly (undo), the redo of what that undid, or the procedure's
+// tasks with the groups that hold them (recovery).
+enum class NodeRole { original, failed, undo, redo, recovery };
+[[nodiscard]] std::string_view to_string(NodeRole role);
 
 struct HandledContingency {
   std::vector<model::Contingency> contingencies;  // detected together
@@ -86,6 +98,7 @@ struct HandledContingency {
   std::vector<std::string> origins;
   std::size_t parents = 0, undo = 0, redo = 0, recovery = 0;  // nodes added, by role
   std::vector<std::string> undone, redone;  // original task ids the recovery undid and redoes
+  std::vector<std::pair<std::string, NodeRole>> added;  // the nodes the recovery added, by name, with their role
   std::vector<procedure::Procedure> procedures;  // as approved, one per contingency
   std::vector<procedure::Diff> diffs;            // what each changed, in the order applied
   PlanSnapshot before, after;                    // the plan in force before, and the re-plan

@@ -42,6 +42,20 @@ class Journal final : public Observer {
   // Appends an approval past the logged ones.
   std::expected<void, model::Error> record_approval(const Approval& approval);
 
+  // A live run's event from outside (the console's operator), as the text it came in, with the run's step
+  // that took it (the count of RunOptions::incoming calls) and the cell time then. A resumed run is given
+  // the logged ones at the same steps and times.
+  struct Input {
+    std::size_t step = 0;
+    double at = 0;
+    std::string text;
+  };
+  [[nodiscard]] const std::vector<Input>& logged_inputs() const { return inputs_; }
+  // Logged before the event takes effect.
+  std::expected<void, model::Error> record_input(const Input& input);
+  // Whether the run has logged events still to replay.
+  [[nodiscard]] bool replaying() const { return events_seen_ < events_.size(); }
+
   // Before the log's end: checks the event against the logged one. After it: appends the event. The end
   // event is kept for finish: a run stopped by Ctrl-C has not ended.
   void on(const TraceEvent& event) override;
@@ -63,6 +77,7 @@ class Journal final : public Observer {
   std::vector<std::string> events_;  // logged trace lines
   std::vector<schedule::Schedule> plans_;
   std::vector<Approval> approvals_;
+  std::vector<Input> inputs_;
   std::size_t events_seen_ = 0;
   std::size_t approvals_given_ = 0;
   std::optional<std::string> failure_;
