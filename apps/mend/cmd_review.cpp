@@ -7,6 +7,7 @@
 #include <mend/procedure/source.hpp>
 #include <mend/procedure/validate.hpp>
 #include <mend/report/repository.hpp>
+#include <mend/usecase/review.hpp>
 
 #include <iostream>
 #include <memory>
@@ -139,26 +140,29 @@ int run_edit(const ReviewArgs& a, const GlobalOptions& global) {
   if (!repo) return report_error(repository_file(a.repo), repo.error(), a.json);
   auto edited = repo->get(a.id);
   if (!edited) return report_error(repository_file(a.repo), edited.error(), a.json);
-  repository::Proposal proposal{procedures->front(), edited->cell, repository::Source::human, edited->signals, a.id};
-  model::Diagnostics warnings;
+  std::optional<CheckedCell> cell;
   if (!a.cells.empty()) {
-    auto cell = one_cell(a, global, "review edit");
-    if (!cell) return cell.error();
-    if (cell->loaded.cell.name != edited->cell)
+    auto given = one_cell(a, global, "review edit");
+    if (!given) return given.error();
+    if (given->loaded.cell.name != edited->cell)
       return report_usage("review edit",
                           "entry " + std::to_string(a.id) + " is for cell '" + edited->cell + "', not '" +
-                              cell->loaded.cell.name + "'",
+                              given->loaded.cell.name + "'",
                           a.json);
-    auto found = procedure::validate(proposal.procedure, cell->loaded.cell, nullptr,
-                                     usecase::validate_options(global.compat));
-    if (found.has_errors())
-      return report_error(a.file, {a.file + ": the edit does not validate against cell '" + edited->cell +
-                                       "'; nothing was stored",
-                                   found, model::ErrorKind::invalid},
-                          a.json);
-    warnings = std::move(found);
-    proposal.signals = repository::signals(proposal.procedure.contingency, cell->loaded.cell);
+    cell = std::move(*given);
   }
+  // The console's rules: an entry keeps no state at detection, so the edit is checked against the cell.
+  auto checked = usecase::check_edit(std::move(*procedures), a.file, edited->procedure.contingency,
+                                     {.cell = cell ? &cell->loaded.cell : nullptr},
+                                     {.validate = usecase::validate_options(global.compat)});
+  if (!checked)
+    return report_error(a.file, {checked.error().message + "; nothing was stored", checked.error().details,
+                                 model::ErrorKind::invalid},
+                        a.json);
+  repository::Proposal proposal{std::move(checked->procedure), edited->cell, repository::Source::human,
+                                edited->signals, a.id};
+  if (cell) proposal.signals = repository::signals(proposal.procedure.contingency, cell->loaded.cell);
+  const model::Diagnostics warnings = std::move(checked->warnings);
   auto id = repo->propose(proposal);
   if (!id) return report_error(repository_file(a.repo), id.error(), a.json);
   auto e = repo->get(*id);
