@@ -2,6 +2,7 @@
 // browser page, over one run of the cell through the scenario, reviewed by experts in the browser.
 #include "cell_arguments.hpp"
 #include "interrupt.hpp"
+#include "llm_choice.hpp"
 #include "output.hpp"
 #include "repository_arguments.hpp"
 #include "seconds_option.hpp"
@@ -32,6 +33,7 @@ struct ServeArgs {
   bool mean_durations = false;
   double time_limit = 10;
   std::string web = MEND_WEB_DIR;
+  usecase::LlmSettings llm;
 };
 
 int serve(const ServeArgs& a, const GlobalOptions& global) {
@@ -74,7 +76,11 @@ int serve(const ServeArgs& a, const GlobalOptions& global) {
   options.run.recover.validate = usecase::validate_options(global.compat);
   const generate::CaseBasedGenerator case_based;
   const generate::InstructionReader reader;
-  serve::Console console(loaded->cell, *scenario, *repo, case_based, reader, std::move(options));
+  usecase::GeneratorChoice choice;
+  if (auto configured = choice.configure(a.llm); !configured) return report_usage("serve", configured.error().str(), false);
+  announce(choice, "serve");
+  serve::Console console(loaded->cell, *scenario, *repo, choice.generator(generate::LlmFormat::code, case_based),
+                         choice.generator(generate::LlmFormat::language, reader), std::move(options));
   auto port = console.start();
   if (!port) return report_error(a.host, port.error(), false);
   std::cerr << "serve: the console of " << loaded->cell.name << " is at http://" << a.host << ":" << *port
@@ -109,6 +115,7 @@ const Registration registration{Command{
           ->check(seconds_option(0, 1e6))
           ->capture_default_str();
       app.add_option("--web", a->web, "Folder of the console page")->capture_default_str();
+      add_llm_options(app, a->llm);
       return [a, &global] { return serve(*a, global); };
     },
     78}};

@@ -1,64 +1,24 @@
-#include <mend/contingency/recover.hpp>
-#include <mend/execute/pipeline.hpp>
+// The console's routes: each turns a request into a call of the session (session.hpp) and its answer into
+// JSON; who may call what is checked here (access.hpp).
 #include <mend/execute/trace.hpp>
-#include <mend/io/scenario_io.hpp>
 #include <mend/io/schedule_io.hpp>
-#include <mend/procedure/syntax.hpp>
 #include <mend/report/json.hpp>
-#include <mend/report/text.hpp>
-#include <mend/repository/examples.hpp>
 #include <mend/serve/console.hpp>
 #include <mend/serve/http_server.hpp>
 #include <mend/viz/gantt.hpp>
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <charconv>
 #include <chrono>
-#include <condition_variable>
-#include <deque>
-#include <map>
-#include <mutex>
+#include <initializer_list>
 #include <optional>
-#include <thread>
 
 namespace mend::serve {
 namespace {
 
 using Json = nlohmann::ordered_json;
 using Clock = std::chrono::steady_clock;
-
-// What approving a procedure would do, worked out before the expert decides: the structural diff and the
-// re-plan, or why it would not apply.
-struct Preview {
-  std::vector<std::string> diff;
-  std::optional<double> makespan_after;
-  std::string problem;
-};
-
-// A generated procedure waiting in the inbox for an expert.
-struct Review {
-  std::size_t id = 0;
-  model::Contingency contingency;
-  std::string code;
-  double score = 0;
-  std::vector<std::string> notes;
-  std::vector<std::string> implausible;  // plausibility findings, for the expert to weigh
-  std::optional<execute::Verdict> verdict;
-  Clock::time_point asked;
-  double makespan_before = 0;
-  Preview preview;
-  // The expert's changed version, when the verdict approved an edit.
-  std::string edited_code;
-  Preview edited_preview;
-};
-
-Json preview_json(const Preview& p) {
-  Json j{{"diff", p.diff}, {"makespan_after", p.makespan_after ? Json(*p.makespan_after) : Json()}};
-  if (!p.problem.empty()) j["preview_problem"] = p.problem;
-  return j;
-}
 
 // JSON text of an answer. Refusals may quote what the client sent, which need not be UTF-8: such bytes
 // become U+FFFD rather than an exception.
@@ -83,208 +43,97 @@ std::optional<std::size_t> whole_number(std::string_view text) {
   return n;
 }
 
-Json node_json(const model::Cell& cell, model::NodeId id, const std::map<std::string, std::string>& status) {
-  const auto& n = cell.node(id);
-  Json j{{"id", n.name}, {"kind", model::to_string(n.kind)}};
+Json preview_json(const usecase::Preview& p) {
+  Json j{{"diff", p.diff}, {"makespan_after", p.makespan_after ? Json(*p.makespan_after) : Json()}};
+  if (!p.problem.empty()) j["preview_problem"] = p.problem;
+  return j;
+}
+
+Json optional_number(const std::optional<double>& x) { return x ? Json(*x) : Json(); }
+
+// Each node with its role in the run (what it is to the cell it started as), and each task with its status.
+Json node_json(const CellView& view, model::NodeId id) {
+  const auto& n = view.cell.node(id);
+  const auto role = view.roles.find(n.name);
+  Json j{{"id", n.name}, {"kind", model::to_string(n.kind)},
+         {"role", execute::to_string(role == view.roles.end() ? execute::NodeRole::original : role->second)}};
   if (n.kind == model::NodeKind::atomic) {
-    const auto s = status.find(n.name);
-    j["status"] = s == status.end() ? "pending" : s->second;
+    const auto s = view.status.find(n.name);
+    j["status"] = model::to_string(s == view.status.end() ? model::TaskStatus::pending : s->second);
   } else {
     Json kids = Json::array();
-    for (model::NodeId c : n.children) kids.push_back(node_json(cell, c, status));
+    for (model::NodeId c : n.children) kids.push_back(node_json(view, c));
     j["children"] = std::move(kids);
   }
   return j;
 }
 
+Json event_json(const execute::TraceEvent& e, std::size_t seq) {
+  Json j = Json::parse(execute::trace_line(e));
+  j["seq"] = seq;
+  return j;
+}
+
+Json status_json(const Status& s) {
+  return {{"phase", to_string(s.phase)}, {"now", s.now}, {"tasks_done", s.done}, {"tasks_total", s.total},
+          {"plan_makespan", optional_number(s.makespan)}, {"events", s.events}, {"reviews_waiting", s.reviews_waiting},
+          {"outcome", s.outcome}, {"scenario", s.scenario}, {"speed", s.speed},
+          {"instruction_wanted", s.instruction_wanted}, {"run", s.run ? Json(*s.run) : Json()}};
+}
+
+Json review_json(const Review& r) {
+  Json j{{"id", r.id}, {"contingency", r.contingency.name}, {"code", r.code}, {"score", r.score},
+         {"notes", r.notes}, {"implausible", r.implausible}, {"state", to_string(r.state())},
+         {"makespan_before", r.makespan_before}};
+  j.update(preview_json(r.preview));
+  if (r.verdict) j["reviewer"] = r.verdict->reviewer, j["reason"] = r.verdict->reason;
+  if (!r.edited_code.empty()) j["edited"] = Json{{"code", r.edited_code}}, j["edited"].update(preview_json(r.edited_preview));
+  return j;
+}
+
+int http_status(Refusal::Kind kind) {
+  switch (kind) {
+    case Refusal::Kind::malformed: return 400;
+    case Refusal::Kind::not_found: return 404;
+    case Refusal::Kind::conflict: return 409;
+    case Refusal::Kind::invalid: return 422;
+  }
+  return 400;
+}
+
+void refuse(http::Response& res, const Refusal& r) {
+  Json body{{"error", r.message}};
+  if (!r.fix.empty()) body["fix"] = r.fix;
+  if (!r.diagnostics.items.empty()) body["diagnostics"] = report::diagnostics(r.diagnostics);
+  reply(res, http_status(r.kind), body);
+}
+
+// The body of a POST: a JSON object whose `required` fields (if any) are non-empty texts and whose
+// `optional` ones, when present, are texts; nothing when it is not.
+std::optional<Json> text_fields(const std::string& text, std::initializer_list<const char*> required,
+                                std::initializer_list<const char*> optional) {
+  const auto body = Json::parse(text, nullptr, false);
+  if (body.is_discarded() || !body.is_object()) return std::nullopt;
+  for (const char* name : required)
+    if (!body.contains(name) || !body[name].is_string() || body[name].get<std::string>().empty()) return std::nullopt;
+  for (const char* name : optional)
+    if (body.contains(name) && !body[name].is_string()) return std::nullopt;
+  return body;
+}
+
 }  // namespace
 
 struct Console::State {
-  model::Cell cell;
-  model::Scenario scenario;
-  repository::Repository& repo;
-  const generate::Generator& generator;
-  const generate::Generator& instruction_reader;
   ConsoleOptions options;
-
+  Session session;
   http::Server server;
-  std::thread runner;
-  std::mutex m;
-  std::condition_variable changed;
-  std::string phase = "idle";  // idle | running | paused | review | finished | stopped
-  bool paused = false, stopping = false;
-  double now = 0;
-  std::size_t done = 0, total = 0;
-  std::optional<double> makespan;
-  std::vector<Json> events;  // the trace, each with its sequence number
-  std::map<std::string, std::string> status;  // by task name
-  std::optional<execute::PlanSnapshot> plan;
-  std::vector<Review> reviews;
-  std::deque<model::ScenarioEvent> injected;
-  std::string outcome;
-  // The moment of the contingency being handled, for the previews.
-  std::optional<model::Cell> detected_cell;
-  std::optional<model::ExecutionState> detected_state;
-  // When every candidate was rejected: what the expert is asked for, and the instruction once given.
-  std::string instruction_wanted;
-  std::optional<std::string> instruction;
 
-  State(model::Cell c, model::Scenario s, repository::Repository& r, const generate::Generator& g,
-        const generate::Generator& i, ConsoleOptions o)
-      : cell(std::move(c)), scenario(std::move(s)), repo(r), generator(g), instruction_reader(i), options(std::move(o)),
+  State(model::Cell cell, model::Scenario scenario, repository::Repository& repo, const generate::Generator& generator,
+        const generate::Generator& instruction_reader, ConsoleOptions o, std::optional<execute::Journal> journal)
+      : options(std::move(o)),
+        session(std::move(cell), std::move(scenario), repo, generator, instruction_reader,
+                {.speed = options.speed, .run = options.run}, std::move(journal)),
         server(options.limits) {}
-
-  // --- the run, in its own thread -------------------------------------------------------------------
-
-  struct Feed final : execute::Observer {
-    State& s;
-    explicit Feed(State& state) : s(state) {}
-    void on(const execute::TraceEvent& e) override {
-      std::lock_guard lock(s.m);
-      Json j = Json::parse(execute::trace_line(e));
-      j["seq"] = s.events.size() + 1;
-      s.events.push_back(std::move(j));
-      s.now = e.time;
-      s.done = e.done;
-      s.total = e.total;
-      if (e.makespan) s.makespan = e.makespan;
-      if (e.kind == "start") s.status[e.task] = "running";
-      if (e.kind == "done") s.status[e.task] = "done";
-      if (e.kind == "failed") s.status[e.task] = "failed";
-      s.changed.notify_all();
-    }
-  };
-
-  // The re-plan if `procedure` were applied at the moment of detection. Runs the planner, so it is called
-  // without holding the lock (the moment does not change while a review waits).
-  Preview preview(const model::Cell& at_cell, const model::ExecutionState& at_state, double makespan_before,
-                  const model::Contingency& contingency, const procedure::Procedure& procedure) const {
-    contingency::RecoverOptions recover = options.run.recover;
-    recover.nominal_makespan = makespan_before;
-    Preview p;
-    auto what_if = contingency::recover(at_cell, at_state, {{contingency, procedure}}, recover);
-    if (what_if) {
-      for (const auto& d : what_if->diffs)
-        for (auto& line : report::diff_lines(d)) p.diff.push_back(std::move(line));
-      p.makespan_after = what_if->plan.schedule.makespan;
-    } else {
-      p.problem = what_if.error().str();
-    }
-    return p;
-  }
-
-  // The expert's verdict on a candidate, from the inbox; the cell waits the real time it takes.
-  execute::Verdict review(const generate::Candidate& c, const model::Contingency& contingency) {
-    Review shown;
-    {
-      std::lock_guard lock(m);
-      shown.makespan_before = makespan.value_or(0);
-    }
-    shown.preview = preview(*detected_cell, *detected_state, shown.makespan_before, contingency, c.procedure);
-    std::unique_lock lock(m);
-    Review& r = reviews.emplace_back(std::move(shown));
-    r.id = reviews.size();
-    r.contingency = contingency;
-    r.code = c.code;
-    r.score = c.score;
-    r.notes = c.notes;
-    r.implausible = c.implausible;
-    r.asked = Clock::now();
-    const std::size_t id = r.id;
-    phase = "review";
-    changed.notify_all();
-    changed.wait(lock, [&] { return stopping || reviews[id - 1].verdict.has_value(); });
-    phase = stopping ? "stopped" : "running";
-    if (!reviews[id - 1].verdict) return {false, "console", "the console was stopped", 0};
-    execute::Verdict v = *reviews[id - 1].verdict;
-    v.delay_s = std::chrono::duration<double>(Clock::now() - reviews[id - 1].asked).count() * options.speed;
-    return v;
-  }
-
-  // Paces the cell clock at `speed` cell seconds per wall second; holds while paused; ends early when an
-  // event comes in or the console stops.
-  std::optional<double> advance(double from, double to) {
-    std::unique_lock lock(m);
-    auto start = Clock::now();
-    double reached = from;
-    for (;;) {
-      if (stopping) return std::nullopt;
-      if (paused) {
-        phase = "paused";
-        changed.wait(lock, [&] { return stopping || !paused; });
-        phase = "running";
-        start = Clock::now();
-        from = reached;
-        continue;
-      }
-      reached = from + std::chrono::duration<double>(Clock::now() - start).count() * options.speed;
-      if (reached >= to) return to;
-      if (!injected.empty()) return reached;
-      const double wait_s = std::min(0.1, (to - reached) / options.speed);
-      changed.wait_for(lock, std::chrono::duration<double>(wait_s));
-      now = std::max(now, std::min(reached, to));
-    }
-  }
-
-  // The pipeline's answer; when it has none (every candidate rejected, or none confident), the expert is
-  // asked for an instruction in the console, and the instruction reader answers that, until one is approved.
-  std::expected<execute::Approval, model::Error> procure(execute::RepositoryPipeline& pipeline, const model::Cell& c,
-                                                         const model::ExecutionState& state,
-                                                         const model::Contingency& k, const std::string& given) {
-    {
-      std::lock_guard lock(m);
-      detected_cell = c;
-      detected_state = state;
-    }
-    auto answer = pipeline(c, state, k, given);
-    while (!answer) {
-      std::unique_lock lock(m);
-      instruction_wanted = k.name + ": " + answer.error().message;
-      phase = "instruction";
-      changed.notify_all();
-      changed.wait(lock, [&] { return stopping || instruction.has_value(); });
-      if (stopping) return answer;
-      const std::string text = *instruction;
-      instruction.reset();
-      instruction_wanted.clear();
-      phase = "running";
-      lock.unlock();
-      answer = pipeline(c, state, k, text);
-    }
-    return answer;
-  }
-
-  void run() {
-    execute::RepositoryPipeline pipeline(
-        repo, generator, instruction_reader,
-        {.reviewer = [this](const generate::Candidate& c, const model::Contingency& k) { return review(c, k); },
-         .validate = options.run.recover.validate});
-    const execute::Procure ask = [this, &pipeline](const model::Cell& c, const model::ExecutionState& state,
-                                                   const model::Contingency& k, const std::string& given) {
-      return procure(pipeline, c, state, k, given);
-    };
-    execute::RunOptions run_options = options.run;
-    run_options.advance = [this](double from, double to) { return advance(from, to); };
-    run_options.incoming = [this](double) {
-      std::lock_guard lock(m);
-      std::vector<model::ScenarioEvent> out(injected.begin(), injected.end());
-      injected.clear();
-      return out;
-    };
-    run_options.on_adopt = [this](const execute::PlanSnapshot& p) {
-      std::lock_guard lock(m);
-      plan = p;
-    };
-    Feed feed(*this);
-    auto result = execute::run(cell, scenario, ask, run_options, {&feed});
-    std::lock_guard lock(m);
-    if (!result) outcome = result.error().str();
-    else outcome = result->complete ? "every task done" : result->stopped;
-    phase = result && result->interrupted ? "stopped" : "finished";
-    changed.notify_all();
-  }
-
-  // --- the API ----------------------------------------------------------------------------------------
 
   // The caller's token when it may do what needs `role`; otherwise answers 401 or 403 and gives null.
   const Token* allowed(const http::Request& req, http::Response& res, Role role) {
@@ -304,75 +153,173 @@ struct Console::State {
     return t;
   }
 
-  static std::string state_of(const Review& r) {
-    if (!r.verdict) return "waiting";
-    return r.verdict->edited ? "edited" : r.verdict->approve ? "approved" : "rejected";
+  // The review number of a route's path, 0 when it is none.
+  static std::size_t review_id(const http::Request& req) { return whole_number(req.matches[1].str()).value_or(0); }
+
+  template <class T, class F>
+  static void answer(http::Response& res, const Answer<T>& a, int status, F&& to_json) {
+    if (!a) return refuse(res, a.error());
+    reply(res, status, to_json(*a));
   }
 
-  // An expert's changed version of a waiting review, from the body's `code` (any procedure syntax): it must
-  // parse, validate against the cell at detection and apply; then it is approved in place of the candidate.
-  void edit(const http::Request& req, http::Response& res) {
-    const Token* who = allowed(req, res, Role::expert);
-    if (!who) return;
-    const auto body = Json::parse(req.body, nullptr, false);
-    if (body.is_discarded() || !body.is_object() || !body.contains("code") || !body["code"].is_string() ||
-        body["code"].get<std::string>().empty() || (body.contains("reason") && !body["reason"].is_string()))
-      return refuse(res, 400, "the body must be a JSON object with a non-empty text 'code' and an optional text 'reason'",
-                    "send {\"code\": \"def recovery(): ...\"}, the reviewed code with your changes");
-    const std::string code = body["code"];
-    const std::string reason = body.value("reason", "");
-    const std::size_t id = whole_number(req.matches[1].str()).value_or(0);
-    model::Contingency contingency;
-    double before = 0;
-    std::optional<model::Cell> at_cell;
-    std::optional<model::ExecutionState> at_state;
-    {
-      std::lock_guard lock(m);
-      if (id == 0 || id > reviews.size())
-        return refuse(res, 404, "there is no review " + (id ? std::to_string(id) : "of that number"),
-                      "GET /api/reviews lists them");
-      const Review& r = reviews[id - 1];
-      if (r.verdict) return refuse(res, 409, "review " + std::to_string(id) + " was already decided by " + r.verdict->reviewer);
-      contingency = r.contingency;
-      before = r.makespan_before;
-      at_cell = detected_cell;
-      at_state = detected_state;
-    }
-    auto parsed = procedure::parse(code, procedure::detect_syntax(code), {"edit"});
-    if (!parsed) return refuse(res, 400, parsed.error().str(), "correct the code at the place named");
-    if (parsed->size() != 1)
-      return refuse(res, 400, "the edit holds " + std::to_string(parsed->size()) + " procedures; send exactly one");
-    procedure::Procedure edited = std::move(parsed->front());
-    // The code form carries the contingency in its header lines; an edit without them keeps the review's.
-    if (edited.contingency.name.empty()) edited.contingency = contingency;
-    const auto found = procedure::validate(edited, *at_cell, &*at_state, options.run.recover.validate);
-    if (found.has_errors())
-      return reply(res, 422, {{"error", "the edit does not validate against the cell; nothing was approved"},
-                              {"fix", "correct the findings and send it again"},
-                              {"diagnostics", report::diagnostics(found)}});
-    Preview effect = preview(*at_cell, *at_state, before, contingency, edited);
-    if (!effect.makespan_after)
-      return refuse(res, 422, "the edit cannot be applied now: " + effect.problem, "change it so that it applies");
-    std::lock_guard lock(m);
-    Review& r = reviews[id - 1];
-    if (r.verdict) return refuse(res, 409, "review " + std::to_string(id) + " was already decided by " + r.verdict->reviewer);
-    r.edited_code = procedure::print_code({edited});
-    r.edited_preview = std::move(effect);
-    r.verdict = execute::Verdict{true, who->name, reason.empty() ? "edited and approved in the console" : reason, 0,
-                                 std::move(edited)};
-    changed.notify_all();
-    Json out{{"id", id}, {"state", "edited"}, {"reviewer", who->name}, {"code", r.edited_code},
-             {"makespan_before", before}};
-    out.update(preview_json(r.edited_preview));
-    reply(res, 200, out);
+  void reading_routes() {
+    server.Get("/api/status", [this](const http::Request& req, http::Response& res) {
+      if (allowed(req, res, Role::viewer)) reply(res, 200, status_json(session.status()));
+    });
+    // Who the caller is, so that the page offers only what the role may do.
+    server.Get("/api/me", [this](const http::Request& req, http::Response& res) {
+      if (const Token* t = allowed(req, res, Role::viewer))
+        reply(res, 200, {{"name", t->name}, {"role", to_string(t->role)}});
+    });
+    server.Get("/api/cell", [this](const http::Request& req, http::Response& res) {
+      if (!allowed(req, res, Role::viewer)) return;
+      const CellView view = session.cell();
+      Json agents = Json::array();
+      for (const auto& a : view.cell.agents) agents.push_back({{"id", a.name}, {"kind", model::to_string(a.kind)}});
+      reply(res, 200, {{"name", view.cell.name}, {"agents", agents}, {"tree", node_json(view, view.cell.root)}});
+    });
+    server.Get("/api/schedule", [this](const http::Request& req, http::Response& res) {
+      if (!allowed(req, res, Role::viewer)) return;
+      const auto plan = session.plan();
+      if (!plan) return refuse(res, 404, "there is no plan yet", "start the run: POST /api/run/start");
+      reply(res, 200, io::schedule_document(plan->cell, plan->schedule));
+    });
+    server.Get("/api/gantt.svg", [this](const http::Request& req, http::Response& res) {
+      if (!allowed(req, res, Role::viewer)) return;
+      const auto plan = session.plan();
+      if (!plan) return refuse(res, 404, "there is no plan yet", "start the run: POST /api/run/start");
+      res.set_content(viz::gantt_svg(plan->cell, plan->schedule, {.title = "plan in force", .state = &plan->state}),
+                      "image/svg+xml");
+    });
+    server.Get("/api/events", [this](const http::Request& req, http::Response& res) {
+      if (!allowed(req, res, Role::viewer)) return;
+      std::size_t since = 0;
+      if (req.has_param("since")) {
+        const auto given = whole_number(req.get_param_value("since"));
+        if (!given) return refuse(res, 400, "'since' must be a whole number", "give the last sequence number seen, e.g. since=12");
+        since = *given;
+      }
+      Json list = Json::array();
+      std::size_t seq = since;
+      for (const auto& e : session.events(since)) list.push_back(event_json(e, ++seq));
+      reply(res, 200, {{"events", list}});
+    });
+    // Server-sent events: every trace event as it happens, and the status after it; the status alone at least
+    // every heartbeat. Written by the server's loop, so an open stream holds no thread. A client that
+    // reconnects says where it was (?since=N, or the Last-Event-ID header): it gets what it missed.
+    server.Get("/api/stream", [this](const http::Request& req, http::Response& res) {
+      if (!allowed(req, res, Role::viewer)) return;
+      std::size_t since = 0;
+      const std::string last = req.has_param("since") ? req.get_param_value("since") : req.get_header_value("Last-Event-ID");
+      if (!last.empty()) {
+        const auto given = whole_number(last);
+        if (!given) return refuse(res, 400, "'since' must be a whole number", "give the last sequence number seen, e.g. since=12");
+        since = *given;
+      }
+      const auto heartbeat = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.heartbeat_s));
+      res.stream = [this, heartbeat, sent = since,
+                    last = std::optional<Clock::time_point>()]() mutable -> std::optional<std::string> {
+        if (session.stopping()) return std::nullopt;
+        const auto at = Clock::now();
+        const auto news = session.events(sent);
+        if (last && news.empty() && at - *last < heartbeat) return std::string();
+        std::string out;
+        for (const auto& e : news) {
+          ++sent;
+          out += "id: " + std::to_string(sent) + "\nevent: trace\ndata: " + text_of(event_json(e, sent)) + "\n\n";
+        }
+        out += "event: status\ndata: " + text_of(status_json(session.status())) + "\n\n";
+        last = at;
+        return out;
+      };
+    });
+    // The contingencies so far, from the trace: when each was detected, the procedures, the re-plan.
+    server.Get("/api/contingencies", [this](const http::Request& req, http::Response& res) {
+      if (!allowed(req, res, Role::viewer)) return;
+      Json list = Json::array();
+      for (const auto& h : session.handlings()) {
+        Json detected = Json::array();
+        for (const auto& c : h.contingencies) detected.push_back({{"task", c.task}, {"agent", c.agent}, {"what", c.what}});
+        list.push_back({{"detected", h.detected}, {"contingencies", detected}, {"procedures", h.procedures},
+                        {"plan_before", optional_number(h.plan_before)}, {"plan_after", optional_number(h.plan_after)}});
+      }
+      reply(res, 200, {{"contingencies", list}});
+    });
+    server.Get("/api/reviews", [this](const http::Request& req, http::Response& res) {
+      if (!allowed(req, res, Role::viewer)) return;
+      Json list = Json::array();
+      for (const auto& r : session.reviews()) list.push_back(review_json(r));
+      reply(res, 200, {{"reviews", list}});
+    });
+    server.Get("/api/repository", [this](const http::Request& req, http::Response& res) {
+      if (!allowed(req, res, Role::viewer)) return;
+      auto found = session.search(req.get_param_value("q"));
+      if (!found) return refuse(res, 500, found.error().str());
+      Json list = Json::array();
+      for (const auto& match : *found)
+        list.push_back({{"id", match.entry.id}, {"name", match.entry.procedure.name}, {"cell", match.entry.cell},
+                        {"contingency", match.entry.procedure.contingency.name}, {"score", match.score},
+                        {"code", match.entry.code}});
+      reply(res, 200, {{"entries", list}});
+    });
   }
 
-  Json status_json() {
-    return {{"phase", phase}, {"now", now}, {"tasks_done", done}, {"tasks_total", total},
-            {"plan_makespan", makespan ? Json(*makespan) : Json()}, {"events", events.size()},
-            {"reviews_waiting", std::count_if(reviews.begin(), reviews.end(), [](const Review& r) { return !r.verdict; })},
-            {"outcome", outcome}, {"scenario", scenario.name}, {"speed", options.speed},
-            {"instruction_wanted", instruction_wanted}};
+  void expert_routes() {
+    server.Post(R"(/api/reviews/(\d+)/(approve|reject))", [this](const http::Request& req, http::Response& res) {
+      const Token* who = allowed(req, res, Role::expert);
+      if (!who) return;
+      const auto body = req.body.empty() ? std::optional<Json>(Json::object()) : text_fields(req.body, {}, {"reason"});
+      if (!body)
+        return refuse(res, 400, "the body must be a JSON object, with an optional text 'reason'",
+                      "send {\"reason\": \"...\"} or nothing");
+      const bool approve = req.matches[2] == "approve";
+      answer(res, session.decide(review_id(req), approve, who->name, body->value("reason", "")), 200,
+             [&](const Review& r) -> Json { return {{"id", r.id}, {"state", to_string(r.state())}, {"reviewer", who->name}}; });
+    });
+    // An expert's changed version of a waiting review, from the body's `code` (any procedure syntax), checked
+    // at the moment of detection; then it is approved in place of the candidate.
+    server.Post(R"(/api/reviews/(\d+)/edit)", [this](const http::Request& req, http::Response& res) {
+      const Token* who = allowed(req, res, Role::expert);
+      if (!who) return;
+      const auto body = text_fields(req.body, {"code"}, {"reason"});
+      if (!body)
+        return refuse(res, 400, "the body must be a JSON object with a non-empty text 'code' and an optional text 'reason'",
+                      "send {\"code\": \"def recovery(): ...\"}, the reviewed code with your changes");
+      answer(res, session.edit(review_id(req), (*body)["code"], who->name, body->value("reason", "")), 200,
+             [&](const Review& r) {
+               Json out{{"id", r.id}, {"state", to_string(r.state())}, {"reviewer", who->name}, {"code", r.edited_code},
+                        {"makespan_before", r.makespan_before}};
+               out.update(preview_json(r.edited_preview));
+               return out;
+             });
+    });
+    // The expert's instruction, when the console asks for one (status: instruction_wanted).
+    server.Post("/api/instruction", [this](const http::Request& req, http::Response& res) {
+      if (!allowed(req, res, Role::expert)) return;
+      const auto body = text_fields(req.body, {"text"}, {});
+      if (!body)
+        return refuse(res, 400, "the body must be a JSON object with a non-empty text 'text'",
+                      "send {\"text\": \"arm_J1 waits for the reset (20 s). Then ...\"}");
+      const auto given = session.instruct((*body)["text"]);
+      if (!given) return refuse(res, given.error());
+      reply(res, 202, {{"accepted", true}});
+    });
+  }
+
+  void operator_routes() {
+    server.Post(R"(/api/run/(start|pause|resume|stop))", [this](const http::Request& req, http::Response& res) {
+      if (!allowed(req, res, Role::operator_)) return;
+      const std::string what = req.matches[1];
+      const auto done = what == "start"  ? session.start()
+                        : what == "stop" ? Answer<Status>(session.stop())
+                                         : session.pause(what == "pause");
+      answer(res, done, 200, status_json);
+    });
+    // An event reported from outside, in the scenario's event form (docs/run.md); it takes effect at once.
+    server.Post("/api/events", [this](const http::Request& req, http::Response& res) {
+      if (!allowed(req, res, Role::operator_)) return;
+      answer(res, session.report(req.body), 202, [](double at) -> Json { return {{"accepted", true}, {"at", at}}; });
+    });
   }
 
   void routes() {
@@ -387,204 +334,17 @@ struct Console::State {
       if (!req.path.starts_with("/api/") || allowed(req, res, Role::viewer)) return std::nullopt;
       return res;
     });
-    server.Get("/api/status", [this](const http::Request& req, http::Response& res) {
-      if (!allowed(req, res, Role::viewer)) return;
-      std::lock_guard lock(m);
-      reply(res, 200, status_json());
-    });
-    server.Get("/api/cell", [this](const http::Request& req, http::Response& res) {
-      if (!allowed(req, res, Role::viewer)) return;
-      std::lock_guard lock(m);
-      const model::Cell& c = plan ? plan->cell : cell;
-      Json agents = Json::array();
-      for (const auto& a : c.agents) agents.push_back({{"id", a.name}, {"kind", model::to_string(a.kind)}});
-      reply(res, 200, {{"name", c.name}, {"agents", agents}, {"tree", node_json(c, c.root, status)}});
-    });
-    server.Get("/api/schedule", [this](const http::Request& req, http::Response& res) {
-      if (!allowed(req, res, Role::viewer)) return;
-      std::lock_guard lock(m);
-      if (!plan) return refuse(res, 404, "there is no plan yet", "start the run: POST /api/run/start");
-      reply(res, 200, io::schedule_document(plan->cell, plan->schedule));
-    });
-    server.Get("/api/gantt.svg", [this](const http::Request& req, http::Response& res) {
-      if (!allowed(req, res, Role::viewer)) return;
-      std::lock_guard lock(m);
-      if (!plan) return refuse(res, 404, "there is no plan yet", "start the run: POST /api/run/start");
-      model::ExecutionState state = plan->state;
-      state.now = now;
-      res.set_content(viz::gantt_svg(plan->cell, plan->schedule, {.title = "plan in force", .state = &state}),
-                      "image/svg+xml");
-    });
-    server.Get("/api/events", [this](const http::Request& req, http::Response& res) {
-      if (!allowed(req, res, Role::viewer)) return;
-      std::size_t since = 0;
-      if (req.has_param("since")) {
-        const auto given = whole_number(req.get_param_value("since"));
-        if (!given) return refuse(res, 400, "'since' must be a whole number", "give the last sequence number seen, e.g. since=12");
-        since = *given;
-      }
-      std::lock_guard lock(m);
-      Json list = Json::array();
-      for (std::size_t i = std::min(since, events.size()); i < events.size(); ++i) list.push_back(events[i]);
-      reply(res, 200, {{"events", list}});
-    });
-    // Server-sent events: every trace event as it happens, and the status after it; the status alone at least
-    // every heartbeat. Written by the server's loop, so an open stream holds no thread.
-    server.Get("/api/stream", [this](const http::Request& req, http::Response& res) {
-      if (!allowed(req, res, Role::viewer)) return;
-      const auto heartbeat = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.heartbeat_s));
-      res.stream = [this, heartbeat, sent = std::size_t{0},
-                    last = std::optional<Clock::time_point>()]() mutable -> std::optional<std::string> {
-        std::lock_guard lock(m);
-        if (stopping) return std::nullopt;
-        const auto at = Clock::now();
-        if (last && sent == events.size() && at - *last < heartbeat) return std::string();
-        std::string out;
-        for (; sent < events.size(); ++sent) out += "event: trace\ndata: " + text_of(events[sent]) + "\n\n";
-        out += "event: status\ndata: " + text_of(status_json()) + "\n\n";
-        last = at;
-        return out;
-      };
-    });
-    // The contingencies so far, from the trace: when each was detected, the procedures, the re-plan.
-    server.Get("/api/contingencies", [this](const http::Request& req, http::Response& res) {
-      if (!allowed(req, res, Role::viewer)) return;
-      std::lock_guard lock(m);
-      Json list = Json::array();
-      Json plan_before;
-      bool open = false;
-      for (const auto& e : events) {
-        const std::string kind = e.at("event");
-        if (kind == "contingency") {
-          if (!open) list.push_back({{"detected", e.at("t")}, {"contingencies", Json::array()}, {"procedures", Json::array()},
-                                     {"plan_before", plan_before}, {"plan_after", nullptr}});
-          open = true;
-          list.back()["contingencies"].push_back({{"task", e.value("task", "")}, {"agent", e.value("agent", "")},
-                                                  {"what", e.value("detail", "")}});
-        } else if (kind == "procedure" && open) {
-          list.back()["procedures"].push_back(e.value("detail", ""));
-        } else if (kind == "replan") {
-          if (open) list.back()["plan_after"] = e.value("makespan", Json());
-          open = false;
-          plan_before = e.value("makespan", Json());
-        }
-      }
-      reply(res, 200, {{"contingencies", list}});
-    });
-    server.Get("/api/reviews", [this](const http::Request& req, http::Response& res) {
-      if (!allowed(req, res, Role::viewer)) return;
-      std::lock_guard lock(m);
-      Json list = Json::array();
-      for (const auto& r : reviews) {
-        Json j{{"id", r.id}, {"contingency", r.contingency.name}, {"code", r.code}, {"score", r.score},
-               {"notes", r.notes}, {"implausible", r.implausible}, {"state", state_of(r)},
-               {"makespan_before", r.makespan_before}};
-        j.update(preview_json(r.preview));
-        if (r.verdict) j["reviewer"] = r.verdict->reviewer, j["reason"] = r.verdict->reason;
-        if (!r.edited_code.empty()) j["edited"] = Json{{"code", r.edited_code}}, j["edited"].update(preview_json(r.edited_preview));
-        list.push_back(std::move(j));
-      }
-      reply(res, 200, {{"reviews", list}});
-    });
-    server.Post(R"(/api/reviews/(\d+)/(approve|reject))", [this](const http::Request& req, http::Response& res) {
-      const Token* who = allowed(req, res, Role::expert);
-      if (!who) return;
-      std::string reason;
-      if (!req.body.empty()) {
-        const auto body = Json::parse(req.body, nullptr, false);
-        if (body.is_discarded() || !body.is_object() || (body.contains("reason") && !body["reason"].is_string()))
-          return refuse(res, 400, "the body must be a JSON object, with an optional text 'reason'",
-                        "send {\"reason\": \"...\"} or nothing");
-        reason = body.value("reason", "");
-      }
-      const bool approve = req.matches[2] == "approve";
-      std::lock_guard lock(m);
-      const std::size_t id = whole_number(req.matches[1].str()).value_or(0);
-      if (id == 0 || id > reviews.size())
-        return refuse(res, 404, "there is no review " + (id ? std::to_string(id) : "of that number"),
-                      "GET /api/reviews lists them");
-      Review& r = reviews[id - 1];
-      if (r.verdict) return refuse(res, 409, "review " + std::to_string(id) + " was already decided by " + r.verdict->reviewer);
-      r.verdict = execute::Verdict{approve, who->name,
-                                   reason.empty() ? (approve ? "approved in the console" : "rejected in the console") : reason, 0};
-      changed.notify_all();
-      reply(res, 200, {{"id", id}, {"state", approve ? "approved" : "rejected"}, {"reviewer", who->name}});
-    });
-    server.Post(R"(/api/reviews/(\d+)/edit)",
-                [this](const http::Request& req, http::Response& res) { edit(req, res); });
-    // The expert's instruction, when the console asks for one (status: instruction_wanted).
-    server.Post("/api/instruction", [this](const http::Request& req, http::Response& res) {
-      if (!allowed(req, res, Role::expert)) return;
-      const auto body = Json::parse(req.body, nullptr, false);
-      if (body.is_discarded() || !body.is_object() || !body.contains("text") || !body["text"].is_string() ||
-          body["text"].get<std::string>().empty())
-        return refuse(res, 400, "the body must be a JSON object with a non-empty text 'text'",
-                      "send {\"text\": \"arm_J1 waits for the reset (20 s). Then ...\"}");
-      std::lock_guard lock(m);
-      if (instruction_wanted.empty() || instruction)
-        return refuse(res, 409, "no instruction is asked for now", "write one when the status says instruction_wanted");
-      instruction = body["text"].get<std::string>();
-      changed.notify_all();
-      reply(res, 202, {{"accepted", true}});
-    });
-    server.Post(R"(/api/run/(start|pause|resume|stop))", [this](const http::Request& req, http::Response& res) {
-      if (!allowed(req, res, Role::operator_)) return;
-      const std::string what = req.matches[1];
-      std::lock_guard lock(m);
-      if (what == "start") {
-        if (phase != "idle") return refuse(res, 409, "the run was already started (" + phase + ")");
-        phase = "running";
-        runner = std::thread([this] { run(); });
-      } else if (what == "pause" || what == "resume") {
-        if (phase == "idle" || phase == "finished" || phase == "stopped")
-          return refuse(res, 409, "the run is not going (" + phase + ")");
-        paused = what == "pause";
-      } else {
-        stopping = true;
-      }
-      changed.notify_all();
-      reply(res, 200, status_json());
-    });
-    // An event reported from outside, in the scenario's event form (docs/run.md); it takes effect at once.
-    server.Post("/api/events", [this](const http::Request& req, http::Response& res) {
-      if (!allowed(req, res, Role::operator_)) return;
-      auto doc = io::parse_document(req.body, io::Syntax::json, "request");
-      if (!doc) return refuse(res, 400, doc.error().str(), "send one event object as JSON");
-      model::Value wrapper = model::map_value();
-      model::Value list = model::sequence_value();
-      if (doc->is_map() && !doc->has("at")) model::put(*doc, "at", model::scalar_value("0", false));
-      list.items.push_back(std::move(*doc));
-      model::put(wrapper, "events", std::move(list));
-      std::lock_guard lock(m);
-      auto read = io::scenario_from_document(wrapper, plan ? plan->cell : cell, "request");
-      if (!read) return refuse(res, 400, read.error().str(), "see docs/run.md for the event form");
-      if (phase == "idle" || phase == "finished" || phase == "stopped")
-        return refuse(res, 409, "the run is not going (" + phase + ")", "start it first");
-      injected.push_back(read->events.front());
-      changed.notify_all();
-      reply(res, 202, {{"accepted", true}, {"at", now}});
-    });
-    server.Get("/api/repository", [this](const http::Request& req, http::Response& res) {
-      if (!allowed(req, res, Role::viewer)) return;
-      model::Contingency query{.name = req.get_param_value("q"), .description = req.get_param_value("q")};
-      std::lock_guard lock(m);
-      auto found = repo.search({query, cell.name, repository::signals(query, cell), 10});
-      if (!found) return refuse(res, 500, found.error().str());
-      Json list = Json::array();
-      for (const auto& match : *found)
-        list.push_back({{"id", match.entry.id}, {"name", match.entry.procedure.name}, {"cell", match.entry.cell},
-                        {"contingency", match.entry.procedure.contingency.name}, {"score", match.score},
-                        {"code", match.entry.code}});
-      reply(res, 200, {{"entries", list}});
-    });
+    reading_routes();
+    expert_routes();
+    operator_routes();
   }
 };
 
 Console::Console(model::Cell cell, model::Scenario scenario, repository::Repository& repo,
                  const generate::Generator& generator, const generate::Generator& instruction_reader,
-                 ConsoleOptions options)
+                 ConsoleOptions options, std::optional<execute::Journal> journal)
     : state_(std::make_unique<State>(std::move(cell), std::move(scenario), repo, generator, instruction_reader,
-                                     std::move(options))) {}
+                                     std::move(options), std::move(journal))) {}
 
 Console::~Console() { stop(); }
 
@@ -600,22 +360,13 @@ std::expected<int, model::Error> Console::start() {
   return *port;
 }
 
-void Console::wait(const std::atomic<bool>* interrupted) {
-  State& s = *state_;
-  std::unique_lock lock(s.m);
-  while (!s.stopping && !(interrupted && interrupted->load()))
-    s.changed.wait_for(lock, std::chrono::milliseconds(200));
-}
+Session& Console::session() { return state_->session; }
+
+void Console::wait(const std::atomic<bool>* interrupted) { state_->session.wait(interrupted); }
 
 void Console::stop() {
-  State& s = *state_;
-  {
-    std::lock_guard lock(s.m);
-    s.stopping = true;
-    s.changed.notify_all();
-  }
-  s.server.stop();
-  if (s.runner.joinable()) s.runner.join();
+  state_->session.stop();
+  state_->server.stop();
 }
 
 }  // namespace mend::serve

@@ -339,12 +339,12 @@ TEST(Console, AfterEveryCandidateIsRejectedTheExpertsInstructionIsRead) {
 TEST(Console, TheOpenApiDescriptionListsEveryRoute) {
   const std::string spec = read_text(source_dir() / "docs/openapi.yaml");
   const std::string server = read_text(source_dir() / "src/serve/console.cpp");
-  for (const char* path : {"/api/status:", "/api/cell:", "/api/schedule:", "/api/gantt.svg:", "/api/events:",
+  for (const char* path : {"/api/status:", "/api/me:", "/api/cell:", "/api/schedule:", "/api/gantt.svg:", "/api/events:",
                            "/api/stream:", "/api/contingencies:", "/api/reviews:", "/api/reviews/{id}/approve:",
                            "/api/reviews/{id}/reject:", "/api/reviews/{id}/edit:", "/api/instruction:", "/api/run/{action}:", "/api/repository:"})
     EXPECT_TRUE(contains(spec, std::string("  ") + path)) << path;
   std::size_t routes = 0;
   for (std::size_t at = server.find("server.Get(\""); at != std::string::npos; at = server.find("server.Get(\"", at + 1)) ++routes;
   for (std::size_t at = server.find("server.Post("); at != std::string::npos; at = server.find("server.Post(", at + 1)) ++routes;
-  EXPECT_EQ(routes, 14u) << "a route was added or removed: update docs/openapi.yaml and this list";
+  EXPECT_EQ(routes, 15u) << "a route was added or removed: update docs/openapi.yaml and this list";
 }

@@ -1,13 +1,14 @@
 #pragma once
-// The cell console (docs/console.md): an HTTP server over one `mend run`, with a JSON API and the static page
-// in web/. The run is the executor's, paced in real time (`speed` cell seconds per wall second); a generated
-// procedure waits in the review inbox until an expert approves or rejects it over the API, and the cell
-// waits meanwhile, as with the terminal reviewer. Bound to 127.0.0.1 unless told otherwise.
+// The cell console (docs/console.md): an HTTP server over one run session (session.hpp), with a JSON API and
+// the static page in web/. The routes check the caller's role (access.hpp), call the session and answer in
+// JSON. Bound to 127.0.0.1 unless told otherwise.
 #include <mend/execute/executor.hpp>
+#include <mend/execute/journal.hpp>
 #include <mend/generate/generator.hpp>
 #include <mend/repository/repository.hpp>
 #include <mend/serve/access.hpp>
 #include <mend/serve/http_server.hpp>
+#include <mend/serve/session.hpp>
 
 #include <atomic>
 #include <expected>
@@ -34,16 +35,18 @@ struct ConsoleOptions {
 
 class Console {
  public:
-  // The repository and generators must outlive the console.
+  // The repository and generators must outlive the console. With a journal the run is logged (Session).
   Console(model::Cell cell, model::Scenario scenario, repository::Repository& repo,
           const generate::Generator& generator, const generate::Generator& instruction_reader,
-          ConsoleOptions options);
+          ConsoleOptions options, std::optional<execute::Journal> journal = std::nullopt);
   ~Console();
   Console(const Console&) = delete;
   Console& operator=(const Console&) = delete;
 
-  // Binds and serves in the background; returns the port. The run starts when an operator asks.
+  // Binds and serves in the background; returns the port. The run starts when an operator asks (or when
+  // the front end starts the session, to resume a logged run).
   std::expected<int, model::Error> start();
+  Session& session();
   // Blocks until an operator stops the console (POST /api/run/stop) or `interrupted` becomes true.
   void wait(const std::atomic<bool>* interrupted = nullptr);
   void stop();

@@ -1,0 +1,146 @@
+#pragma once
+// The console's run session (docs/console.md), without HTTP: one run of the cell through the scenario, paced
+// in real time (`speed` cell seconds per wall second), with the review inbox (a generated procedure waits
+// there until an expert decides, and the cell waits meanwhile), the instruction asked for when no candidate
+// was accepted, events reported from outside, and the run log: with a journal, every event, plan, approval
+// and event from outside is logged before it takes effect, and a resumed session replays its log at full
+// speed before it goes on live. The console's routes only turn requests into these calls and their answers
+// into JSON.
+#include <mend/execute/executor.hpp>
+#include <mend/execute/journal.hpp>
+#include <mend/execute/pipeline.hpp>
+#include <mend/generate/generator.hpp>
+#include <mend/repository/repository.hpp>
+#include <mend/usecase/review.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cstddef>
+#include <expected>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mend::serve {
+
+enum class Phase { idle, running, paused, review, instruction, finished, stopped };
+[[nodiscard]] std::string_view to_string(Phase phase);
+
+struct SessionOptions {
+  double speed = 10;        // cell seconds per wall second
+  execute::RunOptions run;  // seed, durations, planner and validation options
+};
+
+// Why the session did not do what was asked.
+struct Refusal {
+  enum class Kind { malformed, not_found, conflict, invalid };
+  Kind kind = Kind::invalid;
+  std::string message;
+  std::string fix;
+  model::Diagnostics diagnostics;
+};
+template <class T>
+using Answer = std::expected<T, Refusal>;
+
+struct Status {
+  Phase phase = Phase::idle;
+  double now = 0;
+  std::size_t done = 0, total = 0;
+  std::optional<double> makespan;  // of the plan in force
+  std::size_t events = 0;
+  std::size_t reviews_waiting = 0;
+  std::string outcome;
+  std::string scenario;
+  double speed = 0;
+  std::string instruction_wanted;  // set while the session waits for an expert's instruction
+  std::optional<long long> run;    // the run's number in the run log
+};
+
+enum class ReviewState { waiting, approved, rejected, edited };
+[[nodiscard]] std::string_view to_string(ReviewState state);
+
+// A generated procedure in the inbox.
+struct Review {
+  std::size_t id = 0;
+  model::Contingency contingency;
+  std::string code;
+  double score = 0;
+  std::vector<std::string> notes;
+  std::vector<std::string> implausible;  // plausibility findings, for the expert to weigh
+  std::optional<execute::Verdict> verdict;
+  std::chrono::steady_clock::time_point asked;
+  double makespan_before = 0;
+  usecase::Preview preview;
+  // The expert's changed version, when the verdict approved an edit.
+  std::string edited_code;
+  usecase::Preview edited_preview;
+  [[nodiscard]] ReviewState state() const;
+};
+
+// The cell as it is now: the plan's cell (recoveries included), each task's status, each node's role.
+struct CellView {
+  model::Cell cell;
+  std::map<std::string, model::TaskStatus> status;  // by task name; absent: pending
+  std::map<std::string, execute::NodeRole> roles;   // by node name; absent: original
+};
+
+// One contingency operation so far, from the trace: what was detected, the procedures, the plans around it.
+struct Handling {
+  struct Detected {
+    std::string task, agent, what;
+  };
+  double detected = 0;
+  std::vector<Detected> contingencies;
+  std::vector<std::string> procedures;
+  std::optional<double> plan_before, plan_after;
+};
+
+class Session {
+ public:
+  // The repository and the generators must outlive the session. With a journal the run is logged; a journal
+  // that resumes a run holds its log, and the session starts at once to replay it.
+  Session(model::Cell cell, model::Scenario scenario, repository::Repository& repo,
+          const generate::Generator& generator, const generate::Generator& instruction_reader, SessionOptions options,
+          std::optional<execute::Journal> journal = std::nullopt);
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  // --- an operator ---
+  Answer<Status> start();
+  Answer<Status> pause(bool pause);
+  Status stop();  // the run stops where it is (a logged run can be resumed)
+  // An event in the scenario's event form (JSON text, docs/run.md); it takes effect at the current time.
+  // Returns that time.
+  Answer<double> report(const std::string& event);
+
+  // --- an expert ---
+  Answer<Review> decide(std::size_t id, bool approve, const std::string& reviewer, const std::string& reason);
+  // A changed version (any procedure syntax), checked by usecase::check_edit at the moment of detection.
+  Answer<Review> edit(std::size_t id, const std::string& code, const std::string& reviewer, const std::string& reason);
+  Answer<void> instruct(const std::string& text);
+
+  // --- views ---
+  [[nodiscard]] Status status() const;
+  [[nodiscard]] CellView cell() const;
+  [[nodiscard]] std::optional<execute::PlanSnapshot> plan() const;  // the plan in force, its state at now
+  [[nodiscard]] std::vector<execute::TraceEvent> events(std::size_t since = 0) const;  // event `since` + 1, ...
+  [[nodiscard]] std::vector<Review> reviews() const;
+  [[nodiscard]] std::vector<Handling> handlings() const;
+  [[nodiscard]] std::expected<std::vector<repository::Match>, model::Error> search(const std::string& words) const;
+
+  // Whether an operator stopped the session; wait() blocks until then or `interrupted` becomes true.
+  [[nodiscard]] bool stopping() const;
+  void wait(const std::atomic<bool>* interrupted = nullptr) const;
+  // Blocks until the session changes (an event, a phase, a review) or `timeout` passes.
+  void wait_change(std::chrono::milliseconds timeout) const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace mend::serve
