@@ -37,6 +37,33 @@ components:
         scenario: {type: string}
         speed: {type: number}
         instruction_wanted: {type: string}
+        run:
+          description: the run's number in the repository's run log (mend serve --resume N continues it)
+          type: integer
+          nullable: true
+    Node:
+      type: object
+      properties:
+        id: {type: string}
+        kind: {type: string, enum: [sequential, parallel, independent, atomic]}
+        role:
+          description: >
+            what the node is to the run: original (of the cell the run started with), failed (the task a
+            contingency failed), undo (a recovery's derived disassembly), redo (the redo of what it undid),
+            recovery (a procedure's tasks and the groups a recovery added)
+          type: string
+          enum: [original, failed, undo, redo, recovery]
+        status: {type: string, enum: [pending, running, done, failed], description: atomic tasks only}
+        children: {type: array, items: {$ref: '#/components/schemas/Node'}, description: composite nodes only}
+      required: [id, kind, role]
+    Cell:
+      type: object
+      properties:
+        name: {type: string}
+        agents:
+          type: array
+          items: {type: object, properties: {id: {type: string}, kind: {type: string}}}
+        tree: {$ref: '#/components/schemas/Node'}
     TraceEvent:
       type: object
       properties:
@@ -86,11 +113,23 @@ paths:
       responses:
         "200": {description: the status, content: {application/json: {schema: {$ref: '#/components/schemas/Status'}}}}
         default: {$ref: '#/components/responses/Refused'}
+  /api/me:
+    get:
+      summary: "who the token is: {name, role}, so that a client offers only what the role may do (viewer)"
+      responses:
+        "200":
+          description: the caller
+          content:
+            application/json:
+              schema:
+                type: object
+                properties: {name: {type: string}, role: {type: string, enum: [viewer, operator, expert]}}
+        default: {$ref: '#/components/responses/Refused'}
   /api/cell:
     get:
-      summary: "the HTN of the plan in force with each task's status: {name, agents, tree} (viewer)"
+      summary: "the HTN of the plan in force with each node's role and each task's status: {name, agents, tree} (viewer)"
       responses:
-        "200": {description: the cell, content: {application/json: {schema: {type: object}}}}
+        "200": {description: the cell, content: {application/json: {schema: {$ref: '#/components/schemas/Cell'}}}}
         default: {$ref: '#/components/responses/Refused'}
   /api/schedule:
     get:
@@ -124,7 +163,13 @@ paths:
         default: {$ref: '#/components/responses/Refused'}
   /api/stream:
     get:
-      summary: "server-sent events: `trace` per event as it happens, then `status` (viewer)"
+      summary: >
+        server-sent events: `trace` per event as it happens (its `id:` is the event's seq), then `status`
+        (viewer). A client that reconnects gives the last seq it saw (`since`, or the Last-Event-ID header)
+        and gets the events after it.
+      parameters:
+        - {name: since, in: query, schema: {type: integer, minimum: 0}}
+        - {name: Last-Event-ID, in: header, schema: {type: integer, minimum: 0}}
       responses:
         "200": {description: the stream, content: {text/event-stream: {schema: {type: string}}}}
         default: {$ref: '#/components/responses/Refused'}
@@ -186,7 +231,7 @@ paths:
         default: {$ref: '#/components/responses/Refused'}
   /api/run/{action}:
     post:
-      summary: run control (operator)
+      summary: "run control (operator): stop ends the run where it is and the console with it; a logged run that was stopped before its end is continued by mend serve --resume N"
       parameters: [{name: action, in: path, required: true, schema: {type: string, enum: [start, pause, resume, stop]}}]
       responses:
         "200": {description: the status after it, content: {application/json: {schema: {$ref: '#/components/schemas/Status'}}}}

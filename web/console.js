@@ -1,9 +1,13 @@
 // The console page: reads the API with the token the user gives (kept in this tab only), follows the
-// server-sent event stream, redraws the plan, the tree and the inbox, and sends reviews and run control.
+// server-sent event stream (reconnecting with backoff, from the last event seen), redraws only what an
+// event changed, and sends reviews and run control; buttons a role may not use are disabled.
 'use strict';
 const $ = (id) => document.getElementById(id);
 let token = sessionStorage.getItem('mend-token') || '';
 let streaming = null;
+let lastSeq = 0;  // the last trace event shown: a reconnected stream starts after it
+let reviewsWaiting = -1;
+let backoff = 1000;  // the wait before the stream is reconnected
 
 function api(path, options = {}) {
   const headers = Object.assign({ Authorization: 'Bearer ' + token }, options.headers || {});
@@ -23,35 +27,69 @@ function say(text, bad) {
   else $('status').textContent = text;
 }
 
-function added(id) {
-  return /^(contingency-|handling-|recovery-|redo-|undo-)/.test(id);
+// The server says what each node is to the run (original, failed, undo, redo, recovery).
+function added(node) {
+  return node.role === 'undo' || node.role === 'redo' || node.role === 'recovery';
 }
 
 function drawTree(node, into) {
   if (!node.children) {
     const div = document.createElement('div');
-    div.className = 'task ' + node.status + (added(node.id) ? ' added' : '');
-    div.textContent = node.id + ' (' + node.status + ')';
+    div.className = 'task ' + node.status + ' role-' + node.role + (added(node) ? ' added' : '');
+    div.dataset.task = node.id;
+    div.dataset.role = node.role;
+    div.textContent = label(node.id, node.status, node.role);
     into.appendChild(div);
     return;
   }
   const details = document.createElement('details');
-  details.open = added(node.id) || node.children.some((c) => c.status === 'running' || c.status === 'failed');
+  details.open = added(node) || node.children.some((c) => c.status === 'running' || c.status === 'failed');
   const summary = document.createElement('summary');
-  summary.textContent = node.id + ' [' + node.kind + ']';
-  if (added(node.id)) summary.className = 'added';
+  summary.textContent = node.id + ' [' + node.kind + ']' + (node.role !== 'original' ? ' (' + node.role + ')' : '');
+  if (added(node)) summary.className = 'added';
   details.appendChild(summary);
   node.children.forEach((c) => drawTree(c, details));
   into.appendChild(details);
 }
 
+function label(id, status, role) {
+  return id + ' (' + status + (role && role !== 'original' ? ', ' + role : '') + ')';
+}
+
+// A task started, ended or failed: only its line changes.
+function markTask(name, status) {
+  const div = document.querySelector('#tree .task[data-task="' + CSS.escape(name) + '"]');
+  if (!div) return;
+  div.classList.remove('pending', 'running', 'done', 'failed');
+  div.classList.add(status);
+  div.textContent = label(name, status, div.dataset.role);
+}
+
+async function drawCell() {
+  const cell = await json('/api/cell');
+  $('tree').textContent = '';
+  drawTree(cell.tree, $('tree'));
+}
+
+async function drawGantt() {
+  const gantt = await api('/api/gantt.svg');
+  if (gantt.ok) $('gantt').innerHTML = await gantt.text();
+}
+
+// Redraws at most once per `ms` however many events ask for it.
+function throttled(draw, ms) {
+  let timer = null;
+  return () => {
+    if (timer) return;
+    timer = setTimeout(() => { timer = null; draw().catch((e) => say(e.message, true)); }, ms);
+  };
+}
+const ganttSoon = throttled(drawGantt, 1000);
+
 async function refresh() {
   try {
-    const cell = await json('/api/cell');
-    $('tree').textContent = '';
-    drawTree(cell.tree, $('tree'));
-    const gantt = await api('/api/gantt.svg');
-    if (gantt.ok) $('gantt').innerHTML = await gantt.text();
+    await drawCell();
+    await drawGantt();
     await drawInbox();
   } catch (e) {
     say(e.message, true);
@@ -69,6 +107,7 @@ function button(text, className, onclick) {
 // The ids of the reviews on show: a waiting review never changes, so the inbox is rebuilt only when one
 // arrives or is decided, and an edit in progress survives the stream's redraws.
 let inboxShown = null;
+let myRole = '';
 
 async function drawInbox() {
   const { reviews } = await json('/api/reviews');
@@ -134,9 +173,11 @@ async function drawInbox() {
       div.insertBefore(send, cancel);
     });
     const wide = button('Side by side', 'compare', () => compare(r, effect.textContent));
+    for (const b of [approve, edit, reject]) b.dataset.role = 'expert';
     div.append(title, effect, wide, code, diff, notes, approve, edit, reject, findings);
     box.appendChild(div);
   }
+  allowRole(myRole);
 }
 
 // The proposal over the plan pane: its code beside what it changes, and the makespan before and after.
@@ -195,19 +236,46 @@ function logEvent(e) {
   $('log').scrollTop = $('log').scrollHeight;
 }
 
-// The event stream, read with fetch so that the token goes in a header, not in the address.
-async function follow() {
-  if (streaming) streaming.abort();
-  streaming = new AbortController();
-  const res = await api('/api/stream', { signal: streaming.signal });
-  if (!res.ok) { say('the stream was refused: ' + res.status, true); return; }
+// What each trace event changes on the page, and nothing more: a task's line (and the chart's progress,
+// at most once a second), or after a re-plan the tree and the plan in force.
+function onTrace(e) {
+  lastSeq = e.seq;
+  logEvent(e);
+  if (e.event === 'start') markTask(e.task, 'running');
+  else if (e.event === 'done') markTask(e.task, 'done');
+  else if (e.event === 'failed') markTask(e.task, 'failed');
+  if (e.event === 'replan') {
+    drawCell().catch((err) => say(err.message, true));
+    drawGantt().catch((err) => say(err.message, true));
+  } else if (['start', 'done', 'failed'].includes(e.event)) {
+    ganttSoon();
+  }
+}
+
+// The inbox is read again only when the number of waiting reviews changes.
+function onStatus(s) {
+  showStatus(s);
+  if (s.reviews_waiting !== reviewsWaiting) {
+    reviewsWaiting = s.reviews_waiting;
+    drawInbox().catch((e) => say(e.message, true));
+  }
+}
+
+// The event stream, read with fetch so that the token goes in a header, not in the address. It resumes
+// after the last event seen; a lost stream is reconnected after 1 s, 2 s, 4 s ... up to 30 s, and the wait
+// starts again at 1 s once events flow.
+async function readStream(signal) {
+  const res = await api('/api/stream?since=' + lastSeq, { signal });
+  if (res.status === 401 || res.status === 403) throw Object.assign(new Error('the stream was refused: ' + res.status), { final: true });
+  if (!res.ok) throw new Error('the stream was refused: ' + res.status);
+  $('link').textContent = 'live';
   const reader = res.body.getReader();
   const decoder = new TextDecoder();
   let buffer = '';
-  let redraw = null;
   for (;;) {
     const { value, done } = await reader.read();
-    if (done) break;
+    if (done) return;
+    backoff = 1000;
     buffer += decoder.decode(value, { stream: true });
     let cut;
     while ((cut = buffer.indexOf('\n\n')) >= 0) {
@@ -215,16 +283,29 @@ async function follow() {
       buffer = buffer.slice(cut + 2);
       const kind = (block.match(/^event: (.*)$/m) || [])[1];
       const data = JSON.parse((block.match(/^data: (.*)$/m) || [])[1] || 'null');
-      if (kind === 'trace') {
-        logEvent(data);
-        if (!['start', 'done'].includes(data.event)) refresh();
-      } else if (kind === 'status') {
-        showStatus(data);
-        if (data.reviews_waiting) drawInbox();
-        clearTimeout(redraw);
-        redraw = setTimeout(refresh, 1000);
-      }
+      if (kind === 'trace') onTrace(data);
+      else if (kind === 'status') onStatus(data);
     }
+  }
+}
+
+async function follow() {
+  if (streaming) streaming.abort();
+  const mine = new AbortController();
+  streaming = mine;
+  while (!mine.signal.aborted) {
+    try {
+      await readStream(mine.signal);
+    } catch (e) {
+      if (mine.signal.aborted) return;
+      if (e.final) { say(e.message, true); $('link').textContent = 'disconnected'; return; }
+    }
+    if (mine.signal.aborted) return;
+    $('link').textContent = 'reconnecting in ' + Math.round(backoff / 1000) + ' s';
+    await new Promise((resolve) => setTimeout(resolve, backoff));
+    backoff = Math.min(backoff * 2, 30000);
+    // What the stream missed meanwhile: a re-plan, a review.
+    if (!mine.signal.aborted) await refresh();
   }
 }
 
@@ -237,13 +318,27 @@ async function control(what) {
   }
 }
 
+// Buttons marked with a role are enabled only for a token of that role (the server checks it anyway).
+function allowRole(role) {
+  document.querySelectorAll('[data-role]').forEach((b) => {
+    b.disabled = b.dataset.role !== role;
+    b.title = b.disabled ? 'needs the ' + b.dataset.role + ' role' : '';
+  });
+}
+
 async function connect() {
   token = $('token').value || token;
   sessionStorage.setItem('mend-token', token);
   try {
+    const me = await json('/api/me');
+    myRole = me.role;
+    allowRole(me.role);
     showStatus(await json('/api/status'));
     $('error').textContent = '';
     $('log').textContent = '';
+    lastSeq = 0;
+    reviewsWaiting = -1;
+    inboxShown = null;
     await refresh();
     follow();
   } catch (e) {
@@ -256,6 +351,9 @@ $('compare-close').onclick = () => { $('compare').hidden = true; };
 $('start').onclick = () => control('start');
 $('pause').onclick = () => control('pause');
 $('resume').onclick = () => control('resume');
+$('stop').onclick = () => {
+  if (confirm('Stop the run? It ends here (a logged run can be resumed with mend serve --resume).')) control('stop');
+};
 $('search').onsubmit = async (ev) => {
   ev.preventDefault();
   try {

@@ -1,7 +1,9 @@
 // The console in a real browser (docs/console.md): Debian's chromium, headless, driven by playwright-core.
 // It starts `mend serve` on the ATV example, starts the run as an operator, waits for the generated procedure
-// in the inbox, sees an operator's and a viewer's approval refused, has an expert's bad edit of it refused,
-// approves it as the expert and sees the run finish. Every step leaves a screenshot in ARTIFACTS.
+// in the inbox, sees the buttons of other roles disabled and an operator's approval refused by the server,
+// has a viewer's event stream fail and reconnect with backoff (missing no event), has an expert's bad edit
+// refused, approves it as the expert, sees the run finish and stops the console with the operator's Stop
+// button. Every step leaves a screenshot in ARTIFACTS.
 // Exit 0 passed, 1 failed, 77 skipped (no chromium).
 // Usage: node console.mjs MEND SOURCE_DIR ARTIFACTS
 import { chromium } from 'playwright-core';
@@ -57,10 +59,13 @@ try {
   await page.screenshot({ path: join(artifacts, '1-connected.png') });
   check(await page.locator('#tree summary').first().textContent() === 'atv_line [sequential]', 'the HTN tree is shown');
 
-  // The expert may not start the run: that is an operator's.
-  await page.click('#start');
-  await page.waitForFunction(() => document.getElementById('error').textContent.includes('needs the operator role'));
-  check(true, 'an expert cannot start the run (403 shown)');
+  // The expert may not start or stop the run: that is an operator's, and the buttons say so.
+  check(await page.locator('#start').isDisabled() && await page.locator('#stop').isDisabled(),
+    'an expert sees Start and Stop disabled');
+  check((await page.locator('#stop').getAttribute('title')).includes('needs the operator role'), 'the disabled Stop says why');
+  // The server refuses it anyway.
+  const refused = await page.evaluate(async (t) => (await fetch('/api/run/start', { method: 'POST', headers: { Authorization: 'Bearer ' + t } })).status, secrets.expert);
+  check(refused === 403, "the server refuses an expert's start (403)");
   await page.fill('#token', secrets.operator);
   await page.click('#connect');
   await page.waitForFunction(() => document.getElementById('status').textContent.startsWith('idle'));
@@ -82,19 +87,27 @@ try {
     'the proposal opens side by side, on screen: code left, structural diff right');
   await page.screenshot({ path: join(artifacts, '2b-side-by-side.png') });
   await page.click('#compare-close');
-  await page.click('.review .approve');
-  await page.waitForFunction(() => document.getElementById('error').textContent.includes('needs the expert role'));
-  check(true, 'an operator cannot approve (403 shown)');
+  check(await page.locator('.review .approve').isDisabled(), 'an operator sees Approve disabled');
+  const approvedByOperator = await page.evaluate(async (t) => (await fetch('/api/reviews/1/approve', { method: 'POST', headers: { Authorization: 'Bearer ' + t } })).status, secrets.operator);
+  check(approvedByOperator === 403, "the server refuses an operator's approval (403)");
 
+  // A viewer whose event stream cannot be reached at first: the page says it reconnects, waits longer each
+  // time, and once the stream is back shows every event once.
   const viewer = await browser.newPage({ viewport: { width: 1366, height: 768 } });
+  let cut = 0;
+  await viewer.route('**/api/stream*', (route) => { cut++; return route.abort(); });
   await viewer.goto(address);
   await viewer.fill('#token', secrets.viewer);
   await viewer.click('#connect');
+  await viewer.waitForFunction(() => document.getElementById('link').textContent.includes('reconnecting in 2 s'), null, { timeout: 20000 });
+  check(cut >= 2, 'the lost stream is tried again with a longer wait (' + cut + ' tries)');
+  await viewer.screenshot({ path: join(artifacts, '3-viewer-reconnecting.png') });
+  await viewer.unroute('**/api/stream*');
+  await viewer.waitForFunction(() => document.getElementById('link').textContent === 'live', null, { timeout: 20000 });
+  check(true, 'the stream reconnects once it can');
   await viewer.waitForSelector('.review .approve', { timeout: 20000 });
-  await viewer.click('.review .approve');
-  await viewer.waitForFunction(() => document.getElementById('error').textContent.includes('needs the expert role'));
-  check(true, 'a viewer cannot approve (403 shown)');
-  await viewer.screenshot({ path: join(artifacts, '3-viewer-refused.png') });
+  check(await viewer.locator('.review .approve').isDisabled() && await viewer.locator('#stop').isDisabled(),
+    'a viewer sees Approve and Stop disabled');
 
   await page.fill('#token', secrets.expert);
   await page.click('#connect');
@@ -120,6 +133,20 @@ try {
   const log = await page.locator('#log').textContent();
   check(log.includes('approved by erin'), 'the event log says who approved');
   check((await page.locator('#tree .added').count()) > 0, 'the recovery subtrees are marked in the tree');
+  check((await page.locator('#tree .task[data-role="failed"]').count()) > 0, 'the failed tasks are marked as the server says');
+  const total = await page.evaluate(async (t) => (await (await fetch('/api/status', { headers: { Authorization: 'Bearer ' + t } })).json()).events, secrets.viewer);
+  await viewer.waitForFunction((n) => document.querySelectorAll('#log li').length >= n, total, { timeout: 20000 });
+  check(await viewer.locator('#log li').count() === total, 'the reconnected viewer shows each of the ' + total + ' events once');
+
+  // The operator stops the console with the Stop button (after a confirmation): the server ends.
+  await page.fill('#token', secrets.operator);
+  await page.click('#connect');
+  await page.waitForFunction(() => !document.getElementById('stop').disabled);
+  const ended = new Promise((resolve) => server.on('exit', (code) => resolve(code)));
+  page.once('dialog', (d) => d.accept());
+  await page.click('#stop');
+  const exit = await Promise.race([ended, new Promise((resolve) => setTimeout(() => resolve('still running'), 20000))]);
+  check(exit === 0, 'the Stop button stops the console (mend serve exit ' + exit + ')');
 } catch (e) {
   console.log('FAIL ' + e.message);
   failures++;
