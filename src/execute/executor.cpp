@@ -56,14 +56,14 @@ class Simulation {
   std::expected<RunResult, model::Error> run(const model::Cell& cell, const model::Scenario& scenario) {
     auto nominal = contingency::plan_nominal(cell, plan_options());
     if (cut_short()) {  // before the first plan: nothing has run, there is no cell to count the tasks of
-      emit({.kind = "end", .detail = result_.stopped});
+      emit({.kind = TraceKind::end, .detail = result_.stopped});
       return std::move(result_);
     }
     if (!nominal) return std::unexpected(nominal.error());
     if (auto kept = planned(nominal->schedule); !kept) return std::unexpected(kept.error());
     adopt(cell, {}, nominal->schedule);
     result_.nominal = current_;
-    emit({.kind = "replan", .detail = "nominal plan, " + std::string(schedule::to_string(nominal->schedule.status)),
+    emit({.kind = TraceKind::replan, .detail = "nominal plan, " + std::string(schedule::to_string(nominal->schedule.status)),
           .makespan = plan_makespan_});
     play(scenario);
     return finish();
@@ -220,7 +220,7 @@ class Simulation {
       const double end = now_ + duration(task, AgentId(static_cast<std::uint32_t>(i)));
       running_[agent] = {cell_.node(task).name, now_, end};
       records_[cell_.node(task).name] = {model::TaskStatus::running, AgentId(static_cast<std::uint32_t>(i)), now_, {}};
-      emit({.time = now_, .kind = "start", .task = cell_.node(task).name, .agent = agent});
+      emit({.time = now_, .kind = TraceKind::start, .task = cell_.node(task).name, .agent = agent});
     }
   }
 
@@ -242,7 +242,7 @@ class Simulation {
       record.status = model::TaskStatus::done;
       record.end = it->second.end;
       ++result_.tasks_done;
-      emit({.time = now_, .kind = "done", .task = it->second.task, .agent = it->first});
+      emit({.time = now_, .kind = TraceKind::done, .task = it->second.task, .agent = it->first});
       running_.erase(it);
       start_ready();
     }
@@ -272,13 +272,13 @@ class Simulation {
       const auto ongoing = [&](const Away& a) { return a.agent == event.agent_back && (!a.until || *a.until > now_); };
       // Back from nothing: there is no time away to end and nothing to plan again.
       if (std::none_of(away_.begin(), away_.end(), ongoing)) {
-        emit({.time = now_, .kind = "ignored", .agent = event.agent_back,
+        emit({.time = now_, .kind = TraceKind::ignored, .agent = event.agent_back,
               .detail = "agent " + event.agent_back + " is back but was not away"});
         return;
       }
       for (auto& a : away_)
         if (ongoing(a)) a.until = now_;
-      emit({.time = now_, .kind = "agent_back", .agent = event.agent_back});
+      emit({.time = now_, .kind = TraceKind::agent_back, .agent = event.agent_back});
       replan("agent " + event.agent_back + " is back");
       return;
     }
@@ -289,7 +289,7 @@ class Simulation {
     for (model::Contingency c : event.contingencies) {
       const auto failed = failed_task(c);
       if (!failed) {
-        emit({.time = now_, .kind = "ignored", .agent = c.agent,
+        emit({.time = now_, .kind = TraceKind::ignored, .agent = c.agent,
               .detail = "contingency '" + c.name + "': agent " + c.agent + " has no work left"});
         continue;
       }
@@ -299,11 +299,11 @@ class Simulation {
           auto& record = records_[c.failed];
           record.status = model::TaskStatus::failed;
           record.end = now_;
-          emit({.time = now_, .kind = "failed", .task = c.failed, .agent = it->first, .detail = c.name});
+          emit({.time = now_, .kind = TraceKind::failed, .task = c.failed, .agent = it->first, .detail = c.name});
           running_.erase(it);
           break;
         }
-      emit({.time = now_, .kind = "contingency", .task = c.failed, .agent = c.agent,
+      emit({.time = now_, .kind = TraceKind::contingency, .task = c.failed, .agent = c.agent,
             .detail = c.name + (c.category ? " (" + std::string(model::to_string(*c.category)) + ")" : "")});
       handlings.push_back({c, {}});
     }
@@ -324,7 +324,7 @@ class Simulation {
       delay += approval->delay_s;
       h.procedure = std::move(approval->procedure);
       handled.origins.push_back(approval->origin);
-      emit({.time = now_, .kind = "procedure", .task = h.contingency.failed,
+      emit({.time = now_, .kind = TraceKind::procedure, .task = h.contingency.failed,
             .detail = h.procedure.name + " (" + approval->origin + "), ready after " + model::format_number(delay, 1) + " s"});
     }
     halted_until_ = detected + delay;
@@ -358,7 +358,7 @@ class Simulation {
     handled.recovery = recovery->recovery.size();
     adopt(std::move(recovery->cell), recovery->state, recovery->plan.schedule);
     handled.after = current_;
-    emit({.time = now_, .kind = "replan",
+    emit({.time = now_, .kind = TraceKind::replan,
           .detail = std::to_string(handled.undo) + " undo, " + std::to_string(handled.redo) + " redo, " +
                     std::to_string(handled.recovery) + " recovery tasks; " +
                     std::string(schedule::to_string(recovery->plan.schedule.status)),
@@ -379,7 +379,7 @@ class Simulation {
     }
     const auto state = snapshot();
     adopt(cell_, state, made->schedule);
-    emit({.time = now_, .kind = "replan", .detail = why + "; " + std::string(schedule::to_string(made->schedule.status)),
+    emit({.time = now_, .kind = TraceKind::replan, .detail = why + "; " + std::string(schedule::to_string(made->schedule.status)),
           .makespan = plan_makespan_});
   }
 
@@ -430,7 +430,7 @@ class Simulation {
       for (const auto& b : blocked_) result_.stopped += "; " + b;
     }
     result_.complete = result_.stopped.empty() && running_.empty();
-    emit({.time = now_, .kind = "end", .detail = result_.complete ? "every task done" : result_.stopped,
+    emit({.time = now_, .kind = TraceKind::end, .detail = result_.complete ? "every task done" : result_.stopped,
           .makespan = result_.makespan});
     result_.state = snapshot();
     result_.cell = std::move(cell_);

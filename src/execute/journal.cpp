@@ -21,7 +21,7 @@ model::Error log_error(std::string message) {
 bool is_end(std::string_view line) {
   try {
     const auto j = ordered_json::parse(line);
-    return j.is_object() && j.value("event", "") == "end";
+    return j.is_object() && parse_trace_kind(j.value("event", "")) == TraceKind::end;
   } catch (const nlohmann::json::exception&) {
     return false;  // compared as it is, and reported where it differs
   }
@@ -32,6 +32,13 @@ std::optional<schedule::Status> parse_schedule_status(std::string_view text) {
                  schedule::Status::none})
     if (schedule::to_string(s) == text) return s;
   return std::nullopt;
+}
+
+// Approval records of runs logged before the route was recorded say it only in their origin, in the words
+// the pipeline wrote then.
+ApprovalRoute route_of_older_record(std::string_view origin) {
+  if (origin.starts_with("approved entry")) return ApprovalRoute::repository;
+  return origin.find(", edited by ") != std::string_view::npos ? ApprovalRoute::edited : ApprovalRoute::generated;
 }
 
 }  // namespace
@@ -71,7 +78,9 @@ std::expected<schedule::Schedule, model::Error> read_plan_record(std::string_vie
 }
 
 std::string approval_record(const Approval& a) {
-  return ordered_json{{"code", procedure::print_code({a.procedure})}, {"delay_s", a.delay_s}, {"origin", a.origin}}.dump();
+  return ordered_json{{"code", procedure::print_code({a.procedure})}, {"delay_s", a.delay_s}, {"origin", a.origin},
+                      {"route", to_string(a.route)}}
+      .dump();
 }
 
 std::expected<Approval, model::Error> read_approval_record(std::string_view body) {
@@ -81,7 +90,15 @@ std::expected<Approval, model::Error> read_approval_record(std::string_view body
     if (!parsed || parsed->size() != 1)
       return std::unexpected(log_error("a logged approval holds no readable procedure" +
                                        (parsed ? std::string() : ": " + parsed.error().message)));
-    return Approval{std::move(parsed->front()), j.at("delay_s").get<double>(), j.at("origin").get<std::string>()};
+    Approval a{std::move(parsed->front()), j.at("delay_s").get<double>(), j.at("origin").get<std::string>()};
+    if (!j.contains("route")) {
+      a.route = route_of_older_record(a.origin);
+      return a;
+    }
+    const auto route = parse_approval_route(j.at("route").get<std::string>());
+    if (!route) return std::unexpected(log_error("a logged approval has an unknown route (written by a newer mend?)"));
+    a.route = *route;
+    return a;
   } catch (const nlohmann::json::exception& e) {
     return std::unexpected(log_error(std::string("a logged approval cannot be read: ") + e.what()));
   }
@@ -124,6 +141,8 @@ std::expected<Journal, model::Error> Journal::resume(repository::Repository& rep
       auto plan = read_plan_record(r.body);
       if (!plan) return std::unexpected(log_error(where + plan.error().message));
       j.plans_.push_back(std::move(*plan));
+    } else if (r.kind == "injection") {
+      j.injections_.push_back(std::move(r.body));
     } else if (r.kind == "approval") {
       auto approval = read_approval_record(r.body);
       if (!approval) return std::unexpected(log_error(where + approval.error().message));
@@ -159,12 +178,16 @@ std::expected<void, model::Error> Journal::record_approval(const Approval& appro
   return {};
 }
 
+std::expected<void, model::Error> Journal::record_injection(const std::string& body) {
+  return append("injection", body);
+}
+
 void Journal::on(const TraceEvent& event) {
   if (failure_) return;
   const std::string line = trace_line(event);
   // The end waits for the outcome (finish): a run stopped before its end (Ctrl-C, an output that failed)
   // has not ended, and its resumed run goes on from there.
-  if (event.kind == "end") {
+  if (event.kind == TraceKind::end) {
     end_ = line;
     return;
   }

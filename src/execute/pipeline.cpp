@@ -38,7 +38,24 @@ model::Error cancelled() {
   return e;
 }
 
+constexpr std::pair<ApprovalRoute, std::string_view> approval_routes[] = {{ApprovalRoute::repository, "repository"},
+                                                                          {ApprovalRoute::generated, "generated"},
+                                                                          {ApprovalRoute::edited, "edited"},
+                                                                          {ApprovalRoute::instruction, "instruction"}};
+
 }  // namespace
+
+std::string_view to_string(ApprovalRoute route) {
+  for (const auto& [r, name] : approval_routes)
+    if (r == route) return name;
+  return "unknown";
+}
+
+std::optional<ApprovalRoute> parse_approval_route(std::string_view name) {
+  for (const auto& [r, known] : approval_routes)
+    if (known == name) return r;
+  return std::nullopt;
+}
 
 RepositoryPipeline::RepositoryPipeline(repository::Repository& repo, const generate::Generator& generator,
                                        const generate::Generator& instruction_reader, PipelineOptions options)
@@ -87,7 +104,8 @@ std::expected<Approval, model::Error> RepositoryPipeline::operator()(const model
         !((*approved)->review->simulated && !implausible((*approved)->procedure).empty())) {
       Approval taken{(*approved)->procedure, 0,
                      "approved entry " + std::to_string((*approved)->id) + " (" + (*approved)->review->reviewer +
-                         ((*approved)->review->simulated ? ", simulated" : "") + ")"};
+                         ((*approved)->review->simulated ? ", simulated" : "") + ")",
+                     ApprovalRoute::repository};
       if (options_.on_approval)
         if (auto logged = options_.on_approval(taken); !logged) return std::unexpected(logged.error());
       return taken;
@@ -158,7 +176,9 @@ std::expected<Approval, model::Error> RepositoryPipeline::operator()(const model
                           proposal->generator + " as entry " + std::to_string(*id) +
                               (edit ? ", edited by " + v.reviewer + " as entry " + std::to_string(*edit) + " and approved"
                                     : ", approved by " + v.reviewer) +
-                              " after " + model::format_number(waited, 1) + " s"};
+                              " after " + model::format_number(waited, 1) + " s",
+                          edit ? ApprovalRoute::edited
+                               : instruction.empty() ? ApprovalRoute::generated : ApprovalRoute::instruction};
       return options_.on_approval ? options_.on_approval(*approval) : std::expected<void, model::Error>{};
     });
     if (!stored) return std::unexpected(stored.error());

@@ -9,9 +9,29 @@
 #include <map>
 
 namespace mend::execute {
+namespace {
+
+constexpr std::pair<TraceKind, std::string_view> trace_kinds[] = {
+    {TraceKind::start, "start"},     {TraceKind::done, "done"},           {TraceKind::failed, "failed"},
+    {TraceKind::contingency, "contingency"}, {TraceKind::procedure, "procedure"}, {TraceKind::replan, "replan"},
+    {TraceKind::agent_back, "agent_back"},   {TraceKind::ignored, "ignored"},     {TraceKind::end, "end"}};
+
+}  // namespace
+
+std::string_view to_string(TraceKind kind) {
+  for (const auto& [k, name] : trace_kinds)
+    if (k == kind) return name;
+  return "unknown";
+}
+
+std::optional<TraceKind> parse_trace_kind(std::string_view name) {
+  for (const auto& [k, known] : trace_kinds)
+    if (known == name) return k;
+  return std::nullopt;
+}
 
 std::string trace_line(const TraceEvent& e) {
-  nlohmann::ordered_json line{{"t", e.time}, {"event", e.kind}};
+  nlohmann::ordered_json line{{"t", e.time}, {"event", to_string(e.kind)}};
   if (!e.task.empty()) line["task"] = e.task;
   if (!e.agent.empty()) line["agent"] = e.agent;
   if (!e.detail.empty()) line["detail"] = e.detail;
@@ -54,7 +74,7 @@ std::vector<std::string> check_run(const RunResult& r, const std::vector<TraceEv
   if (!r.complete) findings.push_back("the run did not end: " + r.stopped);
   std::map<std::string, int> started, done;
   for (const auto& e : events) {
-    if (e.kind == "start") {
+    if (e.kind == TraceKind::start) {
       if (++started[e.task] > 1 && done[e.task] > 0) findings.push_back(e.task + " started again after it was done");
       if (const auto agent = r.cell.find_agent(e.agent))
         for (const auto& u : r.state.unavailable)
@@ -62,7 +82,7 @@ std::vector<std::string> check_run(const RunResult& r, const std::vector<TraceEv
             findings.push_back(e.task + " started at " + model::format_number(e.time, 1) + " s on " + e.agent +
                                ", which was away then");
     }
-    if (e.kind == "done" && ++done[e.task] > 1) findings.push_back(e.task + " was done twice");
+    if (e.kind == TraceKind::done && ++done[e.task] > 1) findings.push_back(e.task + " was done twice");
   }
   for (const auto task : r.cell.atomic_tasks())
     if (r.state.status(task) != model::TaskStatus::done) findings.push_back(r.cell.node(task).name + " is not done");
@@ -74,15 +94,15 @@ std::vector<std::string> check_run(const RunResult& r, const std::vector<TraceEv
 }
 
 void ProgressLine::on(const TraceEvent& e) {
-  if (e.makespan && e.kind == "replan") makespan_ = *e.makespan;
-  const bool notable = e.kind != "start" && e.kind != "done";
+  if (e.makespan && e.kind == TraceKind::replan) makespan_ = *e.makespan;
+  const bool notable = e.kind != TraceKind::start && e.kind != TraceKind::done;
   const std::string line = "t " + model::format_number(e.time, 1) + " s  tasks " + std::to_string(e.done) + "/" +
                            std::to_string(e.total) + "  plan makespan " + model::format_number(makespan_, 1) + " s";
   if (terminal_) {
     out_ << "\r\033[K" << line;
-    if (notable) out_ << "  " << e.kind << (e.detail.empty() ? "" : ": " + e.detail) << "\n";
+    if (notable) out_ << "  " << to_string(e.kind) << (e.detail.empty() ? "" : ": " + e.detail) << "\n";
   } else if (notable) {
-    out_ << line << "  " << e.kind << (e.detail.empty() ? "" : ": " + e.detail) << "\n";
+    out_ << line << "  " << to_string(e.kind) << (e.detail.empty() ? "" : ": " + e.detail) << "\n";
   }
   out_.flush();
 }

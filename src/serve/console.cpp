@@ -148,9 +148,9 @@ struct Console::State {
       s.done = e.done;
       s.total = e.total;
       if (e.makespan) s.makespan = e.makespan;
-      if (e.kind == "start") s.status[e.task] = "running";
-      if (e.kind == "done") s.status[e.task] = "done";
-      if (e.kind == "failed") s.status[e.task] = "failed";
+      if (e.kind == execute::TraceKind::start) s.status[e.task] = "running";
+      if (e.kind == execute::TraceKind::done) s.status[e.task] = "done";
+      if (e.kind == execute::TraceKind::failed) s.status[e.task] = "failed";
       s.changed.notify_all();
     }
   };

@@ -25,7 +25,7 @@ namespace {
 struct Recorder final : execute::Observer {
   std::vector<execute::TraceEvent> events;
   void on(const execute::TraceEvent& e) override { events.push_back(e); }
-  [[nodiscard]] std::vector<std::string> kinds(const std::string& kind) const {
+  [[nodiscard]] std::vector<std::string> kinds(execute::TraceKind kind) const {
     std::vector<std::string> out;
     for (const auto& e : events)
       if (e.kind == kind) out.push_back(e.task);
@@ -33,10 +33,7 @@ struct Recorder final : execute::Observer {
   }
 };
 
-const model::Cell& atv() {
-  static const model::Cell cell = test::repo::example_cell("cells/atv.yaml");
-  return cell;
-}
+const model::Cell& atv() { return test::repo::example_atv_cell(); }
 
 execute::Procure no_procedures() {
   return [](const model::Cell&, const model::ExecutionState&, const model::Contingency& c,
@@ -47,24 +44,7 @@ execute::Procure no_procedures() {
   };
 }
 
-// A repository with the project's seed set, approved.
-struct SeededRepository {
-  test::TempDir dir;
-  repository::Repository repo = test::repo::open_repo(dir.path / "mend.db");
-  SeededRepository() {
-    for (const auto& entry : std::filesystem::directory_iterator(test::source_dir() / "examples/repository")) {
-      if (!entry.path().filename().string().starts_with("atv_")) continue;
-      auto read = repository::read_procedure_file(entry.path().string());
-      if (!read) throw std::runtime_error(read.error().str());
-      for (const auto& f : *read) {
-        auto id = repo.propose({f.procedure, f.cell, repository::Source::seed, repository::signals(f.procedure.contingency, atv()), {}});
-        if (!id) throw std::runtime_error(id.error().str());
-        auto ok = repo.approve(*id, {{"lead", "seed", {}}, &atv(), {}});
-        if (!ok) throw std::runtime_error(ok.error().str());
-      }
-    }
-  }
-};
+using SeededRepository = test::repo::SeededAtvRepository;
 
 TEST(Executor, WithMeanDurationsAndNoEventsTheRunIsThePlan) {
   Recorder trace;
@@ -73,8 +53,8 @@ TEST(Executor, WithMeanDurationsAndNoEventsTheRunIsThePlan) {
   EXPECT_TRUE(r->complete) << r->stopped;
   EXPECT_DOUBLE_EQ(r->makespan, r->nominal.schedule.makespan);
   EXPECT_EQ(r->tasks_done, atv().atomic_tasks().size());
-  EXPECT_EQ(trace.kinds("done").size(), atv().atomic_tasks().size());
-  EXPECT_EQ(trace.events.back().kind, "end");
+  EXPECT_EQ(trace.kinds(execute::TraceKind::done).size(), atv().atomic_tasks().size());
+  EXPECT_EQ(trace.events.back().kind, execute::TraceKind::end);
 }
 
 TEST(Executor, TheSameSeedGivesTheSameRunAndAnotherSeedAnother) {
@@ -83,7 +63,7 @@ TEST(Executor, TheSameSeedGivesTheSameRunAndAnotherSeedAnother) {
     auto r = execute::run(atv(), {.name = "quiet"}, no_procedures(), {.seed = seed}, {&trace});
     EXPECT_TRUE(r && r->complete);
     std::string text;
-    for (const auto& e : trace.events) text += e.kind + e.task + e.agent + std::to_string(e.time) + "\n";
+    for (const auto& e : trace.events) text += std::string(to_string(e.kind)) + e.task + e.agent + std::to_string(e.time) + "\n";
     return std::pair{r ? r->makespan : 0.0, text};
   };
   const auto a = makespan(3), b = makespan(3), c = makespan(4);
@@ -138,9 +118,9 @@ TEST(Executor, TheExampleScenarioEndsWithEveryTaskDoneOnceAndNothingOnAnAbsentAg
 
   // Every task of the final cell is done, each started and finished once; a failed attempt is history.
   std::map<std::string, int> done;
-  for (const auto& t : trace.kinds("done")) ++done[t];
+  for (const auto& t : trace.kinds(execute::TraceKind::done)) ++done[t];
   for (const auto& [task, count] : done) EXPECT_EQ(count, 1) << task;
-  const std::set<std::string> failed(trace.kinds("failed").begin(), trace.kinds("failed").end());
+  const std::set<std::string> failed(trace.kinds(execute::TraceKind::failed).begin(), trace.kinds(execute::TraceKind::failed).end());
   for (model::NodeId t : r->cell.atomic_tasks()) {
     const std::string& name = r->cell.node(t).name;
     EXPECT_EQ(r->state.status(t), model::TaskStatus::done) << name;
@@ -190,11 +170,11 @@ TEST(Executor, TheTraceCheckFindsWhatASoundRunNeverDoes) {
 
   auto events = trace.events;
   const execute::TraceEvent done =
-      *std::ranges::find_if(events, [](const execute::TraceEvent& e) { return e.kind == "done"; });
+      *std::ranges::find_if(events, [](const execute::TraceEvent& e) { return e.kind == execute::TraceKind::done; });
   events.push_back(done);
   ASSERT_FALSE(r->state.unavailable.empty()) << "the scenario takes arm_C1 away";
   const auto& away = r->state.unavailable.front();
-  events.push_back({.time = away.from + 1, .kind = "start", .task = "X", .agent = r->cell.agent(away.agent).name});
+  events.push_back({.time = away.from + 1, .kind = execute::TraceKind::start, .task = "X", .agent = r->cell.agent(away.agent).name});
   const auto findings = execute::check_run(*r, events);
   ASSERT_EQ(findings.size(), 2u);
   EXPECT_EQ(findings[0], done.task + " was done twice");
@@ -222,7 +202,7 @@ TEST(Scenario, ProblemsAreNamedAtTheirPlace) {
 
 // The executor at its edges: a plan made while Ctrl-C came is neither taken nor logged (a resumed run makes
 // it anew), a logged plan is taken all the same, and an agent coming back that was never away changes nothing.
-std::size_t count(const execute::TraceRecorder& trace, const std::string& kind) {
+std::size_t count(const execute::TraceRecorder& trace, execute::TraceKind kind) {
   return static_cast<std::size_t>(
       std::count_if(trace.events.begin(), trace.events.end(), [&](const auto& e) { return e.kind == kind; }));
 }
@@ -242,8 +222,8 @@ TEST(ExecutorEdges, APlanMadeWhileCtrlCCameIsNeitherTakenNorLogged) {
   EXPECT_TRUE(r->interrupted);
   EXPECT_FALSE(r->complete);
   EXPECT_TRUE(logged.empty()) << "a plan the planner may have cut short was logged";
-  EXPECT_EQ(count(trace, "replan"), 0u);
-  EXPECT_EQ(count(trace, "start"), 0u);
+  EXPECT_EQ(count(trace, execute::TraceKind::replan), 0u);
+  EXPECT_EQ(count(trace, execute::TraceKind::start), 0u);
 }
 
 TEST(ExecutorEdges, AResumedRunTakesItsLoggedPlanEvenAfterCtrlC) {
@@ -263,7 +243,7 @@ TEST(ExecutorEdges, AResumedRunTakesItsLoggedPlanEvenAfterCtrlC) {
   auto r = execute::run(atv(), {.name = "quiet"}, no_procedures(), resumed, {&trace});
   ASSERT_TRUE(r) << r.error().str();
   EXPECT_TRUE(r->interrupted);
-  EXPECT_EQ(count(trace, "replan"), 1u) << "the logged nominal plan is taken";
+  EXPECT_EQ(count(trace, execute::TraceKind::replan), 1u) << "the logged nominal plan is taken";
 }
 
 TEST(ExecutorEdges, AnAgentBackThatWasNeverAwayIsIgnored) {
@@ -274,10 +254,10 @@ TEST(ExecutorEdges, AnAgentBackThatWasNeverAwayIsIgnored) {
   auto r = execute::run(atv(), late, no_procedures(), {.sample_durations = false}, {&trace});
   ASSERT_TRUE(r) << r.error().str();
   EXPECT_TRUE(r->complete) << r->stopped;
-  EXPECT_EQ(count(trace, "replan"), 1u) << "only the nominal plan";
-  EXPECT_EQ(count(trace, "agent_back"), 0u);
-  ASSERT_EQ(count(trace, "ignored"), 2u);
-  const auto ignored = std::find_if(trace.events.begin(), trace.events.end(), [](const auto& e) { return e.kind == "ignored"; });
+  EXPECT_EQ(count(trace, execute::TraceKind::replan), 1u) << "only the nominal plan";
+  EXPECT_EQ(count(trace, execute::TraceKind::agent_back), 0u);
+  ASSERT_EQ(count(trace, execute::TraceKind::ignored), 2u);
+  const auto ignored = std::find_if(trace.events.begin(), trace.events.end(), [](const auto& e) { return e.kind == execute::TraceKind::ignored; });
   EXPECT_EQ(ignored->agent, "arm_C1");
   EXPECT_EQ(ignored->detail, "agent arm_C1 is back but was not away");
   EXPECT_DOUBLE_EQ(r->makespan, r->nominal.schedule.makespan) << "the late events change nothing";

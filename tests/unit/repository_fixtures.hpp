@@ -4,6 +4,7 @@
 
 #include <mend/io/cell_io.hpp>
 #include <mend/procedure/syntax.hpp>
+#include <mend/repository/files.hpp>
 #include <mend/repository/repository.hpp>
 
 #include <sqlite3.h>
@@ -69,6 +70,34 @@ inline repository::Repository open_repo(const std::filesystem::path& file) {
   if (!repo) throw std::runtime_error(repo.error().str());
   return std::move(*repo);
 }
+
+// The example ATV cell.
+inline const model::Cell& example_atv_cell() {
+  static const model::Cell cell = example_cell("cells/atv.yaml");
+  return cell;
+}
+
+// A repository with the project's seed set for the ATV cell, approved.
+struct SeededAtvRepository {
+  test::TempDir dir;
+  std::filesystem::path file = dir.path / "mend.db";
+  repository::Repository repo = open_repo(file);
+  SeededAtvRepository() {
+    for (const auto& entry : std::filesystem::directory_iterator(test::source_dir() / "examples/repository")) {
+      if (!entry.path().filename().string().starts_with("atv_")) continue;
+      auto read = repository::read_procedure_file(entry.path().string());
+      if (!read) throw std::runtime_error(read.error().str());
+      for (const auto& f : *read) {
+        const model::Cell& atv = example_atv_cell();
+        auto id = repo.propose(
+            {f.procedure, f.cell, repository::Source::seed, repository::signals(f.procedure.contingency, atv), {}});
+        if (!id) throw std::runtime_error(id.error().str());
+        auto ok = repo.approve(*id, {{"lead", "seed", {}}, &atv, {}});
+        if (!ok) throw std::runtime_error(ok.error().str());
+      }
+    }
+  }
+};
 
 // One value of a query on the file, read with SQLite directly (not through the repository).
 inline std::string sql_value(const std::filesystem::path& file, const std::string& sql) {

@@ -17,14 +17,21 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace mend::execute {
 
-// One line of the trace (docs/run.md lists the kinds).
+// What a trace event says happened (docs/run.md lists them); the trace writes each by its name.
+enum class TraceKind { start, done, failed, contingency, procedure, replan, agent_back, ignored, end };
+// "start", "done", "failed", "contingency", "procedure", "replan", "agent_back", "ignored", "end".
+[[nodiscard]] std::string_view to_string(TraceKind kind);
+[[nodiscard]] std::optional<TraceKind> parse_trace_kind(std::string_view name);
+
+// One line of the trace.
 struct TraceEvent {
   double time = 0;
-  std::string kind;  // start | done | failed | contingency | procedure | replan | agent_back | ignored | end
+  TraceKind kind = TraceKind::start;
   std::string task;
   std::string agent;
   std::string detail;
@@ -41,11 +48,20 @@ class Observer {
   [[nodiscard]] virtual std::optional<std::string> failure() const { return std::nullopt; }
 };
 
+// How an approved procedure came about: the repository's approved entry for this very contingency, taken as
+// it is; a generator's candidate approved by a reviewer, or changed by the reviewer and approved so; or a
+// candidate the instruction reader made of an expert's instruction, approved.
+enum class ApprovalRoute { repository, generated, edited, instruction };
+// "repository", "generated", "edited", "instruction".
+[[nodiscard]] std::string_view to_string(ApprovalRoute route);
+[[nodiscard]] std::optional<ApprovalRoute> parse_approval_route(std::string_view name);
+
 // An approved procedure for one contingency, as the pipeline gives it.
 struct Approval {
   procedure::Procedure procedure;
   double delay_s = 0;    // generation and review, on the cell clock: the cell waits this long
-  std::string origin;    // "approved entry 7", "case-based, reviewed by simulated reviewer", ...
+  std::string origin;    // for people: "approved entry 7 (seed set)", "case-based as entry 17, approved by ..."
+  ApprovalRoute route = ApprovalRoute::generated;
 };
 
 // Where procedures come from: called with the cell, the state at detection and the contingency (and the

@@ -42,6 +42,13 @@ class Journal final : public Observer {
   // Appends an approval past the logged ones.
   std::expected<void, model::Error> record_approval(const Approval& approval);
 
+  // Events that came from outside the run (a console's reported events), as their front end records them:
+  // each logged before it takes effect, and given back when the run resumes, in order.
+  [[nodiscard]] const std::vector<std::string>& logged_injections() const { return injections_; }
+  std::expected<void, model::Error> record_injection(const std::string& body);
+  // Whether the run has not yet come past its logged events.
+  [[nodiscard]] bool replaying() const { return events_seen_ < events_.size(); }
+
   // Before the log's end: checks the event against the logged one. After it: appends the event. The end
   // event is kept for finish: a run stopped by Ctrl-C has not ended.
   void on(const TraceEvent& event) override;
@@ -63,6 +70,7 @@ class Journal final : public Observer {
   std::vector<std::string> events_;  // logged trace lines
   std::vector<schedule::Schedule> plans_;
   std::vector<Approval> approvals_;
+  std::vector<std::string> injections_;
   std::size_t events_seen_ = 0;
   std::size_t approvals_given_ = 0;
   std::optional<std::string> failure_;
