@@ -91,15 +91,13 @@ class ScenarioRun {
       const auto started = Clock::now();
       auto approval = pipeline(c, state, contingency, {});
       double written = 0;
-      if (approval) {
-        out_.route = approval->origin.starts_with("approved entry") ? "repository" : "generated";
-      } else if (!s_.instruction.empty()) {
+      if (!approval && !s_.instruction.empty()) {
         // Every candidate rejected: the expert writes the instruction, and the instruction reader answers.
         written = draw(options_.instruction, review_rng);
         approval = pipeline(c, state, contingency, s_.instruction);
-        out_.route = "instruction";
       }
       if (!approval) return std::unexpected(approval.error());
+      out_.route = approval->route;
       out_.origin = approval->origin;
       approval->delay_s = seconds_since(started) + reviewed_s + written;
       out_.t_gen = approval->delay_s;
@@ -109,7 +107,7 @@ class ScenarioRun {
     auto result = execute::run(cell_, scenario(), procure, run_options(), {&trace});
     if (!result) return std::unexpected(result.error());
     if (result->handled.empty()) {
-      out_.route = "failed";
+      out_.route.reset();
       out_.findings.push_back(result->stopped.empty() ? "the contingency was not handled" : result->stopped);
       return std::move(out_);
     }
@@ -119,7 +117,7 @@ class ScenarioRun {
     out_.redo = h.redo;
     out_.recovery = h.recovery;
     out_.makespan = result->makespan;
-    if (out_.route == "repository")  // applied without review: judged here
+    if (out_.route == execute::ApprovalRoute::repository)  // applied without review: judged here
       for (auto& f : judge_procedure(s_, detected_cell_, detected_state_, h.procedures.front(), options_.validate))
         out_.findings.push_back("the stored procedure: " + f);
     for (auto& f : judge_recovery(s_, h.undo, h.redo)) out_.findings.push_back(std::move(f));
@@ -228,6 +226,10 @@ std::expected<Evaluation, model::Error> evaluate(const model::Suite& suite, cons
     if (options.progress) options.progress(i, suite.scenarios.size(), suite.scenarios[i].name);
   }
   return e;
+}
+
+std::string_view route_name(const ScenarioOutcome& outcome) {
+  return outcome.route ? execute::to_string(*outcome.route) : not_handled;
 }
 
 }  // namespace mend::evaluate

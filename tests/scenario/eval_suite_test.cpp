@@ -19,7 +19,7 @@ namespace {
 
 struct Golden {
   std::string name;
-  std::string route;
+  execute::ApprovalRoute route;
   double makespan;  // t', to 0.1 s
   std::size_t undo, redo;
 };
@@ -54,11 +54,11 @@ TEST(EvalSuite, OneScenarioPerCategoryIsAcceptedAtItsGoldenMakespan) {
   EXPECT_EQ(*seeded, 9u);
 
   const std::vector<Golden> golden{
-      {"arm_J2 gripper fault", "generated", 1043.0, 0, 1},
-      {"air in brake lines", "repository", 1005.0, 0, 1},
-      {"shock collision", "generated", 1016.8, 0, 1},
-      {"engine leak", "repository", 1445.2, 19, 27},
-      {"light curtain tripped", "instruction", 1097.8, 0, 1},
+      {"arm_J2 gripper fault", execute::ApprovalRoute::generated, 1043.0, 0, 1},
+      {"air in brake lines", execute::ApprovalRoute::repository, 1005.0, 0, 1},
+      {"shock collision", execute::ApprovalRoute::generated, 1016.8, 0, 1},
+      {"engine leak", execute::ApprovalRoute::repository, 1445.2, 19, 27},
+      {"light curtain tripped", execute::ApprovalRoute::instruction, 1097.8, 0, 1},
   };
   model::Suite reduced = *suite;
   std::erase_if(reduced.scenarios, [&](const model::SuiteScenario& s) {
@@ -76,10 +76,10 @@ TEST(EvalSuite, OneScenarioPerCategoryIsAcceptedAtItsGoldenMakespan) {
   for (std::size_t i = 0; i < golden.size(); ++i) {
     const auto& o = e->outcomes[i];
     const auto& g = golden[i];
-    std::cout << "  " << o.name << ": " << o.route << ", t' " << o.makespan << " s, " << o.undo << " undo, " << o.redo
+    std::cout << "  " << o.name << ": " << evaluate::route_name(o) << ", t' " << o.makespan << " s, " << o.undo << " undo, " << o.redo
               << " redo, t_gen " << o.t_gen << " s, human t' " << o.makespan_human << " s\n";
     EXPECT_EQ(o.name, g.name);
-    EXPECT_TRUE(o.success()) << o.name << ": " << (o.findings.empty() ? o.route : o.findings.front());
+    EXPECT_TRUE(o.success()) << o.name << ": " << (o.findings.empty() ? std::string(evaluate::route_name(o)) : o.findings.front());
     EXPECT_EQ(o.route, g.route) << o.name;
     // t' includes t_gen, and t_gen the generator's real wall time (milliseconds here): hence the tolerance.
     EXPECT_NEAR(o.makespan, g.makespan, 1.0) << o.name;

@@ -19,6 +19,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -69,7 +70,7 @@ struct ScenarioOutcome {
   std::string name;
   model::Category category = model::Category::misc;
   bool seeded = false;
-  std::string route;   // repository | generated | instruction | failed
+  std::optional<execute::ApprovalRoute> route;  // none: the contingency was not handled (failed)
   std::string origin;  // where the procedure came from, as the pipeline says
   std::vector<std::string> findings;  // why the recovery is not acceptable; empty for a success
   std::map<std::string, FirstAttempt> scored;  // by generator label
@@ -81,9 +82,13 @@ struct ScenarioOutcome {
   std::size_t parents = 0, undo = 0, redo = 0, recovery = 0;
   execute::Distribution spread;  // the recovered plan under sampled durations
   std::optional<execute::HandledContingency> handled;
-  [[nodiscard]] bool success() const { return route != "failed" && findings.empty(); }
+  [[nodiscard]] bool success() const { return route && findings.empty(); }
   [[nodiscard]] std::size_t nodes() const { return parents + undo + redo + recovery; }
 };
+
+// The route's name (execute::to_string), or `not_handled` for a contingency that was not handled.
+inline constexpr std::string_view not_handled = "failed";
+[[nodiscard]] std::string_view route_name(const ScenarioOutcome& outcome);
 
 struct Evaluation {
   std::string suite;
