@@ -128,12 +128,8 @@ struct Console::State {
   Session session;
   http::Server server;
 
-  State(model::Cell cell, model::Scenario scenario, repository::Repository& repo, const generate::Generator& generator,
-        const generate::Generator& instruction_reader, ConsoleOptions o, std::optional<execute::Journal> journal)
-      : options(std::move(o)),
-        session(std::move(cell), std::move(scenario), repo, generator, instruction_reader,
-                {.speed = options.speed, .run = options.run}, std::move(journal)),
-        server(options.limits) {}
+  State(usecase::RunSession run, repository::Repository& repo, ConsoleOptions o)
+      : options(std::move(o)), session(std::move(run), repo, {.speed = options.speed}), server(options.limits) {}
 
   // The caller's token when it may do what needs `role`; otherwise answers 401 or 403 and gives null.
   const Token* allowed(const http::Request& req, http::Response& res, Role role) {
@@ -340,11 +336,8 @@ struct Console::State {
   }
 };
 
-Console::Console(model::Cell cell, model::Scenario scenario, repository::Repository& repo,
-                 const generate::Generator& generator, const generate::Generator& instruction_reader,
-                 ConsoleOptions options, std::optional<execute::Journal> journal)
-    : state_(std::make_unique<State>(std::move(cell), std::move(scenario), repo, generator, instruction_reader,
-                                     std::move(options), std::move(journal))) {}
+Console::Console(usecase::RunSession run, repository::Repository& repo, ConsoleOptions options)
+    : state_(std::make_unique<State>(std::move(run), repo, std::move(options))) {}
 
 Console::~Console() { stop(); }
 

@@ -1,5 +1,6 @@
 #include <mend/execute/pipeline.hpp>
 #include <mend/io/scenario_io.hpp>
+#include <mend/usecase/cell_input.hpp>
 #include <mend/procedure/syntax.hpp>
 #include <mend/repository/examples.hpp>
 #include <mend/serve/session.hpp>
@@ -67,20 +68,17 @@ ReviewState Review::state() const {
 }
 
 struct Session::State {
-  model::Cell cell;
-  model::Scenario scenario;
+  usecase::RunSession run_session;
   repository::Repository& repo;
-  const generate::Generator& generator;
-  const generate::Generator& instruction_reader;
   SessionOptions options;
-  std::optional<execute::Journal> journal;
+  contingency::RecoverOptions recover;  // for the previews and edits: the run's planner and validation options
 
   std::thread runner;
   mutable std::mutex m;
   mutable std::condition_variable changed;
   Phase phase = Phase::idle;
   bool paused = false, stopping = false;
-  std::atomic<bool> cancel = false;  // the planner's and the pipeline's view of `stopping`
+  std::atomic<bool> cancel = false;  // the run's view of `stopping`
   double now = 0;
   std::size_t done = 0, total = 0;
   std::optional<double> makespan;
@@ -97,13 +95,14 @@ struct Session::State {
   // When every candidate was rejected: what the expert is asked for, and the instruction once given.
   std::string instruction_wanted;
   std::optional<std::string> instruction;
-  // The run thread's count of the executor's calls for events from outside, and the logged ones taken.
-  std::size_t steps = 0, inputs_taken = 0;
 
-  State(model::Cell c, model::Scenario s, repository::Repository& r, const generate::Generator& g,
-        const generate::Generator& i, SessionOptions o, std::optional<execute::Journal> j)
-      : cell(std::move(c)), scenario(std::move(s)), repo(r), generator(g), instruction_reader(i), options(std::move(o)),
-        journal(std::move(j)) {}
+  State(usecase::RunSession r, repository::Repository& repo_, SessionOptions o)
+      : run_session(std::move(r)), repo(repo_), options(o) {
+    recover.plan.time_limit_s = run_session.request().time_limit_s;
+    recover.validate = usecase::validate_options(run_session.request().compat);
+  }
+
+  const model::Cell& cell_in_force() const { return plan ? plan->cell : run_session.cell(); }
 
   struct Feed final : execute::Observer {
     State& s;
@@ -115,23 +114,17 @@ struct Session::State {
       s.done = e.done;
       s.total = e.total;
       if (e.makespan) s.makespan = e.makespan;
-      if (e.kind == "start") s.status[e.task] = model::TaskStatus::running;
-      if (e.kind == "done") s.status[e.task] = model::TaskStatus::done;
-      if (e.kind == "failed") s.status[e.task] = model::TaskStatus::failed;
+      if (e.kind == execute::TraceKind::start) s.status[e.task] = model::TaskStatus::running;
+      if (e.kind == execute::TraceKind::done) s.status[e.task] = model::TaskStatus::done;
+      if (e.kind == execute::TraceKind::failed) s.status[e.task] = model::TaskStatus::failed;
       s.changed.notify_all();
     }
   };
 
-  // Before the log's end the run replays it at full speed, taking its logged events from outside.
-  bool replaying() const {
-    return journal && (journal->replaying() || inputs_taken < journal->logged_inputs().size());
-  }
-
   Status status_now() const {
     return {phase, now, done, total, makespan, events.size(),
             static_cast<std::size_t>(std::count_if(reviews.begin(), reviews.end(), [](const Review& r) { return !r.verdict; })),
-            outcome, scenario.name, options.speed, instruction_wanted,
-            journal ? std::optional<long long>(journal->id()) : std::nullopt};
+            outcome, run_session.scenario().name, options.speed, instruction_wanted, run_session.id()};
   }
 
   // The expert's verdict on a candidate, from the inbox; the cell waits the real time it takes.
@@ -143,7 +136,7 @@ struct Session::State {
     }
     // Runs the planner, so without the lock (the moment does not change while a review waits).
     shown.preview = usecase::preview({&*detected_cell, &*detected_state, shown.makespan_before}, contingency,
-                                     c.procedure, options.run.recover);
+                                     c.procedure, recover);
     std::unique_lock lock(m);
     Review& r = reviews.emplace_back(std::move(shown));
     r.id = reviews.size();
@@ -165,16 +158,9 @@ struct Session::State {
   }
 
   // Paces the cell clock at `speed` cell seconds per wall second; holds while paused; ends early when an
-  // event comes in or the session stops. A replay does not wait: it ends where the next logged event from
-  // outside came in.
+  // event comes in or the session stops. (A run replaying its log is not paced.)
   std::optional<double> advance(double from, double to) {
     std::unique_lock lock(m);
-    if (stopping) return std::nullopt;
-    if (replaying()) {
-      const auto& inputs = journal->logged_inputs();
-      if (inputs_taken < inputs.size()) return std::clamp(inputs[inputs_taken].at, from, to);
-      if (std::isfinite(to)) return to;
-    }
     auto start = Clock::now();
     double reached = from;
     for (;;) {
@@ -196,105 +182,59 @@ struct Session::State {
     }
   }
 
-  // The events from outside the run takes at this step: the logged ones of the step, then (past the log)
-  // those reported since, each logged before it takes effect.
-  std::vector<model::ScenarioEvent> incoming(double at) {
-    ++steps;
-    std::unique_lock lock(m);
-    const model::Cell& in_force = plan ? plan->cell : cell;
+  // The events reported since the last step, read against the cell in force (the run logs them).
+  std::vector<model::ScenarioEvent> incoming() {
+    std::lock_guard lock(m);
     std::vector<model::ScenarioEvent> out;
-    if (journal) {
-      const auto& inputs = journal->logged_inputs();
-      for (; inputs_taken < inputs.size() && inputs[inputs_taken].step <= steps; ++inputs_taken)
-        if (auto event = read_event(inputs[inputs_taken].text, in_force)) out.push_back(std::move(*event));
-      if (replaying()) return out;
-    }
-    for (; !reported.empty(); reported.pop_front()) {
-      auto event = read_event(reported.front(), in_force);
-      if (!event) continue;  // read when it was reported; the cell in force changed since
-      if (journal)
-        if (auto logged = journal->record_input({steps, at, reported.front()}); !logged) {
-          outcome = "the run log could not be written: " + logged.error().str();
-          continue;
-        }
-      out.push_back(std::move(*event));
-    }
+    for (; !reported.empty(); reported.pop_front())
+      if (auto event = read_event(reported.front(), cell_in_force())) out.push_back(std::move(*event));
     return out;
   }
 
-  // The pipeline's answer; when it has none (every candidate rejected, or none confident), the expert is
-  // asked for an instruction, and the instruction reader answers that, until one is approved.
-  std::expected<execute::Approval, model::Error> procure(execute::RepositoryPipeline& pipeline, const model::Cell& c,
-                                                         const model::ExecutionState& state,
-                                                         const model::Contingency& k, const std::string& given) {
-    {
-      std::lock_guard lock(m);
-      detected_cell = c;
-      detected_state = state;
-    }
-    auto answer = pipeline(c, state, k, given);
-    while (!answer && !cancel) {
-      std::unique_lock lock(m);
-      instruction_wanted = k.name + ": " + answer.error().message;
-      phase = Phase::instruction;
-      changed.notify_all();
-      changed.wait(lock, [&] { return stopping || instruction.has_value(); });
-      if (stopping) return answer;
-      const std::string text = *instruction;
-      instruction.reset();
-      instruction_wanted.clear();
-      phase = Phase::running;
-      lock.unlock();
-      answer = pipeline(c, state, k, text);
-    }
-    return answer;
+  // When the pipeline has no procedure (every candidate rejected, or none confident): the expert's
+  // instruction for the instruction reader; nothing once the console stops.
+  std::optional<std::string> ask_instruction(const model::Contingency& k, const model::Error& why) {
+    std::unique_lock lock(m);
+    instruction_wanted = k.name + ": " + why.message;
+    phase = Phase::instruction;
+    changed.notify_all();
+    changed.wait(lock, [&] { return stopping || instruction.has_value(); });
+    instruction_wanted.clear();
+    if (stopping) return std::nullopt;
+    const std::string text = *instruction;
+    instruction.reset();
+    phase = Phase::running;
+    return text;
   }
 
   void run() {
-    execute::PipelineOptions pipeline_options{
-        .reviewer = [this](const generate::Candidate& c, const model::Contingency& k) { return review(c, k); },
-        .validate = options.run.recover.validate,
-        .plan = options.run.recover.plan,
-        .cancel = &cancel};
-    if (journal)
-      pipeline_options.on_approval = [this](const execute::Approval& a) { return journal->record_approval(a); };
-    execute::RepositoryPipeline pipeline(repo, generator, instruction_reader, std::move(pipeline_options));
-    execute::Procure ask = [this, &pipeline](const model::Cell& c, const model::ExecutionState& state,
-                                             const model::Contingency& k, const std::string& given) {
-      return procure(pipeline, c, state, k, given);
+    Feed feed(*this);
+    usecase::RunHooks hooks;
+    hooks.reviewer = [this](const generate::Candidate& c, const model::Contingency& k) { return review(c, k); };
+    hooks.on_detection = [this](const model::Cell& c, const model::ExecutionState& state, const model::Contingency&) {
+      std::lock_guard lock(m);
+      detected_cell = c;
+      detected_state = state;
     };
-    execute::RunOptions run_options = options.run;
-    run_options.recover.plan.cancel = &cancel;
-    run_options.advance = [this](double from, double to) { return advance(from, to); };
-    run_options.incoming = [this](double at) { return incoming(at); };
-    run_options.on_adopt = [this](const execute::PlanSnapshot& p) {
+    hooks.instruction = [this](const model::Contingency& k, const model::Error& why) { return ask_instruction(k, why); };
+    hooks.advance = [this](double from, double to) { return advance(from, to); };
+    hooks.incoming = [this](double) { return incoming(); };
+    hooks.on_adopt = [this](const execute::PlanSnapshot& p) {
       std::lock_guard lock(m);
       plan = p;
     };
-    run_options.on_handled = [this](const execute::HandledContingency& h) {
+    hooks.on_handled = [this](const execute::HandledContingency& h) {
       std::lock_guard lock(m);
       for (const auto& c : h.contingencies) roles[c.failed] = execute::NodeRole::failed;
       for (const auto& [name, role] : h.added) roles[name] = role;
     };
-    std::vector<execute::Observer*> observers;
-    if (journal) {
-      journal->prepare(run_options);
-      ask = journal->procure(std::move(ask));
-      observers.push_back(&*journal);
-    }
-    Feed feed(*this);
-    observers.push_back(&feed);
-    auto result = execute::run(cell, scenario, ask, run_options, observers);
-    std::string logged;
-    if (result && journal && !result->interrupted) {
-      if (auto failed = journal->failure()) logged = *failed;
-      else if (auto finished = journal->finish(*result); !finished) logged = finished.error().str();
-    }
+    hooks.observers = {&feed};
+    hooks.cancel = &cancel;
+    auto ran = run_session.run(hooks);
     std::lock_guard lock(m);
-    if (!result) outcome = result.error().str();
-    else outcome = result->complete ? "every task done" : result->stopped;
-    if (!logged.empty()) outcome += "; " + logged;
-    phase = result && result->interrupted ? Phase::stopped : Phase::finished;
+    if (!ran) outcome = (ran.error().input.empty() ? "" : ran.error().input + ": ") + ran.error().error.str();
+    else outcome = ran->result.complete ? "every task done" : ran->result.stopped;
+    phase = ran && ran->result.interrupted ? Phase::stopped : Phase::finished;
     changed.notify_all();
   }
 
@@ -311,11 +251,8 @@ struct Session::State {
   }
 };
 
-Session::Session(model::Cell cell, model::Scenario scenario, repository::Repository& repo,
-                 const generate::Generator& generator, const generate::Generator& instruction_reader,
-                 SessionOptions options, std::optional<execute::Journal> journal)
-    : state_(std::make_unique<State>(std::move(cell), std::move(scenario), repo, generator, instruction_reader,
-                                     std::move(options), std::move(journal))) {}
+Session::Session(usecase::RunSession run, repository::Repository& repo, SessionOptions options)
+    : state_(std::make_unique<State>(std::move(run), repo, options)) {}
 
 Session::~Session() {
   stop();
@@ -357,7 +294,7 @@ Status Session::stop() {
 Answer<double> Session::report(const std::string& event) {
   State& s = *state_;
   std::lock_guard lock(s.m);
-  auto read = read_event(event, s.plan ? s.plan->cell : s.cell);
+  auto read = read_event(event, s.cell_in_force());
   if (!read) return std::unexpected(refusal(Refusal::Kind::malformed, read.error().str(), "see docs/run.md for the event form"));
   if (!going(s.phase))
     return std::unexpected(refusal(Refusal::Kind::conflict,
@@ -401,7 +338,7 @@ Answer<Review> Session::edit(std::size_t id, const std::string& code, const std:
   at.cell = &*at_cell;
   at.state = &*at_state;
   // Checked and re-planned without the lock (the moment does not change while a review waits).
-  auto checked = usecase::check_edit(std::move(*parsed), "the edit", contingency, at, s.options.run.recover);
+  auto checked = usecase::check_edit(std::move(*parsed), "the edit", contingency, at, s.recover);
   if (!checked) {
     const bool findings = !checked.error().details.items.empty();
     return std::unexpected(Refusal{Refusal::Kind::invalid, checked.error().message + "; nothing was approved",
@@ -439,7 +376,7 @@ Status Session::status() const {
 CellView Session::cell() const {
   const State& s = *state_;
   std::lock_guard lock(s.m);
-  return {s.plan ? s.plan->cell : s.cell, s.status, s.roles};
+  return {s.cell_in_force(), s.status, s.roles};
 }
 
 std::optional<execute::PlanSnapshot> Session::plan() const {
@@ -469,13 +406,13 @@ std::vector<Handling> Session::handlings() const {
   std::optional<double> plan_before;
   bool open = false;
   for (const auto& e : s.events) {
-    if (e.kind == "contingency") {
+    if (e.kind == execute::TraceKind::contingency) {
       if (!open) list.push_back({e.time, {}, {}, plan_before, std::nullopt});
       open = true;
       list.back().contingencies.push_back({e.task, e.agent, e.detail});
-    } else if (e.kind == "procedure" && open) {
+    } else if (e.kind == execute::TraceKind::procedure && open) {
       list.back().procedures.push_back(e.detail);
-    } else if (e.kind == "replan") {
+    } else if (e.kind == execute::TraceKind::replan) {
       if (open) list.back().plan_after = e.makespan;
       open = false;
       plan_before = e.makespan;
@@ -488,7 +425,8 @@ std::expected<std::vector<repository::Match>, model::Error> Session::search(cons
   const State& s = *state_;
   model::Contingency query{.name = words, .description = words};
   std::lock_guard lock(s.m);
-  return s.repo.search({query, s.cell.name, repository::signals(query, s.cell), 10});
+  const model::Cell& cell = s.run_session.cell();
+  return s.repo.search({query, cell.name, repository::signals(query, cell), 10});
 }
 
 bool Session::stopping() const {

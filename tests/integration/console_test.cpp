@@ -2,11 +2,8 @@
 // by an operator, a generated procedure waiting in the inbox until an expert approves it, the events and the
 // plan afterwards, and bad requests answered with clear 4xx errors.
 #include "cli_support.hpp"
+#include "console_run.hpp"
 
-#include <mend/generate/case_based.hpp>
-#include <mend/generate/instruction.hpp>
-#include <mend/io/cell_io.hpp>
-#include <mend/io/scenario_io.hpp>
 #include <mend/serve/console.hpp>
 
 #include <httplib.h>
@@ -28,11 +25,7 @@ const char* expert = "expert-secret-0123456789";
 struct Fixture {
   TempDir dir;
   std::filesystem::path repo_file = dir.path / "mend.db";
-  io::LoadedCell cell;
-  model::Scenario scenario;
   std::optional<repository::Repository> repo;
-  generate::CaseBasedGenerator case_based;
-  generate::InstructionReader reader;
   std::optional<serve::Console> console;
   std::optional<httplib::Client> client;
 
@@ -47,8 +40,6 @@ struct Fixture {
                        "--cell", (source_dir() / "examples/procedures/screw_cell.yaml").string(), "--approve",
                        "--reviewer", "lead", "--repo", repo_file.string()});
     EXPECT_EQ(r.exit_code, 0) << r.err;
-    cell = *io::load_cell(example("atv.yaml"));
-    scenario = *io::read_scenario(source_dir() / "examples/scenarios/atv_run/scenario.yaml", cell.cell);
     repo.emplace(*repository::Repository::open(repo_file));
     auto tokens = serve::parse_tokens(std::string("viewer vera ") + viewer + "\noperator otto " + operator_ +
                                           "\nexpert erin " + expert + "\n",
@@ -56,9 +47,7 @@ struct Fixture {
     EXPECT_TRUE(tokens) << tokens.error().str();
     serve::ConsoleOptions options{.port = 0, .speed = 2000, .tokens = *tokens,
                                   .web = source_dir() / "web", .limits = {.body = 4096}};
-    options.run.seed = 7;
-    options.run.recover.plan.time_limit_s = 2;
-    console.emplace(cell.cell, scenario, *repo, case_based, reader, options);
+    console.emplace(console_run(*repo), *repo, options);
     auto port = console->start();
     EXPECT_TRUE(port) << port.error().str();
     client.emplace("127.0.0.1", *port);
@@ -292,14 +281,11 @@ TEST(Console, AfterEveryCandidateIsRejectedTheExpertsInstructionIsRead) {
   const auto scenario = f.dir.file("light_curtain.yaml",
                                    "name: light curtain\nevents:\n  - at: 705\n    contingency: {name: light curtain "
                                    "tripped, category: misc, failed: J_fasten_wheel_fl, agent: arm_J1}\n");
-  auto read = io::read_scenario(scenario, f.cell.cell);
-  ASSERT_TRUE(read) << read.error().str();
   f.console.reset();
   auto tokens = serve::parse_tokens(std::string("operator otto ") + operator_ + "\nexpert erin " + expert + "\n", "t");
   serve::ConsoleOptions options{.port = 0, .speed = 2000, .tokens = *tokens};
-  options.run.recover.plan.time_limit_s = 2;
-  options.run.sample_durations = false;
-  f.console.emplace(f.cell.cell, *read, *f.repo, f.case_based, f.reader, options);
+  f.console.emplace(console_run(*f.repo, {.scenario = scenario.string(), .seed = std::nullopt, .mean_durations = true}),
+                    *f.repo, options);
   const int port = *f.console->start();
   f.client.emplace("127.0.0.1", port);
   auto status = [&] { return nlohmann::json::parse(f.get("/api/status", expert)->body); };

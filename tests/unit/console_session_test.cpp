@@ -2,13 +2,11 @@
 // expert's edit checked at the moment of detection, the node roles of the recovered cell, a stop, and the run
 // log: a session stopped in a review is resumed from its log by a new session, which replays what was
 // logged (events from outside included) and goes on live.
+#include "console_run.hpp"
 #include "test_support.hpp"
 
 #include <mend/execute/trace.hpp>
-#include <mend/generate/case_based.hpp>
-#include <mend/generate/instruction.hpp>
 #include <mend/io/cell_io.hpp>
-#include <mend/io/scenario_io.hpp>
 #include <mend/procedure/source.hpp>
 #include <mend/serve/session.hpp>
 
@@ -26,14 +24,10 @@ namespace {
 struct SessionFixture {
   TempDir dir;
   model::Cell cell;
-  model::Scenario scenario;
   std::optional<repository::Repository> repo;
-  generate::CaseBasedGenerator case_based;
-  generate::InstructionReader reader;
 
   SessionFixture() {
     cell = io::load_cell(source_dir() / "examples/cells/atv.yaml")->cell;
-    scenario = *io::read_scenario(source_dir() / "examples/scenarios/atv_run/scenario.yaml", cell);
     repo.emplace(*repository::Repository::open(dir.path / "mend.db"));
     // The project's approved procedures of the ATV line: the first two contingencies have one.
     for (const auto& file : std::filesystem::directory_iterator(source_dir() / "examples/repository")) {
@@ -47,15 +41,13 @@ struct SessionFixture {
     }
   }
 
-  serve::SessionOptions options() const {
-    serve::SessionOptions o{.speed = 2000};
-    o.run.seed = 7;
-    o.run.recover.plan.time_limit_s = 2;
-    return o;
+  std::unique_ptr<serve::Session> session() {
+    return std::make_unique<serve::Session>(console_run(*repo), *repo, serve::SessionOptions{.speed = 2000});
   }
-
-  std::unique_ptr<serve::Session> session(std::optional<execute::Journal> journal = std::nullopt) {
-    return std::make_unique<serve::Session>(cell, scenario, *repo, case_based, reader, options(), std::move(journal));
+  std::unique_ptr<serve::Session> resumed(repository::RunId id) {
+    auto run = usecase::RunSession::resume(id, {}, console_log(*repo));
+    EXPECT_TRUE(run) << run.error().error.str();
+    return std::make_unique<serve::Session>(std::move(*run), *repo, serve::SessionOptions{.speed = 2000});
   }
 };
 
@@ -101,7 +93,8 @@ TEST(ConsoleSession, AReviewWaitsForTheExpertAndAnEditIsCheckedAtTheMomentOfDete
   ASSERT_FALSE(broken);
   EXPECT_EQ(broken.error().kind, serve::Refusal::Kind::malformed);
   std::string unknown_agent = waiting.code;
-  unknown_agent.replace(unknown_agent.find("agent='"), 7, "agent='nobody_");
+  ASSERT_NE(unknown_agent.find("agent=\""), std::string::npos) << unknown_agent;
+  unknown_agent.replace(unknown_agent.find("agent=\""), 7, "agent=\"nobody_");
   auto refused = s->edit(1, unknown_agent, "erin", "");
   ASSERT_FALSE(refused);
   EXPECT_EQ(refused.error().kind, serve::Refusal::Kind::invalid);
@@ -151,12 +144,9 @@ TEST(ConsoleSession, ALoggedRunResumesWhereItStoppedWithTheEventsReportedFromOut
   repository::RunId id = 0;
   std::vector<std::string> before;
   {
-    auto journal = execute::Journal::start(*f.repo, "{\"console test\": true}");
-    ASSERT_TRUE(journal) << journal.error().str();
-    id = journal->id();
-    auto s = f.session(std::move(*journal));
+    auto s = f.session();
     ASSERT_TRUE(s->start());
-    EXPECT_EQ(s->status().run, id);
+    id = *s->status().run;
     ASSERT_TRUE(until(*s, [&] { return s->status().now > 150; }));
     // The repaired arm reported back early, while the run goes: it must come back on resume.
     ASSERT_TRUE(s->report(R"({"agent_back": "arm_C1"})"));
@@ -169,12 +159,10 @@ TEST(ConsoleSession, ALoggedRunResumesWhereItStoppedWithTheEventsReportedFromOut
   ASSERT_TRUE(stored);
   EXPECT_FALSE(stored->finished_at) << "a stopped run is not finished";
   std::size_t inputs = 0;
-  for (const auto& r : stored->records) inputs += r.kind == "input";
+  for (const auto& r : stored->records) inputs += r.kind == "injection";
   EXPECT_EQ(inputs, 1u) << "the reported event is in the log";
 
-  auto journal = execute::Journal::resume(*f.repo, id);
-  ASSERT_TRUE(journal) << journal.error().str();
-  auto s = f.session(std::move(*journal));
+  auto s = f.resumed(id);
   ASSERT_TRUE(s->start());
   ASSERT_TRUE(until(*s, [&] { return s->status().reviews_waiting == 1; })) << s->status().outcome;
   const auto replayed = lines(s->events());

@@ -42,18 +42,11 @@ class Journal final : public Observer {
   // Appends an approval past the logged ones.
   std::expected<void, model::Error> record_approval(const Approval& approval);
 
-  // A live run's event from outside (the console's operator), as the text it came in, with the run's step
-  // that took it (the count of RunOptions::incoming calls) and the cell time then. A resumed run is given
-  // the logged ones at the same steps and times.
-  struct Input {
-    std::size_t step = 0;
-    double at = 0;
-    std::string text;
-  };
-  [[nodiscard]] const std::vector<Input>& logged_inputs() const { return inputs_; }
-  // Logged before the event takes effect.
-  std::expected<void, model::Error> record_input(const Input& input);
-  // Whether the run has logged events still to replay.
+  // Events that came from outside the run (a console's reported events), as their front end records them:
+  // each logged before it takes effect, and given back when the run resumes, in order.
+  [[nodiscard]] const std::vector<std::string>& logged_injections() const { return injections_; }
+  std::expected<void, model::Error> record_injection(const std::string& body);
+  // Whether the run has not yet come past its logged events.
   [[nodiscard]] bool replaying() const { return events_seen_ < events_.size(); }
 
   // Before the log's end: checks the event against the logged one. After it: appends the event. The end
@@ -77,7 +70,7 @@ class Journal final : public Observer {
   std::vector<std::string> events_;  // logged trace lines
   std::vector<schedule::Schedule> plans_;
   std::vector<Approval> approvals_;
-  std::vector<Input> inputs_;
+  std::vector<std::string> injections_;
   std::size_t events_seen_ = 0;
   std::size_t approvals_given_ = 0;
   std::optional<std::string> failure_;

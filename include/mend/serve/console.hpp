@@ -2,9 +2,6 @@
 // The cell console (docs/console.md): an HTTP server over one run session (session.hpp), with a JSON API and
 // the static page in web/. The routes check the caller's role (access.hpp), call the session and answer in
 // JSON. Bound to 127.0.0.1 unless told otherwise.
-#include <mend/execute/executor.hpp>
-#include <mend/execute/journal.hpp>
-#include <mend/generate/generator.hpp>
 #include <mend/repository/repository.hpp>
 #include <mend/serve/access.hpp>
 #include <mend/serve/http_server.hpp>
@@ -30,15 +27,12 @@ struct ConsoleOptions {
   http::Limits limits;
   // An event stream with nothing new sends the status at least this often.
   double heartbeat_s = 15;
-  execute::RunOptions run;  // seed, durations, planner options
 };
 
 class Console {
  public:
-  // The repository and generators must outlive the console. With a journal the run is logged (Session).
-  Console(model::Cell cell, model::Scenario scenario, repository::Repository& repo,
-          const generate::Generator& generator, const generate::Generator& instruction_reader,
-          ConsoleOptions options, std::optional<execute::Journal> journal = std::nullopt);
+  // The run (started or resumed, reviewed by a person) on `repo`, which must outlive the console.
+  Console(usecase::RunSession run, repository::Repository& repo, ConsoleOptions options);
   ~Console();
   Console(const Console&) = delete;
   Console& operator=(const Console&) = delete;

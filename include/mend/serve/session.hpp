@@ -1,17 +1,15 @@
 #pragma once
-// The console's run session (docs/console.md), without HTTP: one run of the cell through the scenario, paced
-// in real time (`speed` cell seconds per wall second), with the review inbox (a generated procedure waits
-// there until an expert decides, and the cell waits meanwhile), the instruction asked for when no candidate
-// was accepted, events reported from outside, and the run log: with a journal, every event, plan, approval
-// and event from outside is logged before it takes effect, and a resumed session replays its log at full
-// speed before it goes on live. The console's routes only turn requests into these calls and their answers
-// into JSON.
+// The console's run session (docs/console.md), without HTTP: one logged run (usecase::RunSession, as `mend
+// run` runs it) paced in real time (`speed` cell seconds per wall second), with the review inbox (a
+// generated procedure waits there until an expert decides, and the cell waits meanwhile), the instruction
+// asked for when no candidate was accepted, events reported from outside, and the views of the run. A
+// resumed run replays its log at full speed before it goes on live. The console's routes only turn requests
+// into these calls and their answers into JSON.
 #include <mend/execute/executor.hpp>
-#include <mend/execute/journal.hpp>
 #include <mend/execute/pipeline.hpp>
-#include <mend/generate/generator.hpp>
 #include <mend/repository/repository.hpp>
 #include <mend/usecase/review.hpp>
+#include <mend/usecase/run_session.hpp>
 
 #include <atomic>
 #include <chrono>
@@ -30,8 +28,7 @@ enum class Phase { idle, running, paused, review, instruction, finished, stopped
 [[nodiscard]] std::string_view to_string(Phase phase);
 
 struct SessionOptions {
-  double speed = 10;        // cell seconds per wall second
-  execute::RunOptions run;  // seed, durations, planner and validation options
+  double speed = 10;  // cell seconds per wall second
 };
 
 // Why the session did not do what was asked.
@@ -100,11 +97,9 @@ struct Handling {
 
 class Session {
  public:
-  // The repository and the generators must outlive the session. With a journal the run is logged; a journal
-  // that resumes a run holds its log, and the session starts at once to replay it.
-  Session(model::Cell cell, model::Scenario scenario, repository::Repository& repo,
-          const generate::Generator& generator, const generate::Generator& instruction_reader, SessionOptions options,
-          std::optional<execute::Journal> journal = std::nullopt);
+  // The run started or resumed (reviewed by a person: the inbox), on `repo`, which must outlive the session.
+  // A resumed run is started by the front end at once, to replay its log.
+  Session(usecase::RunSession run, repository::Repository& repo, SessionOptions options);
   ~Session();
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
