@@ -32,7 +32,10 @@ struct SessionFixture {
     // The project's approved procedures of the ATV line: the first two contingencies have one.
     for (const auto& file : std::filesystem::directory_iterator(source_dir() / "examples/repository")) {
       if (!file.path().filename().string().starts_with("atv_")) continue;
-      for (auto& p : *procedure::read_procedures(file.path().string())) {
+      auto procedures = procedure::read_procedures(file.path().string());
+      EXPECT_TRUE(procedures) << procedures.error().str();
+      if (!procedures) continue;
+      for (auto& p : *procedures) {
         const auto signals = repository::signals(p.contingency, cell);
         auto id = repo->propose({p, cell.name, repository::Source::human, signals, {}});
         EXPECT_TRUE(id) << id.error().str();
