@@ -133,7 +133,16 @@ try {
   const log = await page.locator('#log').textContent();
   check(log.includes('approved by erin'), 'the event log says who approved');
   check((await page.locator('#tree .added').count()) > 0, 'the recovery subtrees are marked in the tree');
-  check((await page.locator('#tree .task[data-role="failed"]').count()) > 0, 'the failed tasks are marked as the server says');
+  const roles = await page.evaluate(async (t) => {
+    const seen = {};
+    const walk = (n) => { seen[n.role] = (seen[n.role] || 0) + 1; (n.children || []).forEach(walk); };
+    walk((await (await fetch('/api/cell', { headers: { Authorization: 'Bearer ' + t } })).json()).tree);
+    return seen;
+  }, secrets.viewer);
+  check(roles.recovery > 0 && roles.redo > 0 && roles.original > 0,
+    'the server gives each node its role: ' + JSON.stringify(roles));
+  check((await page.locator('#tree .task[data-role="recovery"]').count()) === roles.recovery -
+    (await page.locator('#tree summary.added').count()), 'the page marks the recovery tasks the server names');
   const total = await page.evaluate(async (t) => (await (await fetch('/api/status', { headers: { Authorization: 'Bearer ' + t } })).json()).events, secrets.viewer);
   await viewer.waitForFunction((n) => document.querySelectorAll('#log li').length >= n, total, { timeout: 20000 });
   check(await viewer.locator('#log li').count() === total, 'the reconnected viewer shows each of the ' + total + ' events once');
