@@ -17,14 +17,22 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace mend::execute {
 
-// One line of the trace (docs/run.md lists the kinds).
+// What a trace event says happened (docs/run.md lists them); the trace writes each by its name.
+enum class TraceKind { start, done, failed, contingency, procedure, replan, agent_back, ignored, end };
+// "start", "done", "failed", "contingency", "procedure", "replan", "agent_back", "ignored", "end".
+[[nodiscard]] std::string_view to_string(TraceKind kind);
+[[nodiscard]] std::optional<TraceKind> parse_trace_kind(std::string_view name);
+
+// One line of the trace.
 struct TraceEvent {
   double time = 0;
-  std::string kind;  // start | done | failed | contingency | procedure | replan | agent_back | ignored | end
+  TraceKind kind = TraceKind::start;
   std::string task;
   std::string agent;
   std::string detail;
@@ -41,11 +49,20 @@ class Observer {
   [[nodiscard]] virtual std::optional<std::string> failure() const { return std::nullopt; }
 };
 
+// How an approved procedure came about: the repository's approved entry for this very contingency, taken as
+// it is; a generator's candidate approved by a reviewer, or changed by the reviewer and approved so; or a
+// candidate the instruction reader made of an expert's instruction, approved.
+enum class ApprovalRoute { repository, generated, edited, instruction };
+// "repository", "generated", "edited", "instruction".
+[[nodiscard]] std::string_view to_string(ApprovalRoute route);
+[[nodiscard]] std::optional<ApprovalRoute> parse_approval_route(std::string_view name);
+
 // An approved procedure for one contingency, as the pipeline gives it.
 struct Approval {
   procedure::Procedure procedure;
   double delay_s = 0;    // generation and review, on the cell clock: the cell waits this long
-  std::string origin;    // "approved entry 7", "case-based, reviewed by simulated reviewer", ...
+  std::string origin;    // for people: "approved entry 7 (seed set)", "case-based as entry 17, approved by ..."
+  ApprovalRoute route = ApprovalRoute::generated;
 };
 
 // Where procedures come from: called with the cell, the state at detection and the contingency (and the
@@ -60,6 +77,8 @@ struct PlanSnapshot {
   model::ExecutionState state;
   schedule::Schedule schedule;
 };
+
+struct HandledContingency;
 
 struct RunOptions {
   std::uint64_t seed = 1;               // durations; the same seed gives the same run
@@ -77,7 +96,15 @@ struct RunOptions {
   std::function<std::vector<model::ScenarioEvent>(double now)> incoming;
   // Called with each plan the run takes up (the nominal plan, each re-plan), for views of the plan in force.
   std::function<void(const PlanSnapshot&)> on_adopt;
+  // Called with each contingency handled, once its re-plan is in force (for views of the recovered cell).
+  std::function<void(const HandledContingency&)> on_handled;
 };
+
+// What a node of a run's cell is to the run: one of the cell it started with, the task a contingency failed,
+// or added by a recovery: its derived disassembly (undo), the redo of what that undid, or the procedure's
+// tasks with the groups that hold them (recovery).
+enum class NodeRole { original, failed, undo, redo, recovery };
+[[nodiscard]] std::string_view to_string(NodeRole role);
 
 struct HandledContingency {
   std::vector<model::Contingency> contingencies;  // detected together
@@ -86,6 +113,7 @@ struct HandledContingency {
   std::vector<std::string> origins;
   std::size_t parents = 0, undo = 0, redo = 0, recovery = 0;  // nodes added, by role
   std::vector<std::string> undone, redone;  // original task ids the recovery undid and redoes
+  std::vector<std::pair<std::string, NodeRole>> added;  // the nodes the recovery added, by name, with their role
   std::vector<procedure::Procedure> procedures;  // as approved, one per contingency
   std::vector<procedure::Diff> diffs;            // what each changed, in the order applied
   PlanSnapshot before, after;                    // the plan in force before, and the re-plan
