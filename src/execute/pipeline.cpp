@@ -1,5 +1,6 @@
 #include <mend/contingency/plausibility.hpp>
 #include <mend/execute/pipeline.hpp>
+#include <mend/execute/proposal_store.hpp>
 #include <mend/model/number.hpp>
 #include <mend/model/seed.hpp>
 #include <mend/repository/examples.hpp>
@@ -58,7 +59,7 @@ std::expected<generate::Request, model::Error> RepositoryPipeline::request(const
                            .instruction = instruction,
                            .validate = options_.validate,
                            .example_cell = [&cell](std::string_view name) { return name == cell.name ? &cell : nullptr; },
-                           .max_candidates = 3};
+                           .max_candidates = options_.candidates};
 }
 
 Procure RepositoryPipeline::procure() {
@@ -93,41 +94,31 @@ std::expected<Approval, model::Error> RepositoryPipeline::operator()(const model
       return taken;
     }
   }
-  const auto signals = repository::signals(contingency, cell);
   auto request_made = request(cell, state, contingency, instruction);
   if (!request_made) return std::unexpected(request_made.error());
   const generate::Generator& generator = instruction.empty() ? generator_ : instruction_reader_;
   const generate::Request& asked = *request_made;
   auto proposal = generator.generate(asked);
   if (!proposal) return std::unexpected(proposal.error());
-  std::vector<const generate::Candidate*> valid;
-  for (const auto& c : proposal->candidates)
-    if (c.valid()) valid.push_back(&c);
+  ProposalStore store(repo_, cell, contingency, *proposal, instruction);
+  std::vector<std::size_t> valid;
+  for (std::size_t i = 0; i < proposal->candidates.size(); ++i)
+    if (proposal->candidates[i].valid()) valid.push_back(i);
   if (valid.empty()) {
     if (options_.cancel && options_.cancel->load()) return std::unexpected(cancelled());
-    auto recorded = repo_.record_attempts(cell.name, contingency,
-                                          {{.generator = proposal->generator,
-                                            .prompt = instruction,
-                                            .outcome = model::AttemptOutcome::no_candidate,
-                                            .detail = proposal->no_confident_reason}});
-    if (!recorded) return std::unexpected(recorded.error());
+    if (auto recorded = repo_.transaction([&] { return store.store_attempts(); }); !recorded)
+      return std::unexpected(recorded.error());
     model::Error e;
     e.kind = model::ErrorKind::invalid;
     e.message = proposal->generator + " found no confident procedure: " + proposal->no_confident_reason;
     return std::unexpected(std::move(e));
   }
-  // LLM requests that gave no offered candidate are kept on their own, with the first verdict.
-  std::vector<model::Attempt> others;
-  for (std::size_t i = 0; i < proposal->attempts.size(); ++i)
-    if (std::none_of(valid.begin(), valid.end(), [&](const generate::Candidate* c) { return c->attempt == i; }))
-      others.push_back(proposal->attempts[i]);
 
   // The reviewer sees the candidates best first until one is approved; each is stored with its verdict.
-  const auto source = repository::parse_source(proposal->generator).value_or(repository::Source::human);
   double waited = 0;
   std::string refusals;
-  for (const generate::Candidate* valid_candidate : valid) {
-    generate::Candidate checked = *valid_candidate;
+  for (const std::size_t index : valid) {
+    generate::Candidate checked = proposal->candidates[index];
     checked.implausible = implausible(checked.procedure);
     const generate::Candidate* c = &checked;
     const Verdict v = options_.reviewer(*c, contingency);
@@ -137,14 +128,13 @@ std::expected<Approval, model::Error> RepositoryPipeline::operator()(const model
     // The review ran outside any transaction (it may take minutes); what it decided is stored in one.
     auto stored = repo_.transaction([&]() -> std::expected<void, model::Error> {
       if (options_.cancel && options_.cancel->load()) return std::unexpected(cancelled());
-      if (!others.empty())
-        if (auto kept = repo_.record_attempts(cell.name, contingency, std::exchange(others, {})); !kept) return kept;
-      auto id = repo_.propose({c->procedure, cell.name, source, signals, {}},
-                              {generate::candidate_attempt(*proposal, *c, instruction)});
+      if (auto kept = store.store_attempts(); !kept) return kept;
+      auto id = store.propose(index);
       if (!id) return std::unexpected(id.error());
       entry = *id;
       const repository::Review review{v.reviewer, v.reason, {}, v.simulated};
       if (!v.approve) return repo_.reject(*id, review);
+      if (auto kept = store.store_unproposed(); !kept) return kept;
       if (v.edited) {
         // The candidate stays as proposed; approving its edit supersedes it, so both are kept.
         auto edit_id = repo_.propose(

@@ -1,6 +1,10 @@
 #include <mend/io/output.hpp>
 
+#include <mend/model/text_input.hpp>
+
 #include <fcntl.h>
+#include <pthread.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -196,17 +200,38 @@ void sync_folder(const fs::path& target) {
   ::close(fd);
 }
 
+// The signals that end a command (Ctrl-C, kill, a closed terminal) wait, while they are held, until the
+// outputs are whole: a command is never ended between the renames of its files.
+class HoldEndingSignals {
+ public:
+  HoldEndingSignals() {
+    sigset_t held;
+    sigemptyset(&held);
+    for (const int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&held, s);
+    pthread_sigmask(SIG_BLOCK, &held, &previous_);
+  }
+  ~HoldEndingSignals() { pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+  HoldEndingSignals(const HoldEndingSignals&) = delete;
+  HoldEndingSignals& operator=(const HoldEndingSignals&) = delete;
+
+ private:
+  sigset_t previous_{};
+};
+
 }  // namespace
 
 std::expected<void, model::Error> check_outputs(const std::vector<fs::path>& outputs,
                                                 const std::vector<fs::path>& inputs) {
+  std::vector<fs::path> read = inputs;
+  for (const auto& path : model::inputs_read()) read.emplace_back(path);
   for (std::size_t i = 0; i < outputs.size(); ++i)
-    if (Problem refused = refusal(outputs, i, inputs); refused.found()) return std::unexpected(failure(refused));
+    if (Problem refused = refusal(outputs, i, read); refused.found()) return std::unexpected(failure(refused));
   return {};
 }
 
 std::expected<void, model::Error> write_outputs(const std::vector<OutputFile>& files,
                                                 const std::vector<fs::path>& inputs) {
+  const HoldEndingSignals hold;
   std::vector<fs::path> outputs;
   for (const auto& f : files) outputs.push_back(f.path);
   if (auto checked = check_outputs(outputs, inputs); !checked) return checked;

@@ -1,8 +1,10 @@
 #include <mend/model/text_input.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <mutex>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -32,7 +34,36 @@ struct Descriptor {
   }
 };
 
+struct InputsRead {
+  std::mutex mutex;
+  bool kept = false;
+  std::vector<std::string> paths;
+};
+
+InputsRead& inputs() {
+  static InputsRead record;
+  return record;
+}
+
 }  // namespace
+
+void keep_inputs_read() {
+  const std::lock_guard lock(inputs().mutex);
+  inputs().kept = true;
+}
+
+void note_input_read(const std::string& path) {
+  if (path.empty() || path == "-") return;
+  auto& record = inputs();
+  const std::lock_guard lock(record.mutex);
+  if (record.kept && std::find(record.paths.begin(), record.paths.end(), path) == record.paths.end())
+    record.paths.push_back(path);
+}
+
+std::vector<std::string> inputs_read() {
+  const std::lock_guard lock(inputs().mutex);
+  return inputs().paths;
+}
 
 std::expected<std::string, Error> read_input_text(const std::string& path, std::size_t max_bytes) {
   const std::string name = shown_name(path);
@@ -50,6 +81,7 @@ std::expected<std::string, Error> read_input_text(const std::string& path, std::
                                         "cannot open '" + name + "' for reading: " + std::strerror(errno),
                                         "check the file's permissions"));
     }
+    note_input_read(path);
   }
   struct stat info{};
   if (::fstat(in.fd, &info) == 0 && S_ISDIR(info.st_mode))

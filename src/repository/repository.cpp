@@ -204,6 +204,7 @@ std::expected<std::string, model::Error> sql_text(const Connection& db, std::str
 }  // namespace
 
 std::expected<Repository, model::Error> Repository::open(const std::filesystem::path& file, Open mode) {
+  model::note_input_read(file.string());  // a command's outputs never replace its repository
   auto found = detail::inspect(file);
   if (!found) return std::unexpected(found.error());
   if (*found != detail::Found::repository && mode != Open::create) return std::unexpected(no_repository(file, *found));

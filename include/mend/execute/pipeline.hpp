@@ -2,8 +2,8 @@
 // The recovery pipeline the executor calls on a contingency (docs/run.md): an approved procedure of the
 // repository written for this very contingency (same name, or same failed node and category) that is valid
 // now (no review needed), else a generator's valid candidates, best first, each checked for plausibility
-// against the cell (contingency/plausibility.hpp), stored as proposed with its attempt and shown to the
-// reviewer until one is approved: the simulated reviewer (a stated model: a lognormal delay capped like the
+// against the cell (contingency/plausibility.hpp), stored as proposed with its attempt (as `mend propose`
+// stores them: execute/proposal_store.hpp) and shown to the reviewer until one is approved: the simulated reviewer (a stated model: a lognormal delay capped like the
 // paper's human model; it rejects an implausible candidate) or a person at the terminal, who sees the
 // findings and decides. Every verdict is recorded, a simulated reviewer's marked so: it serves simulations only.
 #include <mend/execute/executor.hpp>
@@ -52,7 +52,8 @@ using Reviewer = std::function<Verdict(const generate::Candidate& candidate, con
 [[nodiscard]] Reviewer terminal_reviewer(std::istream& in, std::ostream& out, std::string name);
 
 struct PipelineOptions {
-  std::size_t k = 3;  // examples retrieved for a generator
+  std::size_t k = 3;           // examples retrieved for a generator
+  std::size_t candidates = 3;  // candidates a generator offers the reviewer at most
   Reviewer reviewer = simulated_reviewer();
   procedure::ValidateOptions validate;
   schedule::PlanOptions plan;  // how a candidate is re-planned for its plausibility check

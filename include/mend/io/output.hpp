@@ -2,7 +2,9 @@
 // Writing results without losing data. Every file a front end writes goes through write_outputs: the text
 // goes to a temporary file beside the target, is flushed and synced to disk, and only then renamed over the
 // target, so a write that fails (a full disk, a file-size limit) leaves the previous target as it was and
-// no half-written file. An output that would replace one of the command's inputs is refused.
+// no half-written file. An output that would replace one of the command's inputs is refused: those given,
+// and every file the command has read (model::inputs_read). While the files are written, Ctrl-C and the
+// other signals that end a command wait: they take effect once every file is whole.
 #include <mend/model/diagnostic.hpp>
 
 #include <expected>
@@ -18,9 +20,9 @@ struct OutputFile {
   std::string text;
 };
 
-// Writes every file. Refused before anything is written: an output that is one of `inputs` (the same file
-// by device and inode, or the same canonical path; empty paths and "-" are skipped), two outputs naming the
-// same file, an output that is a directory. Every temporary is written and synced before the first rename,
+// Writes every file. Refused before anything is written: an output that is one of `inputs` or of the files
+// read (model::inputs_read) (the same file by device and inode, or the same canonical path; empty paths and
+// "-" are skipped), two outputs naming the same file, an output that is a directory. Every temporary is written and synced before the first rename,
 // so a failed write changes no target. A target that exists and is not a regular file (/dev/null, a pipe)
 // is written in place. Errors are of kind `unreadable` and name the file, the cause and what to do.
 [[nodiscard]] std::expected<void, model::Error> write_outputs(const std::vector<OutputFile>& files,

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace mend::model {
 
@@ -15,6 +16,14 @@ namespace mend::model {
 // Errors are `unreadable` and name the file: missing (code missing-file), a directory (not-a-file), not
 // openable or failing while read (unreadable-file), over the limit (too-large).
 std::expected<std::string, Error> read_input_text(const std::string& path, std::size_t max_bytes);
+
+// The files a command has read, kept once its front end asks for it (keep_inputs_read, at the start of a
+// command): every file read_input_text opened, and those other readers note (the repository's database), so
+// that no output replaces one of them (io::write_outputs), however the command came to read it (an authors'
+// HTN read beside its problem description, a cell a suite names). Standard input is not a file.
+void keep_inputs_read();
+void note_input_read(const std::string& path);
+[[nodiscard]] std::vector<std::string> inputs_read();
 
 // Offset of the first byte that is not well-formed UTF-8 (overlong forms, surrogates and values past
 // U+10FFFF included), or npos when the whole text is UTF-8.
