@@ -86,7 +86,7 @@ mend_module(evaluate    DEPENDS model procedure schedule contingency generate re
 mend_module(report      DEPENDS model schedule procedure io contingency repository)
 target_link_libraries(mend_report PUBLIC nlohmann_json::nlohmann_json)  # its header hands out nlohmann::json
 # The use cases every front end calls (the command line, the console): typed requests in, typed results out.
-mend_module(usecase     DEPENDS model schedule procedure io contingency llm generate repository execute evaluate report)
+mend_module(usecase     DEPENDS model schedule procedure io check contingency llm generate repository execute evaluate report)
 mend_module(serve       DEPENDS model schedule procedure contingency generate repository execute io viz report usecase
                         USES nlohmann_json::nlohmann_json Threads::Threads)
 
