@@ -55,8 +55,7 @@ int run_check(CheckArgs args, const GlobalOptions& global) {
     viz::GanttOptions g;
     g.title = cell.name + " (" + args.schedule + ")";
     g.state = &state;
-    if (auto written = write_files({{args.gantt, viz::gantt_html(cell, s, g)}}, loaded->files, {args.schedule, args.state});
-        !written)
+    if (auto written = write_files({{args.gantt, viz::gantt_html(cell, s, g)}}); !written)
       return report_error(args.gantt, written.error(), args.json);
   }
   if (args.json) return print_json(report::schedule_check(files.label(), args.schedule, *file, found), code);
@@ -85,7 +84,7 @@ const Registration registration{Command{
           "CELL SCHEDULE: the cell file (native, or the authors' problem description) and the schedule file");
       app.add_option("--state", args->state, "An execution-state file (docs/state-format.md)");
       app.add_option("--gantt", args->gantt, "Also draw the schedule as a self-contained HTML/SVG Gantt chart");
-      app.add_flag("--json", args->json, "Print the result as one JSON object");
+      add_json_flag(app, args->json);
       return [args, &global] { return run_check(*args, global); };
     },
     40}};

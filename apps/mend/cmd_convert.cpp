@@ -31,24 +31,28 @@ std::string authors_stem(const ConvertOptions& o, const model::Cell& cell, const
   return "cell";
 }
 
-int run(const ConvertOptions& o, const GlobalOptions& global) {
-  auto cells = usecase::cells(o.input, usecase::CellCount::one);
-  if (!cells) return report_usage("convert", cells.error().message, o.json);
+// The output format the options ask for; a usage error as its message.
+std::expected<CellFormat, std::string> output_format(const ConvertOptions& o) {
   // Without -o the cell goes to standard output, as native YAML unless --format says otherwise.
   auto format = choose_format(o.format, o.out, cell_formats(),
                               o.out.empty() ? std::optional(CellFormat::native_yaml) : std::nullopt);
-  if (!format) return report_usage("convert", format.error(), o.json);
+  if (!format) return std::unexpected(format.error());
   if (*format == CellFormat::authors && o.out.empty())
-    return report_usage("convert", "--format authors writes three files: name their directory with -o DIR", o.json);
-  if (o.json && o.out.empty())
-    return report_usage("convert", "--json reports what was written: name the output with -o OUT", o.json);
+    return std::unexpected("--format authors writes three files: name their directory with -o DIR");
+  if (o.json && o.out.empty()) return std::unexpected("--json reports what was written: name the output with -o OUT");
   if (o.stem_given)
     if (const std::string why = io::unsafe_stem(o.stem); !why.empty())
-      return report_usage("convert",
-                          "--stem '" + model::excerpt(o.stem) + "' cannot name files inside '" + o.out + "': " + why +
-                              "; give a stem of letters, digits, '-', '_' and '.', or leave --stem out to use the "
-                              "cell's name",
-                          o.json);
+      return std::unexpected("--stem '" + model::excerpt(o.stem) + "' cannot name files inside '" + o.out + "': " +
+                             why + "; give a stem of letters, digits, '-', '_' and '.', or leave --stem out to use "
+                             "the cell's name");
+  return *format;
+}
+
+int run(const ConvertOptions& o, const GlobalOptions& global) {
+  auto cells = usecase::cells(o.input, usecase::CellCount::one);
+  if (!cells) return report_usage("convert", cells.error().message, o.json);
+  auto format = output_format(o);
+  if (!format) return report_usage("convert", format.error(), o.json);
   const usecase::CellFiles& files = cells->front();
   auto loaded = [&] {
     const Activity reading("reading '" + files.label() + "'");
@@ -83,7 +87,7 @@ int run(const ConvertOptions& o, const GlobalOptions& global) {
     if (o.out.empty()) {
       std::cout << *text;
     } else {
-      auto w = write_files({{o.out, std::move(*text)}}, loaded->files, {});
+      auto w = write_files({{o.out, std::move(*text)}});
       if (!w) return report_error(o.out, w.error(), o.json);
       written.push_back(o.out);
     }
@@ -110,10 +114,10 @@ const Registration registration{Command{
       add_cell_arguments(app, o->input, usecase::CellCount::one);
       add_format_option(app, o->format, cell_formats(),
                         "Output format: native-yaml, native-json or authors (--to is its older name)", "--format,--to");
-      app.add_option("-o,--output", o->out, "Output file (native formats) or directory (authors)");
+      app.add_option("-o,--out,--output", o->out, "Output file (native formats) or directory (authors)");
       app.add_option("--stem", o->stem, "File name stem for --format authors (default: the cell's name)")
           ->each([o](const std::string&) { o->stem_given = true; });
-      app.add_flag("--json", o->json, "Print one JSON object: {cell, ok, to, written: [files], diagnostics, exit_code}");
+      add_json_flag(app, o->json, "{cell, ok, to, written: [files], diagnostics, exit_code}");
       return [o, &global] { return run(*o, global); };
     },
     30}};

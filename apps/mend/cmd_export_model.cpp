@@ -52,7 +52,7 @@ int run_export(const ExportArgs& args, const GlobalOptions& global) {
     std::cout << model->text;
     return Exit::ok;
   }
-  if (auto written = write_files({{args.out, model->text}}, loaded->files, {}); !written)
+  if (auto written = write_files({{args.out, model->text}}); !written)
     return report_error(args.out, written.error(), false);
   std::cerr << "wrote " << args.out << " (" << format_name(model_formats(), *format) << ", "
             << cell.atomic_tasks().size() << " tasks, " << cell.agents.size() << " agents"

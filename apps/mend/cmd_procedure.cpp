@@ -55,7 +55,6 @@ struct Context {
   bool has_state = false;
   procedure::ValidateOptions options;
   model::Diagnostics cell_warnings;
-  std::vector<std::filesystem::path> cell_files;
 };
 
 // The cell (in any of its forms) and the state; on failure the input it concerns and the error.
@@ -70,7 +69,6 @@ std::expected<Context, std::pair<std::string, model::Error>> read_context(const 
   if (!loaded) return std::unexpected(std::pair{c.label, loaded.error()});
   c.cell = std::move(loaded->cell);
   c.cell_warnings = std::move(loaded->diagnostics);
-  c.cell_files = std::move(loaded->files);
   if (!args.state.empty()) {
     auto s = io::read_state(args.state, c.cell);
     if (!s) return std::unexpected(std::pair{args.state, s.error()});
@@ -148,7 +146,7 @@ int run_apply(const ProcedureArgs& args, const GlobalOptions& global) {
     const auto syntax = *choose_format({}, args.state_out, state_formats(), io::Syntax::yaml);
     files.push_back({args.state_out, io::write_state(applied->cell, applied->state, syntax)});
   }
-  if (auto written = write_files(files, context->cell_files, {args.file, args.state}); !written)
+  if (auto written = write_files(files); !written)
     return report_error(args.file, written.error(), args.json);
   if (args.json) return print_json(report::application(args.file, p, *applied), Exit::ok);
   const auto& d = applied->diff;
@@ -163,26 +161,26 @@ int run_apply(const ProcedureArgs& args, const GlobalOptions& global) {
   return Exit::ok;
 }
 
-// Prints text, or writes it to `out` unless that is the input file.
-int write_or_print(const std::string& out, const std::string& text, const std::string& input) {
+// Prints text, or writes it to `out` unless that is a file the command read.
+int write_or_print(const std::string& out, const std::string& text) {
   if (out.empty()) {
     std::cout << text;
     return Exit::ok;
   }
-  if (auto written = write_files({{out, text}}, {}, {input}); !written) return report_error(out, written.error(), false);
+  if (auto written = write_files({{out, text}}); !written) return report_error(out, written.error(), false);
   return Exit::ok;
 }
 
 // The generic grammar or schema, or with --contingency the one for that cell and contingency.
 int run_grammar(const ProcedureArgs& args, const GlobalOptions& global) {
   const bool gbnf = args.format == "gbnf";
-  if (args.contingency.empty()) return write_or_print({}, gbnf ? procedure::gbnf_grammar() : procedure::ops_json_schema(), {});
+  if (args.contingency.empty()) return write_or_print({}, gbnf ? procedure::gbnf_grammar() : procedure::ops_json_schema());
   auto read = read_contingency(args, global);
   if (!read) return report_error(read.error().first, read.error().second, false);
   const auto& [context, contingency] = *read;
   const auto vocabulary = procedure::vocabulary(context.cell, context.has_state ? &context.state : nullptr, contingency,
                                                 procedure::procedure_name(contingency), context.options);
-  return write_or_print({}, gbnf ? procedure::gbnf_grammar(vocabulary) : procedure::ops_json_schema(vocabulary), {});
+  return write_or_print({}, gbnf ? procedure::gbnf_grammar(vocabulary) : procedure::ops_json_schema(vocabulary));
 }
 
 int run_convert(const ProcedureArgs& args) {
@@ -190,7 +188,7 @@ int run_convert(const ProcedureArgs& args) {
   if (!syntax) return report_usage("procedure convert", syntax.error(), false);
   auto procedures = read_procedures(args);
   if (!procedures) return report_error(args.file, procedures.error(), false);
-  return write_or_print(args.out, procedure::print(*procedures, *syntax), args.file);
+  return write_or_print(args.out, procedure::print(*procedures, *syntax));
 }
 
 int run_extract(const ProcedureArgs& args, const GlobalOptions& global) {
@@ -232,7 +230,7 @@ const Registration registration{Command{
         sub->add_option("--state", args->state, "Execution state (done/running tasks, agents away)");
         sub->add_option("--planning-node", args->planning_node,
                         "The node planning_node stands for (default: the failed node's parent, else the root)");
-        sub->add_flag("--json", args->json, "Machine-readable output on stdout");
+        add_json_flag(*sub, args->json);
       };
       auto* check = app.add_subcommand("check", "Validate procedures against a cell; exit 1 when any has errors");
       file_options(check);
@@ -253,7 +251,7 @@ const Registration registration{Command{
       extract->add_option("FILE", args->file, "The answer text (- for standard input)")->required();
       add_format_option(*extract, args->format, procedure_formats(),
                         "Print the procedures in this syntax (default code; --to is its older name)", "--format,--to");
-      extract->add_flag("--json", args->json, "Machine-readable output on stdout");
+      add_json_flag(*extract, args->json);
       auto contingency_options = [&](CLI::App* sub, const std::string& what) {
         add_cell_arguments(*sub, args->cell, usecase::CellCount::one, CellArgument::option);
         sub->add_option("--contingency", args->contingency, "Contingency file (one contingency; needs --cell): " + what);

@@ -3,20 +3,17 @@
 // (docs/contingency.md). From the repository only approved procedures are taken, never those a simulated
 // reviewer approved.
 #include "cell_arguments.hpp"
-#include "detection_request.hpp"
+#include "detection_arguments.hpp"
 #include "formats.hpp"
 #include "interrupt.hpp"
 #include "output.hpp"
 #include "repository_arguments.hpp"
-#include "seconds_option.hpp"
 
-#include <mend/check/check.hpp>
 #include <mend/contingency/recover.hpp>
-#include <mend/usecase/recovery_input.hpp>
+#include <mend/usecase/recover.hpp>
 #include <mend/io/state_io.hpp>
 #include <mend/model/number.hpp>
 #include <mend/report/text.hpp>
-#include <mend/repository/examples.hpp>
 
 #include <iostream>
 #include <memory>
@@ -26,15 +23,9 @@ namespace {
 
 struct RecoverArgs {
   usecase::CellInput input;
-  std::string state;
-  double at = -1;       // < 0: not given
-  std::string nominal;  // with --at: the plan whose state at that time is used (default: mend's own)
-  std::string contingency;
+  DetectionArgs detection;
   std::string procedure;
   std::string from = "auto";
-  std::string rules;
-  double time_limit = 10;
-  std::uint64_t seed = 1;
   std::string gantt;
   std::string out;
   std::string state_out;
@@ -44,61 +35,6 @@ struct RecoverArgs {
   std::vector<long long> entries;
   bool json = false;
 };
-
-// Why an entry approved by a simulated reviewer is not applied, and how a person makes it usable.
-std::string simulated_only(const repository::Entry& e) {
-  const std::string id = std::to_string(e.id);
-  return "entry " + id + " was approved by a simulated reviewer (" + e.review->reviewer +
-         "), which serves simulations only: review it yourself (mend repo export --id " + id +
-         " > FILE; mend review edit " + id + " FILE; mend review approve the new entry)";
-}
-
-// The approved entry each contingency takes: the one named with --entry (in contingency order), else the
-// best approved match for the same cell and category that validates in the state at detection.
-std::expected<std::vector<repository::Entry>, usecase::InputFailure> approved_entries(
-    const RecoverArgs& a, const usecase::DetectionInputs& in) {
-  const std::string file = repository_file(a.repo);
-  auto fail = [&](std::string message) {
-    return std::unexpected(usecase::InputFailure{file, {file + ": " + message, {}, model::ErrorKind::invalid}});
-  };
-  auto repo = open_repository(a.repo, repository::Repository::Open::read);
-  if (!repo) return std::unexpected(usecase::InputFailure{file, repo.error()});
-  if (!a.entries.empty() && a.entries.size() != in.contingencies.size())
-    return fail(std::to_string(a.entries.size()) + " --entry for " + std::to_string(in.contingencies.size()) +
-                " contingencies: give one per contingency, in the contingency file's order");
-  std::vector<repository::Entry> out;
-  for (std::size_t i = 0; i < in.contingencies.size(); ++i) {
-    const auto& c = in.contingencies[i].contingency;
-    const std::string which = "contingency '" + (c.name.empty() ? c.failed : c.name) + "'";
-    if (!a.entries.empty()) {
-      auto e = repo->get(a.entries[i]);
-      if (!e) return std::unexpected(usecase::InputFailure{file, e.error()});
-      if (e->status != repository::Status::approved)
-        return fail("entry " + std::to_string(e->id) + " is " + std::string(repository::to_string(e->status)) +
-                    ": only approved procedures are applied (mend review approve " + std::to_string(e->id) + ")");
-      if (e->cell != in.cell.name)
-        return fail("entry " + std::to_string(e->id) + " was approved for cell '" + e->cell + "', not '" +
-                    in.cell.name + "'");
-      if (e->review->simulated) return fail(simulated_only(*e));
-      out.push_back(std::move(*e));
-      continue;
-    }
-    auto chosen = repository::best_approved(*repo, c, in.cell, in.state, in.options.validate, repository::Use::real);
-    if (!chosen) return std::unexpected(usecase::InputFailure{file, chosen.error()});
-    if (!*chosen) {
-      // Say so when only a simulated reviewer's approval would fit: it is there, but not for real use.
-      auto simulated = repository::best_approved(*repo, c, in.cell, in.state, in.options.validate,
-                                                 repository::Use::simulation);
-      if (!simulated) return std::unexpected(usecase::InputFailure{file, simulated.error()});
-      if (*simulated) return fail("no approved procedure for " + which + " fits; " + simulated_only(**simulated));
-      return fail("no approved procedure for " + which + " fits cell '" + in.cell.name +
-                  "' (same cell and category, shared words, valid now): propose one with mend propose and "
-                  "approve it, or name one with --entry ID");
-    }
-    out.push_back(std::move(**chosen));
-  }
-  return out;
-}
 
 void print_list(const char* title, const std::vector<std::string>& items) {
   std::cout << "  " << title << " (" << items.size() << ")" << (items.empty() ? "" : ":") << "\n";
@@ -159,62 +95,47 @@ std::expected<void, std::pair<std::string, model::Error>> write_outputs(const Re
                                      r.cell, r.plan.schedule, {}, {.title = title, .state = &r.state}));
   std::vector<io::OutputFile> outputs;
   for (auto& [path, text] : files) outputs.push_back({path, std::move(text)});
-  const auto& cell = a.input;
-  std::vector<std::filesystem::path> cell_files(cell.paths.begin(), cell.paths.end());
-  for (const auto* f : {&cell.htn, &cell.task_model, &cell.problem}) cell_files.emplace_back(*f);
-  if (auto w = write_files(outputs, cell_files, {a.state, a.nominal, a.contingency, a.procedure, a.rules}); !w)
+  if (auto w = write_files(outputs); !w)
     return std::unexpected(std::pair{outputs.front().path.string(), w.error()});
   return {};
 }
 
+// The request the options give; a usage error as the message.
+std::expected<usecase::RecoverRequest, std::string> recover_request(const RecoverArgs& a, const GlobalOptions& global,
+                                                                   const StopOnInterrupt& interrupt) {
+  auto cells = usecase::cells(a.input, usecase::CellCount::one);
+  if (!cells) return std::unexpected(cells.error().message);
+  usecase::RecoverRequest request{.inputs = detection_request(a.detection, cells->front(), global.compat),
+                                  .from_repository = a.from_repo || !a.entries.empty(),
+                                  .entries = {a.entries.begin(), a.entries.end()}};
+  request.inputs.procedure_file = a.procedure;
+  request.inputs.procedure_syntax = a.from;
+  request.inputs.plan.cancel = interrupt.flag();
+  if (auto usable = usecase::check(request.inputs.detection); !usable) return std::unexpected(usable.error().message);
+  if (request.from_repository == !a.procedure.empty())
+    return std::unexpected("give the procedure with --procedure FILE, or take it from the repository with "
+                           "--from-repo or --entry ID");
+  return request;
+}
+
 int run(const RecoverArgs& a, const GlobalOptions& global) {
   const StopOnInterrupt interrupt;
-  auto cells = usecase::cells(a.input, usecase::CellCount::one);
-  if (!cells) return report_usage("recover", cells.error().message, a.json);
-  usecase::RecoveryRequest request = detection_request(a, cells->front(), global.compat);
-  request.procedure_file = a.procedure;
-  request.procedure_syntax = a.from;
-  request.plan.cancel = interrupt.flag();
-  if (auto usable = usecase::check(request.detection); !usable)
-    return report_usage("recover", usable.error().message, a.json);
-  const bool from_repo = a.from_repo || !a.entries.empty();
-  if (from_repo == !a.procedure.empty())
-    return report_usage("recover", "give the procedure with --procedure FILE, or take it from the repository with "
-                                   "--from-repo or --entry ID", a.json);
-  std::expected<usecase::RecoveryInputs, usecase::InputFailure> inputs;
-  std::vector<std::string> chosen;  // which entries the procedures came from
-  if (from_repo) {
-    auto detected = usecase::read_detection_inputs(request);
-    if (!detected) return report_error(detected.error().input, detected.error().error, a.json);
-    auto entries = approved_entries(a, *detected);
-    if (!entries) return report_error(entries.error().input, entries.error().error, a.json);
-    usecase::RecoveryInputs in{.cell = std::move(detected->cell),
-                                .state = std::move(detected->state),
-                                .options = std::move(detected->options)};
-    for (std::size_t i = 0; i < entries->size(); ++i) {
-      const auto& e = (*entries)[i];
-      in.handlings.push_back({detected->contingencies[i].contingency, e.procedure});
-      chosen.push_back("procedure from entry " + std::to_string(e.id) + " (" + e.procedure.name + "), approved by " +
-                       e.review->reviewer + " at " + e.review->time);
-    }
-    inputs = std::move(in);
-  } else {
-    inputs = usecase::read_recovery_inputs(request);
+  auto request = recover_request(a, global, interrupt);
+  if (!request) return report_usage("recover", request.error(), a.json);
+  std::optional<repository::Repository> repo;
+  if (request->from_repository) {
+    auto opened = open_repository(a.repo, repository::Repository::Open::read);
+    if (!opened) return report_error(repository_file(a.repo), opened.error(), a.json);
+    repo.emplace(std::move(*opened));
   }
-  if (!inputs) return report_error(inputs.error().input, inputs.error().error, a.json);
-
-  auto r = contingency::recover(inputs->cell, inputs->state, inputs->handlings, inputs->options);
-  if (!r) return report_error(from_repo ? repository_file(a.repo) : a.procedure, r.error(), a.json);
-  r->notes.insert(r->notes.begin(), chosen.begin(), chosen.end());
-  const model::Diagnostics checked = check::check_schedule(r->cell, r->state, r->plan.schedule);
-  const std::string title = inputs->cell.name + " after " + inputs->handlings.front().contingency.name;
-  if (auto written = write_outputs(a, *r, title); !written)
+  auto result = usecase::recover(*request, repo ? &*repo : nullptr);
+  if (!result) return report_failure(result.error(), "recover", a.repo, a.json);
+  const auto& r = result->recovery;
+  if (auto written = write_outputs(a, r, result->title); !written)
     return report_error(written.error().first, written.error().second, a.json);
-
-  // As `mend schedule` on the new cell and state: work left unplanned is a problem, not a success.
-  const int code = report::complete(r->plan.schedule, checked) ? Exit::ok : Exit::problems;
-  if (a.json) return print_json(report::recovery(*r, checked, interrupt.interrupted()), code);
-  print_recovery(*r, inputs->handlings.size(), checked, interrupt.interrupted());
+  const int code = result->complete() ? Exit::ok : Exit::problems;
+  if (a.json) return print_json(report::recovery(r, result->checked, interrupt.interrupted()), code);
+  print_recovery(r, result->contingencies, result->checked, interrupt.interrupted());
   return code;
 }
 
@@ -232,13 +153,7 @@ const Registration registration{Command{
           "check failed; the files are still written; 2 unreadable input or bad usage.");
       auto a = std::make_shared<RecoverArgs>();
       add_cell_arguments(app, a->input, usecase::CellCount::one);
-      app.add_option("--state", a->state, "Execution state at detection (docs/state-format.md)");
-      app.add_option("--at", a->at, "Instead of --state: the detection time; the state is read off the nominal plan")
-          ->check(seconds_option(0));
-      app.add_option("--nominal", a->nominal,
-                     "With --at: the nominal schedule (mend JSON, CSV or the authors' allocation YAML) to read "
-                     "the state off; default: mend plans the cell");
-      app.add_option("--contingency", a->contingency, "Contingency file (docs/contingency.md)")->required();
+      add_detection_options(app, a->detection, "Contingency file (docs/contingency.md)");
       app.add_option("--procedure", a->procedure, "Procedure file ('-' = standard input)");
       app.add_flag("--from-repo", a->from_repo,
                    "Take each contingency's procedure from the repository: the best approved match for the same "
@@ -250,13 +165,6 @@ const Registration registration{Command{
       app.add_option("--from", a->from, "Procedure syntax")
           ->check(CLI::IsMember({"auto", "code", "tree", "ops", "raw"}))
           ->capture_default_str();
-      app.add_option("--rules", a->rules,
-                     "Rules file adding parts, task parts, stations and disassembly rules to the cell "
-                     "(for cells in the authors' format; docs/contingency.md)");
-      app.add_option("--time-limit", a->time_limit, "Planner time limit in seconds")
-          ->check(seconds_option(0, 1e6))
-          ->capture_default_str();
-      app.add_option("--seed", a->seed, "Planner seed")->capture_default_str();
       app.add_option("--gantt", a->gantt, "Write the new schedule as an HTML Gantt chart");
       app.add_option("--out", a->out, "Write the new cell: native JSON when the name ends in .json, else YAML");
       app.add_option("--state-out", a->state_out,
@@ -265,7 +173,7 @@ const Registration registration{Command{
                      "Write the new schedule, in the format its suffix says (.csv, .yaml/.yml the authors' "
                      "allocation, .html a Gantt chart, else mend JSON); with --out and --state-out it can be "
                      "checked again: mend check NEW_CELL SCHEDULE --state NEW_STATE");
-      app.add_flag("--json", a->json, "Print the result as one JSON object");
+      add_json_flag(app, a->json);
       return [a, &global] { return run(*a, global); };
     },
     60}};

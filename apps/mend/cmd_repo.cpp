@@ -1,4 +1,5 @@
 // mend repo import|export|search|show: the procedure repository (docs/repository.md).
+#include "cell_arguments.hpp"
 #include "output.hpp"
 #include "repository_arguments.hpp"
 
@@ -24,7 +25,7 @@ using repository::Repository;
 struct RepoArgs {
   std::string repo;
   std::vector<std::string> inputs;  // import: files and folders
-  std::vector<std::string> cells;
+  usecase::CellInput cells;  // import: the cells the procedures are for; search: the contingency's
   bool approve = false;
   std::string reviewer;
   std::string reason;
@@ -82,45 +83,42 @@ struct Import {
   std::optional<repository::Status> already;  // stored before, with this status
 };
 
-int run_import(const RepoArgs& a, const GlobalOptions& global) {
-  std::optional<repository::Source> default_source = repository::Source::human;
-  if (!a.source.empty() && !(default_source = repository::parse_source(a.source)))
-    return report_usage("repo import", "unknown source '" + a.source + "': use one of " + repository::source_names(), a.json);
-  const std::string reviewer = reviewer_name(a.reviewer);
-  if (a.approve && reviewer.empty())
-    return report_usage("repo import", "an approval names its reviewer: give --reviewer NAME ($USER is not set)", a.json);
+// What the options of an import would have refused (the source, the reviewer, the reason), as a message.
+std::optional<std::string> import_usage_problem(const RepoArgs& a) {
+  if (!a.source.empty() && !repository::parse_source(a.source))
+    return "unknown source '" + a.source + "': use one of " + repository::source_names();
+  if (a.approve && reviewer_name(a.reviewer).empty())
+    return "an approval names its reviewer: give --reviewer NAME ($USER is not set)";
   if (a.approve)
-    if (auto refused = reviewer_problem(a.reviewer)) return report_usage("repo import", *refused, a.json);
-  if (auto refused = text_option_problem("--reason", a.reason, repository::FreeText::reason))
-    return report_usage("repo import", *refused, a.json);
-  auto files = procedure_files(a.inputs);
-  if (!files) return report_error({}, files.error(), a.json);
-  auto cells = load_cells(a.cells, global.compat);
-  if (!cells) return report_error(cells.error().first, cells.error().second, a.json);
-  const auto options = usecase::validate_options(global.compat);
+    if (auto refused = reviewer_problem(a.reviewer)) return refused;
+  return text_option_problem("--reason", a.reason, repository::FreeText::reason);
+}
 
-  // Everything is read and checked before the repository is opened: bad input leaves it untouched.
+// The procedures to import, each validated against its cell when that is given; the errors and warnings of
+// the validation go to `problems` and `warnings`. A file that cannot be used is a failure (naming it).
+std::expected<std::vector<Import>, std::pair<std::string, model::Error>> read_imports(
+    const RepoArgs& a, const std::vector<std::string>& files, const std::vector<CheckedCell>& cells,
+    const procedure::ValidateOptions& options, model::Diagnostics& problems, model::Diagnostics& warnings) {
+  const repository::Source default_source = a.source.empty() ? repository::Source::human : *repository::parse_source(a.source);
   std::vector<Import> imports;
-  model::Diagnostics problems;
-  model::Diagnostics warnings;
-  for (const auto& file : *files) {
+  for (const auto& file : files) {
     auto read = repository::read_procedure_file(file);
-    if (!read) return report_error(file, read.error(), a.json);
+    if (!read) return std::unexpected(std::pair{file, read.error()});
     for (auto& fp : *read) {
       const int line = fp.procedure.mark.line;
       std::string cell = fp.cell;
-      if (cell.empty() && cells->size() == 1) cell = cells->front().loaded.cell.name;
+      if (cell.empty() && cells.size() == 1) cell = cells.front().loaded.cell.name;
       if (cell.empty())
-        return report_error(file, located(file, line, "procedure '" + fp.procedure.name + "' names no cell",
-                                          "write `# repository.cell: NAME` before its def, or give its cell with --cell FILE"),
-                            a.json);
-      const CheckedCell* checked = cell_named(*cells, cell);
+        return std::unexpected(std::pair{file, located(file, line, "procedure '" + fp.procedure.name + "' names no cell",
+                                                       "write `# repository.cell: NAME` before its def, or give its "
+                                                       "cell with --cell FILE")});
+      const CheckedCell* checked = cell_named(cells, cell);
       if (a.approve && !checked)
-        return report_error(file, located(file, line, "procedure '" + fp.procedure.name + "' is for cell '" + cell +
-                                                          "', which no --cell names",
-                                          "approval checks it against its cell: add --cell with that cell's file"),
-                            a.json);
-      Import imp{file, {std::move(fp.procedure), cell, fp.source.value_or(*default_source), {}, {}}, checked, {}, {}};
+        return std::unexpected(std::pair{file, located(file, line, "procedure '" + fp.procedure.name + "' is for cell '" +
+                                                                       cell + "', which no --cell names",
+                                                       "approval checks it against its cell: add --cell with that "
+                                                       "cell's file")});
+      Import imp{file, {std::move(fp.procedure), cell, fp.source.value_or(default_source), {}, {}}, checked, {}, {}};
       if (checked) {
         const auto& c = checked->loaded.cell;
         imp.proposal.signals = repository::signals(imp.proposal.procedure.contingency, c);
@@ -130,40 +128,38 @@ int run_import(const RepoArgs& a, const GlobalOptions& global) {
       imports.push_back(std::move(imp));
     }
   }
-  if (problems.has_errors()) {
-    model::Error e{std::to_string(problems.error_count()) + " error(s) in the procedures; nothing was imported",
-                   problems, model::ErrorKind::invalid};
-    if (a.json) return report_error({}, e, true);
-    print_diagnostics(std::cerr, problems);
-    std::cerr << "mend repo import: " << e.message << " (exit " << Exit::problems << ")\n";
-    return Exit::problems;
-  }
+  return imports;
+}
 
-  auto repo = open_repository(a.repo, Repository::Open::create);
-  if (!repo) return report_error(repository_file(a.repo), repo.error(), a.json);
-  auto stored = repo->transaction([&]() -> std::expected<void, model::Error> {
+// Stores each procedure not stored before (as proposed, or approved), all in one transaction.
+std::expected<void, model::Error> store_imports(Repository& repo, const RepoArgs& a, std::vector<Import>& imports,
+                                                const procedure::ValidateOptions& options) {
+  const std::string reviewer = reviewer_name(a.reviewer);
+  return repo.transaction([&]() -> std::expected<void, model::Error> {
     for (auto& imp : imports) {
-      auto existing = repo->find(imp.proposal.cell, procedure::print_code({imp.proposal.procedure}));
+      auto existing = repo.find(imp.proposal.cell, procedure::print_code({imp.proposal.procedure}));
       if (!existing) return std::unexpected(existing.error());
       if (*existing) {
-        auto e = repo->get(**existing);
+        auto e = repo.get(**existing);
         if (!e) return std::unexpected(e.error());
         imp.entry = e->id;
         imp.already = e->status;
         continue;
       }
-      auto id = repo->propose(imp.proposal);
+      auto id = repo.propose(imp.proposal);
       if (!id) return std::unexpected(id.error());
       imp.entry = *id;
       if (!a.approve) continue;
       const std::string reason = a.reason.empty() ? "imported from " + imp.file : a.reason;
-      auto approved = repo->approve(*id, {{reviewer, reason, {}}, &imp.cell->loaded.cell, options});
+      auto approved = repo.approve(*id, {{reviewer, reason, {}}, &imp.cell->loaded.cell, options});
       if (!approved) return std::unexpected(approved.error());
     }
     return {};
   });
-  if (!stored) return report_error(repository_file(a.repo), stored.error(), a.json);
+}
 
+int print_imports(const RepoArgs& a, const std::vector<Import>& imports, std::size_t files,
+                  const model::Diagnostics& warnings) {
   std::size_t added = 0;
   for (const auto& imp : imports) added += !imp.already;
   const std::string status = a.approve ? "approved" : "proposed";
@@ -186,8 +182,35 @@ int run_import(const RepoArgs& a, const GlobalOptions& global) {
     std::cout << imp.file << ": " << imp.proposal.procedure.name << " -> entry " << *imp.entry << " ("
               << (imp.already ? "already stored, " + std::string(repository::to_string(*imp.already)) : status) << ")\n";
   std::cout << repository_file(a.repo) << ": " << added << " procedure(s) stored as " << status << ", "
-            << imports.size() - added << " already stored, from " << files->size() << " file(s)\n";
+            << imports.size() - added << " already stored, from " << files << " file(s)\n";
   return Exit::ok;
+}
+
+int run_import(const RepoArgs& a, const GlobalOptions& global) {
+  if (auto refused = import_usage_problem(a)) return report_usage("repo import", *refused, a.json);
+  auto files = procedure_files(a.inputs);
+  if (!files) return report_error({}, files.error(), a.json);
+  auto cells = load_cells(a.cells, usecase::CellCount::many, global.compat);
+  if (!cells) return report_failure(cells.error(), "repo import", a.repo, a.json);
+  const auto options = usecase::validate_options(global.compat);
+  // Everything is read and checked before the repository is opened: bad input leaves it untouched.
+  model::Diagnostics problems;
+  model::Diagnostics warnings;
+  auto imports = read_imports(a, *files, *cells, options, problems, warnings);
+  if (!imports) return report_error(imports.error().first, imports.error().second, a.json);
+  if (problems.has_errors()) {
+    model::Error e{std::to_string(problems.error_count()) + " error(s) in the procedures; nothing was imported",
+                   problems, model::ErrorKind::invalid};
+    if (a.json) return report_error({}, e, true);
+    print_diagnostics(std::cerr, problems);
+    std::cerr << "mend repo import: " << e.message << " (exit " << Exit::problems << ")\n";
+    return Exit::problems;
+  }
+  auto repo = open_repository(a.repo, Repository::Open::create);
+  if (!repo) return report_error(repository_file(a.repo), repo.error(), a.json);
+  if (auto stored = store_imports(*repo, a, *imports, options); !stored)
+    return report_error(repository_file(a.repo), stored.error(), a.json);
+  return print_imports(a, *imports, files->size(), warnings);
 }
 
 // The entries a command names: by id, else by status (and cell).
@@ -231,7 +254,7 @@ int run_export(const RepoArgs& a) {
   std::error_code ec;
   std::filesystem::create_directories(a.out, ec);
   if (ec) return report_error(a.out, {a.out + ": cannot create the folder: " + ec.message(), {}, model::ErrorKind::unwritable}, false);
-  if (auto written = write_files(files, {}, {repository_file(a.repo)}); !written)
+  if (auto written = write_files(files); !written)
     return report_error(a.out, written.error(), false);
   std::cout << a.out << ": " << files.size() << " procedure file(s) written\n";
   return Exit::ok;
@@ -258,14 +281,13 @@ void print_match(std::size_t rank, const repository::Match& m) {
 int run_search(const RepoArgs& a, const GlobalOptions& global) {
   if (a.words.empty() == a.contingency.empty())
     return report_usage("repo search", "give either WORDS or --contingency FILE (with --cell)", a.json);
-  if (!a.contingency.empty() && a.cells.size() != 1)
-    return report_usage("repo search", "--contingency needs the cell it happened in: give --cell FILE", a.json);
-  if (a.cells.size() > 1) return report_usage("repo search", "give one --cell", a.json);
   std::optional<model::Category> category;
   if (!a.category.empty() && !(category = model::parse_category(a.category)))
     return report_usage("repo search", "unknown category '" + a.category + "': use agent, task, motion, part or misc", a.json);
-  auto cells = load_cells(a.cells, global.compat);
-  if (!cells) return report_error(cells.error().first, cells.error().second, a.json);
+  auto cells = load_cells(a.cells, usecase::CellCount::one, global.compat);
+  if (!cells) return report_failure(cells.error(), "repo search", a.repo, a.json);
+  if (!a.contingency.empty() && cells->empty())
+    return report_usage("repo search", "--contingency needs the cell it happened in: give --cell FILE", a.json);
   std::vector<model::Contingency> queries;
   if (!a.contingency.empty()) {
     auto entries = io::read_contingencies(a.contingency, cells->front().loaded.cell);
@@ -319,9 +341,9 @@ const Registration registration{Command{
 
       auto* import = app.add_subcommand("import", "Store procedure files (proposed, or approved with --approve)");
       import->add_option("FILE", a->inputs, "Procedure files, or folders of them (.py, .json, .yaml, .yml)")->required();
-      import->add_option("--cell", a->cells,
-                         "A cell the procedures are for (by its name: `# repository.cell:` in the file, or the only "
-                         "--cell); they are validated against it. Repeat for several cells");
+      add_cell_arguments(*import, a->cells, usecase::CellCount::many, CellArgument::option);
+      import->footer("The procedures are validated against their cell: the one `# repository.cell: NAME` in the file "
+                     "names, or the only cell given.");
       import->add_flag("--approve", a->approve,
                        "Approve each procedure as it is stored (each is validated against its --cell first)");
       add_reviewer_option(*import, a->reviewer);
@@ -329,29 +351,29 @@ const Registration registration{Command{
       import->add_option("--source", a->source,
                          "Source of procedures whose file does not say (" + repository::source_names() +
                              "; default human)");
-      import->add_flag("--json", a->json, "Machine-readable output on stdout");
+      add_json_flag(*import, a->json);
 
       auto* exp = app.add_subcommand("export", "Write entries as procedure files (`mend procedure` reads them)");
       exp->add_option("--out", a->out, "A folder: one file per entry (default: all to standard output)");
       exp->add_option("--status", a->status, "Only entries in this status, or all")->check(statuses)->capture_default_str();
       exp->add_option("--id", a->ids, "Only these entries (repeatable)");
-      exp->add_option("--cell", a->cell_name, "Only entries for the cell of this name");
+      add_cell_name_option(*exp, a->cell_name, "Only entries for the cell of this name");
 
       auto* search = app.add_subcommand("search", "The approved procedures most like a contingency");
       search->add_option("WORDS", a->words, "Words describing the contingency (instead of --contingency)");
       search->add_option("--contingency", a->contingency, "A contingency file (docs/contingency.md); needs --cell");
-      search->add_option("--cell", a->cells, "The cell the contingency happened in (for its signals)")->expected(1);
+      add_cell_arguments(*search, a->cells, usecase::CellCount::one, CellArgument::option);
       search->add_option("--category", a->category, "The contingency's category: agent, task, motion, part or misc");
       search->add_option("-k", a->k, "How many to list")->check(CLI::Range(1, 1000))->capture_default_str();
       search->add_flag("--simulation", a->simulation,
                        "Search as a simulation does: also the approvals of simulated reviewers, which real use "
                        "never retrieves");
-      search->add_flag("--json", a->json, "Machine-readable output on stdout");
+      add_json_flag(*search, a->json);
 
       auto* show = app.add_subcommand("show", "One entry: its contingency, review, attempts and code");
       show->add_option("ID", a->id, "The entry's id")->required();
       show->add_flag("--texts", a->texts, "Also print each attempt's prompt and raw answer");
-      show->add_flag("--json", a->json, "Machine-readable output on stdout");
+      add_json_flag(*show, a->json);
 
       for (auto* sub : {import, exp, search, show}) add_repository_option(*sub, a->repo);
       return [a, &global, import, exp, search, show]() -> int {

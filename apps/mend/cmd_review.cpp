@@ -1,5 +1,6 @@
 // mend review list|show|approve|reject|edit: the review step, so that nothing reaches a cell unapproved
 // (docs/review.md).
+#include "cell_arguments.hpp"
 #include "output.hpp"
 #include "repository_arguments.hpp"
 
@@ -21,7 +22,7 @@ struct ReviewArgs {
   std::string status = "proposed";
   std::string cell_name;
   long long id = 0;
-  std::vector<std::string> cells;  // approve, edit: the entry's cell file
+  usecase::CellInput cell;  // approve, edit: the entry's cell
   std::string reviewer;
   std::string reason;
   std::string file;  // edit: the changed procedure
@@ -51,12 +52,14 @@ int run_list(const ReviewArgs& a) {
   return Exit::ok;
 }
 
-// The one cell file of approve and edit, loaded; the error as the command reports it.
+// The one cell of approve and edit, loaded; the error as the command reports it.
 std::expected<CheckedCell, int> one_cell(const ReviewArgs& a, const GlobalOptions& global, const char* command) {
-  if (a.cells.size() != 1)
-    return std::unexpected(report_usage(command, "give the entry's cell with --cell FILE (it is checked against it)", a.json));
-  auto cells = load_cells(a.cells, global.compat);
-  if (!cells) return std::unexpected(report_error(cells.error().first, cells.error().second, a.json));
+  auto cells = load_cells(a.cell, usecase::CellCount::one, global.compat);
+  if (!cells) return std::unexpected(report_failure(cells.error(), command, a.repo, a.json));
+  if (cells->empty())
+    return std::unexpected(report_usage(
+        command, "give the entry's cell with --cell FILE or --htn/--task-model/--problem (it is checked against it)",
+        a.json));
   return std::move(cells->front());
 }
 
@@ -141,7 +144,7 @@ int run_edit(const ReviewArgs& a, const GlobalOptions& global) {
   if (!edited) return report_error(repository_file(a.repo), edited.error(), a.json);
   repository::Proposal proposal{procedures->front(), edited->cell, repository::Source::human, edited->signals, a.id};
   model::Diagnostics warnings;
-  if (!a.cells.empty()) {
+  if (!a.cell.paths.empty() || a.cell.three_files()) {
     auto cell = one_cell(a, global, "review edit");
     if (!cell) return cell.error();
     if (cell->loaded.cell.name != edited->cell)
@@ -186,30 +189,30 @@ const Registration registration{Command{
 
       auto* list = app.add_subcommand("list", "Entries waiting for review (or in another status)");
       list->add_option("--status", a->status, "Entries in this status, or all")->check(statuses)->capture_default_str();
-      list->add_option("--cell", a->cell_name, "Only entries for the cell of this name");
-      list->add_flag("--json", a->json, "Machine-readable output on stdout");
+      add_cell_name_option(*list, a->cell_name, "Only entries for the cell of this name");
+      add_json_flag(*list, a->json);
 
       auto* show = app.add_subcommand("show", "One entry: its contingency, review, attempts and code");
       show->add_option("ID", a->id, "The entry's id")->required();
       show->add_flag("--texts", a->texts, "Also print each attempt's prompt and raw answer");
-      show->add_flag("--json", a->json, "Machine-readable output on stdout");
+      add_json_flag(*show, a->json);
 
       auto* approve = app.add_subcommand("approve", "Approve a proposed entry after checking it against its cell");
       approve->add_option("ID", a->id, "The entry's id")->required();
-      approve->add_option("--cell", a->cells, "The cell file the entry is for")->expected(1);
+      add_cell_arguments(*approve, a->cell, usecase::CellCount::one, CellArgument::option);
       add_reviewer_option(*approve, a->reviewer);
       approve->add_option("--reason", a->reason, "Why it is approved (recorded)");
       approve->add_flag("--accept-implausible", a->accept_implausible,
                         "Approve although the plausibility checks warn (an added task far longer than its agent's "
                         "tasks in the cell, a wait longer than the cell's nominal plan); the warnings join the "
                         "reason");
-      approve->add_flag("--json", a->json, "Machine-readable output on stdout");
+      add_json_flag(*approve, a->json);
 
       auto* reject = app.add_subcommand("reject", "Reject a proposed entry, saying why");
       reject->add_option("ID", a->id, "The entry's id")->required();
       add_reviewer_option(*reject, a->reviewer);
       reject->add_option("--reason", a->reason, "Why it is rejected (recorded)")->required();
-      reject->add_flag("--json", a->json, "Machine-readable output on stdout");
+      add_json_flag(*reject, a->json);
 
       auto* edit = app.add_subcommand("edit", "Propose a changed version of an entry (from a procedure file)");
       edit->add_option("ID", a->id, "The entry's id")->required();
@@ -217,8 +220,8 @@ const Registration registration{Command{
                                         "current one to start from)")
           ->required();
       edit->add_option("--name", a->name, "The procedure of FILE, when it holds several");
-      edit->add_option("--cell", a->cells, "Check the edit against the entry's cell before storing it")->expected(1);
-      edit->add_flag("--json", a->json, "Machine-readable output on stdout");
+      add_cell_arguments(*edit, a->cell, usecase::CellCount::one, CellArgument::option);
+      add_json_flag(*edit, a->json);
 
       for (auto* sub : {list, show, approve, reject, edit}) add_repository_option(*sub, a->repo);
       return [a, &global, list, show, approve, reject, edit]() -> int {

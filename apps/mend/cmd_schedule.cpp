@@ -99,6 +99,65 @@ void print_summary(std::ostream& out, const model::Cell& cell, const report::Pla
   }
 }
 
+// The cell (replicated for --products) and the state to plan from; a failure already reported, as its code.
+struct Problem {
+  model::Cell cell;
+  model::ExecutionState state;
+};
+std::expected<Problem, int> read_problem(const ScheduleArgs& args, const usecase::CellFiles& files,
+                                         const GlobalOptions& global) {
+  auto loaded = [&] {
+    const Activity reading("reading '" + files.label() + "'");
+    return usecase::load(files, global.compat);
+  }();
+  if (!loaded) return std::unexpected(report_error(files.label(), loaded.error(), args.json));
+  Problem p{std::move(loaded->cell), {}};
+  if (args.products > 0) {
+    auto many = schedule::replicate_products(p.cell, args.products);
+    if (!many) return std::unexpected(report_usage("schedule", many.error().message, args.json));
+    p.cell = std::move(*many);
+  }
+  if (!args.state.empty()) {
+    auto s = io::read_state(args.state, p.cell);
+    if (!s) return std::unexpected(report_error(args.state, s.error(), args.json));
+    p.state = std::move(*s);
+  }
+  return p;
+}
+
+// -o, --csv, --allocation and --gantt, all or none.
+std::expected<void, model::Error> write_schedule_files(const ScheduleArgs& args, ScheduleFormat out_format,
+                                                       const Problem& p, const report::PlanReport& plan,
+                                                       const std::string& label) {
+  const io::ScheduleFacts facts = report::plan_facts(plan);
+  const viz::GanttOptions gantt{.title = {}, .state = &p.state};
+  std::vector<std::pair<std::string, ScheduleFormat>> files_out;
+  if (!args.out.empty()) files_out.emplace_back(args.out, out_format);
+  if (!args.csv.empty()) files_out.emplace_back(args.csv, ScheduleFormat::csv);
+  if (!args.allocation.empty()) files_out.emplace_back(args.allocation, ScheduleFormat::allocation);
+  if (!args.gantt.empty()) files_out.emplace_back(args.gantt, ScheduleFormat::gantt);
+  std::vector<io::OutputFile> outputs;
+  for (const auto& [path, format] : files_out) {
+    const Activity writing("writing '" + path + "', the schedule of '" + label + "'");
+    outputs.push_back({path, schedule_text(format, p.cell, plan.result.schedule, facts, gantt)});
+  }
+  return write_files(outputs);
+}
+
+int print_schedule_json(const ScheduleArgs& args, const model::Cell& cell, const report::PlanReport& plan,
+                        const std::optional<execute::RobustChoice>& robust, int code) {
+  auto j = report::plan(cell, plan);
+  if (robust) {
+    auto spread = [](const execute::RobustCandidate& c) {
+      return report::Json{{"planned_on", c.origin}, {"makespan", c.schedule.makespan}, {"mean", c.spread.mean},
+                          {"p90", c.spread.p90}, {"max", c.spread.max}};
+    };
+    j["robust"] = {{"samples", args.robust}, {"candidates", robust->candidates},
+                   {"nominal", spread(robust->nominal)}, {"chosen", spread(robust->chosen)}};
+  }
+  return print_json(j, code);
+}
+
 int run_schedule(const ScheduleArgs& args, const GlobalOptions& global) {
   const StopOnInterrupt interrupt;
   auto cells = usecase::cells(args.input, usecase::CellCount::one);
@@ -106,26 +165,12 @@ int run_schedule(const ScheduleArgs& args, const GlobalOptions& global) {
   auto out_format = choose_format(args.format, args.out, schedule_formats(), ScheduleFormat::json);
   if (!out_format) return report_usage("schedule", out_format.error(), args.json);
   const usecase::CellFiles& files = cells->front();
-  auto loaded = [&] {
-    const Activity reading("reading '" + files.label() + "'");
-    return usecase::load(files, global.compat);
-  }();
-  if (!loaded) return report_error(files.label(), loaded.error(), args.json);
+  auto problem = read_problem(args, files, global);
+  if (!problem) return problem.error();
   const Activity planning("planning '" + files.label() + "'" +
                           (args.products > 0 ? " for " + std::to_string(args.products) + " products" : std::string()));
-  model::Cell cell = std::move(loaded->cell);
-  if (args.products > 0) {
-    auto many = schedule::replicate_products(cell, args.products);
-    if (!many) return report_usage("schedule", many.error().message, args.json);
-    cell = std::move(*many);
-  }
-  model::ExecutionState state;
-  if (!args.state.empty()) {
-    auto s = io::read_state(args.state, cell);
-    if (!s) return report_error(args.state, s.error(), args.json);
-    state = std::move(*s);
-  }
-
+  const model::Cell& cell = problem->cell;
+  const model::ExecutionState& state = problem->state;
   const schedule::PlanOptions options{
       .time_limit_s = args.time_limit, .seed = args.seed, .cancel = interrupt.flag(), .threads = args.threads};
   auto result = schedule::plan(cell, state, options);
@@ -139,49 +184,19 @@ int run_schedule(const ScheduleArgs& args, const GlobalOptions& global) {
     result->schedule = robust->chosen.schedule;
   }
   const auto& s = result->schedule;
-
   // Every schedule mend prints is judged by the independent checker first.
   const auto checked = check::check_schedule(cell, state, s);
   auto bounds = schedule::lower_bounds(cell, state);
   // The planner's own propagation bound (searched below its best schedule), not computed again.
   bounds.propagation = result->stats.propagation_bound;
   bounds.best = std::max(bounds.best, bounds.propagation);
-  const report::PlanReport plan{.result = *result,
-                                .bounds = bounds,
-                                .state = state,
-                                .checked = checked,
-                                .seed = args.seed,
-                                .products = args.products,
-                                .interrupted = interrupt.interrupted()};
-  const io::ScheduleFacts facts = report::plan_facts(plan);
-  const viz::GanttOptions gantt{.title = {}, .state = &state};
-  std::vector<std::pair<std::string, ScheduleFormat>> files_out;
-  if (!args.out.empty()) files_out.emplace_back(args.out, *out_format);
-  if (!args.csv.empty()) files_out.emplace_back(args.csv, ScheduleFormat::csv);
-  if (!args.allocation.empty()) files_out.emplace_back(args.allocation, ScheduleFormat::allocation);
-  if (!args.gantt.empty()) files_out.emplace_back(args.gantt, ScheduleFormat::gantt);
-  std::vector<io::OutputFile> outputs;
-  for (const auto& [path, format] : files_out) {
-    const Activity writing("writing '" + path + "', the schedule of '" + files.label() + "'");
-    outputs.push_back({path, schedule_text(format, cell, s, facts, gantt)});
-  }
-  if (auto written = write_files(outputs, loaded->files, {args.state}); !written)
+  const report::PlanReport plan{.result = *result, .bounds = bounds, .state = state, .checked = checked,
+                                .seed = args.seed, .products = args.products, .interrupted = interrupt.interrupted()};
+  if (auto written = write_schedule_files(args, *out_format, *problem, plan, files.label()); !written)
     return report_error(files.label(), written.error(), args.json);
   const Activity printing("printing the schedule of '" + files.label() + "'");
-
   const int code = report::complete(s, checked) ? Exit::ok : Exit::problems;
-  if (args.json) {
-    auto j = report::plan(cell, plan);
-    if (robust) {
-      auto spread = [](const execute::RobustCandidate& c) {
-        return report::Json{{"planned_on", c.origin}, {"makespan", c.schedule.makespan}, {"mean", c.spread.mean},
-                            {"p90", c.spread.p90}, {"max", c.spread.max}};
-      };
-      j["robust"] = {{"samples", args.robust}, {"candidates", robust->candidates},
-                     {"nominal", spread(robust->nominal)}, {"chosen", spread(robust->chosen)}};
-    }
-    return print_json(j, code);
-  }
+  if (args.json) return print_schedule_json(args, cell, plan, robust, code);
   if (checked.has_errors()) print_diagnostics(std::cerr, checked);
   print_summary(std::cout, cell, plan, args.show);
   if (robust) print_robust(std::cout, *robust, args.robust, args.seed);
@@ -208,10 +223,8 @@ const Registration registration{Command{
                      "Plan N copies of the cell with the authors' convention (ids p1_..pN_, product k before k+1 "
                      "per sub-task); state ids then carry the prefix")
           ->check(CLI::Range(1, 100000));
-      app.add_option("--time-limit", args->time_limit, "Seconds of search; the best schedule so far is returned")
-          ->check(seconds_option(0, 1e6))
-          ->default_val(10);
-      app.add_option("--seed", args->seed, "Seed of the search (same seed, same input: same schedule)")->default_val(1);
+      add_time_limit_option(app, args->time_limit, "Seconds of search; the best schedule so far is returned");
+      add_seed_option(app, args->seed);
       app.add_option("--threads", args->threads,
                      "Search threads, each from its own seed, all going on from the best schedule among them every "
                      "few hundred rounds; 2 uses both cores of a two-core machine")
@@ -230,9 +243,7 @@ const Registration registration{Command{
                      "durations, the one with the lowest P90 makespan over N runs on sampled durations (the same "
                      "N for every plan); prints mean, P90 and max of the chosen plan and of the plan on means")
           ->check(CLI::Range(1, 100000));
-      app.add_flag("--json", args->json,
-                   "Print the schedule as mend JSON, with ok, diagnostics (the checker's) and exit_code, instead of "
-                   "the summary");
+      add_json_flag(app, args->json, "the schedule as mend JSON instead of the summary (diagnostics: the checker's)");
       return [args, &global] { return run_schedule(*args, global); };
     },
     30}};

@@ -115,8 +115,8 @@ const Registration registration{Command{
           "Exit codes: 0 shown, 1 the cell has problems (run `mend validate`), 2 unreadable input or bad usage.");
       auto o = std::make_shared<ShowOptions>();
       add_cell_arguments(app, o->input, usecase::CellCount::one);
-      app.add_flag("--json", o->json, "Print one JSON object: {cell, name, ok, summary, agents, nodes (pre-order, with "
-                                      "depth, path, parent, capable agents), state, diagnostics, exit_code}");
+      add_json_flag(app, o->json, "{cell, name, ok, summary, agents, nodes (pre-order, with depth, path, parent, "
+                                   "capable agents), state, diagnostics, exit_code}");
       app.add_flag("-s,--summary", o->summary_only, "Print only the summary line");
       app.add_option("--depth", o->max_depth, "Show the tree down to this depth only (root = 0)")
           ->check(CLI::NonNegativeNumber);

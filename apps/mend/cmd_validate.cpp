@@ -55,9 +55,9 @@ const Registration registration{Command{
           "Exit codes: 0 no errors (warnings allowed), 1 problems found, 2 unreadable input or bad usage.");
       auto o = std::make_shared<ValidateOptions>();
       add_cell_arguments(app, o->input, usecase::CellCount::many);
-      app.add_flag("--json", o->json, "Print one JSON object: {ok, cells: [{cell, ok, errors, warnings, diagnostics: "
-                                      "[{severity, code, message, file, line, column, node_path, hint}], exit_code}], "
-                                      "diagnostics: every cell's, exit_code}");
+      add_json_flag(app, o->json, "{ok, cells: [{cell, ok, errors, warnings, diagnostics: [{severity, code, "
+                                   "message, file, line, column, node_path, hint}], exit_code}], diagnostics: every "
+                                   "cell's, exit_code}");
       app.add_flag("-q,--quiet", o->quiet, "Print only the one-line verdict per cell");
       return [o, &global] { return run(*o, global); };
     },

@@ -69,15 +69,6 @@ const std::atomic<bool>* StopOnInterrupt::flag() const { return &stop_requested;
 
 bool StopOnInterrupt::interrupted() const { return stop_requested.load(); }
 
-HoldInterrupt::HoldInterrupt() {
-  sigset_t block;
-  sigemptyset(&block);
-  sigaddset(&block, SIGINT);
-  sigprocmask(SIG_BLOCK, &block, &previous_);
-}
-
-HoldInterrupt::~HoldInterrupt() { sigprocmask(SIG_SETMASK, &previous_, nullptr); }
-
 TemporaryFolder::TemporaryFolder(std::string_view prefix) {
   const char* tmpdir = std::getenv("TMPDIR");
   std::string pattern = std::string(tmpdir && *tmpdir ? tmpdir : "/tmp") + "/" + std::string(prefix) + "-XXXXXX";

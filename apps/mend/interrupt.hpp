@@ -2,8 +2,8 @@
 // Ctrl-C (SIGINT) in every command. A command whose search can stop early (schedule, recover) holds a
 // StopOnInterrupt for its whole run: the first Ctrl-C asks the planner to stop, and the best result found
 // so far is reported, marked as interrupted; a second Ctrl-C ends the process. Every other command ends at
-// once (the default action), except while an output file is being written: a HoldInterrupt keeps Ctrl-C
-// back until the file is whole, so no half-written file is left behind.
+// once (the default action), except while output files are being written: io::write_outputs keeps Ctrl-C
+// back until the files are whole, so no half-written file is left behind.
 #include <atomic>
 #include <filesystem>
 #include <string_view>
@@ -24,17 +24,6 @@ class StopOnInterrupt {
 
  private:
   struct sigaction previous_ {};
-};
-
-class HoldInterrupt {
- public:
-  HoldInterrupt();
-  ~HoldInterrupt();  // a Ctrl-C that came meanwhile takes effect here
-  HoldInterrupt(const HoldInterrupt&) = delete;
-  HoldInterrupt& operator=(const HoldInterrupt&) = delete;
-
- private:
-  sigset_t previous_{};
 };
 
 // A folder of the command's own (mend eval's scratch repository) in $TMPDIR, else /tmp, removed with the

@@ -4,6 +4,7 @@
 
 #include <mend/usecase/cell_input.hpp>
 #include <mend/io/output.hpp>
+#include <mend/model/text_input.hpp>
 #include <mend/model/diagnostic.hpp>
 
 #include <algorithm>
@@ -118,6 +119,8 @@ int main(int argc, char** argv) {
   mend::cli::handle_out_of_memory();
   // A write past the file-size limit then fails, and is reported, instead of killing mend half-way.
   std::signal(SIGXFSZ, SIG_IGN);
+  // Every file a command reads is kept, so that none of its outputs replaces one (io::write_outputs).
+  mend::model::keep_inputs_read();
   const int code = dispatch(argc, argv);
   if (auto flushed = mend::io::flush_stdout(); !flushed) {
     std::cerr << "mend: " << flushed.error().message << "\n";

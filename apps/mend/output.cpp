@@ -1,10 +1,14 @@
 #include "output.hpp"
 
-#include "interrupt.hpp"
-
 #include <iostream>
 
 namespace mend::cli {
+
+void add_json_flag(CLI::App& app, bool& json, const std::string& shape) {
+  app.add_flag("--json", json,
+               "Print the result as one JSON object on stdout, with ok, diagnostics and exit_code" +
+                   (shape.empty() ? std::string() : ": " + shape));
+}
 
 int exit_code(const model::Error& error) {
   return error.kind == model::ErrorKind::invalid ? problems : bad_input;
@@ -40,13 +44,8 @@ int report_usage(const std::string& command, const std::string& message, bool js
   return bad_input;
 }
 
-std::expected<void, model::Error> write_files(const std::vector<io::OutputFile>& files,
-                                              const std::vector<std::filesystem::path>& cell_files,
-                                              std::initializer_list<std::string> other_inputs) {
-  const HoldInterrupt hold;
-  std::vector<std::filesystem::path> inputs = cell_files;
-  inputs.insert(inputs.end(), other_inputs.begin(), other_inputs.end());
-  return io::write_outputs(files, inputs);
+std::expected<void, model::Error> write_files(const std::vector<io::OutputFile>& files) {
+  return io::write_outputs(files, {});
 }
 
 }  // namespace mend::cli

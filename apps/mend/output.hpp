@@ -4,18 +4,22 @@
 // written whole.
 #include "command.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <mend/io/output.hpp>
 #include <mend/model/diagnostic.hpp>
 #include <mend/report/json.hpp>
 
 #include <expected>
-#include <filesystem>
-#include <initializer_list>
 #include <iosfwd>
 #include <string>
 #include <vector>
 
 namespace mend::cli {
+
+// --json on every command: the result as one JSON object on stdout, with ok, diagnostics and exit_code;
+// `shape` says what else it holds (may be empty).
+void add_json_flag(CLI::App& app, bool& json, const std::string& shape = {});
 
 // invalid -> 1 (problems); unreadable and unwritable -> 2 (bad_input).
 [[nodiscard]] int exit_code(const model::Error& error);
@@ -33,11 +37,9 @@ int report_error(const std::string& input, const model::Error& error, bool json)
 // Reports a usage error (exit 2): text on stderr, or JSON on stdout.
 int report_usage(const std::string& command, const std::string& message, bool json);
 
-// Writes a command's output files, all or none (io::write_outputs); an output that would replace one of the
-// command's inputs (the cell's files or another file it read) is refused. The error names the file. Ctrl-C
-// waits until the files are whole.
-[[nodiscard]] std::expected<void, model::Error> write_files(const std::vector<io::OutputFile>& files,
-                                                            const std::vector<std::filesystem::path>& cell_files,
-                                                            std::initializer_list<std::string> other_inputs);
+// Writes a command's output files, all or none (io::write_outputs); an output that would replace a file the
+// command read (a cell's, an authors' HTN read beside its problem description, the repository, any other) is
+// refused. The error names the file. Ctrl-C waits until the files are whole.
+[[nodiscard]] std::expected<void, model::Error> write_files(const std::vector<io::OutputFile>& files);
 
 }  // namespace mend::cli

@@ -5,6 +5,7 @@
 // stored as proposed with its attempt. Nothing is applied; an explicit auto-approve policy (for simulation,
 // off by default) approves the best candidate.
 #include "command.hpp"
+#include "detection_arguments.hpp"
 #include "llm_choice.hpp"
 
 #include <mend/usecase/cell_input.hpp>
@@ -23,19 +24,13 @@ namespace mend::cli {
 
 struct ProposalArgs {
   usecase::CellInput input;
-  std::string state;
-  double at = -1;  // < 0: not given
-  std::string nominal;
-  std::string contingency;
-  std::string rules;
+  DetectionArgs detection;
   std::string repo;
   std::size_t k = 3;
   std::size_t candidates = 3;
-  std::vector<std::string> example_cells;
+  usecase::CellInput example_cells;  // the cells examples were written for
   bool auto_approve = false;
   std::string reviewer;
-  double time_limit = 10;
-  std::uint64_t seed = 1;
   std::string instruction;
   bool json = false;
   usecase::LlmSettings llm;  // the LLM, when one is configured and --offline is not given

@@ -55,15 +55,27 @@ std::optional<std::string> reviewer_problem(const std::string& option) {
   return text_option_problem(option.empty() ? "$USER" : "--reviewer", reviewer_name(option), repository::FreeText::name);
 }
 
-std::expected<std::vector<CheckedCell>, std::pair<std::string, model::Error>> load_cells(
-    const std::vector<std::string>& files, io::Compat compat) {
+std::expected<std::vector<CheckedCell>, usecase::Failure> load_cells(const usecase::CellInput& input,
+                                                                     usecase::CellCount count, io::Compat compat) {
+  if (input.paths.empty() && !input.three_files()) return std::vector<CheckedCell>{};
+  auto cells = usecase::cells(input, count);
+  if (!cells) return std::unexpected(usecase::Failure{usecase::Failure::Kind::usage, {}, cells.error()});
   std::vector<CheckedCell> out;
-  for (const auto& file : files) {
-    auto loaded = usecase::load({.path = file}, compat);
-    if (!loaded) return std::unexpected(std::pair{file, loaded.error()});
-    out.push_back({file, std::move(*loaded)});
+  for (const auto& files : *cells) {
+    auto loaded = usecase::load(files, compat);
+    if (!loaded) return std::unexpected(usecase::Failure{usecase::Failure::Kind::input, files.label(), loaded.error()});
+    out.push_back({files.label(), std::move(*loaded)});
   }
   return out;
+}
+
+int report_failure(const usecase::Failure& f, const std::string& command, const std::string& repo, bool json) {
+  switch (f.kind) {
+    case usecase::Failure::Kind::usage: return report_usage(command, f.error.message, json);
+    case usecase::Failure::Kind::repository: return report_error(repository_file(repo), f.error, json);
+    case usecase::Failure::Kind::input: break;
+  }
+  return report_error(f.input, f.error, json);
 }
 
 const CheckedCell* cell_named(const std::vector<CheckedCell>& cells, const std::string& name) {

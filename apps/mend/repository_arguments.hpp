@@ -5,6 +5,7 @@
 #include "command.hpp"
 
 #include <mend/usecase/cell_input.hpp>
+#include <mend/usecase/failure.hpp>
 #include <mend/repository/repository.hpp>
 
 #include <CLI/CLI.hpp>
@@ -45,9 +46,16 @@ struct CheckedCell {
   std::string file;
   io::LoadedCell loaded;
 };
-// Loads each cell file strictly (as `mend validate` would accept it); the error names the file.
-[[nodiscard]] std::expected<std::vector<CheckedCell>, std::pair<std::string, model::Error>> load_cells(
-    const std::vector<std::string>& files, io::Compat compat);
+// The cells given (--cell FILE, or the authors' three files: cell_arguments.hpp), each loaded strictly (as
+// `mend validate` would accept it); none when none is given. Failures: usage (both forms, an incomplete
+// three, several cells where `count` is one), input (naming the file).
+[[nodiscard]] std::expected<std::vector<CheckedCell>, usecase::Failure> load_cells(const usecase::CellInput& input,
+                                                                                   usecase::CellCount count,
+                                                                                   io::Compat compat);
+
+// Reports a use case's failure and returns the exit code: a usage error names `command`, a repository
+// error the repository file (`repo` is the --repo option), an input error its file.
+int report_failure(const usecase::Failure& failure, const std::string& command, const std::string& repo, bool json);
 // The cell named `name` among them, or null.
 [[nodiscard]] const CheckedCell* cell_named(const std::vector<CheckedCell>& cells, const std::string& name);
 

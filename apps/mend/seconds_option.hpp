@@ -3,12 +3,13 @@
 // Options given in seconds (--at, --time-limit): a finite number within the range of times the model accepts
 // (model/number.hpp) and within [least, most]. Other real-valued options (--review-sigma, --speed,
 // --temperature): a finite number within [least, most]; CLI::Range alone lets nan through, as every
-// comparison with nan is false.
+// comparison with nan is false. And the two options every planning command shares: --time-limit and --seed.
 #include <mend/model/number.hpp>
 
 #include <CLI/CLI.hpp>
 
 #include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -59,6 +60,21 @@ inline CLI::Validator number_option(double least, double most) {
         return {};
       },
       "NUMBER in [" + model::format_number(least) + " - " + model::format_number(most) + "]");
+}
+
+// --time-limit SECONDS, the planner's limit (0..1e6 s).
+inline void add_time_limit_option(CLI::App& app, double& seconds, const std::string& what) {
+  app.add_option("--time-limit", seconds, what)->check(seconds_option(0, 1e6))->capture_default_str();
+}
+
+// What --seed means on every command (docs/cli.md): the seed of every random draw the command makes, so that
+// the same seed and the same input give the same result. The LLM's sampling seed is --llm-seed.
+inline const char* const seed_meaning =
+    "Seed of the command's random draws (the planner's search; in a run also the sampled durations and review "
+    "delays): the same seed and input give the same result";
+
+inline void add_seed_option(CLI::App& app, std::uint64_t& seed) {
+  app.add_option("--seed", seed, seed_meaning)->capture_default_str();
 }
 
 }  // namespace mend::cli
