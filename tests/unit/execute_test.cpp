@@ -47,24 +47,7 @@ execute::Procure no_procedures() {
   };
 }
 
-// A repository with the project's seed set, approved.
-struct SeededRepository {
-  test::TempDir dir;
-  repository::Repository repo = test::repo::open_repo(dir.path / "mend.db");
-  SeededRepository() {
-    for (const auto& entry : std::filesystem::directory_iterator(test::source_dir() / "examples/repository")) {
-      if (!entry.path().filename().string().starts_with("atv_")) continue;
-      auto read = repository::read_procedure_file(entry.path().string());
-      if (!read) throw std::runtime_error(read.error().str());
-      for (const auto& f : *read) {
-        auto id = repo.propose({f.procedure, f.cell, repository::Source::seed, repository::signals(f.procedure.contingency, atv()), {}});
-        if (!id) throw std::runtime_error(id.error().str());
-        auto ok = repo.approve(*id, {{"lead", "seed", {}}, &atv(), {}});
-        if (!ok) throw std::runtime_error(ok.error().str());
-      }
-    }
-  }
-};
+using SeededRepository = test::repo::SeededAtv;
 
 TEST(Executor, WithMeanDurationsAndNoEventsTheRunIsThePlan) {
   Recorder trace;

@@ -4,6 +4,8 @@
 
 #include <mend/io/cell_io.hpp>
 #include <mend/procedure/syntax.hpp>
+#include <mend/repository/examples.hpp>
+#include <mend/repository/files.hpp>
 #include <mend/repository/repository.hpp>
 
 #include <sqlite3.h>
@@ -137,5 +139,31 @@ PRAGMA user_version = 1;
   ASSERT_EQ(sql_exec(file, v1), "");
   for (const auto& row : rows) ASSERT_EQ(sql_exec(file, "INSERT INTO procedures VALUES " + row), "") << row;
 }
+
+inline const model::Cell& example_atv() {
+  static const model::Cell cell = example_cell("cells/atv.yaml");
+  return cell;
+}
+
+// A repository holding the project's example procedures for the ATV cell, approved by a person.
+struct SeededAtv {
+  TempDir dir;
+  std::filesystem::path file = dir.path / "mend.db";
+  repository::Repository repo = open_repo(file);
+  SeededAtv() {
+    for (const auto& entry : std::filesystem::directory_iterator(source_dir() / "examples/repository")) {
+      if (!entry.path().filename().string().starts_with("atv_")) continue;
+      auto read = repository::read_procedure_file(entry.path().string());
+      if (!read) throw std::runtime_error(read.error().str());
+      for (const auto& f : *read) {
+        const auto signals = repository::signals(f.procedure.contingency, example_atv());
+        auto id = repo.propose({f.procedure, f.cell, repository::Source::seed, signals, {}});
+        if (!id) throw std::runtime_error(id.error().str());
+        if (auto ok = repo.approve(*id, {{"lead", "seed", {}}, &example_atv(), {}}); !ok)
+          throw std::runtime_error(ok.error().str());
+      }
+    }
+  }
+};
 
 }  // namespace mend::test::repo

@@ -1,0 +1,163 @@
+// The proposing use case and the one way a generator's answer is stored (execute::store_proposal, shared
+// with the run's pipeline), without the command line: candidates re-planned and stored as proposed with their
+// attempts, every attempt kept once, the auto-approve policy's approval simulated, usage errors named.
+#include "repository_fixtures.hpp"
+
+#include <mend/execute/pipeline.hpp>
+#include <mend/execute/proposal_store.hpp>
+#include <mend/generate/case_based.hpp>
+#include <mend/generate/instruction.hpp>
+#include <mend/usecase/propose.hpp>
+
+#include <gtest/gtest.h>
+
+using namespace mend;
+
+namespace {
+
+const model::Cell& atv() { return test::repo::example_atv(); }
+
+struct Seeded : test::repo::SeededAtv {
+  std::string count(const std::string& where) const {
+    return test::repo::sql_value(file, "SELECT COUNT(*) FROM " + where);
+  }
+};
+
+usecase::ProposalRequest engine_leak() {
+  const auto folder = test::source_dir() / "examples";
+  usecase::ProposalRequest r;
+  r.detection = {.cell = {.path = (folder / "cells/atv.yaml").string()},
+                 .detection = {.at = 871.0},
+                 .contingency_file = (folder / "scenarios/atv_engine_leak/contingency.yaml").string(),
+                 .plan = {.time_limit_s = 1}};
+  return r;
+}
+
+// Answers with fixed candidates and attempts, as an LLM generator would after repair rounds.
+struct FixedGenerator : generate::Generator {
+  generate::Proposal answer;
+  std::string_view name() const override { return "llm-code"; }
+  std::expected<generate::Proposal, model::Error> generate(const generate::Request&) const override { return answer; }
+};
+
+model::Attempt attempt(model::AttemptOutcome outcome, std::string answer) {
+  return {.generator = "llm-code", .prompt = "p", .raw_answer = std::move(answer), .outcome = outcome};
+}
+
+}  // namespace
+
+TEST(UsecasePropose, EveryValidCandidateIsReplannedAndStoredAsProposedNothingApproved) {
+  Seeded seeded;
+  auto in = usecase::read_proposal_inputs(engine_leak());
+  ASSERT_TRUE(in) << in.error().error.str();
+  const generate::CaseBasedGenerator generator;
+  auto r = usecase::propose(*in, seeded.repo, generator);
+  ASSERT_TRUE(r) << r.error().error.str();
+  ASSERT_TRUE(r->confident());
+  ASSERT_EQ(r->offers.size(), r->proposal.candidates.size());
+  EXPECT_FALSE(r->examples.empty());
+  EXPECT_GT(r->nominal_makespan, 0);
+  for (const auto& o : r->offers) {
+    ASSERT_TRUE(o.entry);
+    ASSERT_TRUE(o.recovery) << o.replan_error;
+    EXPECT_GT(o.recovery->plan.schedule.makespan, 0);
+  }
+  EXPECT_FALSE(r->auto_approved);
+  EXPECT_EQ(seeded.count("procedures WHERE status = 'proposed'"), std::to_string(r->offers.size()));
+  EXPECT_EQ(seeded.count("procedures WHERE status = 'approved'"), "11");
+  // One attempt per offline candidate, each with its entry.
+  EXPECT_EQ(seeded.count("attempts"), std::to_string(r->offers.size()));
+  EXPECT_EQ(seeded.count("attempts WHERE procedure IS NULL"), "0");
+}
+
+TEST(UsecasePropose, TheAutoApprovePolicyApprovesTheBestCompleteCandidateAsASimulation) {
+  Seeded seeded;
+  auto request = engine_leak();
+  request.auto_approve = true;
+  auto in = usecase::read_proposal_inputs(request);
+  ASSERT_TRUE(in) << in.error().error.str();
+  const generate::CaseBasedGenerator generator;
+  auto r = usecase::propose(*in, seeded.repo, generator);
+  ASSERT_TRUE(r) << r.error().error.str();
+  ASSERT_TRUE(r->auto_approved);
+  EXPECT_EQ(*r->auto_approved, *r->offers.front().entry);
+  auto e = seeded.repo.get(*r->auto_approved);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->status, repository::Status::approved);
+  EXPECT_TRUE(e->review->simulated);
+  EXPECT_EQ(e->review->reviewer, "auto-approve policy");
+}
+
+TEST(UsecasePropose, UsageAndInputFailuresAreToldApart) {
+  auto request = engine_leak();
+  request.instruction = "move away\x1b";
+  auto refused = usecase::read_proposal_inputs(request);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().kind, usecase::Failure::Kind::usage);
+  EXPECT_NE(refused.error().error.message.find("the instruction"), std::string::npos);
+
+  request = engine_leak();
+  request.detection.contingency_file = "no-such-contingency.yaml";
+  refused = usecase::read_proposal_inputs(request);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().kind, usecase::Failure::Kind::input);
+  EXPECT_EQ(refused.error().input, "no-such-contingency.yaml");
+
+  request = engine_leak();
+  request.example_cells = {{.path = "no-such-cell.yaml"}};
+  refused = usecase::read_proposal_inputs(request);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().input, "no-such-cell.yaml");
+}
+
+// Two candidates of one answer and a failed request before it: the failed request is kept on its own, the
+// answer once, with its first candidate; the second candidate is stored without an attempt of its own.
+TEST(StoreProposal, EveryAttemptIsKeptOnceInTheOrderMade) {
+  Seeded seeded;
+  auto in = usecase::read_proposal_inputs(engine_leak());
+  ASSERT_TRUE(in);
+  const generate::CaseBasedGenerator case_based;
+  auto asked = usecase::generator_request(*in, seeded.repo);
+  ASSERT_TRUE(asked);
+  auto offline = case_based.generate(*asked);
+  ASSERT_TRUE(offline && offline->candidates.size() >= 2);
+  FixedGenerator llm;
+  llm.answer.generator = "llm-code";
+  llm.answer.attempts = {attempt(model::AttemptOutcome::invalid, "not code"),
+                         attempt(model::AttemptOutcome::valid, "two procedures")};
+  llm.answer.candidates = {offline->candidates[0], offline->candidates[1]};
+  for (auto& c : llm.answer.candidates) c.attempt = 1;
+  auto r = usecase::propose(*in, seeded.repo, llm);
+  ASSERT_TRUE(r) << r.error().error.str();
+  ASSERT_TRUE(r->offers[0].entry && r->offers[1].entry);
+  EXPECT_EQ(seeded.count("attempts"), "2");
+  EXPECT_EQ(seeded.count("attempts WHERE procedure IS NULL AND raw_answer = 'not code'"), "1");
+  EXPECT_EQ(seeded.count("attempts WHERE procedure = " + std::to_string(*r->offers[0].entry)), "1");
+  EXPECT_EQ(seeded.count("attempts WHERE procedure = " + std::to_string(*r->offers[1].entry)), "0");
+  EXPECT_EQ(seeded.count("procedures WHERE status = 'proposed' AND source = 'llm-code'"), "2");
+}
+
+TEST(StoreProposal, AnAnswerWithoutCandidatesKeepsItsAttemptsAndTheReason) {
+  Seeded seeded;
+  generate::Proposal nothing{.generator = "llm-code",
+                             .candidates = {},
+                             .no_confident_reason = "no example fits",
+                             .notes = {},
+                             .attempts = {attempt(model::AttemptOutcome::invalid, "prose")}};
+  model::Contingency c{.name = "engine leak"};
+  auto entries = execute::store_proposal(seeded.repo, atv(), c, nothing, "");
+  ASSERT_TRUE(entries) << entries.error().str();
+  EXPECT_TRUE(entries->empty());
+  EXPECT_EQ(seeded.count("attempts"), "2");
+  EXPECT_EQ(seeded.count("attempts WHERE outcome = 'no-candidate' AND detail = 'no example fits'"), "1");
+}
+
+TEST(RepositoryPipelineOptions, TheCandidatesOfferedAreAnOption) {
+  Seeded seeded;
+  const generate::CaseBasedGenerator case_based;
+  const generate::InstructionReader reader;
+  execute::RepositoryPipeline pipeline(seeded.repo, case_based, reader, {.candidates = 5});
+  auto request = pipeline.request(atv(), {}, {.name = "engine leak"}, "");
+  ASSERT_TRUE(request) << request.error().str();
+  EXPECT_EQ(request->max_candidates, 5u);
+}
