@@ -161,3 +161,39 @@ TEST(RepositoryPipelineOptions, TheCandidatesOfferedAreAnOption) {
   ASSERT_TRUE(request) << request.error().str();
   EXPECT_EQ(request->max_candidates, 5u);
 }
+
+// The run's pipeline stores an answer by the same rule: two candidates of one request, the first rejected and
+// the second approved, keep that request once (it was kept twice, once with each candidate), and the failed
+// request before it on its own.
+TEST(StoreProposal, ThePipelineKeepsEachAttemptOnceToo) {
+  Seeded seeded;
+  auto in = usecase::read_proposal_inputs(engine_leak());
+  ASSERT_TRUE(in);
+  const generate::CaseBasedGenerator case_based;
+  auto asked = usecase::generator_request(*in, seeded.repo);
+  ASSERT_TRUE(asked);
+  auto offline = case_based.generate(*asked);
+  ASSERT_TRUE(offline && offline->candidates.size() >= 2);
+  FixedGenerator llm;
+  llm.answer.generator = "llm-code";
+  llm.answer.attempts = {attempt(model::AttemptOutcome::invalid, "not code"),
+                         attempt(model::AttemptOutcome::valid, "two procedures")};
+  llm.answer.candidates = {offline->candidates[0], offline->candidates[1]};
+  for (auto& c : llm.answer.candidates) c.attempt = 1;
+
+  test::TempDir dir;
+  auto empty = test::repo::open_repo(dir.path / "mend.db");  // no approved entry answers before the generator
+  int reviewed = 0;
+  execute::RepositoryPipeline pipeline(
+      empty, llm, llm,
+      {.reviewer = [&](const generate::Candidate&, const model::Contingency&) {
+         return execute::Verdict{.approve = ++reviewed == 2, .reviewer = "alice", .reason = "checked"};
+       }});
+  auto approved = pipeline(in->detection.cell, in->detection.state, in->contingency, "");
+  ASSERT_TRUE(approved) << approved.error().str();
+  EXPECT_EQ(reviewed, 2);
+  const auto file = dir.path / "mend.db";
+  EXPECT_EQ(test::repo::sql_value(file, "SELECT COUNT(*) FROM attempts"), "2");
+  EXPECT_EQ(test::repo::sql_value(file, "SELECT COUNT(*) FROM attempts WHERE procedure IS NULL"), "1");
+  EXPECT_EQ(test::repo::sql_value(file, "SELECT COUNT(*) FROM procedures"), "2");
+}
