@@ -44,6 +44,25 @@ model::Attempt attempt(model::AttemptOutcome outcome, std::string answer) {
   return {.generator = "llm-code", .prompt = "p", .raw_answer = std::move(answer), .outcome = outcome};
 }
 
+// An LLM's answer after one repair round: the first request gave no code, the second two valid candidates
+// (the case-based generator's two best for the inputs).
+generate::Proposal two_candidates_after_a_failed_request(const usecase::ProposalInputs& in,
+                                                         const repository::Repository& repo) {
+  const generate::CaseBasedGenerator case_based;
+  generate::Proposal answer{.generator = "llm-code"};
+  answer.attempts = {attempt(model::AttemptOutcome::invalid, "not code"),
+                     attempt(model::AttemptOutcome::valid, "two procedures")};
+  auto asked = usecase::generator_request(in, repo);
+  EXPECT_TRUE(asked);
+  if (!asked) return answer;
+  auto offline = case_based.generate(*asked);
+  EXPECT_TRUE(offline && offline->candidates.size() >= 2);
+  if (!offline || offline->candidates.size() < 2) return answer;
+  answer.candidates = {offline->candidates[0], offline->candidates[1]};
+  for (auto& c : answer.candidates) c.attempt = 1;
+  return answer;
+}
+
 }  // namespace
 
 TEST(UsecasePropose, EveryValidCandidateIsReplannedAndStoredAsProposedNothingApproved) {
@@ -116,17 +135,9 @@ TEST(StoreProposal, EveryAttemptIsKeptOnceInTheOrderMade) {
   Seeded seeded;
   auto in = usecase::read_proposal_inputs(engine_leak());
   ASSERT_TRUE(in);
-  const generate::CaseBasedGenerator case_based;
-  auto asked = usecase::generator_request(*in, seeded.repo);
-  ASSERT_TRUE(asked);
-  auto offline = case_based.generate(*asked);
-  ASSERT_TRUE(offline && offline->candidates.size() >= 2);
   FixedGenerator llm;
-  llm.answer.generator = "llm-code";
-  llm.answer.attempts = {attempt(model::AttemptOutcome::invalid, "not code"),
-                         attempt(model::AttemptOutcome::valid, "two procedures")};
-  llm.answer.candidates = {offline->candidates[0], offline->candidates[1]};
-  for (auto& c : llm.answer.candidates) c.attempt = 1;
+  llm.answer = two_candidates_after_a_failed_request(*in, seeded.repo);
+  ASSERT_EQ(llm.answer.candidates.size(), 2u);
   auto r = usecase::propose(*in, seeded.repo, llm);
   ASSERT_TRUE(r) << r.error().error.str();
   ASSERT_TRUE(r->offers[0].entry && r->offers[1].entry);
@@ -169,17 +180,9 @@ TEST(StoreProposal, ThePipelineKeepsEachAttemptOnceToo) {
   Seeded seeded;
   auto in = usecase::read_proposal_inputs(engine_leak());
   ASSERT_TRUE(in);
-  const generate::CaseBasedGenerator case_based;
-  auto asked = usecase::generator_request(*in, seeded.repo);
-  ASSERT_TRUE(asked);
-  auto offline = case_based.generate(*asked);
-  ASSERT_TRUE(offline && offline->candidates.size() >= 2);
   FixedGenerator llm;
-  llm.answer.generator = "llm-code";
-  llm.answer.attempts = {attempt(model::AttemptOutcome::invalid, "not code"),
-                         attempt(model::AttemptOutcome::valid, "two procedures")};
-  llm.answer.candidates = {offline->candidates[0], offline->candidates[1]};
-  for (auto& c : llm.answer.candidates) c.attempt = 1;
+  llm.answer = two_candidates_after_a_failed_request(*in, seeded.repo);
+  ASSERT_EQ(llm.answer.candidates.size(), 2u);
 
   test::TempDir dir;
   auto empty = test::repo::open_repo(dir.path / "mend.db");  // no approved entry answers before the generator
