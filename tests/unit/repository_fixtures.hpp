@@ -4,6 +4,7 @@
 
 #include <mend/io/cell_io.hpp>
 #include <mend/procedure/syntax.hpp>
+#include <mend/repository/examples.hpp>
 #include <mend/repository/files.hpp>
 #include <mend/repository/repository.hpp>
 
