@@ -1,4 +1,5 @@
 #include <mend/contingency/recover.hpp>
+#include <mend/model/detection.hpp>
 
 #include <algorithm>
 #include <set>
@@ -138,7 +139,10 @@ std::expected<Recovery, model::Error> recover(const model::Cell& cell, const mod
   Recovery out;
   auto requests = requests_for(cell, handlings, out.notes);
   if (!requests) return std::unexpected(requests.error());
-  auto prepared = prepare(cell, state, *requests);
+  // The state at detection: the failed nodes' running tasks are failed attempts, redone by the split.
+  model::ExecutionState detected = state;
+  for (const Handling& h : handlings) model::stop_failed_work(cell, detected, h.contingency);
+  auto prepared = prepare(cell, detected, *requests);
   if (!prepared) return std::unexpected(prepared.error());
   out.notes.insert(out.notes.end(), prepared->notes.begin(), prepared->notes.end());
   if (auto applied = apply_procedures(*prepared, handlings, options.validate, out); !applied)
@@ -149,7 +153,7 @@ std::expected<Recovery, model::Error> recover(const model::Cell& cell, const mod
   finish(*prepared);
   record_added_nodes(cell, *prepared, derived, out);
   out.derived_work_s = added_work(*prepared);
-  auto separate = separate_derived_work(cell, state, *requests);
+  auto separate = separate_derived_work(cell, detected, *requests);
   if (!separate) return std::unexpected(separate.error());
   out.separate_derived_work_s = *separate;
 

@@ -1,4 +1,5 @@
 #include <mend/execute/executor.hpp>
+#include <mend/model/detection.hpp>
 #include <mend/model/number.hpp>
 #include <mend/schedule/planner.hpp>
 
@@ -258,6 +259,20 @@ class Simulation {
     return s;
   }
 
+  // The failed node's running tasks stop as failed attempts (model/detection.hpp): the records take the rule's
+  // result and the agents that ran them are free.
+  void stop_failed_tasks(const model::Contingency& c) {
+    model::ExecutionState state = snapshot();
+    for (model::NodeId task : model::stop_failed_work(cell_, state, c)) {
+      const std::string& name = cell_.node(task).name;
+      records_[name] = state.tasks.at(task);
+      const auto it = std::ranges::find_if(running_, [&](const auto& r) { return r.second.task == name; });
+      if (it == running_.end()) continue;
+      emit({.time = now_, .kind = "failed", .task = name, .agent = it->first, .detail = c.name});
+      running_.erase(it);
+    }
+  }
+
   // The task a contingency concerns: the one it names, else the one its agent is doing, else the agent's next.
   std::optional<std::string> failed_task(const model::Contingency& c) const {
     if (!c.failed.empty()) return c.failed;
@@ -294,15 +309,7 @@ class Simulation {
         continue;
       }
       c.failed = *failed;
-      for (auto it = running_.begin(); it != running_.end(); ++it)
-        if (it->second.task == c.failed) {
-          auto& record = records_[c.failed];
-          record.status = model::TaskStatus::failed;
-          record.end = now_;
-          emit({.time = now_, .kind = "failed", .task = c.failed, .agent = it->first, .detail = c.name});
-          running_.erase(it);
-          break;
-        }
+      stop_failed_tasks(c);
       emit({.time = now_, .kind = "contingency", .task = c.failed, .agent = c.agent,
             .detail = c.name + (c.category ? " (" + std::string(model::to_string(*c.category)) + ")" : "")});
       handlings.push_back({c, {}});

@@ -3,6 +3,7 @@
 #include <mend/io/cell_overlay.hpp>
 #include <mend/io/schedule_io.hpp>
 #include <mend/io/state_io.hpp>
+#include <mend/model/detection.hpp>
 #include <mend/procedure/source.hpp>
 #include <mend/schedule/snapshot.hpp>
 
@@ -100,6 +101,7 @@ std::expected<DetectionInputs, InputFailure> read_detection_inputs(const Recover
   auto entries = io::read_contingencies(request.contingency_file, in.cell);
   if (!entries) return fail(request.contingency_file, entries.error());
   in.contingencies = std::move(*entries);
+  for (const auto& e : in.contingencies) model::stop_failed_work(in.cell, in.state, e.contingency);
   return in;
 }
 

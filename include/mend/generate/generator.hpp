@@ -24,7 +24,9 @@ namespace mend::generate {
 
 struct Request {
   const model::Cell* cell = nullptr;              // required: the cell the procedure is for
-  const model::ExecutionState* state = nullptr;   // the state at detection, if known (done history is checked)
+  // The state at detection, if known (done history is checked); the front ends give it with the failed node's
+  // running tasks stopped as failed attempts (model/detection.hpp), so that an agent model may name them.
+  const model::ExecutionState* state = nullptr;
   model::Contingency contingency;                 // `failed`, when set, names a node of the cell
   std::vector<Example> examples;                  // the k nearest examples, best first (as retrieval ranks them)
   std::string instruction;                        // an expert's instruction, for generators that read one

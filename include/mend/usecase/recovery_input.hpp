@@ -79,7 +79,8 @@ struct DetectionInputs {
 };
 
 // Read and checked in order: the detection (usage), the cell, the rules, the state at detection, the
-// contingencies. The request's procedure file is not read.
+// contingencies; the contingencies then stop their failed nodes' running tasks (model/detection.hpp). The
+// request's procedure file is not read.
 [[nodiscard]] std::expected<DetectionInputs, InputFailure> read_detection_inputs(const RecoveryRequest& request);
 
 // Everything contingency::recover needs: read_detection_inputs, then the procedures and their pairing.
