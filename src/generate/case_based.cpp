@@ -4,6 +4,7 @@
 #include "cell_roles.hpp"
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <set>
 #include <span>
@@ -75,6 +76,11 @@ Similarity similarity(const model::Contingency& wanted, const model::Cell& cell,
     if (*kind == *example_kind) {
       s.score += 0.15;
       s.agree.push_back("same agent kind (" + std::string(model::to_string(*kind)) + ")");
+    } else if (wanted.category == model::Category::agent) {
+      // An agent leaving the plan is handled alike whatever its kind: its work goes to who can do it.
+      s.score += 0.075;
+      s.differ.push_back("agent kind " + std::string(model::to_string(*example_kind)) + ", not " +
+                         std::string(model::to_string(*kind)) + " (half weight for an agent fault)");
     } else {
       s.differ.push_back("agent kind " + std::string(model::to_string(*example_kind)) + ", not " +
                          std::string(model::to_string(*kind)));
@@ -95,6 +101,12 @@ Similarity similarity(const model::Contingency& wanted, const model::Cell& cell,
 }
 
 namespace {
+
+std::string join(const std::vector<std::string>& parts, std::string_view separator) {
+  std::string out;
+  for (const auto& p : parts) out += (out.empty() ? "" : std::string(separator)) + p;
+  return out;
+}
 
 const std::set<std::string>& redo_verbs() {
   static const std::set<std::string> verbs{"reattempt", "retry", "redo", "repeat", "reinsert", "resume", "restart"};
@@ -118,6 +130,8 @@ class Adapter {
     procedure::Procedure out;
     out.contingency = req_.contingency;
     out.name = procedure_name(source);
+    for (const auto& op : source.operations)
+      if (const auto* m = std::get_if<procedure::AddAgentModel>(&op.op)) takers_.insert(m->agent);
     // Agents first: their names may appear in ids, which are renamed next.
     for (const auto& op : source.operations) {
       std::visit([&](const auto& o) {
@@ -140,8 +154,10 @@ class Adapter {
         set_agent_state(std::get<procedure::SetAgentState>(op.op), op, out);
       if (!failure_.empty()) return std::nullopt;
     }
+    drop_empty_composites(out);
     if (out.operations.empty()) {
-      failure_ = "nothing of it applies to this contingency";
+      failure_ = "nothing of it applies to this contingency" +
+                 (dropped_.empty() ? std::string() : " (every step is about something else)");
       return std::nullopt;
     }
     return out;
@@ -150,6 +166,7 @@ class Adapter {
   const std::string& failure() const { return failure_; }
   std::vector<std::string>& notes() { return notes_; }
   double quality() const { return quality_; }
+  const std::vector<std::string>& lowered() const { return lowered_; }
 
  private:
   std::string procedure_name(const procedure::Procedure& source) const {
@@ -202,37 +219,89 @@ class Adapter {
       return;
     }
     const auto original_id = *ec_->find_agent(name);
-    const bool was_capable = can_do_failed(*ec_, ce_.failed, original_id);
-    const bool was_local = station_e_ && original->station == station_e_;
+    // A taker (an agent model's agent) is judged by whether it could do work of the agent concerned; any other
+    // role by whether it could do the failed task.
+    const bool taker = takers_.contains(name);
+    const bool was_capable = taker ? a_e_ && can_do_some(*ec_, tasks_of(*ec_, nullptr, *a_e_), original_id)
+                                   : can_do_failed(*ec_, ce_.failed, original_id);
+    const auto was_place = detail::place_of(*ec_, original_id, station_e_);
+    const auto class_of = [](detail::Place p) { return p == detail::Place::local ? 0 : p == detail::Place::elsewhere ? 2 : 1; };
+    const std::vector<model::NodeId> work = a_t_ ? tasks_of(cell_, req_.state, *a_t_) : std::vector<model::NodeId>{};
+    const bool robot_fault = a_t_ && cell_.agent(*a_t_).kind == model::AgentKind::robot;
     std::optional<model::AgentId> best;
     int best_fit = -1;
+    bool best_exact = false;
     for (std::size_t i = 0; i < cell_.agents.size(); ++i) {
       const model::AgentId id{i};
       const auto& agent = cell_.agents[i];
-      if (agent.kind != original->kind || used_.contains(id) || (a_t_ && id == *a_t_) ||
-          detail::is_away(cell_, req_.state, id))
-        continue;
-      const bool capable = can_do_failed(cell_, req_.contingency.failed, id);
-      const bool local = station_t_ && agent.station == station_t_;
-      const int fit = (capable == was_capable ? 4 : 0) + (local == was_local ? 2 : 0) + (agent.name == name ? 1 : 0);
-      if (fit > best_fit) best = id, best_fit = fit;
+      if (used_.contains(id) || (a_t_ && id == *a_t_) || detail::is_away(cell_, req_.state, id)) continue;
+      const auto place = detail::place_of(cell_, id, station_t_);
+      if (!detail::can_come(place)) continue;
+      if ((agent.kind == model::AgentKind::mobile) != (original->kind == model::AgentKind::mobile)) continue;
+      const bool same_kind = agent.kind == original->kind;
+      const bool same_place = class_of(place) == class_of(was_place);
+      int fit;
+      bool capable;
+      if (taker) {
+        // Work of the agent concerned goes to who can do some of it (another arm of the station, a technician
+        // of the task model), else to another of its kind at the station, else to a repair or roaming human;
+        // a station's operator takes a robot's work only when it can do some of it.
+        capable = can_do_some(cell_, work, id);
+        if (robot_fault && agent.kind == model::AgentKind::human && place == detail::Place::local && !capable) continue;
+        const bool local_peer = place == detail::Place::local && a_t_ && agent.kind == cell_.agent(*a_t_).kind;
+        fit = (capable ? 16 : 0) + (local_peer ? 8 : 0) + (same_kind ? 4 : 0) + (same_place ? 2 : 0);
+      } else {
+        // A human's step needs a human; a robot's step a robot, or a human where no robot fits.
+        capable = can_do_failed(cell_, req_.contingency.failed, id);
+        const int kind_fit = same_kind ? 8 : original->kind == model::AgentKind::robot ? 6 : -100;
+        fit = kind_fit + (same_place ? 4 : 0) + (capable == was_capable ? 2 : 0);
+      }
+      fit += agent.name == name ? 1 : 0;
+      // A taker fits exactly when it can do that work as the example's could; any other role needs its kind too.
+      const bool exact = same_place && capable == was_capable && (taker || same_kind);
+      if (fit > best_fit) best = id, best_fit = fit, best_exact = exact;
     }
-    if (!best) {
-      failure_ = "no available " + std::string(model::to_string(original->kind)) + " in cell '" + cell_.name +
-                 "' can take the role of its agent '" + name + "'";
+    if (!best || best_fit < 0) {
+      failure_ = "no available agent in cell '" + cell_.name + "' can take the role of its agent '" + name +
+                 "' (a " + std::string(model::to_string(original->kind)) + (taker ? " taking over work" : "") +
+                 "; agents of other production stations are not taken)";
       return;
     }
     used_.insert(*best);
     const std::string& chosen = cell_.agent(*best).name;
     agents_[name] = chosen;
-    std::string role = std::string(model::to_string(original->kind));
-    if (was_local) role += " at the contingency's station";
-    if (was_capable) role += " able to do the failed task";
-    if (best_fit < 6) {
-      quality_ -= 0.1;
+    static constexpr std::array<std::string_view, 4> places{"at the contingency's station", "a repair agent",
+                                                            "a roaming agent", "at another station"};
+    std::string role = std::string(model::to_string(original->kind)) + " " +
+                       std::string(places[static_cast<std::size_t>(was_place)]);
+    if (was_capable) role += taker ? ", able to do work of the agent concerned" : ", able to do the failed task";
+    if (!best_exact) {
+      lower(0.1, "no agent here fits the role of " + name + " exactly");
       role += "; no agent here fits that role exactly, this is the closest";
     }
     if (chosen != name) notes_.push_back("agent " + name + " -> " + chosen + " (" + role + ")");
+  }
+
+  // The atomic tasks an agent does in a cell that are still to do (failed attempts are redone).
+  static std::vector<model::NodeId> tasks_of(const model::Cell& cell, const model::ExecutionState* state,
+                                             model::AgentId agent) {
+    std::vector<model::NodeId> out;
+    for (auto task : cell.atomic_tasks()) {
+      const auto status = state ? state->status(task) : model::TaskStatus::pending;
+      if (status != model::TaskStatus::done && status != model::TaskStatus::running && cell.capability(task, agent))
+        out.push_back(task);
+    }
+    return out;
+  }
+
+  static bool can_do_some(const model::Cell& cell, const std::vector<model::NodeId>& tasks, model::AgentId agent) {
+    return std::ranges::any_of(tasks, [&](model::NodeId t) { return cell.capability(t, agent) != nullptr; });
+  }
+
+  // Lowers the confidence in the candidate, with the reason (the reviewer sees it among the notes).
+  void lower(double by, std::string why) {
+    quality_ = std::max(0.0, quality_ - by);
+    lowered_.push_back(std::move(why));
   }
 
   void build_renames() {
@@ -251,7 +320,20 @@ class Adapter {
     };
     if (!failed_e.empty() && !failed_t.empty()) {
       add(joined(failed_e), joined(failed_t));
-      add(joined(std::span(failed_e).subspan(1)), joined(std::span(failed_t).subspan(1)));
+      const std::string object_e = joined(std::span(failed_e).subspan(1));
+      std::string object_t = joined(std::span(failed_t).subspan(1));
+      // What the example repairs is its failed task's object when its description names that object (a
+      // cracked vent hose found while connecting it). When this contingency's words name its part but not its
+      // failed task's object (a transmission leak found while connecting the drive chain), the part is what
+      // is repaired here.
+      if (describes(ce_, std::span(failed_e).subspan(1)) && !req_.contingency.part.empty() &&
+          !describes(req_.contingency, std::span(failed_t).subspan(1)) &&
+          describes(req_.contingency, words(req_.contingency.part))) {
+        notes_.push_back("the example repairs what its failed task acts on (" + object_e + "); here the contingency is about the part " +
+                         req_.contingency.part + ", so " + object_e + " becomes " + req_.contingency.part);
+        object_t = req_.contingency.part;
+      }
+      add(object_e, object_t);
     }
     add(ce_.part, req_.contingency.part);
     auto stem = [](const std::string& part) {
@@ -263,6 +345,12 @@ class Adapter {
     for (const auto& [from, to] : agents_) add(from, to);
     // Longest first, so a whole name is replaced before a word inside it.
     std::ranges::stable_sort(renames_, [](const auto& a, const auto& b) { return a.first.size() > b.first.size(); });
+  }
+
+  // Whether a contingency's name or description holds every one of the words.
+  static bool describes(const model::Contingency& c, std::span<const std::string> wanted) {
+    const auto said = words(c.name + " " + c.description);
+    return !wanted.empty() && std::ranges::all_of(wanted, [&](const std::string& w) { return std::ranges::find(said, w) != said.end(); });
   }
 
   static bool separator(char c) { return c == '_' || c == '-' || c == '.'; }
@@ -333,6 +421,10 @@ class Adapter {
   }
 
   void add_node(const procedure::AddNode& a, const procedure::Operation& op, procedure::Procedure& out) {
+    if (dropped_.contains(a.parent.name)) {
+      dropped_.insert(a.id);
+      return;
+    }
     procedure::AddNode n = a;
     if (!a.parent.planning_node) {
       if (auto added = ids_.find(a.parent.name); added != ids_.end())
@@ -346,11 +438,73 @@ class Adapter {
     } else if (n.position && *n.position != 0) {
       n.position.reset();
     }
-    n.id = unique(rename(a.id));
+    const std::string renamed = rename(a.id);
+    if (a.type == "atomic" && !concerns_this_case(renamed)) {
+      dropped_.insert(a.id);
+      lower(0.15, "the example's step " + a.id + " is about something this contingency is not");
+      notes_.push_back("left out " + a.id + (a.agent ? " (" + *a.agent + ")" : std::string()) + ": it is about " +
+                       join(object_words(renamed), ", ") +
+                       ", none of which is the failed task, the part, the agent or a word of this contingency");
+      return;
+    }
+    n.id = unique(renamed);
     ids_[a.id] = n.id;
     if (a.agent) n.agent = agents_.at(*a.agent);
     if (a.agent && a.duration) n.duration = atomic_duration(n.id, *n.agent, *a.duration);
     out.operations.push_back({n, op.mark});
+  }
+
+  // A composite whose steps were all left out goes too (and then its parent, if that empties it).
+  static void drop_empty_composites(procedure::Procedure& p) {
+    for (;;) {
+      std::set<std::string> parents, empty;
+      for (const auto& op : p.operations)
+        if (const auto* a = std::get_if<procedure::AddNode>(&op.op); a && !a->parent.planning_node)
+          parents.insert(a->parent.name);
+      for (const auto& op : p.operations)
+        if (const auto* a = std::get_if<procedure::AddNode>(&op.op); a && a->type != "atomic" && !parents.contains(a->id))
+          empty.insert(a->id);
+      if (empty.empty()) return;
+      std::erase_if(p.operations, [&](const procedure::Operation& op) {
+        const auto* a = std::get_if<procedure::AddNode>(&op.op);
+        return a && empty.contains(a->id);
+      });
+    }
+  }
+
+  // The words of a step's id that say what it acts on: without its verb and the words any step may have.
+  static std::vector<std::string> object_words(const std::string& id) {
+    static const std::set<std::string> any_step{"away", "back", "up", "off", "out", "down", "new", "spare", "again",
+                                                "all", "it", "the", "of", "for", "with", "motion", "task", "work",
+                                                "position", "plan", "reset", "clearance", "area", "workspace"};
+    auto w = words(id);
+    if (!w.empty()) w.erase(w.begin());
+    std::erase_if(w, [](const std::string& x) { return any_step.contains(x); });
+    return w;
+  }
+
+  // A step carries over when it re-attempts the failed task, acts on nothing in particular (moving away,
+  // waiting), or acts on what this contingency is about: its failed task, part, agent or described words
+  // (after the renames, which bring the example's own failed task and part to the new ones). Words match on a
+  // common stem of at least four letters ("bolts" and "bolt").
+  bool concerns_this_case(const std::string& id) const {
+    const auto w = words(id);
+    if (w.empty() || redo_verbs().contains(w.front())) return true;
+    const auto objects = object_words(id);
+    if (objects.empty()) return true;
+    if (case_words_.empty()) {
+      const auto& c = req_.contingency;
+      std::string text = c.name + " " + c.description + " " + c.failed + " " + c.part + " " + c.agent;
+      if (auto part = cell_.find_part(c.part)) text += " " + cell_.part(*part).description;
+      for (auto& x : words(text)) case_words_.insert(std::move(x));
+    }
+    const auto alike = [](const std::string& a, const std::string& b) {
+      const std::size_t n = std::min(a.size(), b.size());
+      return a == b || (n >= 4 && a.compare(0, n, b, 0, n) == 0);
+    };
+    return std::ranges::any_of(objects, [&](const std::string& o) {
+      return std::ranges::any_of(case_words_, [&](const std::string& c) { return alike(o, c); });
+    });
   }
 
   // Whether an available agent other than the involved one can already do the task.
@@ -419,20 +573,18 @@ class Adapter {
   std::optional<std::string> station_e_, station_t_;
   std::map<std::string, std::string> agents_;  // example agent -> agent here
   std::set<model::AgentId> used_;
+  std::set<std::string> takers_;  // the example's agents that take over work (agent models)
   std::vector<std::pair<std::string, std::string>> renames_;
   std::map<std::string, std::string> ids_;  // example id -> new id
   std::set<std::string> taken_;
   std::set<std::pair<std::string, std::string>> models_;
   std::vector<std::string> notes_;
+  mutable std::set<std::string> case_words_;  // what this contingency is about, filled on first use
+  std::set<std::string> dropped_;             // the example's steps left out (their children go too)
+  std::vector<std::string> lowered_;  // why the confidence is lower than the similarity
   std::string failure_;
   double quality_ = 1;
 };
-
-std::string join(const std::vector<std::string>& parts, std::string_view separator) {
-  std::string out;
-  for (const auto& p : parts) out += (out.empty() ? "" : std::string(separator)) + p;
-  return out;
-}
 
 }  // namespace
 
@@ -465,6 +617,9 @@ std::expected<Proposal, model::Error> CaseBasedGenerator::generate(const Request
     std::vector<std::string> notes{"adapted from " + example.id + " (similarity " +
                                    model::format_number(sim.score, 2) + ": " + join(sim.agree, ", ") + ")"};
     notes.insert(notes.end(), adapter.notes().begin(), adapter.notes().end());
+    const std::string lowered = join(adapter.lowered(), "; ");
+    if (!lowered.empty())
+      notes.push_back("confidence " + model::format_number(sim.score * adapter.quality(), 2) + ", lower than the similarity: " + lowered);
     auto candidate = make_candidate(std::move(*adapted), request, sim.score * adapter.quality(), std::move(notes), example.id);
     candidate.score = std::max(0.0, candidate.score - 0.05 * static_cast<double>(candidate.diagnostics.warning_count()));
     if (!candidate.valid()) {
@@ -475,7 +630,7 @@ std::expected<Proposal, model::Error> CaseBasedGenerator::generate(const Request
     }
     if (candidate.score < min_confidence) {
       refusals.push_back(example.id + " adapts with too little confidence (" +
-                         model::format_number(candidate.score, 2) + ")");
+                         model::format_number(candidate.score, 2) + (lowered.empty() ? "" : ": " + lowered) + ")");
       continue;
     }
     candidates.push_back(std::move(candidate));

@@ -89,11 +89,25 @@ std::optional<std::string> contingency_station(const model::Cell& cell, const mo
                                                const model::Contingency& contingency) {
   if (auto agent = involved_agent(cell, state, contingency); agent && cell.agent(*agent).station)
     return cell.agent(*agent).station;
-  if (auto failed = cell.find_node(contingency.failed))
-    for (auto task : cell.atomic_tasks(*failed))
+  const auto failed = cell.find_node(contingency.failed);
+  if (!failed) return std::nullopt;
+  const auto station_of_tasks = [&](model::NodeId under) -> std::optional<std::string> {
+    for (auto task : cell.atomic_tasks(under))
       for (const auto& c : cell.node(task).capabilities)
         if (cell.agent(c.agent).station) return cell.agent(c.agent).station;
-  return std::nullopt;
+    return std::nullopt;
+  };
+  if (auto station = station_of_tasks(*failed)) return station;
+  const auto parent = cell.node(*failed).parent;
+  return parent.valid() ? station_of_tasks(parent) : std::nullopt;
+}
+
+Place place_of(const model::Cell& cell, model::AgentId agent, const std::optional<std::string>& station) {
+  const auto& at = cell.agent(agent).station;
+  if (!at) return Place::roaming;
+  if (station && *at == *station) return Place::local;
+  const bool repair = std::ranges::any_of(cell.stations, [&](const model::Station& s) { return s.contingency && s.name == *at; });
+  return repair ? Place::repair : Place::elsewhere;
 }
 
 bool is_away(const model::Cell& cell, const model::ExecutionState* state, model::AgentId agent) {

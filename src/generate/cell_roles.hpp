@@ -27,10 +27,19 @@ namespace mend::generate::detail {
 // fastest agent able to do the failed task (when it is atomic).
 [[nodiscard]] std::optional<model::AgentId> involved_agent(const model::Cell& cell, const model::ExecutionState* state,
                                                            const model::Contingency& contingency);
-// The station the contingency happened at: the involved agent's, else that of an agent able to do the failed task.
+// The station the contingency happened at: the involved agent's, else that of an agent able to do the failed
+// task, else that of the agents of the failed node's parent (a platform's transfer into station L is at L).
 [[nodiscard]] std::optional<std::string> contingency_station(const model::Cell& cell,
                                                              const model::ExecutionState* state,
                                                              const model::Contingency& contingency);
+// Where an agent works, seen from the contingency's station: there (`local`), at a contingency station (a
+// repair agent), at no station (a roaming agent, or a mobile platform), or at another production station.
+enum class Place { local, repair, roaming, elsewhere };
+[[nodiscard]] Place place_of(const model::Cell& cell, model::AgentId agent, const std::optional<std::string>& station);
+// An agent at another production station is fixed there (robots) or runs that station (its operators): it never
+// takes a role in a recovery it is not named in.
+[[nodiscard]] inline bool can_come(Place place) { return place != Place::elsewhere; }
+
 // True when the agent is away at the state's time (an open unavailability, or marked unavailable in the cell).
 [[nodiscard]] bool is_away(const model::Cell& cell, const model::ExecutionState* state, model::AgentId agent);
 
