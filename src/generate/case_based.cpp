@@ -476,7 +476,8 @@ class Adapter {
   static std::vector<std::string> object_words(const std::string& id) {
     static const std::set<std::string> any_step{"away", "back", "up", "off", "out", "down", "new", "spare", "again",
                                                 "all", "it", "the", "of", "for", "with", "motion", "task", "work",
-                                                "position", "plan", "reset", "clearance", "area", "workspace"};
+                                                "position", "plan", "reset", "clearance", "area", "workspace",
+                                                "station", "cell", "zone", "clear", "damage", "fault", "cause"};
     auto w = words(id);
     if (!w.empty()) w.erase(w.begin());
     std::erase_if(w, [](const std::string& x) { return any_step.contains(x); });
@@ -484,7 +485,7 @@ class Adapter {
   }
 
   // A step carries over when it re-attempts the failed task, acts on nothing in particular (moving away,
-  // waiting), or acts on what this contingency is about: its failed task, part, agent or described words
+  // waiting, checking for damage), or acts on what this contingency is about: its failed task, part, agent or described words
   // (after the renames, which bring the example's own failed task and part to the new ones). Words match on a
   // common stem of at least four letters ("bolts" and "bolt").
   bool concerns_this_case(const std::string& id) const {
@@ -494,9 +495,8 @@ class Adapter {
     if (objects.empty()) return true;
     if (case_words_.empty()) {
       const auto& c = req_.contingency;
-      std::string text = c.name + " " + c.description + " " + c.failed + " " + c.part + " " + c.agent;
-      if (auto part = cell_.find_part(c.part)) text += " " + cell_.part(*part).description;
-      for (auto& x : words(text)) case_words_.insert(std::move(x));
+      for (auto& x : words(c.name + " " + c.description + " " + c.failed + " " + c.part + " " + c.agent))
+        case_words_.insert(std::move(x));
     }
     const auto alike = [](const std::string& a, const std::string& b) {
       const std::size_t n = std::min(a.size(), b.size());

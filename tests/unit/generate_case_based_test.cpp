@@ -44,12 +44,13 @@ TEST(GenerateCaseBased, AMotionProcedureAdaptsToAnotherTaskOfTheSameCell) {
                                     .agent = "r1", .description = "the screw hits the cover's edge"});
   const auto proposal = proposal_for(r);
   ASSERT_TRUE(proposal.confident()) << test::notes_of(proposal);
-  // The ATV's engine collision failed an insert too, so it ranks first; the paper's Fig. 6 (part collision) second.
+  // The paper's Fig. 6 (part collision) ranks first; the ATV's engine collision failed an insert too, but its
+  // inspection of the frame rail is not about this contingency: it is left out, and its confidence drops.
   ASSERT_EQ(proposal.candidates.size(), 2u) << test::notes_of(proposal);
-  EXPECT_EQ(proposal.candidates[0].example_id, "atv_line_examples/recovery_engine_collision");
-  EXPECT_GT(proposal.candidates[0].score, proposal.candidates[1].score);
-  const auto& fig6 = proposal.candidates[1];
+  const auto& fig6 = proposal.candidates[0];
   EXPECT_EQ(fig6.example_id, "screw_cell_examples/recovery_part_collision") << test::notes_of(proposal);
+  EXPECT_EQ(proposal.candidates[1].example_id, "atv_line_examples/recovery_engine_collision");
+  EXPECT_GT(fig6.score, proposal.candidates[1].score);
   EXPECT_TRUE(fig6.valid());
   EXPECT_EQ(fig6.procedure.name, "recovery_screw_collision");
   const auto tasks = test::atomic_tasks(fig6.procedure);
@@ -62,14 +63,15 @@ TEST(GenerateCaseBased, AMotionProcedureAdaptsToAnotherTaskOfTheSameCell) {
   EXPECT_EQ(tasks[2].duration, 5) << "a re-attempt takes the failed task's time in the task model";
   EXPECT_EQ(fig6.procedure.contingency, r.contingency);
   EXPECT_NE(fig6.code.find("# contingency.failed: \"insert_screw1\""), std::string::npos) << fig6.code;
-  // Across cells: the ATV's arm_B1 (the agent concerned) is r1, its technician a human here; the re-attempt
-  // names the new failed task.
-  const auto engine = test::atomic_tasks(proposal.candidates[0].procedure);
-  ASSERT_EQ(engine.size(), 3u);
+  // Across cells: the ATV's arm_B1 (the agent concerned) is r1; the re-attempt names the new failed task.
+  const auto engine = test::atomic_tasks(proposal.candidates[1].procedure);
+  ASSERT_EQ(engine.size(), 2u) << proposal.candidates[1].code;
   EXPECT_EQ(engine[0].agent, "r1");
-  EXPECT_EQ(engine[1].agent, "H");
-  EXPECT_EQ(engine[2].id, "recovery-reattempt_insert_screw1");
-  EXPECT_EQ(engine[2].duration, 5);
+  EXPECT_EQ(engine[1].id, "recovery-reattempt_insert_screw1");
+  EXPECT_EQ(engine[1].duration, 5);
+  EXPECT_TRUE(std::ranges::any_of(proposal.candidates[1].notes, [](const std::string& n) {
+    return n.starts_with("left out recovery-inspect_frame_rail");
+  })) << test::notes_of(proposal);
   for (const auto& c : proposal.candidates) {
     EXPECT_GE(c.score, generate::CaseBasedGenerator::min_confidence);
     EXPECT_LE(c.score, 1.0);
