@@ -491,6 +491,12 @@ class Adapter {
   bool concerns_this_case(const std::string& id) const {
     const auto w = words(id);
     if (w.empty() || redo_verbs().contains(w.front())) return true;
+    // Doing again what the failed task does (fastening new bolts after a fastening failed) concerns it too; an
+    // inspection of something else does not, whatever inspection failed.
+    static const std::set<std::string> looking{"inspect", "check", "scan", "test", "verify", "examine"};
+    if (const auto failed = words(req_.contingency.failed);
+        !failed.empty() && failed.front() == w.front() && !looking.contains(w.front()))
+      return true;
     const auto objects = object_words(id);
     if (objects.empty()) return true;
     if (case_words_.empty()) {
@@ -538,8 +544,13 @@ class Adapter {
     } else {
       return;
     }
+    const auto agent_id = *cell_.find_agent(agent);
     for (auto task : tasks) {
       const std::string& name = cell_.node(task).name;
+      if (cell_.capability(task, agent_id)) {  // the agent taking over can do it already (another arm of the station)
+        notes_.push_back("model " + name + ": " + agent + " can do it already; no agent model needed");
+        continue;
+      }
       if (!models_.insert({name, agent}).second) continue;
       procedure::AddAgentModel n{name, agent, m.duration};
       if (scale && a_t_)

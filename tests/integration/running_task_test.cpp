@@ -61,7 +61,10 @@ TEST(ProposeRunningTask, AnInstructionHandingOverTheRunningFailedTaskIsValidInEv
   for (const auto& c : running_cases()) {
     SCOPED_TRACE(c.category);
     TempDir dir;
-    auto r = run_mend({"instruct", c.taker + " does the failed task instead (12 s).", example("atv.yaml"), "--at",
+    auto r = run_mend({"repo", "import", (source_dir() / "examples/repository/atv_part_engine_leak.py").string(),
+                       "--repo", (dir.path / "mend.db").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    r = run_mend({"instruct", c.taker + " does the failed task instead (12 s).", example("atv.yaml"), "--at",
                        c.at, "--contingency", contingency_file(dir, c).string(), "--repo",
                        (dir.path / "mend.db").string(), "--time-limit", "1", "--json"});
     ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
