@@ -265,9 +265,8 @@ TEST(CaseBasedDevSet, CandidatesAreValidAndHaveTheStepsTheSituationNeeds) {
             << valid << " with a valid best candidate, " << fitting << " with what the situation needs\n";
   for (const auto& [category, m] : met)
     std::cout << "  " << model::to_string(category) << ": " << m.first << "/" << m.second << "\n";
-  // Measured: 22 of 26 (the version before this dev set: 7 of 26 through `mend propose`). What it still misses
-  // is printed: no example re-attempts a connection, and the motion examples nearest to a placement have no
-  // retreat.
+  // Measured here (all 16 examples offered at once): 22 of 26. What it still misses is printed: no example
+  // re-attempts a connection, and the motion examples nearest to some placements have no retreat.
   std::cout << failures;
   EXPECT_GE(fitting, 22) << failures;
 }
