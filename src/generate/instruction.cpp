@@ -1,84 +1,28 @@
+// The step builder of the instruction reader: sentences into clauses, each clause into steps (who, what, how
+// long), steps into a procedure. Words and durations are in instruction_words, agents in instruction_agents,
+// tasks named in words in instruction_tasks.
 #include <mend/generate/instruction.hpp>
 #include <mend/model/diagnostic.hpp>
 #include <mend/model/number.hpp>
 #include <mend/procedure/validate.hpp>
 
 #include "cell_roles.hpp"
+#include "instruction_agents.hpp"
+#include "instruction_tasks.hpp"
+#include "instruction_words.hpp"
 
 #include <algorithm>
-#include <array>
-#include <cctype>
 #include <expected>
-#include <functional>
-#include <map>
 #include <set>
 
 namespace mend::generate {
 namespace {
 
-struct Token {
-  std::string text;   // as written
-  std::string lower;  // for matching
-  bool number = false;
-};
-
-using Tokens = std::vector<Token>;
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
-bool is_word_char(char c) {
-  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '\'';
-}
-
-// Words, numbers (a unit glued to a number is its own word: "10s" -> 10, s) and punctuation marks.
-Tokens tokenize(std::string_view text) {
-  Tokens out;
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const char c = text[i];
-    if (std::isspace(static_cast<unsigned char>(c))) {
-      ++i;
-    } else if (std::isdigit(static_cast<unsigned char>(c))) {
-      std::size_t j = i;
-      while (j < text.size() && (std::isdigit(static_cast<unsigned char>(text[j])) ||
-                                 (text[j] == '.' && j + 1 < text.size() && std::isdigit(static_cast<unsigned char>(text[j + 1])))))
-        ++j;
-      out.push_back({std::string(text.substr(i, j - i)), std::string(text.substr(i, j - i)), true});
-      i = j;
-    } else if (is_word_char(c)) {
-      std::size_t j = i;
-      while (j < text.size() && is_word_char(text[j])) ++j;
-      std::string word(text.substr(i, j - i));
-      while (!word.empty() && (word.back() == '-' || word.back() == '\'')) word.pop_back(), --j;
-      if (word.empty()) {
-        out.push_back({std::string(1, c), std::string(1, c)});
-        i = i + 1;
-        continue;
-      }
-      out.push_back({word, lower(word)});
-      i = j;
-    } else {
-      out.push_back({std::string(1, c), std::string(1, c)});
-      ++i;
-    }
-  }
-  return out;
-}
-
-std::string join(const Tokens& tokens, std::size_t from = 0, std::size_t to = std::string::npos) {
-  std::string out;
-  to = std::min(to, tokens.size());
-  for (std::size_t i = from; i < to; ++i) {
-    const bool tight = tokens[i].text == "," || tokens[i].text == ")" || (i > from && tokens[i - 1].text == "(");
-    if (!out.empty() && !tight) out += ' ';
-    out += tokens[i].text;
-  }
-  return out;
-}
+using detail::is;
+using detail::join;
+using detail::reads;
+using detail::Token;
+using detail::Tokens;
 
 std::string join_list(const std::vector<std::string>& parts, std::string_view separator) {
   std::string out;
@@ -86,26 +30,10 @@ std::string join_list(const std::vector<std::string>& parts, std::string_view se
   return out;
 }
 
-bool is(const Token& t, std::initializer_list<std::string_view> words) {
-  return std::ranges::find(words, std::string_view(t.lower)) != words.end();
-}
-
-// Whether the words starting at i read `phrase` ("at the same time").
-bool reads(const Tokens& t, std::size_t i, std::initializer_list<std::string_view> phrase) {
-  if (i + phrase.size() > t.size()) return false;
-  std::size_t k = i;
-  for (auto w : phrase)
-    if (t[k++].lower != w) return false;
-  return true;
-}
-
-// ---- Durations ----
-
-std::optional<double> unit_seconds(const Token& t) {
-  if (is(t, {"s", "sec", "secs", "second", "seconds"})) return 1.0;
-  if (is(t, {"min", "mins", "minute", "minutes"})) return 60.0;
-  if (is(t, {"h", "hr", "hrs", "hour", "hours"})) return 3600.0;
-  return std::nullopt;
+Tokens slice(const Tokens& t, std::size_t from, std::size_t to = std::string::npos) {
+  to = std::min(to, t.size());
+  from = std::min(from, to);
+  return Tokens(t.begin() + static_cast<std::ptrdiff_t>(from), t.begin() + static_cast<std::ptrdiff_t>(to));
 }
 
 // ---- Clauses and how they follow each other ----
@@ -115,6 +43,7 @@ enum class After { previous, together };  // in order after the previous step, o
 struct Clause {
   Tokens tokens;
   After relation = After::previous;
+  bool opens_sentence = false;  // a clause with no subject here is an order (the agent concerned does it)
 };
 
 // One leading order or concurrency phrase, removed; returns its relation when there was one.
@@ -125,12 +54,14 @@ std::optional<After> strip_marker(Tokens& t) {
     return relation;
   };
   if (t.empty()) return std::nullopt;
-  for (auto phrase : {std::initializer_list<std::string_view>{"after", "that"}, {"after", "this"}, {"and", "then"},
-                      {"once", "done"}, {"when", "done"}})
+  for (auto phrase : {std::initializer_list<std::string_view>{"after", "that"}, {"after", "this"}, {"after", "which"},
+                      {"and", "then"}, {"once", "done"}, {"when", "done"}, {"once", "that", "is", "done"}})
     if (reads(t, 0, phrase)) return drop(phrase.size(), After::previous);
   for (auto phrase : {std::initializer_list<std::string_view>{"at", "the", "same", "time"}, {"in", "parallel"}})
     if (reads(t, 0, phrase)) return drop(phrase.size(), After::together);
-  if (is(t[0], {"then", "next", "afterwards", "afterward", "finally", "first", "firstly", "subsequently", "lastly", "and"}))
+  if (is(t[0], {"then", "next", "afterwards", "afterward", "finally", "first", "firstly", "subsequently", "lastly", "and",
+                "second", "secondly", "third", "thirdly"}) &&
+      !(t.size() > 1 && t[0].lower == "second" && !is(t[1], {","})))
     return drop(1, After::previous);
   if (is(t[0], {"meanwhile", "simultaneously", "concurrently"})) return drop(1, After::together);
   return std::nullopt;
@@ -141,12 +72,25 @@ std::optional<After> strip_marker(Tokens& t) {
 constexpr std::size_t max_instruction_bytes = 16 * 1024;
 constexpr std::size_t max_sentence_words = 120;
 
+// How a clause names its agent: as a subject ("r2 is down"), as the object of an order ("Take r2 out of
+// service"), or not at all in an order ("Shut off the fuel supply": a step, never an agent state).
+enum class Mood { stated, order_to_agent, order };
+
+bool causative(const Token& t) { return is(t, {"have", "let", "get", "ask", "tell", "make", "instruct", "order"}); }
+
 class Reader {
  public:
-  explicit Reader(const Request& request) : req_(request), cell_(*request.cell) {
+  explicit Reader(const Request& request)
+      : req_(request),
+        cell_(*request.cell),
+        verbs_(cell_verbs(cell_)),
+        scene_{cell_, detail::involved_agent(cell_, req_.state, req_.contingency),
+               detail::contingency_station(cell_, req_.state, req_.contingency), cell_.find_node(req_.contingency.failed), verbs_} {
     for (const auto& n : cell_.nodes) taken_.insert(n.name);
-    involved_ = detail::involved_agent(cell_, req_.state, req_.contingency);
-    station_ = detail::contingency_station(cell_, req_.state, req_.contingency);
+    if (scene_.failed) {
+      const auto w = detail::words(cell_.node(*scene_.failed).name);
+      if (!w.empty()) failed_verb_ = w.front();
+    }
   }
 
   Reading read() {
@@ -157,17 +101,20 @@ class Reader {
                                  std::to_string(max_instruction_bytes) + " bytes)");
       return reading;
     }
-    const Tokens all = tokenize(req_.instruction);
+    const Tokens all = detail::tokenize(req_.instruction);
     // Sentences end at . ! ? ; (a decimal point is part of its number).
     std::vector<Clause> clauses;
     Tokens sentence;
     auto flush = [&] {
-      if (sentence.size() > max_sentence_words)
+      if (sentence.size() > max_sentence_words) {
         not_read_.push_back("a sentence of " + std::to_string(sentence.size()) + " words (\"" + model::excerpt(join(sentence), 60) +
                             "\"); write one step, or a few joined by 'then', per sentence (at most " +
                             std::to_string(max_sentence_words) + " words)");
-      else if (!sentence.empty())
+      } else if (!sentence.empty()) {
+        const std::size_t first = clauses.size();
         split_sentence(sentence, After::previous, clauses);
+        if (first < clauses.size()) clauses[first].opens_sentence = true;
+      }
       sentence.clear();
     };
     for (const auto& t : all) {
@@ -185,16 +132,37 @@ class Reader {
     return reading;
   }
 
+  [[nodiscard]] int estimated() const { return estimated_; }
+
  private:
+  // The verbs of the cell's task ids (B_insert_engine: insert), for lemmas.
+  static std::set<std::string> cell_verbs(const model::Cell& cell) {
+    std::set<std::string> out;
+    for (auto task : cell.atomic_tasks())
+      if (auto w = detail::words(cell.node(task).name); !w.empty()) out.insert(w.front());
+    return out;
+  }
+
   // ---- sentences into clauses ----
 
-  bool starts_agent(const Tokens& t, std::size_t i) const {
+  detail::AgentReading agents_at(const Tokens& t, std::size_t i) const { return detail::read_agents(scene_, t, i, last_agents_); }
+
+  // Whether a new clause starts at i: an agent followed by a verb, an order to an agent ("have the human
+  // check"), or a verb in the third person or followed by what a verb takes ("lifts it off", "fit a new one").
+  bool starts_clause(const Tokens& t, std::size_t i) const {
     if (i >= t.size()) return false;
-    std::size_t j = i;
-    if (is(t[j], {"the", "a", "an"})) ++j;
-    if (j >= t.size()) return false;
-    if (is(t[j], {"other", "another", "second", "same", "failed", "affected", "mobile"})) return true;
-    return cell_.find_agent(t[j].text) || find_agent_ci(t[j].lower) || role_of(t[j].lower).has_value();
+    if (auto who = agents_at(t, i); who.used > 0) return detail::verb_like(t, i + who.used, verbs_);
+    if (causative(t[i]) && agents_at(t, i + 1).used > 0) return true;
+    if (!detail::verb_like(t, i, verbs_)) return false;
+    if (detail::inflected(t[i], verbs_)) return true;
+    return i + 1 < t.size() && (detail::is_determiner(t[i + 1]) || detail::is_pronoun(t[i + 1]) || detail::is_particle(t[i + 1]));
+  }
+
+  // "r1 picks and places": the words before "and" are a subject and one verb, so the verbs share an object.
+  bool verbs_joined(const Tokens& t, std::size_t and_at) const {
+    if (and_at == 0 || !detail::verb_like(t, and_at - 1, verbs_)) return false;
+    if (and_at == 1) return true;
+    return agents_at(slice(t, 0, and_at - 1), 0).used == and_at - 1;
   }
 
   void split_sentence(Tokens t, After relation, std::vector<Clause>& out) {
@@ -213,13 +181,14 @@ class Reader {
       }
       return;
     }
-    // Markers inside: "X, then Y", "X and then Y", "X while Y", "Y after X", "X before Y", "X and <agent> Y".
+    // Markers inside: "X, then Y", "X and then Y", "X while Y", "Y after X", "X before Y", "X and <agent> Y",
+    // "X unbolts it, 6 s, and lifts it off", "X unclips it (5 s), straightens it (10 s)".
     for (std::size_t i = 1; i < t.size(); ++i) {
       const bool at_comma = t[i - 1].text == ",";
-      Tokens left(t.begin(), t.begin() + static_cast<std::ptrdiff_t>(i - (at_comma ? 1 : 0)));
-      Tokens right(t.begin() + static_cast<std::ptrdiff_t>(i), t.end());
+      Tokens left = slice(t, 0, i - (at_comma ? 1 : 0));
+      Tokens right = slice(t, i);
       if (is(t[i], {"then", "afterwards", "next", "finally"}) || reads(t, i, {"and", "then"}) ||
-          reads(t, i, {"after", "that"})) {
+          reads(t, i, {"after", "that"}) || reads(t, i, {"after", "which"})) {
         out.push_back({left, relation});
         split_sentence(right, After::previous, out);
         return;
@@ -230,20 +199,20 @@ class Reader {
         split_sentence(right, After::together, out);
         return;
       }
-      if (t[i].lower == "after" && starts_agent(t, i + 1)) {
+      if ((t[i].lower == "after" || t[i].lower == "before") && agents_at(t, i + 1).used > 0) {
         right.erase(right.begin());
-        split_sentence(right, relation, out);
-        out.push_back({left, After::previous});
+        if (t[i].lower == "after") {
+          split_sentence(right, relation, out);
+          out.push_back({left, After::previous});
+        } else {
+          out.push_back({left, relation});
+          split_sentence(right, After::previous, out);
+        }
         return;
       }
-      if (t[i].lower == "before" && starts_agent(t, i + 1)) {
-        right.erase(right.begin());
-        out.push_back({left, relation});
-        split_sentence(right, After::previous, out);
-        return;
-      }
-      if (t[i].lower == "and" && starts_agent(t, i + 1)) {
-        right.erase(right.begin());
+      const bool at_and = t[i].lower == "and" && starts_clause(t, i + 1) && !verbs_joined(t, i);
+      if (at_and || (at_comma && starts_clause(t, i))) {
+        if (at_and) right.erase(right.begin());
         out.push_back({left, relation});
         split_sentence(right, After::previous, out);
         return;
@@ -261,109 +230,500 @@ class Reader {
     out.push_back({t, relation});
   }
 
-  // ---- agents ----
+  // ---- steps ----
 
-  std::optional<model::AgentId> find_agent_ci(const std::string& word) const {
-    for (std::size_t i = 0; i < cell_.agents.size(); ++i)
-      if (lower(cell_.agents[i].name) == word) return model::AgentId{i};
-    return std::nullopt;
+  struct Step {
+    std::size_t number = 0;
+    std::string text;
+    After relation = After::previous;
+    std::optional<procedure::AddNode> task;       // parent and position filled in when the structure is built
+    std::vector<procedure::OperationKind> other;  // agent models and agent states
+  };
+
+  void fail(std::size_t number, const std::string& text, const std::string& what) {
+    not_read_.push_back("step " + std::to_string(number) + " (\"" + model::excerpt(text, 80) + "\"): " + what);
   }
 
-  static std::optional<model::AgentKind> role_of(const std::string& word) {
-    static const std::map<std::string, model::AgentKind> roles{
-        {"human", model::AgentKind::human},      {"person", model::AgentKind::human},
-        {"operator", model::AgentKind::human},   {"worker", model::AgentKind::human},
-        {"technician", model::AgentKind::human}, {"engineer", model::AgentKind::human},
-        {"robot", model::AgentKind::robot},      {"arm", model::AgentKind::robot},
-        {"cobot", model::AgentKind::robot},      {"manipulator", model::AgentKind::robot},
-        {"platform", model::AgentKind::mobile},  {"agv", model::AgentKind::mobile},
-        {"amr", model::AgentKind::mobile}};
-    auto it = roles.find(word);
-    return it == roles.end() ? std::nullopt : std::optional(it->second);
+  static std::string stopped_at(const Tokens& t, std::size_t i) {
+    return " (stopped at '" + model::excerpt(join(t, i, i + 6), 50) + "')";
   }
 
-  std::string agent_names(const std::vector<model::AgentId>& agents) const {
-    std::vector<std::string> names;
-    for (auto a : agents) names.push_back(cell_.agent(a).name);
-    return join_list(names, ", ");
-  }
+  const std::string& name_of(model::AgentId a) const { return cell_.agent(a).name; }
 
-  // Reads the agent phrase at the start of a step; sets `used` to the tokens it took. On failure the reason.
-  std::expected<model::AgentId, std::string> read_agent(const Tokens& t, std::size_t& used) {
-    std::size_t i = 0;
-    if (i < t.size() && is(t[i], {"it", "he", "she", "they"})) {
-      used = 1;
-      if (last_agent_) return *last_agent_;
-      if (involved_) return *involved_;
-      return std::unexpected("'" + t[i].text + "' refers to no agent named before");
+  void read_step(const Clause& clause, std::size_t number) {
+    Tokens t = clause.tokens;
+    while (!t.empty() && (t.front().text == "," || t.front().text == "(")) t.erase(t.begin());
+    if (t.empty()) return;
+    const std::string text = join(t);
+    if (is(t[0], {"if", "unless", "whenever"}) || reads(t, 0, {"in", "case"})) {
+      fail(number, text, "a condition is not read" + stopped_at(t, 0) + "; write only the steps to take");
+      return;
     }
-    if (i < t.size() && is(t[i], {"the", "a", "an"})) ++i;
-    enum class Which { any, other, same } which = Which::any;
-    if (i < t.size() && is(t[i], {"other", "another", "second"})) which = Which::other, ++i;
-    else if (i < t.size() && is(t[i], {"same", "failed", "affected"})) which = Which::same, ++i;
-    if (i >= t.size()) return std::unexpected("no agent");
-    // An agent's id, alone or after its role ("robot r1").
-    if (auto id = cell_.find_agent(t[i].text) ? cell_.find_agent(t[i].text) : find_agent_ci(t[i].lower)) {
-      used = i + 1;
-      return *id;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (is(t[i], {"not", "don't", "doesn't", "never", "mustn't", "shouldn't", "cannot", "can't"}) &&
+          !(t[i].lower == "not" && i + 1 < t.size() && is(t[i + 1], {"available"}))) {
+        fail(number, text, "a negation is not read" + stopped_at(t, i) + "; say what is to be done");
+        return;
+      }
+    // How long: every duration, taken out of the words.
+    std::optional<std::size_t> count_at;
+    const auto durations = detail::find_durations(t, count_at);
+    if (count_at) {
+      fail(number, text, "'" + join(t, *count_at, *count_at + 2) +
+                             "' is a number but not a duration; a repetition is not read, write each step (durations like '10 s' or '2 min')");
+      return;
     }
-    std::optional<model::AgentKind> kind;
-    if (t[i].lower == "mobile" && i + 1 < t.size() && is(t[i + 1], {"platform", "robot", "base"})) {
-      kind = model::AgentKind::mobile;
-      i += 2;
-    } else if ((kind = role_of(t[i].lower))) {
-      ++i;
+    std::vector<double> seconds;
+    for (const auto& d : durations) {
+      seconds.push_back(d.seconds);
+      if (d.range)
+        notes_.push_back("step " + std::to_string(number) + ": '" + join(t, d.from, d.to) + "' read as " +
+                         model::format_number(d.seconds) + " s, the middle of the range");
+    }
+    for (auto d = durations.rbegin(); d != durations.rend(); ++d)
+      t.erase(t.begin() + static_cast<std::ptrdiff_t>(d->from), t.begin() + static_cast<std::ptrdiff_t>(d->to));
+    std::erase_if(t, [](const Token& x) { return x.text == "(" || x.text == ")"; });
+    while (!t.empty() && (t.back().text == "," || is(t.back(), {"and", "or", "each", "respectively"}))) t.pop_back();
+    if (t.empty()) {
+      fail(number, text, "a duration with no step; say who does what, e.g. 'r1 moves away (10 s)'");
+      return;
+    }
+    // Who: a subject, an order to an agent ("have H check", "stop the arm"), or none (the clause before's
+    // agent, or for an order the agent concerned).
+    const std::vector<model::AgentId> before = last_agents_;
+    std::vector<model::AgentId> agents;
+    Tokens verb_phrase;
+    Mood mood = Mood::stated;
+    auto take = [&](const detail::AgentReading& who, std::size_t at) {
+      notes_.insert(notes_.end(), who.notes.begin(), who.notes.end());
+      if (!who.error.empty()) {
+        fail(number, text, "could not tell who: " + who.error + stopped_at(t, at));
+        return false;
+      }
+      agents = who.agents;
+      return true;
+    };
+    if (auto who = agents_at(t, 0); who.used > 0) {
+      if (!take(who, 0)) return;
+      verb_phrase = slice(t, who.used);
+    } else if (causative(t[0]) && agents_at(t, 1).used > 0) {
+      who = agents_at(t, 1);
+      if (!take(who, 1)) return;
+      std::size_t from = 1 + who.used;
+      if (from < t.size() && t[from].lower == "to") ++from;
+      verb_phrase = slice(t, from);
+    } else if (t[0].text.find('_') != std::string::npos || std::ranges::any_of(t[0].text, [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }) ||
+               (!detail::verb_like(t, 0, verbs_) && detail::inflected(t.size() > 1 ? t[1] : t[0], verbs_) && t.size() > 1)) {
+      fail(number, text, "could not tell who: '" + t[0].text + "' is neither an agent of the cell (" +
+                             detail::agent_names(cell_, all_agents()) + ") nor a role (the human, the robot, the mobile platform)" +
+                             stopped_at(t, 0));
+      return;
     } else {
-      return std::unexpected("'" + t[i].text + "' is neither an agent of the cell (" + agent_names(all_agents()) +
-                             ") nor a role (the human, the robot, the mobile platform)");
-    }
-    if (i < t.size()) {
-      if (auto id = cell_.find_agent(t[i].text); id && cell_.agent(*id).kind == *kind) {
-        used = i + 1;
-        return *id;
+      // An order ("Stop the arm", "Pull r1 back", "Shut down r2", "Take arm_D2 out of service"): the agent
+      // named after the verb is the one meant. A verb in the third person has the subject of the clause before.
+      const std::string verb = detail::lemma(t[0].lower, verbs_);
+      const std::size_t at = t.size() > 2 && detail::is_particle(t[1]) ? 2 : 1;
+      detail::AgentReading object;
+      static const std::set<std::string> on_agents{"stop", "halt", "pause", "freeze", "pull", "move", "retract", "park",
+                                                   "home", "rehome", "reset", "restart", "resume", "jog", "back", "mark",
+                                                   "take", "put", "shut", "switch", "turn", "power", "lock", "tag", "disable",
+                                                   "deactivate", "isolate", "enable", "reactivate", "set", "declare", "flag"};
+      if (!detail::inflected(t[0], verbs_) && on_agents.contains(verb) && at < t.size() && !detail::is_pronoun(t[at]))
+        object = agents_at(t, at);
+      if (object.used > 0 && object.error.empty()) {
+        mood = Mood::order_to_agent;
+        take(object, at);
+        verb_phrase = slice(t, 0, at);
+        const Tokens rest = slice(t, at + object.used);
+        verb_phrase.insert(verb_phrase.end(), rest.begin(), rest.end());
+      } else {
+        if (!detail::inflected(t[0], verbs_)) mood = Mood::order;
+        if (!clause.opens_sentence && !before.empty()) agents = before;
+        else if (scene_.involved) agents = {*scene_.involved};
+        if (agents.empty()) {
+          fail(number, text, "could not tell who: no agent named and the contingency concerns none; say who, e.g. 'r1 moves away'");
+          return;
+        }
+        verb_phrase = t;
       }
     }
-    std::optional<std::string> station;
-    if (i + 1 < t.size() && is(t[i], {"at", "of", "from", "in"}) && t[i + 1].lower == "station" && i + 2 < t.size()) {
-      station = t[i + 2].text;
-      i += 3;
+    last_agents_ = agents;
+    Step step{number, text, clause.relation, {}, {}};
+    std::size_t i = 0;
+    while (i < verb_phrase.size() &&
+           (detail::is_adverb(verb_phrase[i]) || is(verb_phrase[i], {"will", "should", "must", "can", "shall", "may", "could", "would"}) ||
+            (is(verb_phrase[i], {"needs", "need", "has", "have", "is", "are"}) && i + 1 < verb_phrase.size() && verb_phrase[i + 1].lower == "to") ||
+            (verb_phrase[i].lower == "to" && i > 0)))
+      ++i;
+    if (i >= verb_phrase.size()) {
+      fail(number, text, "no action after the agent; say what it does, e.g. 'checks for damage'");
+      return;
     }
-    used = i;
-    const std::string role = std::string(model::to_string(*kind)) + (station ? " at station " + *station : "");
-    std::vector<model::AgentId> fits;
-    for (auto a : all_agents()) {
-      const auto& agent = cell_.agent(a);
-      if (agent.kind != *kind) continue;
-      if (station && lower(agent.station.value_or("")) != lower(*station)) continue;
-      if (which == Which::other && involved_ && a == *involved_) continue;
-      if (which == Which::same && (!involved_ || a != *involved_)) continue;
-      fits.push_back(a);
+    if (mood != Mood::order && read_agent_state(verb_phrase, i, mood == Mood::order_to_agent, agents, seconds, step)) return finish(std::move(step));
+    if (read_takeover(verb_phrase, i, agents, before, seconds, step)) return finish(std::move(step));
+    read_task(verb_phrase, i, agents, seconds, step);
+  }
+
+  void finish(Step step) {
+    if (!step.other.empty()) steps_.push_back(std::move(step));
+  }
+
+  // "r2 is down", "r2 is unavailable for 5 min", "tech_E is on a break", "arm_D2 breaks down", "r2 has stopped
+  // responding", "tech_E leaves", "Take arm_D2 out of service", "Mark r2 as unavailable", "r2 is available again",
+  // "tech_K is back in 10 minutes" (away until then).
+  bool read_agent_state(const Tokens& v, std::size_t i, bool order, const std::vector<model::AgentId>& agents,
+                        const std::vector<double>& seconds, Step& step) {
+    auto word = [&](std::size_t k) { return k < v.size() ? v[k].lower : std::string(); };
+    auto lemma = [&](std::size_t k) { return k < v.size() ? detail::lemma(v[k].lower, verbs_) : std::string(); };
+    static const std::set<std::string> away{"unavailable", "down", "offline", "broken", "away", "faulty", "blocked", "sick",
+                                            "ill", "absent", "injured", "gone", "missing", "disabled", "defective", "busy",
+                                            "out", "unresponsive", "dead", "hurt", "unwell", "off"};
+    static const std::set<std::string> back{"available", "back", "online", "repaired", "fixed", "operational", "ready"};
+    static const std::set<std::string> faults{"fault", "failure", "problem", "breakdown", "malfunction", "error", "defect",
+                                              "issue", "accident", "injury", "emergency", "crash"};
+    std::optional<std::string> state;
+    std::size_t k = i;
+    // The state a word or phrase at k names, and where it ends.
+    auto state_words = [&](std::size_t at) -> std::optional<std::pair<std::string, std::size_t>> {
+      if (word(at) == "not" && word(at + 1) == "available") return std::pair{std::string("unavailable"), at + 2};
+      if (word(at) == "out" && word(at + 1) == "of") return std::pair{std::string("unavailable"), std::min(v.size(), at + 3)};
+      if (word(at) == "on" && (is(v.size() > at + 1 ? v[at + 1] : Token{}, {"break", "leave", "lunch", "holiday", "vacation"}) ||
+                               (word(at + 1) == "a" && is(v.size() > at + 2 ? v[at + 2] : Token{}, {"break", "leave"}))))
+        return std::pair{std::string("unavailable"), at + (word(at + 1) == "a" ? 3 : 2)};
+      if (word(at) == "at" && word(at + 1) == "lunch") return std::pair{std::string("unavailable"), at + 2};
+      if (is(v.size() > at ? v[at] : Token{}, {"taken", "called", "shut", "switched", "locked", "powered", "sent"}))
+        return std::pair{std::string("unavailable"), std::min(v.size(), at + 2)};
+      if (away.contains(word(at))) return std::pair{std::string("unavailable"), at + 1};
+      if (back.contains(word(at)) || (word(at) == "in" && word(at + 1) == "service"))
+        return std::pair{std::string("available"), at + (word(at) == "in" ? 2 : 1)};
+      return std::nullopt;
+    };
+    const std::string verb = lemma(k);
+    if (order) {
+      if (is(v[k], {"take", "put"}) && (word(k + 1) == "out" || word(k + 1) == "offline"))
+        state = "unavailable", k += word(k + 2) == "of" ? 4 : 2;
+      else if (is(v[k], {"bring", "put"}) && word(k + 1) == "back") state = "available", k += 2;
+      else if (is(v[k], {"mark", "set", "declare", "flag", "consider", "report", "treat", "list"})) {
+        ++k;
+        if (word(k) == "as") ++k;
+        if (auto s = state_words(k)) state = s->first, k = s->second;
+      } else if (is(v[k], {"shut", "switch", "turn", "power", "lock", "tag"}) && is(v.size() > k + 1 ? v[k + 1] : Token{}, {"down", "off", "out"}))
+        state = "unavailable", k += 2;
+      else if (is(v[k], {"disable", "deactivate", "isolate"})) state = "unavailable", ++k;
+      else if (is(v[k], {"enable", "reactivate"})) state = "available", ++k;
     }
-    if (fits.empty())
-      return std::unexpected("the cell has no " + std::string(which == Which::other ? "other " : "") + role +
-                             (which == Which::same ? " that the contingency concerns" : ""));
-    if (fits.size() == 1) return fits.front();
-    // Several fit: the agent the contingency concerns, else the one at its station, else one able to do the failed task.
-    std::vector<std::function<bool(model::AgentId)>> preferences{
-        [&](model::AgentId a) { return which != Which::other && involved_ && a == *involved_; },
-        [&](model::AgentId a) { return station_ && cell_.agent(a).station == station_; },
-        [&](model::AgentId a) { return can_do_failed(a); }};
-    for (const auto& prefer : preferences) {
-      std::vector<model::AgentId> preferred;
-      std::ranges::copy_if(fits, std::back_inserter(preferred), prefer);
-      if (preferred.size() == 1) {
-        notes_.push_back("'" + join(t, 0, used) + "' read as " + cell_.agent(preferred.front()).name);
-        return preferred.front();
+    if (!state) {
+      std::size_t j = k;
+      if (verb == "have" && detail::lemma(word(j + 1), verbs_) != word(j + 1) && !is(v.size() > j + 1 ? v[j + 1] : Token{}, {"a", "an", "some"}))
+        ++j;  // "has stopped responding", "has broken down": read the participle
+      const std::string base = lemma(j);
+      if (is(Token{base, base}, {"be", "become", "go", "get", "stay", "remain", "seem", "fall"})) {
+        std::size_t at = j + 1;
+        while (at < v.size() && is(v[at], {"now", "temporarily", "currently", "still", "completely", "also", "been", "being", "totally", "again"})) ++at;
+        if (auto s = state_words(at)) state = s->first, k = s->second;
+        else if (base == "go" && is(v.size() > j + 1 ? v[j + 1] : Token{}, {"home", "offline", "down", "away", "out"})) state = "unavailable", k = j + 2;
+      } else if ((base == "break" || base == "shut" || base == "power") && is(v.size() > j + 1 ? v[j + 1] : Token{}, {"down", "off"})) {
+        state = "unavailable", k = j + 2;
+      } else if (is(Token{base, base}, {"fail", "crash", "fault", "malfunction", "die", "collapse", "faint"})) {
+        state = "unavailable", k = j + 1;
+      } else if (base == "have" && is(v.size() > j + 1 ? v[j + 1] : Token{}, {"a", "an", "some"}) && faults.contains(word(j + 2))) {
+        state = "unavailable", k = j + 3;
+      } else if (is(Token{base, base}, {"stop", "cease", "quit"}) &&
+                 is(Token{lemma(j + 1), lemma(j + 1)}, {"work", "respond", "function", "run", "operate"})) {
+        state = "unavailable", k = j + 2;
+      } else if (base == "leave" && (j + 1 == v.size() || is(v[j + 1], {"the", "work", "early"}))) {
+        state = "unavailable", k = v.size();
+      } else if (is(Token{base, base}, {"step", "drop", "walk"}) && is(v.size() > j + 1 ? v[j + 1] : Token{}, {"out", "away"})) {
+        state = "unavailable", k = j + 2;
+      } else if ((base == "return" || base == "recover") && (j + 1 == v.size() || is(v[j + 1], {"to", "back"}))) {
+        state = "available", k = v.size();
+      } else if (base == "come" && word(j + 1) == "back") {
+        state = "available", k = j + 2;
       }
-      if (!preferred.empty()) fits = preferred;
     }
-    if (which == Which::other && !fits.empty()) {  // any other one will do: the first in the cell
-      notes_.push_back("'" + join(t, 0, used) + "' read as " + cell_.agent(fits.front()).name + " (of " +
-                       agent_names(fits) + ")");
-      return fits.front();
+    if (!state) return false;
+    if (seconds.size() > 1) {
+      fail(step.number, step.text, "two durations for one time away; give one");
+      return true;
     }
-    return std::unexpected("'" + join(t, 0, used) + "' fits " + std::to_string(fits.size()) + " agents (" +
-                           agent_names(fits) + "); name one");
+    // "back in 10 minutes": away until then.
+    if (*state == "available" && !seconds.empty()) state = "unavailable";
+    Tokens rest = slice(v, k);
+    while (!rest.empty() && (detail::is_adverb(rest.front()) || rest.front().text == ",")) rest.erase(rest.begin());
+    const bool open_ended = reads(rest, 0, {"until", "further", "notice"}) || reads(rest, 0, {"for", "the", "rest"}) ||
+                            reads(rest, 0, {"indefinitely"}) || reads(rest, 0, {"for", "now"}) || reads(rest, 0, {"for", "good"}) ||
+                            reads(rest, 0, {"for", "the", "time", "being"}) || reads(rest, 0, {"until", "it"}) ||
+                            reads(rest, 0, {"until", "repaired"}) || reads(rest, 0, {"until", "fixed"});
+    if (!rest.empty() && !open_ended)
+      notes_.push_back("step " + std::to_string(step.number) + ": '" + join(rest) + "' after the agent's state is not read");
+    for (auto agent : agents) {
+      procedure::SetAgentState s{name_of(agent), *state, std::nullopt};
+      if (!seconds.empty() && *state == "unavailable") {
+        const double now = req_.state ? req_.state->now : 0;
+        s.until = now + seconds.front();
+        notes_.push_back("step " + std::to_string(step.number) + ": " + s.agent + " away until " +
+                         model::format_number(*s.until) + " (now + " + model::format_number(seconds.front()) + " s)");
+      } else if (*state == "unavailable") {
+        notes_.push_back("step " + std::to_string(step.number) + ": " + s.agent + " away with no return time");
+      }
+      step.other.push_back(s);
+    }
+    return true;
+  }
+
+  // The tasks still to do of `owner` that `taker` cannot do yet.
+  std::vector<model::NodeId> open_tasks_of(model::AgentId owner, model::AgentId taker) const {
+    std::vector<model::NodeId> out;
+    for (auto task : cell_.atomic_tasks()) {
+      const auto status = req_.state ? req_.state->status(task) : model::TaskStatus::pending;
+      if (status == model::TaskStatus::done || status == model::TaskStatus::running) continue;
+      if (cell_.capability(task, owner) && !cell_.capability(task, taker)) out.push_back(task);
+    }
+    return out;
+  }
+
+  // A task named in words ("routing the harness"), or a located question when several fit equally.
+  std::optional<model::NodeId> named_task(const Tokens& words, Step& step, double at_least) {
+    const auto ranked = detail::rank_tasks(cell_, words);
+    if (ranked.empty() || ranked.front().score < at_least) return std::nullopt;
+    if (const std::size_t tied = detail::tied_best(ranked); tied > 1) {
+      std::vector<std::string> names;
+      for (std::size_t n = 0; n < tied; ++n) names.push_back(cell_.node(ranked[n].task).name);
+      fail(step.number, step.text, "which task is '" + join(words) + "'? it fits " + join_list(names, ", ") +
+                                       " equally; name one, e.g. '" + names.front() + "'");
+      asked_ = true;
+      return std::nullopt;
+    }
+    notes_.push_back("step " + std::to_string(step.number) + ": '" + join(words) + "' read as the task " +
+                     cell_.node(ranked.front().task).name);
+    return ranked.front().task;
+  }
+
+  // "H takes over screw_screw1 (12 s)", "H does the failed task instead", "the human takes over the tasks of
+  // r2" / "r2's tasks" / "its work", "arm_D1 covers for arm_D2", "tech_X stands in for tech_E", "tech_X takes
+  // over routing the harness".
+  bool read_takeover(const Tokens& v, std::size_t i, const std::vector<model::AgentId>& agents,
+                     const std::vector<model::AgentId>& before, const std::vector<double>& seconds, Step& step) {
+    auto word = [&](std::size_t k) { return k < v.size() ? v[k].lower : std::string(); };
+    const std::string verb = detail::lemma(word(i), verbs_);
+    std::size_t from = 0;
+    bool agent_only = false;  // "covers for", "replaces": only an agent as the object makes it a takeover
+    bool loose = false;       // "does", "handles": an object that is no task is an ordinary step
+    if (verb == "take" && (word(i + 1) == "over" || word(i + 1) == "on")) from = i + 2;
+    else if (verb == "take" && word(i + 1) == "care" && word(i + 2) == "of") from = i + 3;
+    else if (is(Token{verb, verb}, {"cover", "substitute", "sub", "deputize"}) && word(i + 1) == "for") from = i + 2, agent_only = true;
+    else if (is(Token{verb, verb}, {"stand", "fill", "step"}) && word(i + 1) == "in" && word(i + 2) == "for") from = i + 3, agent_only = true;
+    else if (is(Token{verb, verb}, {"replace", "relieve"}) && i + 1 < v.size() && cell_.find_agent(v[i + 1].text.substr(0, v[i + 1].text.find('\'')))) from = i + 1, agent_only = true;
+    else if (is(Token{verb, verb}, {"do", "perform", "handle", "cover"})) from = i + 1, loose = true;
+    else return false;
+    Tokens object = slice(v, from);
+    if (auto until = std::ranges::find_if(object, [](const Token& x) { return is(x, {"until", "while", "till"}); }); until != object.end())
+      object.erase(until, object.end());
+    while (!object.empty() && (detail::is_adverb(object.back()) || is(object.back(), {"too", "also", "as", "well"}))) object.pop_back();
+    bool possessive = false;
+    for (auto& x : object)
+      if (x.lower.ends_with("'s")) x.text.resize(x.text.size() - 2), x.lower.resize(x.lower.size() - 2), possessive = true;
+    auto tasks_word = [](const Token& x) { return is(x, {"tasks", "task", "work", "job", "jobs", "duties", "duty", "place", "role"}); };
+    std::vector<model::NodeId> tasks;
+    std::optional<model::AgentId> owner;  // whose work it was, for the estimate
+    if (object.empty()) {
+      if (loose || agent_only) return false;
+      fail(step.number, step.text, "takes over what? name a task, \"the failed task\" or \"the tasks of AGENT\"");
+      return true;
+    }
+    if (reads(object, 0, {"the", "failed", "task"}) || reads(object, 0, {"the", "failed", "one"}) || reads(object, 0, {"the", "task", "that", "failed"})) {
+      if (!scene_.failed) {
+        fail(step.number, step.text, "the contingency names no failed task");
+        return true;
+      }
+      tasks = cell_.atomic_tasks(*scene_.failed);
+      owner = scene_.involved;
+    } else if (is(object[0], {"its", "his", "her", "their"}) && object.size() == 2 && tasks_word(object[1])) {
+      if (before.empty() && !scene_.involved) {
+        fail(step.number, step.text, "'" + join(object) + "' refers to no agent named before");
+        return true;
+      }
+      owner = before.empty() ? *scene_.involved : before.front();
+    } else {
+      std::size_t at = 0;
+      if (reads(object, 0, {"the"}) && object.size() > 2 && tasks_word(object[1]) && object[2].lower == "of") at = 3;
+      else if (object.size() > 1 && tasks_word(object[0]) && object[1].lower == "of") at = 2;
+      const auto who = detail::read_agents(scene_, object, at, before);
+      const std::size_t end = at + who.used;
+      const bool whole = who.used > 0 && who.error.empty() &&
+                         (end == object.size() || (end + 1 == object.size() && tasks_word(object[end]) && (possessive || at == 0)));
+      if (whole && who.agents.size() == 1 && (at > 0 || possessive || end == object.size())) {
+        owner = who.agents.front();
+        if (std::ranges::find(agents, *owner) != agents.end()) {
+          if (agent_only || loose) return false;
+          fail(step.number, step.text, name_of(*owner) + " cannot take over its own tasks");
+          return true;
+        }
+      } else if (agent_only) {
+        return false;
+      } else if (object.size() == 1 && detail::task_by_id(cell_, object[0])) {
+        tasks.push_back(*detail::task_by_id(cell_, object[0]));
+      } else if (auto task = named_task(object, step, 0.3)) {
+        tasks.push_back(*task);
+      } else if (asked_) {
+        return true;
+      } else if (loose) {
+        return false;
+      } else {
+        fail(step.number, step.text, "'" + join(object) + "' names no task of the cell; name a task id, \"the failed task\" or \"the tasks of AGENT\"");
+        return true;
+      }
+    }
+    for (auto taker : agents) {
+      std::vector<model::NodeId> handed = tasks;
+      if (owner && tasks.empty()) {
+        handed = open_tasks_of(*owner, taker);
+        if (handed.empty()) {
+          fail(step.number, step.text, name_of(*owner) + " has no task left that " + name_of(taker) + " cannot do already");
+          return true;
+        }
+      }
+      if (seconds.size() > 1) {
+        fail(step.number, step.text, "two durations for one takeover; give one");
+        return true;
+      }
+      for (auto task : handed)
+        if (!add_model(task, taker, owner, seconds.empty() ? std::nullopt : std::optional(seconds.front()), step)) return true;
+    }
+    return true;
+  }
+
+  // One agent model: `taker` does `task`, in the time given or (estimated) the time of whose work it was.
+  bool add_model(model::NodeId task, model::AgentId taker, std::optional<model::AgentId> owner, std::optional<double> d, Step& step) {
+    const auto& node = cell_.node(task);
+    if (node.kind != model::NodeKind::atomic) {
+      fail(step.number, step.text, "'" + node.name + "' is not an atomic task; an agent takes over atomic tasks");
+      return false;
+    }
+    if (cell_.capability(task, taker)) {
+      fail(step.number, step.text, name_of(taker) + " can already do " + node.name + "; nothing to take over");
+      return false;
+    }
+    const auto status = req_.state ? req_.state->status(task) : model::TaskStatus::pending;
+    if (status == model::TaskStatus::done) {
+      fail(step.number, step.text, node.name + " is done already; nothing to take over");
+      return false;
+    }
+    if (!d) {
+      if (owner) d = detail::duration_of(cell_, task, *owner);
+      if (!d) d = node.fastest_duration();
+      if (!d) {
+        fail(step.number, step.text, "no duration for " + node.name + " and none in the task model; add one, e.g. '(10 s)'");
+        return false;
+      }
+      estimated_++;
+      notes_.push_back("step " + std::to_string(step.number) + ": " + node.name + " takes " + name_of(taker) + " " +
+                       model::format_number(*d) + " s, estimated as the task model's time for it");
+    }
+    step.other.push_back(procedure::AddAgentModel{node.name, name_of(taker), d});
+    return true;
+  }
+
+  std::string unique_id(const std::string& wanted) {
+    std::string id = wanted;
+    for (int n = 2; !taken_.insert(id).second; ++n) id = wanted + "_" + std::to_string(n);
+    return id;
+  }
+
+  void read_task(const Tokens& v, std::size_t i, const std::vector<model::AgentId>& agents, const std::vector<double>& seconds,
+                 Step& step) {
+    if (!std::isalpha(static_cast<unsigned char>(v[i].lower[0]))) {
+      fail(step.number, step.text, "no action after the agent" + stopped_at(v, i) + "; say what it does, e.g. 'checks for damage'");
+      return;
+    }
+    const std::size_t verb_at = i;
+    // The verbs: "picks and places", "unclips, straightens and routes".
+    std::vector<std::string> verbs{detail::lemma(v[i++].lower, verbs_)};
+    while (i + 1 < v.size() && (v[i].lower == "and" || v[i].text == ",") && detail::verb_like(v, i + 1, verbs_) &&
+           !detail::is_particle(v[i + 1]))
+      verbs.push_back(detail::lemma(v[i + 1].lower, verbs_)), i += 2;
+    // "X screws in screw1 instead": a task of the cell another agent does.
+    if (std::ranges::any_of(v, [](const Token& x) { return x.lower == "instead"; }) && verbs.size() == 1) {
+      Tokens words = slice(v, verb_at);
+      std::erase_if(words, [](const Token& x) { return x.lower == "instead"; });
+      const auto ranked = detail::rank_tasks(cell_, words);
+      if (!ranked.empty() && ranked.front().score >= 0.5 && detail::tied_best(ranked) == 1 &&
+          std::ranges::none_of(agents, [&](model::AgentId a) { return cell_.capability(ranked.front().task, a) != nullptr; })) {
+        notes_.push_back("step " + std::to_string(step.number) + ": '" + join(words) + "' read as taking over " +
+                         cell_.node(ranked.front().task).name);
+        if (seconds.size() > 1) {
+          fail(step.number, step.text, "two durations for one takeover; give one");
+          return;
+        }
+        for (auto a : agents)
+          if (!add_model(ranked.front().task, a, scene_.involved, seconds.empty() ? std::nullopt : std::optional(seconds.front()), step)) return;
+        finish(std::move(step));
+        return;
+      }
+    }
+    std::string particle;
+    if (i < v.size() && detail::is_particle(v[i]) && !(i + 1 < v.size() && v[i].lower == "in" && detail::is_determiner(v[i + 1])))
+      particle = v[i++].lower;
+    auto noun_phrase = [&] {
+      std::vector<std::string> np;
+      while (i < v.size() && v[i].text != "," && !detail::is_preposition(v[i]) && v[i].lower != "and" && np.size() < 3) {
+        if (is(v[i], {"is", "are", "was", "were"})) break;
+        const Token& w = v[i++];
+        if (detail::is_determiner(w) || detail::is_pronoun(w) || detail::is_adverb(w) || w.lower == "again") continue;
+        if (w.number) {  // a measure: "the 3 mm pin"
+          if (i < v.size() && !detail::is_preposition(v[i]) && v[i].text != ",") ++i;
+          continue;
+        }
+        if (detail::is_particle(w) && particle.empty() && (i == v.size() || detail::is_preposition(v[i]) || v[i].text == ",")) {
+          particle = w.lower;  // "take the wheel off", "lifts it off"
+          continue;
+        }
+        if (auto s = detail::slug(w.lower); !s.empty()) np.push_back(s);
+      }
+      return np;
+    };
+    auto np = noun_phrase();
+    if (np.empty() && particle.empty() && i < v.size() && detail::is_preposition(v[i])) {
+      ++i;
+      np = noun_phrase();
+    }
+    if (seconds.size() > 1 && seconds.size() != verbs.size()) {
+      fail(step.number, step.text, std::to_string(seconds.size()) + " durations for " + std::to_string(verbs.size()) +
+                                       (verbs.size() == 1 ? " action" : " actions") + "; give one per step");
+      return;
+    }
+    if (seconds.size() == 1 && verbs.size() > 1) {
+      fail(step.number, step.text, std::to_string(verbs.size()) + " actions (" + join_list(verbs, ", ") +
+                                       ") and one duration; give one each, e.g. '8 s and 8 s'");
+      return;
+    }
+    for (std::size_t n = 0; n < verbs.size(); ++n) {
+      std::vector<std::string> parts = canonical(verbs[n], n + 1 == verbs.size() ? particle : std::string());
+      parts.insert(parts.end(), np.begin(), np.end());
+      const std::string wanted = "recovery-" + join_list(parts, "_");
+      for (std::size_t a = 0; a < agents.size(); ++a) {
+        const std::string id = unique_id(wanted);
+        std::optional<double> d = seconds.empty() ? std::nullopt : std::optional(seconds[std::min(n, seconds.size() - 1)]);
+        if (!d && !(d = estimate(id, agents[a], step))) return;
+        Step one{step.number, step.text, a > 0 ? After::together : (n == 0 ? step.relation : After::previous), {}, {}};
+        one.task = procedure::AddNode{{}, id, "atomic", name_of(agents[a]), d, std::nullopt};
+        steps_.push_back(std::move(one));
+      }
+    }
+  }
+
+  // The id words of a verb and its particle, with the motions that have a meaning of their own named alike:
+  // waiting ("pauses", "holds still", "stands by") is wait, retreating ("backs off", "withdraws") is move_away.
+  static std::vector<std::string> canonical(const std::string& verb, const std::string& particle) {
+    if (is(Token{verb, verb}, {"pause", "idle", "standby", "freeze"}) || (verb == "hold" && particle.empty()) ||
+        (verb == "stand" && particle == "by") || (verb == "stay" && particle.empty()))
+      return {"wait"};
+    if (is(Token{verb, verb}, {"retreat", "withdraw"}) || (verb == "back" && (particle.empty() || is(Token{particle, particle}, {"off", "away", "up", "out"}))) ||
+        (verb == "step" && is(Token{particle, particle}, {"back", "away", "aside"})))
+      return {"move", "away"};
+    std::vector<std::string> out{detail::slug(verb)};
+    if (!particle.empty()) out.push_back(particle);
+    return out;
   }
 
   std::vector<model::AgentId> all_agents() const {
@@ -372,255 +732,23 @@ class Reader {
     return out;
   }
 
-  bool can_do_failed(model::AgentId a) const {
-    auto failed = cell_.find_node(req_.contingency.failed);
-    return failed && std::ranges::any_of(cell_.atomic_tasks(*failed), [&](model::NodeId t) { return cell_.capability(t, a); });
-  }
-
-  // ---- steps ----
-
-  struct Step {
-    std::size_t number = 0;
-    std::string text;
-    After relation = After::previous;
-    std::optional<procedure::AddNode> task;  // parent and position filled in when the structure is built
-    std::vector<procedure::OperationKind> other;  // agent models and agent states
-  };
-
-  void fail(std::size_t number, const std::string& text, const std::string& what) {
-    not_read_.push_back("step " + std::to_string(number) + " (\"" + model::excerpt(text, 80) + "\"): " + what);
-  }
-
-  // Removes the one duration of a step ("(10 s)", ", 6 s", "for 2 min", "takes about 5 seconds"); a number that
-  // is not a duration, or a second duration, is reported.
-  std::optional<std::optional<double>> take_duration(Tokens& t, std::size_t number, const std::string& text) {
-    std::optional<double> seconds;
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      if (!t[i].number) continue;
-      const auto unit = i + 1 < t.size() ? unit_seconds(t[i + 1]) : std::nullopt;
-      if (!unit) {
-        fail(number, text, "'" + join(t, i, i + 2) + "' is a number but not a duration; write durations like '10 s' or '2 min'");
-        return std::nullopt;
-      }
-      if (seconds) {
-        fail(number, text, "two durations; give one per step");
-        return std::nullopt;
-      }
-      seconds = std::stod(t[i].text) * *unit;
-      std::size_t from = i, to = i + 2;
-      while (from > 0 && (t[from - 1].text == "(" || t[from - 1].text == "," ||
-                          is(t[from - 1], {"for", "in", "about", "approximately", "roughly", "around", "takes", "taking",
-                                           "within", "lasting", "of", "~"})))
-        --from;
-      if (to < t.size() && t[to].text == ")") ++to;
-      t.erase(t.begin() + static_cast<std::ptrdiff_t>(from), t.begin() + static_cast<std::ptrdiff_t>(to));
-      i = from;
-      if (i > 0) --i;
-    }
-    while (!t.empty() && (t.back().text == "," || t.back().text == ")")) t.pop_back();
-    return seconds;
-  }
-
-  static std::string verb_lemma(std::string word) {
-    std::erase(word, '-');
-    static const std::map<std::string, std::string> irregular{{"does", "do"}, {"goes", "go"}, {"has", "have"}};
-    if (auto it = irregular.find(word); it != irregular.end()) return it->second;
-    if (procedure::is_known_verb(word)) return word;
-    auto ends = [&](std::string_view s) { return word.size() > s.size() && word.ends_with(s); };
-    if (ends("ies")) return word.substr(0, word.size() - 3) + "y";
-    for (std::string_view s : {"sses", "shes", "ches", "xes", "zes"})
-      if (ends(s)) return word.substr(0, word.size() - 2);
-    if (ends("s") && !ends("ss")) return word.substr(0, word.size() - 1);
-    return word;
-  }
-
-  void read_step(Clause& clause, std::size_t number) {
-    Tokens t = clause.tokens;
-    while (!t.empty() && (t.front().text == "," || t.front().text == "(")) t.erase(t.begin());
-    const std::string text = join(t);
-    if (t.empty()) return;
-    auto seconds = take_duration(t, number, text);
-    if (!seconds) return;
-    std::size_t used = 0;
-    auto agent = read_agent(t, used);
-    if (!agent) {
-      fail(number, text, "could not tell who: " + agent.error());
-      return;
-    }
-    last_agent_ = *agent;
-    Step step{number, text, clause.relation, {}, {}};
-    Tokens rest(t.begin() + static_cast<std::ptrdiff_t>(used), t.end());
-    if (read_agent_state(rest, *agent, *seconds, step) || read_takeover(rest, *agent, *seconds, step)) {
-      if (!step.other.empty()) steps_.push_back(std::move(step));
-      return;
-    }
-    read_task(rest, *agent, *seconds, step);
-  }
-
-  // "r2 is down", "r2 is unavailable for 5 min", "r2 is available again".
-  bool read_agent_state(const Tokens& t, model::AgentId agent, std::optional<double> seconds, Step& step) {
-    if (t.empty() || !is(t[0], {"is", "goes", "becomes", "gets", "stays", "remains", "was"})) return false;
-    std::size_t i = 1;
-    if (i < t.size() && is(t[i], {"now", "temporarily", "currently"})) ++i;
-    if (i >= t.size()) return false;
-    std::optional<std::string> state;
-    if (is(t[i], {"unavailable", "down", "offline", "broken", "away", "faulty", "blocked"}) || reads(t, i, {"out", "of", "service"}))
-      state = "unavailable";
-    else if (is(t[i], {"available", "back", "online", "repaired"}))
-      state = "available";
-    if (!state) return false;
-    procedure::SetAgentState s{cell_.agent(agent).name, *state, std::nullopt};
-    if (seconds && *state == "unavailable") {
-      const double now = req_.state ? req_.state->now : 0;
-      s.until = now + *seconds;
-      notes_.push_back("step " + std::to_string(step.number) + ": " + s.agent + " away until " +
-                       model::format_number(*s.until) + " (now + " + model::format_number(*seconds) + " s)");
-    }
-    step.other.push_back(s);
-    return true;
-  }
-
-  // "the human takes over screw_screw1 (12 s)", "H takes over r2's tasks", "H does the failed task instead".
-  bool read_takeover(const Tokens& t, model::AgentId agent, std::optional<double> seconds, Step& step) {
-    std::size_t i = 0;
-    if (reads(t, 0, {"takes", "over"}) || reads(t, 0, {"take", "over"}) || reads(t, 0, {"takes", "on"}))
-      i = 2;
-    else if (!t.empty() && is(t[0], {"does", "performs", "handles"}))
-      i = 1;
-    else
-      return false;
-    Tokens object(t.begin() + static_cast<std::ptrdiff_t>(std::min(i, t.size())), t.end());
-    if (!object.empty() && is(object.back(), {"instead", "too", "also"})) object.pop_back();
-    std::vector<model::NodeId> tasks;
-    std::optional<model::AgentId> from;  // whose work it was, for the estimate
-    if (object.size() == 1 && cell_.find_node(object[0].text)) {
-      tasks.push_back(*cell_.find_node(object[0].text));
-    } else if (reads(object, 0, {"the", "failed", "task"}) && cell_.find_node(req_.contingency.failed)) {
-      tasks.push_back(*cell_.find_node(req_.contingency.failed));
-    } else {
-      // "the tasks of r2", "r2's tasks", "its tasks", "the work of the robot"
-      std::size_t used = 0;
-      Tokens who;
-      if (reads(object, 0, {"the", "tasks", "of"}) || reads(object, 0, {"the", "work", "of"}))
-        who.assign(object.begin() + 3, object.end());
-      else if (object.size() >= 2 && is(object.back(), {"tasks", "work"})) {
-        who.assign(object.begin(), object.end() - 1);
-        if (!who.empty() && who.back().lower.ends_with("'s")) {
-          who.back().text.resize(who.back().text.size() - 2);
-          who.back().lower.resize(who.back().lower.size() - 2);
-        }
-      }
-      if (who.empty()) {
-        if (i == 1) return false;  // "does" / "performs" with an object that is no task: an ordinary step
-        fail(step.number, step.text, "'" + join(object) + "' names no task of the cell; name a task id, \"the failed task\" or \"the tasks of AGENT\"");
-        return true;
-      }
-      auto owner = read_agent(who, used);
-      if (!owner || used != who.size()) {
-        fail(step.number, step.text, "could not tell whose tasks: " + (owner ? "'" + join(who) + "'" : owner.error()));
-        return true;
-      }
-      from = *owner;
-      for (auto task : cell_.atomic_tasks()) {
-        const auto status = req_.state ? req_.state->status(task) : model::TaskStatus::pending;
-        if (status == model::TaskStatus::done || status == model::TaskStatus::running) continue;
-        if (cell_.capability(task, *owner) && !cell_.capability(task, agent)) tasks.push_back(task);
-      }
-      if (tasks.empty()) {
-        fail(step.number, step.text, cell_.agent(*owner).name + " has no task left that " + cell_.agent(agent).name + " cannot do already");
-        return true;
-      }
-    }
-    for (auto task : tasks) {
-      const auto& node = cell_.node(task);
-      if (node.kind != model::NodeKind::atomic) {
-        fail(step.number, step.text, "'" + node.name + "' is not an atomic task; an agent takes over atomic tasks");
-        return true;
-      }
-      std::optional<double> d = seconds;
-      if (!d) {
-        // As long as the agent whose work it was (else the fastest) takes.
-        if (from) d = detail::duration_of(cell_, task, *from);
-        if (!d) d = node.fastest_duration();
-        if (!d) {
-          fail(step.number, step.text, "no duration for " + node.name + " and none in the task model; add one, e.g. '(10 s)'");
-          return true;
-        }
-        estimated_++;
-        notes_.push_back("step " + std::to_string(step.number) + ": " + node.name + " takes " + cell_.agent(agent).name + " " +
-                         model::format_number(*d) + " s, estimated as the task model's time for it");
-      }
-      step.other.push_back(procedure::AddAgentModel{node.name, cell_.agent(agent).name, d});
-    }
-    return true;
-  }
-
-  void read_task(const Tokens& t, model::AgentId agent, std::optional<double> seconds, Step& step) {
-    std::size_t i = 0;
-    while (i < t.size() && t[i].lower.size() > 2 && t[i].lower.ends_with("ly") && !procedure::is_known_verb(t[i].lower)) ++i;  // "slowly"
-    if (i < t.size() && is(t[i], {"will", "should", "must", "can", "shall"})) ++i;
-    if (i >= t.size()) {
-      fail(step.number, step.text, "no action after the agent; say what it does, e.g. 'checks for damage'");
-      return;
-    }
-    const std::string verb = verb_lemma(t[i].lower);
-    if (!procedure::is_known_verb(verb)) {
-      fail(step.number, step.text, "'" + t[i].text + "' is not a verb mend knows; start with what the agent does, e.g. 'checks', 'moves', 'replaces', 'waits'");
-      return;
-    }
-    ++i;
-    static const std::set<std::string> particles{"away", "back", "up", "down", "out", "off", "aside", "over", "clear"};
-    static const std::set<std::string> prepositions{"from", "to", "with", "for", "at", "on", "in", "into", "onto", "of", "by",
-                                                    "under", "near", "using", "towards", "toward", "through", "around", "until", "so"};
-    static const std::set<std::string> determiners{"the", "a", "an", "its", "their", "his", "her", "this", "that", "any", "all", "some"};
-    std::vector<std::string> parts{verb};
-    auto noun_phrase = [&] {
-      std::vector<std::string> np;
-      while (i < t.size() && determiners.contains(t[i].lower)) ++i;
-      while (i < t.size() && !prepositions.contains(t[i].lower) && t[i].text != "," && t[i].text != "(" && np.size() < 3) {
-        if (t[i].lower != "and") np.push_back(detail::slug(t[i].lower));
-        ++i;
-      }
-      std::erase(np, std::string());
-      return np;
-    };
-    bool particle = false;
-    if (i < t.size() && particles.contains(t[i].lower)) parts.push_back(t[i++].lower), particle = true;
-    auto np = noun_phrase();
-    if (np.empty() && !particle && i < t.size() && prepositions.contains(t[i].lower)) {
-      ++i;
-      np = noun_phrase();
-    }
-    parts.insert(parts.end(), np.begin(), np.end());
-    std::string id = "recovery-" + join_list(parts, "_");
-    if (!taken_.insert(id).second) {
-      std::string base = id;
-      for (int n = 2; !taken_.insert(id = base + "_" + std::to_string(n)).second; ++n) {
-      }
-    }
-    const std::string& agent_name = cell_.agent(agent).name;
-    if (!seconds) {
-      seconds = estimate(id, agent, step);
-      if (!seconds) return;
-    }
-    step.task = procedure::AddNode{{}, id, "atomic", agent_name, seconds, std::nullopt};
-    steps_.push_back(std::move(step));
-  }
-
-  // A duration for a step that gave none: the failed task's for a re-attempt, a like task's in the task model,
-  // else a like task's in the examples.
+  // A duration for a step that gave none: the failed task's for a re-attempt (or the failed task's verb, again
+  // or with re-), a like task's in the task model, a like task's in the examples, else the middle of the agent's
+  // own task times. Every estimate is noted.
   std::optional<double> estimate(const std::string& id, model::AgentId agent, const Step& step) {
-    static const std::set<std::string> redo{"reattempt", "retry", "redo", "repeat", "reinsert", "restart"};
+    static const std::set<std::string> redo{"reattempt", "retry", "redo", "repeat", "reinsert", "restart", "resume",
+                                            "finish", "complete", "continue", "try", "reattach", "rescrew", "retighten"};
     const std::string verb = detail::words(id).front();
-    const std::string& who = cell_.agent(agent).name;
+    const std::string& who = name_of(agent);
     auto noted = [&](double seconds, const std::string& from) {
       ++estimated_;
       notes_.push_back("step " + std::to_string(step.number) + ": no duration given; " + model::format_number(seconds) +
                        " s estimated from " + from);
       return seconds;
     };
-    if (auto failed = cell_.find_node(req_.contingency.failed); redo.contains(verb) && failed)
-      if (auto seconds = detail::duration_of(cell_, *failed, agent))
+    const bool again = redo.contains(verb) || (!failed_verb_.empty() && (verb == failed_verb_ || verb == "re" + failed_verb_));
+    if (scene_.failed && again)
+      if (auto seconds = detail::duration_of(cell_, *scene_.failed, agent))
         return noted(*seconds, who + "'s time for the failed task " + req_.contingency.failed);
     if (auto like = detail::similar_task_duration(cell_, agent, id))
       return noted(like->seconds, "the task model (" + like->task + " by " + like->agent + ")");
@@ -631,6 +759,14 @@ class Reader {
         if (const auto* a = std::get_if<procedure::AddNode>(&op.op); a && a->duration && !detail::words(a->id).empty() &&
                                                                      detail::words(a->id).front() == verb)
           return noted(*a->duration, "the example " + example.id + " (" + a->id + ")");
+    }
+    std::vector<double> own;
+    for (auto task : cell_.atomic_tasks())
+      if (auto d = detail::duration_of(cell_, task, agent)) own.push_back(*d);
+    if (!own.empty()) {
+      std::ranges::sort(own);
+      return noted(own[own.size() / 2], "the median of " + who + "'s " + std::to_string(own.size()) +
+                                            " task times (no like task; check it)");
     }
     fail(step.number, step.text, "no duration given and no like task to estimate it from; add one, e.g. '(10 s)'");
     return std::nullopt;
@@ -680,17 +816,16 @@ class Reader {
 
   const Request& req_;
   const model::Cell& cell_;
-  std::optional<model::AgentId> involved_;
-  std::optional<std::string> station_;
-  std::optional<model::AgentId> last_agent_;
+  const std::set<std::string> verbs_;
+  const detail::AgentScene scene_;
+  std::string failed_verb_;
+  std::vector<model::AgentId> last_agents_;
   std::set<std::string> taken_;
   std::vector<Step> steps_;
   std::vector<std::string> notes_;
   std::vector<std::string> not_read_;
   int estimated_ = 0;
-
- public:
-  [[nodiscard]] int estimated() const { return estimated_; }
+  bool asked_ = false;
 };
 
 }  // namespace

@@ -63,8 +63,11 @@ std::vector<TaskFit> rank_tasks(const model::Cell& cell, const Tokens& phrase) {
         matched += 1;
         continue;
       }
-      for (std::size_t k = 0; k < said.size() && !found; ++k)  // one of the two: "rear" fits rl and rr, half
-        if (is_position(said[k]) && (said[k][0] == w[0] || said[k][0] == w[1])) used[k] = found = true;
+      // One of the two, half: "rear" fits rl and rr (front and rear come first), "left" fits fl and rl.
+      for (std::size_t k = 0; k < said.size() && !found; ++k) {
+        const bool side = said[k] == "left" || said[k] == "right";
+        if (is_position(said[k]) && said[k][0] == w[side ? 1 : 0]) used[k] = found = true;
+      }
       if (found) matched += 0.5;
     }
     if (matched == 0) continue;

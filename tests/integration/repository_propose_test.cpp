@@ -91,8 +91,8 @@ TEST(RepositoryPropose, AnInstructionBecomesAProposal) {
   EXPECT_EQ(shown.at("entry").at("status"), "proposed");
   EXPECT_EQ(shown.at("entry").at("source"), "human");
   EXPECT_TRUE(contains(shown.at("attempts").at(0).at("prompt").get<std::string>(), "moves away"));
-  // What the reader does not understand: no proposal.
-  r = run_mend({"instruct", "frobnicate the widget", screw_cell(), "--at", "22", "--contingency",
+  // What the reader does not understand (a count of repetitions): no proposal.
+  r = run_mend({"instruct", "r1 frobnicates the widget 3 times", screw_cell(), "--at", "22", "--contingency",
                 contingency.string(), "--repo", repo.string()});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_TRUE(contains(r.out, "no confident procedure")) << r.out;

@@ -161,11 +161,15 @@ TEST(GenerateInstruction, WhatItCannotReadIsNamed) {
   for (int i = 0; i < 100; ++i) many_steps += " then r1 waits (1 s)";
   for (const auto& c : std::vector<Case>{
            {"The welder fixes the cover (5 s).", "'welder' is neither an agent of the cell (H, r1, r2, m1)"},
-           {"r1 frobnicates the cover (5 s).", "'frobnicates' is not a verb mend knows"},
            {"r1 re-attempts the motion 3 times.", "'3 times' is a number but not a duration"},
-           {"r1 moves away. Then H files a report (3 s).", "'files' is not a verb mend knows"},
-           {"r1 waits (5 s) (6 s).", "two durations"},
-           {"r1 moves away (5 s). Then r1 scans the cover.", "step 2 (\"r1 scans the cover\"): no duration given and no like task"},
+           {"r1 waits (5 s) (6 s).", "2 durations for 1 action"},
+           {"r1 picks and places the cover, 8 s.", "2 actions (pick, place) and one duration; give one each"},
+           {"If the cover is scratched, H replaces it (20 s).",
+            "step 1 (\"If the cover is scratched\"): a condition is not read (stopped at 'If the cover is scratched')"},
+           {"r1 moves away (2 s). Then H does not touch the cover.", "step 2 (\"H does not touch the cover\"): a negation is not read"},
+           {"r1 moves away (2 s). Then tech_Q checks it (3 s).", "step 2 (\"tech_Q checks it (3 s)\"): could not tell who: 'tech_Q'"},
+           {"The robot that welds the frame moves away (2 s).", "'that welds the frame' names no task of the cell"},
+           {"H takes over the weld seam (5 s).", "'the weld seam' names no task of the cell"},
            {"", "the instruction holds no step"},
            {std::string(20000, 'x'), "the instruction is 20000 bytes"},
            {many_steps, "write one step, or a few joined by 'then', per sentence"}}) {
@@ -195,4 +199,71 @@ TEST(GenerateInstruction, AReadingThatDoesNotValidateIsNotProposed) {
   const auto proposal = instruct(cell, collision, "r1 carries the cover to station C (20 s).");
   EXPECT_FALSE(proposal.confident());
   EXPECT_NE(proposal.no_confident_reason.find("does not validate"), std::string::npos) << proposal.no_confident_reason;
+}
+
+TEST(GenerateInstruction, ATaskNamedInWordsIsFoundOrAskedAbout) {
+  const auto& atv = test::example_cell("atv_line");
+  const model::Contingency nut{.name = "wheel nut jammed", .category = Category::motion, .failed = "J_fasten_wheel_fl",
+                               .agent = "arm_J1"};
+  // Four tasks fit "fastening a wheel" equally: the reader asks, naming them, and proposes nothing.
+  const auto unclear = instruct(atv, nut, "arm_J1 retracts (2 s). Then tech_X takes over fastening a wheel.");
+  EXPECT_FALSE(unclear.confident());
+  EXPECT_NE(unclear.no_confident_reason.find("step 2 (\"tech_X takes over fastening a wheel\"): which task is 'fastening a wheel'? "
+                                             "it fits J_fasten_wheel_fl, J_fasten_wheel_fr, J_fasten_wheel_rl, J_fasten_wheel_rr "
+                                             "equally; name one"),
+            std::string::npos)
+      << unclear.no_confident_reason;
+  // "front left" reads as the id's "fl"; no time given: arm_J1's, marked as estimated.
+  const auto clear = instruct(atv, nut, "tech_X takes over fastening the front left wheel.");
+  ASSERT_TRUE(clear.confident()) << test::notes_of(clear);
+  const auto& p = clear.candidates.front().procedure;
+  ASSERT_EQ(p.operations.size(), 1u) << clear.candidates.front().code;
+  EXPECT_EQ(std::get<procedure::AddAgentModel>(p.operations[0].op), (procedure::AddAgentModel{"J_fasten_wheel_fl", "tech_X", 10.0}));
+  EXPECT_NE(test::notes_of(clear).find("'fastening the front left wheel' read as the task J_fasten_wheel_fl"), std::string::npos)
+      << test::notes_of(clear);
+  EXPECT_NE(test::notes_of(clear).find("estimated"), std::string::npos) << test::notes_of(clear);
+  EXPECT_LT(clear.candidates.front().score, 1.0);
+}
+
+TEST(GenerateInstruction, AnyVerbNamesATaskAndAnEstimateIsMarked) {
+  const auto& atv = test::example_cell("atv_line");
+  const model::Contingency nut{.name = "wheel nut jammed", .category = Category::motion, .failed = "J_fasten_wheel_fl",
+                               .agent = "arm_J1"};
+  // An order with no subject goes to the agent concerned; a verb no task of the cell has gets the middle of
+  // that agent's task times, and the note says so.
+  const auto proposal = instruct(atv, nut, "Stop the arm. Then tech_X re-torques the nut to 120 Nm (20 s).");
+  ASSERT_TRUE(proposal.confident()) << test::notes_of(proposal);
+  const auto tasks = test::atomic_tasks(proposal.candidates.front().procedure);
+  ASSERT_EQ(tasks.size(), 2u);
+  EXPECT_EQ(tasks[0].id, "recovery-stop");
+  EXPECT_EQ(tasks[0].agent, "arm_J1");
+  EXPECT_EQ(tasks[1].id, "recovery-retorque_nut");
+  EXPECT_EQ(tasks[1].duration, 20);  // "120 Nm" is a torque, not a duration
+  EXPECT_NE(test::notes_of(proposal).find("step 1: no duration given; 8 s estimated from the median of arm_J1's"), std::string::npos)
+      << test::notes_of(proposal);
+}
+
+TEST(GenerateInstruction, TimeAwayWithAndWithoutAReturn) {
+  const auto& cell = test::example_cell("screw_cell");
+  const model::Contingency fault{.name = "r2 down", .category = Category::agent, .agent = "r2"};
+  auto request = test::request_for(cell, fault);
+  model::ExecutionState state;
+  state.now = 100;
+  request.state = &state;
+  for (const auto& [text, until] : std::vector<std::pair<std::string, std::optional<double>>>{
+           {"r2 is out for about ten minutes.", 700},
+           {"r2 goes offline for 90 s.", 190},
+           {"r2 is down until further notice.", std::nullopt},
+           {"Take r2 out of service for a couple of minutes.", 220},
+           {"r2 will be back in 1 min 30 s.", 190}}) {
+    request.instruction = text;
+    const auto proposal = generate::instruct(request);
+    ASSERT_TRUE(proposal && proposal->confident()) << text << "\n" << (proposal ? test::notes_of(*proposal) : proposal.error().str());
+    const auto& p = proposal->candidates.front().procedure;
+    ASSERT_EQ(p.operations.size(), 1u) << text;
+    const auto& s = std::get<procedure::SetAgentState>(p.operations[0].op);
+    EXPECT_EQ(s.agent, "r2") << text;
+    EXPECT_EQ(s.state, "unavailable") << text;
+    EXPECT_EQ(s.until, until) << text;
+  }
 }
