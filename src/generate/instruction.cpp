@@ -60,7 +60,7 @@ std::optional<After> strip_marker(Tokens& t) {
   for (auto phrase : {std::initializer_list<std::string_view>{"at", "the", "same", "time"}, {"in", "parallel"}})
     if (reads(t, 0, phrase)) return drop(phrase.size(), After::together);
   if (is(t[0], {"then", "next", "afterwards", "afterward", "finally", "first", "firstly", "subsequently", "lastly", "and",
-                "second", "secondly", "third", "thirdly"}) &&
+                "second", "secondly", "third", "thirdly", "so"}) &&
       !(t.size() > 1 && t[0].lower == "second" && !is(t[1], {","})))
     return drop(1, After::previous);
   if (is(t[0], {"meanwhile", "simultaneously", "concurrently"})) return drop(1, After::together);
@@ -187,13 +187,14 @@ class Reader {
       const bool at_comma = t[i - 1].text == ",";
       Tokens left = slice(t, 0, i - (at_comma ? 1 : 0));
       Tokens right = slice(t, i);
-      if (is(t[i], {"then", "afterwards", "next", "finally"}) || reads(t, i, {"and", "then"}) ||
-          reads(t, i, {"after", "that"}) || reads(t, i, {"after", "which"})) {
+      if (is(t[i], {"then", "afterwards"}) || (is(t[i], {"next", "finally"}) && (at_comma || starts_clause(t, i + 1))) || reads(t, i, {"and", "then"}) ||
+          reads(t, i, {"after", "that"}) || reads(t, i, {"after", "which"}) ||
+          (at_comma && t[i].lower == "so" && starts_clause(t, i + 1))) {
         out.push_back({left, relation});
         split_sentence(right, After::previous, out);
         return;
       }
-      if (is(t[i], {"while", "meanwhile"}) || (at_comma && reads(t, i, {"at", "the", "same", "time"}) && i + 4 < t.size())) {
+      if (t[i].lower == "while" || (t[i].lower == "meanwhile" && starts_clause(t, i + 1)) || (at_comma && reads(t, i, {"at", "the", "same", "time"}) && i + 4 < t.size())) {
         right.erase(right.begin(), right.begin() + (t[i].lower == "at" ? 4 : 1));
         out.push_back({left, relation});
         split_sentence(right, After::together, out);
@@ -218,6 +219,13 @@ class Reader {
         return;
       }
     }
+    // "X meanwhile (60 s)": a concurrency word that starts no clause joins this step to the previous one.
+    for (std::size_t i = 1; i < t.size(); ++i)
+      if (is(t[i], {"meanwhile", "simultaneously", "concurrently"}) && !starts_clause(t, i + 1)) {
+        t.erase(t.begin() + static_cast<std::ptrdiff_t>(i));
+        relation = After::together;
+        break;
+      }
     // A trailing "at the same time" / "simultaneously" / "in parallel" joins the step to the previous one.
     for (auto phrase : {std::initializer_list<std::string_view>{"at", "the", "same", "time"}, {"in", "parallel"},
                         {"simultaneously"}, {"concurrently"}, {"meanwhile"}})
@@ -419,8 +427,15 @@ class Reader {
       const std::string base = lemma(j);
       if (is(Token{base, base}, {"be", "become", "go", "get", "stay", "remain", "seem", "fall"})) {
         std::size_t at = j + 1;
-        while (at < v.size() && is(v[at], {"now", "temporarily", "currently", "still", "completely", "also", "been", "being", "totally", "again"})) ++at;
-        if (auto s = state_words(at)) state = s->first, k = s->second;
+        bool being = false;
+        while (at < v.size() && is(v[at], {"now", "temporarily", "currently", "still", "completely", "also", "been", "being", "totally", "again"}))
+          being = being || v[at].lower == "being", ++at;
+        if (being && at < v.size() && v[at].lower.ends_with("ed"))  // "is being serviced": away while that lasts
+          state = "unavailable", k = at + 1;
+        else if (word(at) == "under" && at + 1 < v.size())  // "under repair", "under maintenance"
+          state = "unavailable", k = at + 2;
+        else if (auto s = state_words(at))
+          state = s->first, k = s->second;
         else if (base == "go" && is(v.size() > j + 1 ? v[j + 1] : Token{}, {"home", "offline", "down", "away", "out"})) state = "unavailable", k = j + 2;
       } else if ((base == "break" || base == "shut" || base == "power") && is(v.size() > j + 1 ? v[j + 1] : Token{}, {"down", "off"})) {
         state = "unavailable", k = j + 2;
@@ -698,7 +713,7 @@ class Reader {
       return;
     }
     for (std::size_t n = 0; n < verbs.size(); ++n) {
-      std::vector<std::string> parts = canonical(verbs[n], n + 1 == verbs.size() ? particle : std::string());
+      std::vector<std::string> parts = canonical(verbs[n], n + 1 == verbs.size() ? particle : std::string(), !np.empty());
       parts.insert(parts.end(), np.begin(), np.end());
       const std::string wanted = "recovery-" + join_list(parts, "_");
       for (std::size_t a = 0; a < agents.size(); ++a) {
@@ -714,8 +729,8 @@ class Reader {
 
   // The id words of a verb and its particle, with the motions that have a meaning of their own named alike:
   // waiting ("pauses", "holds still", "stands by") is wait, retreating ("backs off", "withdraws") is move_away.
-  static std::vector<std::string> canonical(const std::string& verb, const std::string& particle) {
-    if (is(Token{verb, verb}, {"pause", "idle", "standby", "freeze"}) || (verb == "hold" && particle.empty()) ||
+  static std::vector<std::string> canonical(const std::string& verb, const std::string& particle, bool object) {
+    if (is(Token{verb, verb}, {"pause", "idle", "standby", "freeze"}) || (verb == "hold" && particle.empty() && !object) ||
         (verb == "stand" && particle == "by") || (verb == "stay" && particle.empty()))
       return {"wait"};
     if (is(Token{verb, verb}, {"retreat", "withdraw"}) || (verb == "back" && (particle.empty() || is(Token{particle, particle}, {"off", "away", "up", "out"}))) ||
@@ -809,7 +824,25 @@ class Reader {
       }
     }
     for (const auto& s : steps_)
-      for (const auto& o : s.other) ops.push_back(o);
+      for (const auto& o : s.other) {
+        // One state per agent: "has crashed and is out for half an hour" is one time away, the return time kept.
+        const auto* set = std::get_if<procedure::SetAgentState>(&o);
+        auto earlier = set ? std::ranges::find_if(ops, [&](const procedure::OperationKind& e) {
+          const auto* x = std::get_if<procedure::SetAgentState>(&e);
+          return x && x->agent == set->agent;
+        }) : ops.end();
+        if (earlier == ops.end()) {
+          ops.push_back(o);
+          continue;
+        }
+        auto& kept = std::get<procedure::SetAgentState>(*earlier);
+        if (kept.state == set->state) {
+          if (set->until) kept.until = set->until;
+        } else {
+          notes_.push_back("step " + std::to_string(s.number) + ": " + set->agent + " " + set->state + " replaces its earlier state " + kept.state);
+          kept = *set;
+        }
+      }
     for (auto& o : ops) p.operations.push_back({std::move(o), {}});
     return p;
   }

@@ -192,7 +192,7 @@ bool is_adverb(const Token& t) {
 }
 
 bool inflected(const Token& t, const std::set<std::string>& verbs) {
-  return t.lower.size() > 2 && t.lower.back() == 's' && lemma(t.lower, verbs) != t.lower;
+  return t.lower.size() > 1 && t.lower.back() == 's' && lemma(t.lower, verbs) != t.lower;
 }
 
 bool verb_like(const Tokens& t, std::size_t i, const std::set<std::string>& verbs) {
@@ -291,7 +291,9 @@ std::vector<Duration> find_durations(const Tokens& t, std::optional<std::size_t>
     while (d.from > 0 && (t[d.from - 1].text == "(" || t[d.from - 1].text == "~" ||
                           is(t[d.from - 1], {"for", "in", "about", "approximately", "approx", "roughly", "around", "takes",
                                              "taking", "take", "within", "lasting", "of", "which", "some", "circa", "ca",
-                                             "another", "nearly", "almost", "maybe", "perhaps", "at", "most", "least"})))
+                                             "another", "nearly", "almost", "maybe", "perhaps", "at", "most", "least", "next",
+                                             "first", "last"}) ||
+                          (t[d.from - 1].lower == "the" && is(t[d.from], {"next", "first", "last"}))))
       --d.from;
     if (d.to < t.size() && t[d.to].text == ")") ++d.to;
     else if (d.to < t.size() && is(t[d.to], {"each", "apiece", "or", "so"})) ++d.to;

@@ -190,21 +190,75 @@ const std::vector<DevCase>& dev_set() {
   return cases;
 }
 
-}  // namespace
+// Written after the reader read every sentence above, and run before any change for them: how it does on
+// phrasings it was not built on.
+const std::vector<DevCase>& fresh_set() {
+  static const std::vector<DevCase> cases{
+      {"atv_line", nut, "Arm_J1 should halt immediately, then the technician from the contingency cell removes the stuck nut in about 45 seconds.",
+       "arm_J1 halt ~ | tech_X remove 45"},
+      {"atv_line", nut, "While tech_X frees the nut (25 s), both arms at station J wait.", "[tech_X free 25 & arm_J1 wait ~ & arm_J2 wait ~]"},
+      {"atv_line", oil, "First arm_B2 retracts the nozzle, 3 s; then tech_X mops up the oil, 2 minutes; finally arm_B2 fills the oil once more.",
+       "arm_B2 retract 3 | tech_X mop 120 | arm_B2 fill 10"},
+      {"atv_line", bracket, "The operator at station E holds the arm in place for 10 seconds and the robot at station E re-inserts the bolt, 5 s.",
+       "tech_E hold 10 | arm_E1 reinsert 5"},
+      {"atv_line", d2_down, "arm_D2 has crashed and is out of action for half an hour.", "state arm_D2 unavailable until 1800"},
+      {"atv_line", e_sick, "tech_E went home sick; tech_X will do tech_E's jobs.", "state tech_E unavailable | " + e_tasks_to_x},
+      {"atv_line", curtain, "Both arms at station G stop for 15 s, then arm_G1 continues routing the brake lines.",
+       "[arm_G1 stop 15 & arm_G2 stop 15] | arm_G1 continue 16"},
+      {"atv_line", harness, "Get the technician at station I to free the snagged harness (12 s), then route it again (30 s).",
+       "tech_I free 12 | tech_I route 30"},
+      {"atv_line", latch, "tech_K wiggles the latch loose, 4 s, then pushes the seat down firmly (3 s) and fastens it.",
+       "tech_K wiggle 4 | tech_K push 3 | tech_K fasten 7"},
+      {"atv_line", fuel, "tech_H clamps the hose (5 s), swaps the leaking fitting (40 s) and tests it for leaks (10 s).",
+       "tech_H clamp 5 | tech_H swap 40 | tech_H test 10"},
+      {"atv_line", f1_down, "arm_F1 is being serviced for the next 20 minutes, so tech_X covers its work.",
+       "state arm_F1 unavailable until 1200 | " + f1_tasks_to_x},
+      {"screw_cell", collision, "Back r1 away from the cover (4 s). Let the human inspect the edge, 7 s, then have r1 redo the placement.",
+       "r1 move 4 | H inspect 7 | r1 redo 6"},
+      {"screw_cell", r2_down, "r2 is broken; H screws the screw in by hand instead (15 s).", "state r2 unavailable | model screw_screw1 H 15"},
+      {"screw_cell", lost, "r1 looks for the dropped screw with its camera for 5 s, then grabs another one from the feeder (4 s) and inserts it.",
+       "r1 look 5 | r1 grab 4 | r1 insert 5"},
+      {"screw_cell", lost, "The mobile platform delivers a box of screws, 25 s.", "m1 deliver 25"},
+      {"atv_line", nut, "Have both robots at station J back off, 2 s.", "[arm_J1 move 2 & arm_J2 move 2]"},
+      {"atv_line", bracket, "tech_X takes over placing the left arm while arm_E1 is down for 5 minutes.",
+       "model E_place_arm_left tech_X 8 | state arm_E1 unavailable until 300"},
+      {"atv_line", oil, "Pause arm_B2 for 30 s and let tech_X wipe the floor meanwhile (60 s).", "[arm_B2 wait 30 & tech_X wipe 60]"},
+      {"atv_line", harness, "Every human at station I unplugs the harness connectors, 6 s.", "tech_I unplug 6"},
+      {"atv_line", latch, "tech_K is called away for ten minutes; arm_K1 places the seat and tech_X fastens it (7 s).",
+       "arm_K1 place 8 | tech_X fasten 7 | state tech_K unavailable until 600"},
+  };
+  return cases;
+}
 
-TEST(GenerateInstructionDev, PlainLanguageGivesTheStepsAskedFor) {
+// How many of the cases read as the steps they ask for; every other one is a failure with what it gave.
+int read_right(const std::vector<DevCase>& cases) {
   int good = 0;
-  for (const auto& c : dev_set()) {
+  for (const auto& c : cases) {
     const auto& cell = test::example_cell(c.cell);
     auto request = test::request_for(cell, c.contingency);
     request.instruction = c.text;
     const auto proposal = generate::instruct(request);
-    ASSERT_TRUE(proposal) << proposal.error().str();
+    if (!proposal) {
+      ADD_FAILURE() << proposal.error().str();
+      continue;
+    }
     const std::string got = describe(*proposal);
     if (matches(c.want, got))
       ++good;
     else
       ADD_FAILURE() << c.text << "\n  want: " << c.want << "\n  got:  " << got;
   }
+  return good;
+}
+
+}  // namespace
+
+TEST(GenerateInstructionDev, PlainLanguageGivesTheStepsAskedFor) {
+  const int good = read_right(dev_set());
   std::cout << "dev set: " << good << "/" << dev_set().size() << " sentences gave the steps asked for\n";
+}
+
+TEST(GenerateInstructionDev, FreshPhrasingsGiveTheStepsAskedFor) {
+  const int good = read_right(fresh_set());
+  std::cout << "fresh set: " << good << "/" << fresh_set().size() << " sentences gave the steps asked for\n";
 }
