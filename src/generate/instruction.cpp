@@ -277,7 +277,7 @@ class Reader {
     std::optional<std::size_t> count_at;
     const auto durations = detail::find_durations(t, count_at);
     if (count_at) {
-      fail(number, text, "'" + join(t, *count_at, *count_at + 2) +
+      fail(number, text, "'" + join(t, *count_at, *count_at + (t[*count_at].number ? 2 : 1)) +
                              "' is a number but not a duration; a repetition is not read, write each step (durations like '10 s' or '2 min')");
       return;
     }

@@ -269,6 +269,7 @@ std::optional<Quantity> quantity(const Tokens& t, std::size_t i) {
 std::vector<Duration> find_durations(const Tokens& t, std::optional<std::size_t>& count_at) {
   std::vector<Duration> out;
   for (std::size_t i = 0; i < t.size(); ++i) {
+    if (is(t[i], {"twice", "thrice", "repeatedly"}) && !count_at) count_at = i;
     auto q = quantity(t, i);
     if (!q) continue;
     auto unit = q->end < t.size() ? unit_seconds(t[q->end]) : std::nullopt;

@@ -56,8 +56,8 @@ struct Duration {
   double seconds = 0;
   bool range = false;
 };
-// Every duration, in order; `not_duration` gets the first number that is a count ("3 times"): a count of
-// repetitions cannot be read. Other measures ("25 Nm") are neither.
+// Every duration, in order; `count_at` gets where the first count of repetitions is ("3 times", "twice"): it
+// cannot be read. Other measures ("25 Nm") are neither.
 [[nodiscard]] std::vector<Duration> find_durations(const Tokens& t, std::optional<std::size_t>& count_at);
 
 }  // namespace mend::generate::detail
