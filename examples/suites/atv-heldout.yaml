@@ -12,11 +12,23 @@
 # acceptable procedure must have with the keys docs/eval.md lists; what each scenario requires beyond that
 # (verb + object, agents, duration ranges) is in atv-heldout-requirements.yaml.
 #
-# No scenario has a `seed`, so when this file is run on its own (`mend eval examples/suites/atv-heldout.yaml`)
-# the run's repository is empty and the case-based generator has no examples: the held-back split is meant to
-# be scored against the seeds of atv.yaml (its nine approved procedures), which a suite file cannot name today.
+# No scenario has a `seed` of its own: the repository holds the project's seed set for this cell (`seeds:`,
+# the approved procedures `make demo` imports), none of them written for these contingencies, so what the
+# generators find there are examples to adapt, never a scenario's own answer.
 suite: atv line held-back contingencies
 cell: ../cells/atv.yaml
+seeds:
+  - ../repository/atv_agent_agv_battery_low.py
+  - ../repository/atv_agent_arm_C1_fault.py
+  - ../repository/atv_misc_fender_screw_missing.py
+  - ../repository/atv_misc_vin_label_unreadable.py
+  - ../repository/atv_motion_engine_insertion_blocked.py
+  - ../repository/atv_motion_handlebar_misaligned.py
+  - ../repository/atv_part_engine_leak.py
+  - ../repository/atv_part_vent_hose_cracked.py
+  - ../repository/atv_part_wheel_rim_dented.py
+  - ../repository/atv_task_brake_bleeding.py
+  - ../repository/atv_task_transmission_torque.py
 
 scenarios:
   # ---- agent: an agent stops or leaves; its work goes to others, it gets none

@@ -174,10 +174,12 @@ class ScenarioRun {
 std::expected<std::size_t, model::Error> seed_repository(repository::Repository& repo, const model::Suite& suite,
                                                          const model::Cell& cell,
                                                          const procedure::ValidateOptions& validate) {
+  std::vector<std::filesystem::path> files = suite.seeds;
+  for (const auto& s : suite.scenarios)
+    if (!s.seed.empty()) files.push_back(s.seed);
   std::size_t stored = 0;
-  for (const auto& s : suite.scenarios) {
-    if (s.seed.empty()) continue;
-    auto file = repository::read_procedure_file(s.seed.string());
+  for (const auto& seed : files) {
+    auto file = repository::read_procedure_file(seed.string());
     if (!file) return std::unexpected(file.error());
     for (auto& p : *file) {
       auto id = repo.propose({p.procedure, cell.name, p.source.value_or(repository::Source::seed),
@@ -186,7 +188,7 @@ std::expected<std::size_t, model::Error> seed_repository(repository::Repository&
       auto ok = repo.approve(*id, {{"seed set", "an exemplary procedure of the suite", {}}, &cell, validate});
       if (!ok) {
         model::Error e = ok.error();
-        e.message = s.seed.string() + ": " + e.message;
+        e.message = seed.string() + ": " + e.message;
         return std::unexpected(std::move(e));
       }
       ++stored;

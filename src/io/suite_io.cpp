@@ -8,7 +8,7 @@
 namespace mend::io {
 namespace {
 
-constexpr std::string_view top_keys[] = {"suite", "cell", "case_study", "scenarios"};
+constexpr std::string_view top_keys[] = {"suite", "cell", "seeds", "case_study", "scenarios"};
 constexpr std::string_view scenario_keys[] = {"name", "category", "at", "failed", "agent", "part", "description",
                                               "instruction", "seed", "expect"};
 constexpr std::string_view contingency_keys[] = {"name", "category", "failed", "agent", "part", "description"};
@@ -140,18 +140,37 @@ class Reader {
       problems_.error("missing-failed", "scenario '" + s.name + "' names neither a failed node nor an agent", v.mark, {},
                       "add failed: TASK, or agent: AGENT (then the task it is doing fails)");
     s.instruction = text(v, "instruction", false, "write the expert's instruction as one line of text");
-    if (auto seed = text(v, "seed", false, "give the path of the approved procedure"); !seed.empty()) {
-      s.seed = folder_ / seed;
-      if (!std::filesystem::is_regular_file(s.seed))
-        problems_.error("missing-file", "seed procedure " + s.seed.string() + " is not there", v.find("seed")->mark, {},
-                        "give the path of a procedure file, relative to the suite file");
-    }
+    if (const Value* seed = v.find("seed")) s.seed = seed_file(*seed);
     if (const Value* e = v.find("expect")) s.expect = expectation(*e, cell);
     else problems_.error("missing-expect", "scenario '" + s.name + "' states no properties", v.mark, {},
                          "add expect: {steps: [...], ...}: what an acceptable procedure must have");
     if (!s.name.empty() && !names_.insert(s.name).second)
       problems_.error("duplicate-name", "two scenarios are named '" + s.name + "'", v.mark, {}, "give each its own name");
     out.scenarios.push_back(std::move(s));
+  }
+
+  // A procedure file named relative to the suite, which must be there.
+  std::filesystem::path seed_file(const Value& v) {
+    if (!v.is_scalar() || v.text.empty()) {
+      problems_.error("wrong-type", "a seed must be the path of a procedure file", v.mark, {},
+                      "give the path of the approved procedure, relative to the suite file");
+      return {};
+    }
+    auto path = folder_ / v.text;
+    if (!std::filesystem::is_regular_file(path))
+      problems_.error("missing-file", "seed procedure " + path.string() + " is not there", v.mark, {},
+                      "give the path of a procedure file, relative to the suite file");
+    return path;
+  }
+
+  // Approved procedures stored before the run that belong to no scenario (a held-back suite's examples).
+  void seeds(const Value& v, model::Suite& out) {
+    if (!v.is_sequence()) {
+      problems_.error("wrong-type", "'seeds' must be a list of procedure files", v.mark, {},
+                      "write seeds: [../repository/x.py, ...]");
+      return;
+    }
+    for (const Value& item : v.items) out.seeds.push_back(seed_file(item));
   }
 
   void case_study(const Value& v, model::Suite& out) {
@@ -207,6 +226,7 @@ std::expected<model::Suite, model::Error> read_suite(const std::filesystem::path
   out.cell = path.parent_path() / cell;
   auto loaded = load_cell(out.cell);
   if (!loaded) return std::unexpected(loaded.error());
+  if (const Value* seeds = doc->find("seeds")) reader.seeds(*seeds, out);
   const Value* scenarios = doc->find("scenarios");
   if (!scenarios || !scenarios->is_sequence() || scenarios->items.empty())
     problems.error(scenarios ? "wrong-type" : "missing-scenarios", "a suite needs a non-empty list of scenarios",

@@ -148,3 +148,28 @@ TEST(SuiteReader, TheProjectsSuiteReads) {
   EXPECT_EQ(suite->references.size(), 2u);
   EXPECT_EQ(suite->references[0].makespan, 915);
 }
+
+TEST(SuiteReader, SeedsOfNoScenarioAreFilesBesideTheSuite) {
+  test::TempDir dir;
+  auto r = read(dir, "seeds: [absent.py, {a: 1}]\n" + suite_text("  - name: a\n"
+                                                                 "    category: motion\n"
+                                                                 "    at: 10\n"
+                                                                 "    failed: A_place_frame\n"
+                                                                 "    expect: {redo: true}\n"));
+  ASSERT_FALSE(r);
+  const std::string text = r.error().str();
+  for (const char* part : {"suite.yaml:1:9: error: seed procedure", "absent.py is not there",
+                           "suite.yaml:1:20: error: a seed must be the path of a procedure file"})
+    EXPECT_NE(text.find(part), std::string::npos) << part << "\n" << text;
+}
+
+TEST(SuiteReader, TheHeldBackSuiteTakesTheSeedSetAsExamples) {
+  auto suite = io::read_suite(test::source_dir() / "examples/suites/atv-heldout.yaml",
+                              [](const std::filesystem::path&) -> std::expected<const model::Cell*, model::Error> {
+                                return &atv();
+                              });
+  ASSERT_TRUE(suite) << suite.error().str();
+  EXPECT_EQ(suite->scenarios.size(), 35u);
+  EXPECT_EQ(suite->seeds.size(), 11u);
+  for (const auto& s : suite->scenarios) EXPECT_TRUE(s.seed.empty()) << s.name;
+}

@@ -52,6 +52,9 @@ struct Reference {
 struct Suite {
   std::string name;
   std::filesystem::path cell;  // relative paths are resolved against the suite file's folder
+  // Approved procedures stored before the run that are no scenario's own (a held-back suite takes its
+  // examples from another's seed set this way).
+  std::vector<std::filesystem::path> seeds;
   std::vector<SuiteScenario> scenarios;
   std::string case_study;  // the name of a scenario
   std::vector<Reference> references;
