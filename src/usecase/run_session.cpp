@@ -216,7 +216,11 @@ struct RunSession::State {
     return {};
   }
 
+  [[nodiscard]] execute::RunOptions run_options(const RunHooks& hooks, OutsideEvents& outside) const;
+  [[nodiscard]] execute::PipelineOptions pipeline_options(const RunHooks& hooks, const execute::RunOptions& options);
   std::expected<RunOutcome, RunFailure> run(const RunHooks& hooks);
+  // After the executor: the trace closed, the spread, the chart and report written, the log finished.
+  std::expected<RunOutcome, RunFailure> conclude(execute::RunResult result);
   std::expected<void, RunFailure> write_outputs(const RunOutcome& outcome);
 };
 
@@ -262,41 +266,50 @@ std::expected<RunSession, RunFailure> RunSession::resume(repository::RunId id, c
   return RunSession(std::move(state));
 }
 
-std::expected<RunOutcome, RunFailure> RunSession::State::run(const RunHooks& hooks) {
+execute::RunOptions RunSession::State::run_options(const RunHooks& hooks, OutsideEvents& outside) const {
   const RunRequest& r = inputs.request;
-  if (r.review == ReviewMode::person && !hooks.reviewer)
-    return std::unexpected(usage("a run reviewed by a person needs the front end's reviewer"));
-  if (ran) return std::unexpected(usage("a session runs once; resume the run in a new session"));
-  ran = true;
   execute::RunOptions options;
   options.seed = seed();
   options.sample_durations = !r.mean_durations;
   options.recover.plan.time_limit_s = r.time_limit_s;
   options.recover.plan.cancel = hooks.cancel;
   options.recover.validate = validate_options(r.compat);
-  OutsideEvents outside(*journal, hooks);
   if (outside.needed()) {
     options.incoming = [&outside](double now) { return outside.incoming(now); };
     options.advance = [&outside](double now, double next) { return outside.advance(now, next); };
   } else {
     options.advance = hooks.advance;
   }
-  options.on_adopt = [&](const execute::PlanSnapshot& plan) {
+  options.on_adopt = [&outside, &hooks](const execute::PlanSnapshot& plan) {
     outside.adopt(plan);
     if (hooks.on_adopt) hooks.on_adopt(plan);
   };
+  return options;
+}
+
+execute::PipelineOptions RunSession::State::pipeline_options(const RunHooks& hooks,
+                                                             const execute::RunOptions& options) {
+  const RunRequest& r = inputs.request;
   // With the simulated reviewer the run is a simulation: its approvals serve simulations only, and only it
   // may take those of earlier simulations. A run a person reviews takes only approvals of persons.
   const bool simulated = r.review == ReviewMode::simulated;
-  execute::RepositoryPipeline pipeline(
-      *log.repo, *generator, *instruction_reader,
-      {.reviewer = hooks.reviewer ? hooks.reviewer
-                                  : execute::simulated_reviewer(r.review_delay, "simulated reviewer", options.seed),
-       .validate = options.recover.validate,
-       .plan = options.recover.plan,
-       .use = simulated ? repository::Use::simulation : repository::Use::real,
-       .on_approval = [this](const execute::Approval& approval) { return journal->record_approval(approval); },
-       .cancel = hooks.cancel});
+  return {.reviewer = hooks.reviewer ? hooks.reviewer
+                                     : execute::simulated_reviewer(r.review_delay, "simulated reviewer", options.seed),
+          .validate = options.recover.validate,
+          .plan = options.recover.plan,
+          .use = simulated ? repository::Use::simulation : repository::Use::real,
+          .on_approval = [this](const execute::Approval& approval) { return journal->record_approval(approval); },
+          .cancel = hooks.cancel};
+}
+
+std::expected<RunOutcome, RunFailure> RunSession::State::run(const RunHooks& hooks) {
+  if (inputs.request.review == ReviewMode::person && !hooks.reviewer)
+    return std::unexpected(usage("a run reviewed by a person needs the front end's reviewer"));
+  if (ran) return std::unexpected(usage("a session runs once; resume the run in a new session"));
+  ran = true;
+  OutsideEvents outside(*journal, hooks);
+  execute::RunOptions options = run_options(hooks, outside);
+  execute::RepositoryPipeline pipeline(*log.repo, *generator, *instruction_reader, pipeline_options(hooks, options));
   const execute::Procure answer = [&](const model::Cell& cell, const model::ExecutionState& state,
                                       const model::Contingency& contingency, const std::string& instruction) {
     if (hooks.on_detection) hooks.on_detection(cell, state, contingency);
@@ -314,20 +327,24 @@ std::expected<RunOutcome, RunFailure> RunSession::State::run(const RunHooks& hoo
   observers.insert(observers.end(), hooks.observers.begin(), hooks.observers.end());
   if (trace) observers.push_back(&*trace);
   auto result = execute::run(inputs.cell, inputs.scenario, journal->procure(answer), options, observers);
-  if (!result) return std::unexpected(RunFailure{false, r.cell.label(), result.error()});
+  if (!result) return std::unexpected(RunFailure{false, inputs.request.cell.label(), result.error()});
   if (auto failed = journal->failure()) return std::unexpected(failure(log.file, *failed, model::ErrorKind::unreadable));
   if (auto failed = outside.failure()) return std::unexpected(failure(log.file, *failed, model::ErrorKind::unreadable));
+  return conclude(std::move(*result));
+}
+
+std::expected<RunOutcome, RunFailure> RunSession::State::conclude(execute::RunResult result) {
   // A trace cut short is lost data: the run is not finished, so that it can be resumed with another trace.
   if (trace)
     if (auto failed = trace->close())
       return std::unexpected(failure({},
-                                     *failed + "; the run stopped at " + model::format_number(result->makespan, 1) +
+                                     *failed + "; the run stopped at " + model::format_number(result.makespan, 1) +
                                          " s and is kept in its log: continue it with " + resume_command() +
                                          " --trace FILE",
                                      model::ErrorKind::unwritable));
-  RunOutcome outcome{std::move(*result), {}, {}};
+  RunOutcome outcome{std::move(result), {}, {}};
   if (outcome.result.interrupted) return outcome;
-  outcome.spread = spread_of(outcome.result, r.samples, options.seed);
+  outcome.spread = spread_of(outcome.result, inputs.request.samples, seed());
   outcome.as_run = executed(outcome.result);
   if (auto written = write_outputs(outcome); !written) return std::unexpected(written.error());
   if (auto finished = journal->finish(outcome.result); !finished)
