@@ -88,8 +88,8 @@ Table case_table(const Evaluation& e) {
 std::vector<std::string> notes_of(const Evaluation& e, const SummaryContext& context) {
   const EvalOptions& options = *context.options;
   std::vector<std::string> notes{
-      std::to_string(e.outcomes.size()) + " scenarios on " + context.cell + ", " + std::to_string(context.seeded) +
-          " of them seeding the repository; nominal makespan t = " + format_number(e.nominal, 1) + " s; seed " +
+      std::to_string(e.outcomes.size()) + " scenarios on " + context.cell + "; the repository starts with " +
+          std::to_string(context.seeded) + " approved seed procedures; nominal makespan t = " + format_number(e.nominal, 1) + " s; seed " +
           std::to_string(options.seed) + (options.sample_durations ? ", sampled durations" : ", mean durations"),
       "a procedure is accepted when it has every property the scenario states (checked by code), its recovery "
       "undoes and redoes as expected, and the run ends sound; a generator's own success counts its candidates "
