@@ -200,15 +200,17 @@ TEST(UsecaseRunSession, AStoppedRunResumesToTheTraceOfAnUninterruptedOne) {
   ASSERT_TRUE(stored);
   EXPECT_FALSE(stored->finished_at.has_value()) << "a stopped run stays resumable";
 
-  auto session = usecase::RunSession::resume(1, {}, log_in(seeded.repo));
-  ASSERT_TRUE(session) << session.error().error.str();
-  EXPECT_TRUE(session->resumed());
-  EXPECT_GT(session->logged_events(), 0u);
-  Lines lines;
-  auto outcome = session->run({.observers = {&lines}});
-  ASSERT_TRUE(outcome) << outcome.error().error.str();
-  EXPECT_TRUE(outcome->result.complete);
-  EXPECT_EQ(lines.lines, reference);
+  {
+    auto session = usecase::RunSession::resume(1, {}, log_in(seeded.repo));
+    ASSERT_TRUE(session) << session.error().error.str();
+    EXPECT_TRUE(session->resumed());
+    EXPECT_GT(session->logged_events(), 0u);
+    Lines lines;
+    auto outcome = session->run({.observers = {&lines}});
+    ASSERT_TRUE(outcome) << outcome.error().error.str();
+    EXPECT_TRUE(outcome->result.complete);
+    EXPECT_EQ(lines.lines, reference);
+  }  // the session holds its run while it lives
 
   auto again = usecase::RunSession::resume(1, {}, log_in(seeded.repo));
   ASSERT_FALSE(again) << "a finished run is not resumed";
@@ -220,30 +222,31 @@ TEST(UsecaseRunSession, EventsFromOutsideAreLoggedAndReplayedWhenTheRunResumes) 
   usecase::RunRequest r = atv_request();
   r.scenario_file.clear();
   test::TempDir dir;
-  r.event_lines_file = dir.file("quiet.jsonl", "").string();
+  // One event of its own: an agent back that was never away, ignored.
+  r.event_lines_file = dir.file("quiet.jsonl", R"({"at": 1, "agent_back": "arm_C1"})" "\n").string();
   r.seed = 7;
   const model::ScenarioEvent fault{
       .contingencies = {{.name = "arm_C1 gripper fault", .category = model::Category::agent, .agent = "arm_C1"}}};
   const model::ScenarioEvent back{.agent_back = "arm_C1"};
-  // The fault at 120 s, the arm back at 300 s: the clock stops there, as a console's does when an event
-  // comes in.
+  // The fault at 120 s, the arm back at 150 s (before the work it leaves runs out): the clock stops there,
+  // as a console's does when an event comes in.
   auto hooks_reporting = [&](std::size_t& sent) {
     usecase::RunHooks hooks;
     hooks.advance = [](double now, double next) -> std::optional<double> {
-      for (double t : {120.0, 300.0})
+      for (double t : {120.0, 150.0})
         if (now < t && t < next) return t;
       return next;
     };
     hooks.incoming = [&sent, fault, back](double now) -> std::vector<model::ScenarioEvent> {
       if (sent == 0 && now >= 120) return ++sent, std::vector{fault};
-      if (sent == 1 && now >= 300) return ++sent, std::vector{back};
+      if (sent == 1 && now >= 150) return ++sent, std::vector{back};
       return {};
     };
     return hooks;
   };
   std::size_t sent = 0;
   const auto reference = uninterrupted_trace(r, hooks_reporting(sent));
-  ASSERT_EQ(sent, 2u);
+  ASSERT_EQ(sent, 2u) << reference.back();
   EXPECT_NE(std::ranges::count_if(reference, [](const std::string& l) { return l.contains("arm_C1 gripper fault"); }), 0);
 
   test::repo::SeededAtvRepository seeded;
