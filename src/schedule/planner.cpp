@@ -4,6 +4,7 @@
 #include "exact.hpp"
 #include "neighbourhood.hpp"
 #include "problem.hpp"
+#include "tabu.hpp"
 
 #include <mend/model/number.hpp>
 
@@ -59,10 +60,10 @@ class Search {
  public:
   // start: when plan() was called, so reported times include compiling the problem and the bounds.
   Search(const model::Cell& cell, const detail::Problem& p, const PlanOptions& options, Clock::time_point start,
-         const detail::TickBounds& bounds, std::uint32_t thread)
+         const detail::TickBounds& bounds, std::uint32_t thread, std::uint64_t tabu_from)
       : p_(p), options_(options), decoder_(p), rng_(options.seed + 0x9E3779B97F4A7C15ull * thread),
-        tail_(detail::tails(p)), bound_(bounds.best), start_(start), neighbourhoods_(cell, p), thread_(thread),
-        rank_(p.jobs.size(), 0) {
+        tail_(detail::tails(p)), bound_(bounds.best), start_(start), neighbourhoods_(cell, p), walk_(p),
+        thread_(thread), tabu_from_(tabu_from), rank_(p.jobs.size(), 0) {
     for (std::size_t i = 0; i < p.topo.size(); ++i) rank_[p.topo[i]] = static_cast<std::uint32_t>(i);
     // Justification needs the mirrored problem; with fixed jobs or windows the mirror is not exact.
     mirrorable_ = p.windows.empty();
@@ -79,6 +80,7 @@ class Search {
     // cell at 10 s, seeds 1-14: median 4003 s, at most 4005 s; every other round: median 4005 s, and 2
     // of the 14 above 1 % of the bound).
     dispatch_every_ = p_.task_count <= small_dispatch_tasks ? 2 : 8;
+    use_tabu_ = p_.task_count <= max_tabu_tasks;
   }
 
   // Takes stronger bounds (the flexible-cell ones, computed after the first schedules).
@@ -137,6 +139,7 @@ class Search {
       best_s_ = other.best_s_;
       if (!have_) first_s_ = other.first_s_;
       have_ = true;
+      walking_ = false;  // the walk goes on from the better schedule
     }
     if (other.have_) first_s_ = std::min(first_s_, other.first_s_);
   }
@@ -213,6 +216,8 @@ class Search {
         priority[j] = static_cast<double>(tail_[j]) * (1.0 + noise * unit(rng_)) + 3 * unit(rng_);
       const Time target = unit(rng_) < 0.7 ? bound_ : best_.makespan - 1;
       try_dispatch(priority, target, unit(rng_) < 0.5);
+    } else if (use_tabu_ && iteration >= tabu_from_ && iteration % 4 != 0) {
+      tabu_round();
     } else if (iteration % 3 == 0) {
       // Biased random sampling around the tail rule.
       const double noise = 0.05 + 0.5 * unit(rng_);
@@ -232,6 +237,42 @@ class Search {
   // no longer than the current schedule, after justification, becomes the current one (plateaus are
   // crossed); after 200 rounds without a new best the search returns to the best.
   void neighbourhood_round() {
+    Decoded trial;
+    if (!rebuilt(current_, trial)) return;
+    if (trial.makespan <= current_.makespan) current_ = trial;
+    const Time before = best_.makespan;
+    consider(trial);
+    stale_ = best_.makespan < before ? 0 : stale_ + 1;
+    if (stale_ >= 200) {
+      current_ = best_;
+      stale_ = 0;
+    }
+  }
+
+  // Tabu search on the critical path (tabu.hpp), in stretches of tabu_moves moves, one walk per thread. It
+  // restarts from the best schedule after tabu_patience moves without bettering its own best, the
+  // schedule first repaired by a large neighbourhood (so the walk does not retrace its path), and from the
+  // better schedule of another thread after an epoch.
+  void tabu_round() {
+    if (!walking_ || walk_.stale() >= tabu_patience) {
+      Decoded from = best_;
+      Decoded repaired;
+      if (restarts_++ > 0 && rebuilt(best_, repaired)) from = std::move(repaired);
+      walking_ = walk_.reset(from);
+      consider(from);
+      if (!walking_) {
+        neighbourhood_round();
+        return;
+      }
+    }
+    const auto made = walk_.walk(tabu_moves, rng_, best_.makespan, [&](const Decoded& d) { consider(d); });
+    nodes_ += std::max<std::uint64_t>(1, made);
+    if (made < tabu_moves) walking_ = false;  // stuck (no critical task can move): restart next time
+  }
+
+  // The current schedule with one large neighbourhood freed and rebuilt, justified; false when the
+  // neighbourhood drawn frees nothing.
+  bool rebuilt(const Decoded& around, Decoded& trial) {
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const double draw = unit(rng_);
     // Shares measured on the flexible family and the 1000-task cell (docs/scheduler.md).
@@ -240,19 +281,18 @@ class Search {
                       : products && draw < 0.6     ? detail::Neighbourhood::product
                       : draw < (products ? 0.8 : 0.7) ? detail::Neighbourhood::time_window
                                                    : detail::Neighbourhood::agent;
-    if (!neighbourhoods_.choose(kind, current_, rng_, freed_)) return;
+    if (!neighbourhoods_.choose(kind, around, rng_, freed_)) return false;
     Time low = detail::time_infinity;
     Time high = 0;
     for (std::size_t j = 0; j < p_.jobs.size(); ++j)
       if (freed_[j]) {
-        low = std::min(low, current_.start[j]);
-        high = std::max(high, current_.start[j]);
+        low = std::min(low, around.start[j]);
+        high = std::max(high, around.start[j]);
       }
     const double shake = static_cast<double>(std::max<Time>(mean_duration_, high - low)) * unit(rng_);
-    Decoded trial;
-    trial.agent = current_.agent;
+    trial.agent = around.agent;
     for (std::size_t j = 0; j < p_.jobs.size(); ++j) {
-      double at = static_cast<double>(current_.start[j]);
+      double at = static_cast<double>(around.start[j]);
       if (freed_[j]) {
         trial.agent[j] = detail::no_job;
         at += shake * (2 * unit(rng_) - 1);
@@ -267,14 +307,7 @@ class Search {
       Decoded better = justified(trial);
       if (better.makespan <= trial.makespan) trial = std::move(better);
     }
-    if (trial.makespan <= current_.makespan) current_ = trial;
-    const Time before = best_.makespan;
-    consider(trial);
-    stale_ = best_.makespan < before ? 0 : stale_ + 1;
-    if (stale_ >= 200) {
-      current_ = best_;
-      stale_ = 0;
-    }
+    return true;
   }
 
   void try_list(const std::vector<std::uint32_t>& list, detail::AgentRule rule) {
@@ -361,12 +394,17 @@ class Search {
   std::vector<bool> freed_;
   std::vector<double> priority_;
   detail::Neighbourhoods neighbourhoods_;
+  detail::TabuWalk walk_;
+  bool walking_ = false;  // walk_ stands on a schedule of this search
+  std::uint64_t restarts_ = 0;
   Time mean_duration_ = 1;
   bool use_dispatch_ = false;
   std::uint64_t dispatch_every_ = 2;
   std::uint64_t iteration_ = 0;
   std::uint64_t stale_ = 0;  // neighbourhood rounds since the last new best
   std::uint32_t thread_ = 0;
+  std::uint64_t tabu_from_ = 0;  // the rounds of the first epoch, before the flexible-cell bounds, go without it
+  bool use_tabu_ = false;
   bool have_ = false;
   std::uint64_t nodes_ = 0;
   std::uint64_t improvements_ = 0;
@@ -390,6 +428,9 @@ class Search {
   // before the neighbourhood search; docs/performance.md).
   static constexpr std::uint64_t dispatch_only_iterations = 128;
   static constexpr std::size_t small_dispatch_tasks = 300;
+  static constexpr std::size_t max_tabu_tasks = 3000;
+  static constexpr std::uint64_t tabu_moves = 16;
+  static constexpr std::uint64_t tabu_patience = 2000;
 };
 
 // A given schedule is taken when it is one for this problem: each task to schedule assigned once, to an
@@ -450,9 +491,12 @@ std::expected<PlanResult, model::Error> plan(const model::Cell& cell, const mode
   if (auto beyond = ends_beyond_time_range(problem->seconds(bounds.best), "every schedule of this cell"))
     return std::unexpected(std::move(*beyond));
   const std::uint32_t threads = std::clamp<std::uint32_t>(options.threads, 1, 64);
+  // Epochs of a fixed number of rounds keep a run with a node limit reproducible: each thread's
+  // rounds depend only on its seed and the schedule all of them start the epoch from.
+  const std::uint64_t epoch = std::max<std::uint64_t>(16, 200'000 / std::max<std::size_t>(1, problem->task_count));
   std::vector<std::unique_ptr<Search>> searches;
   for (std::uint32_t k = 0; k < threads; ++k)
-    searches.push_back(std::make_unique<Search>(cell, *problem, options, start, bounds, k));
+    searches.push_back(std::make_unique<Search>(cell, *problem, options, start, bounds, k, epoch));
   std::mutex reporting;
   Time reported = detail::time_infinity;
   for (auto& search : searches)
@@ -462,9 +506,6 @@ std::expected<PlanResult, model::Error> plan(const model::Cell& cell, const mode
       reported = d.makespan;
       if (options.on_improvement) options.on_improvement(to_schedule(*problem, d, search->bound()));
     };
-  // Epochs of a fixed number of rounds keep a run with a node limit reproducible: each thread's
-  // rounds depend only on its seed and the schedule all of them start the epoch from.
-  const std::uint64_t epoch = std::max<std::uint64_t>(16, 200'000 / std::max<std::size_t>(1, problem->task_count));
   searches.front()->begin();
   for (std::uint32_t k = 1; k < threads; ++k) searches[k]->adopt(*searches.front());
   // The first epoch runs on the cheap bounds: on load-balancing cells (another_atv) the dispatch meets
