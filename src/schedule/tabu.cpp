@@ -38,6 +38,28 @@ TabuWalk::TabuWalk(const Problem& problem)
           for (const auto& o : other.groups)
             if (o.group == m.group && o.child != m.child) release_[j] = std::max(release_[j], other.fixed_end);
   }
+  // A milestone between few jobs becomes direct arcs (a job shop's chain of operations: one arc instead
+  // of a node and two): fewer nodes in every evaluation.
+  for (auto m : problem.topo) {
+    if (!active_[m] || problem.jobs[m].kind != JobKind::milestone) continue;
+    const auto before = pred_[m];
+    const auto after = succ_[m];
+    if (before.size() * after.size() > before.size() + after.size()) continue;
+    for (auto u : before) std::erase(succ_[u], m);
+    for (auto w : after) {
+      std::erase(pred_[w], m);
+      release_[w] = std::max(release_[w], release_[m]);
+    }
+    for (auto u : before)
+      for (auto w : after) {
+        succ_[u].push_back(w);
+        pred_[w].push_back(u);
+      }
+    pred_[m].clear();
+    succ_[m].clear();
+    active_[m] = false;
+    contracted_.push_back(m);
+  }
   for (std::uint32_t j = 0; j < jobs_; ++j) {
     dag_pred_count_[j] = pred_[j].size();
     dag_succ_count_[j] = succ_[j].size();
@@ -136,8 +158,7 @@ bool TabuWalk::reset(const Decoded& from) {
   }
   const std::size_t nodes = pred_.size();
   head_.assign(nodes, 0);
-  head_without_.assign(nodes, 0);
-  tail_without_.assign(nodes, 0);
+  tail_.assign(nodes, 0);
   indegree_.assign(nodes, 0);
   tabu_.clear();
   moves_ = 0;
@@ -192,18 +213,11 @@ void TabuWalk::heads() {
   }
 }
 
-void TabuWalk::without(std::uint32_t v) {
-  // v is already out of its agent's sequence; its length is 0 and it waits for no agent.
-  for (auto x : topo_) {
-    Time ready = x < jobs_ ? release_[x] : 0;
-    each_pred(x, [&](std::uint32_t u) { ready = std::max(ready, head_without_[u] + length_[u]); });
-    const bool task = x != v && x < jobs_ && p_.jobs[x].kind == JobKind::task;
-    head_without_[x] = task ? place(x, std::max(ready, agent_free_[agent_[x]])) : ready;
-  }
+void TabuWalk::tails() {
   for (auto it = topo_.rbegin(); it != topo_.rend(); ++it) {
     Time after = 0;
-    each_succ(*it, [&](std::uint32_t s) { after = std::max(after, length_[s] + tail_without_[s]); });
-    tail_without_[*it] = after;
+    each_succ(*it, [&](std::uint32_t s) { after = std::max(after, length_[s] + tail_[s]); });
+    tail_[*it] = after;
   }
 }
 
@@ -263,6 +277,11 @@ Decoded TabuWalk::decoded() const {
       if (job.kind == JobKind::task) d.agent[j] = agent_[j];
     }
   }
+  for (auto m : contracted_) {  // in topological order
+    for (auto q : p_.jobs[m].pred)
+      d.start[m] = std::max(d.start[m], p_.jobs[q].kind == JobKind::fixed ? p_.jobs[q].fixed_end
+                                                                          : d.start[q] + (p_.jobs[q].kind == JobKind::task ? duration_on(q, agent_[q]) : 0));
+  }
   d.makespan = makespan_;
   return d;
 }
@@ -279,84 +298,82 @@ std::uint64_t TabuWalk::walk(std::uint64_t moves, std::mt19937_64& rng, Time tar
   std::uint64_t made = 0;
   for (; made < moves; ++made) {
     const auto path = critical_tasks(rng);
+    tails();
     candidates_.clear();
     for (auto v : path) {
-      if (p_.jobs[v].options.size() < 2 && prev_[v] == no_job && next_[v] == no_job) continue;
-      const auto home = agent_[v];
-      const auto home_after = prev_[v];
-      const Time home_length = length_[v];
-      unlink(v);
-      length_[v] = 0;
-      without(v);
-      Time rest = floor_;  // the makespan without v
-      for (std::uint32_t j = 0; j < jobs_; ++j)
-        if (active_[j] && p_.jobs[j].kind == JobKind::task && j != v)
-          rest = std::max(rest, head_without_[j] + length_[j]);
+      // The task's place elsewhere, estimated with the heads and tails of the graph as it stands: the
+      // longest path through the task at the new place (exact when its new neighbours do not depend on
+      // where it was).
+      Time job_head = release_[v];
+      for (auto u : pred_[v]) job_head = std::max(job_head, head_[u] + length_[u]);
+      Time job_tail = 0;
+      for (auto w : succ_[v]) job_tail = std::max(job_tail, length_[w] + tail_[w]);
       for (const auto& o : p_.jobs[v].options) {
         std::uint32_t after = no_job;
         std::uint32_t before = first_[o.agent];
         for (;;) {
-          if (!(o.agent == home && after == home_after)) {
-            Time s = std::max({head_without_[v], agent_free_[o.agent],
-                               after == no_job ? Time{0} : head_without_[after] + length_[after]});
-            const Time t = std::max(tail_without_[v], before == no_job ? Time{0} : length_[before] + tail_without_[before]);
-            const Time through = s + o.duration + t;
-            candidates_.push_back({std::max(through, rest), through, v, o.agent, after});
+          if (before == v) before = next_[v];  // its own place is not a neighbour
+          const bool home = o.agent == agent_[v] && after == prev_[v];
+          if (!home) {
+            const Time s = std::max({job_head, agent_free_[o.agent],
+                                     after == no_job ? Time{0} : head_[after] + length_[after]});
+            const Time t = std::max(job_tail, before == no_job ? Time{0} : length_[before] + tail_[before]);
+            candidates_.push_back({s + o.duration + t, 0, v, o.agent, after});
           }
           if (before == no_job) break;
           after = before;
           before = next_[before];
         }
       }
-      link(v, home, home_after);
-      length_[v] = home_length;
     }
     if (candidates_.empty()) break;
-    bool moved = false;
-    for (int attempt = 0; attempt < 8 && !moved; ++attempt) {
-      // The best estimate among the moves not tabu (or better than the walk's best); ties at random.
-      std::size_t chosen = candidates_.size();
-      std::uint64_t ties = 0;
-      for (std::size_t c = 0; c < candidates_.size(); ++c) {
-        const auto& m = candidates_[c];
-        if (m.job == no_job) continue;
-        const auto it = tabu_.find(key_of(m.job, m.agent, m.after));
-        if (it != tabu_.end() && it->second > moves_ && m.key >= own_best_) continue;
-        if (chosen < candidates_.size()) {
-          const auto& b = candidates_[chosen];
-          if (m.key > b.key || (m.key == b.key && m.through > b.through)) continue;
-          if (m.key == b.key && m.through == b.through) {
-            if (std::uniform_int_distribution<std::uint64_t>(0, ++ties)(rng) != 0) continue;
-          } else ties = 0;
-        }
-        chosen = c;
-      }
-      if (chosen == candidates_.size()) {  // everything tabu: any move
-        std::vector<std::size_t> left;
-        for (std::size_t c = 0; c < candidates_.size(); ++c)
-          if (candidates_[c].job != no_job) left.push_back(c);
-        if (left.empty()) break;
-        chosen = left[std::uniform_int_distribution<std::size_t>(0, left.size() - 1)(rng)];
-      }
-      auto& m = candidates_[chosen];
+    // The best estimates among the moves not tabu (or estimated better than the walk's best), ties at
+    // random; each is evaluated in full and the shortest schedule taken.
+    std::size_t admissible = 0;
+    for (auto& m : candidates_) {
+      const auto it = tabu_.find(key_of(m.job, m.agent, m.after));
+      if (it != tabu_.end() && it->second > moves_ && m.key >= own_best_) continue;
+      m.tie = static_cast<Time>(rng() >> 1);
+      candidates_[admissible++] = m;
+    }
+    if (admissible == 0) {  // everything tabu: one move at random
+      candidates_[0] = candidates_[std::uniform_int_distribution<std::size_t>(0, candidates_.size() - 1)(rng)];
+      admissible = 1;
+    }
+    const std::size_t tried = std::min<std::size_t>(admissible, evaluated);
+    std::partial_sort(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(tried),
+                      candidates_.begin() + static_cast<std::ptrdiff_t>(admissible),
+                      [](const Candidate& x, const Candidate& y) { return x.key != y.key ? x.key < y.key : x.tie < y.tie; });
+    std::size_t chosen = tried;
+    Time chosen_makespan = time_infinity;
+    for (std::size_t c = 0; c < tried; ++c) {
+      const auto& m = candidates_[c];
       const auto home = agent_[m.job];
       const auto home_after = prev_[m.job];
       unlink(m.job);
       link(m.job, m.agent, m.after);
-      if (!order()) {  // a cycle: put it back, try the next best
-        unlink(m.job);
-        link(m.job, home, home_after);
-        m.job = no_job;
-        continue;
+      if (order()) {
+        heads();
+        if (makespan_ < chosen_makespan) {
+          chosen = c;
+          chosen_makespan = makespan_;
+        }
       }
-      heads();
-      tabu_[key_of(m.job, home, home_after)] = moves_ + 1 + std::uniform_int_distribution<std::uint64_t>(0, spread)(rng);
-      moved = true;
+      unlink(m.job);
+      link(m.job, home, home_after);
     }
-    if (!moved) {
-      order();  // the last refused move left the order of a cyclic graph
+    if (chosen == tried) {  // every one makes a cycle
+      order();
+      heads();
       break;
     }
+    const auto& m = candidates_[chosen];
+    tabu_[key_of(m.job, agent_[m.job], prev_[m.job])] =
+        moves_ + 1 + std::uniform_int_distribution<std::uint64_t>(0, spread)(rng);
+    unlink(m.job);
+    link(m.job, m.agent, m.after);
+    order();
+    heads();
     ++moves_;
     if (makespan_ < own_best_) {
       own_best_ = makespan_;

@@ -36,7 +36,7 @@ class TabuWalk {
  private:
   struct Candidate {
     Time key;       // the estimated makespan
-    Time through;   // the longest path through the moved task
+    Time tie;       // random, to break ties
     std::uint32_t job;
     std::uint32_t agent;
     std::uint32_t after;  // the task it follows on `agent`, no_job for the first place
@@ -47,8 +47,6 @@ class TabuWalk {
   // Heads and makespan in topological order; tails in reverse.
   void heads();
   void tails();
-  // The heads and tails of the graph with job `v` out of its agent's sequence and of length 0.
-  void without(std::uint32_t v);
   std::vector<std::uint32_t> critical_tasks(std::mt19937_64& rng) const;
   void unlink(std::uint32_t v);
   void link(std::uint32_t v, std::uint32_t agent, std::uint32_t after);
@@ -62,7 +60,8 @@ class TabuWalk {
 
   const Problem& p_;
   std::size_t jobs_ = 0;      // job nodes; the run nodes of the independent nodes follow them
-  std::vector<bool> active_;  // scheduled here: tasks and milestones that are not blocked
+  std::vector<bool> active_;  // nodes of the graph: tasks and milestones that are not blocked nor contracted
+  std::vector<std::uint32_t> contracted_;  // milestones replaced by direct arcs, in topological order
   std::vector<std::vector<std::uint32_t>> pred_;  // DAG arcs between active nodes, and run arcs
   std::vector<std::vector<std::uint32_t>> succ_;
   std::vector<Time> release_;     // per job: now, fixed predecessors, running tasks of other children
@@ -76,8 +75,6 @@ class TabuWalk {
   std::vector<std::uint32_t> topo_;
   std::vector<Time> head_;
   std::vector<Time> tail_;  // longest chain after the node's end
-  std::vector<Time> head_without_;
-  std::vector<Time> tail_without_;
   std::vector<std::uint32_t> indegree_;
   Time floor_ = 0;  // now, and the end of every running task
   Time makespan_ = 0;
@@ -89,6 +86,7 @@ class TabuWalk {
   std::vector<std::size_t> dag_succ_count_;
   std::unordered_map<std::uint64_t, std::uint64_t> tabu_;  // (job, agent, task before) -> last tabu move
   std::vector<Candidate> candidates_;
+  static constexpr std::size_t evaluated = 4;  // the best estimated moves evaluated in full at each step
 };
 
 }  // namespace mend::schedule::detail
