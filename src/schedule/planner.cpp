@@ -216,18 +216,46 @@ class Search {
         priority[j] = static_cast<double>(tail_[j]) * (1.0 + noise * unit(rng_)) + 3 * unit(rng_);
       const Time target = unit(rng_) < 0.7 ? bound_ : best_.makespan - 1;
       try_dispatch(priority, target, unit(rng_) < 0.5);
-    } else if (use_tabu_ && iteration >= tabu_from_ && iteration % 4 != 0) {
-      tabu_round();
-    } else if (iteration % 3 == 0) {
-      // Biased random sampling around the tail rule.
-      const double noise = 0.05 + 0.5 * unit(rng_);
-      for (std::size_t j = 0; j < p_.jobs.size(); ++j)
-        priority[j] = static_cast<double>(tail_[j]) * (1.0 + noise * unit(rng_)) + unit(rng_);
-      try_list(decoder_.list_by_priority(priority),
-               unit(rng_) < 0.5 ? detail::AgentRule::earliest_finish : detail::AgentRule::random_near);
     } else {
-      neighbourhood_round();
+      // The walk and the other rounds share the nodes by what each gained lately per node (tabu_share()).
+      const bool shared = use_tabu_ && iteration >= tabu_from_;
+      const bool walk = shared && unit(rng_) < tabu_share();
+      const Time before = best_.makespan;
+      const std::uint64_t spent = nodes_;
+      if (walk) {
+        tabu_round();
+      } else if (iteration % 3 == 0) {
+        // Biased random sampling around the tail rule.
+        const double noise = 0.05 + 0.5 * unit(rng_);
+        for (std::size_t j = 0; j < p_.jobs.size(); ++j)
+          priority[j] = static_cast<double>(tail_[j]) * (1.0 + noise * unit(rng_)) + unit(rng_);
+        try_list(decoder_.list_by_priority(priority),
+                 unit(rng_) < 0.5 ? detail::AgentRule::earliest_finish : detail::AgentRule::random_near);
+      } else {
+        neighbourhood_round();
+      }
+      if (shared) {
+        for (int arm = 0; arm < 2; ++arm) {
+          gain_[arm] *= credit_decay;
+          cost_[arm] *= credit_decay;
+        }
+        gain_[walk] += static_cast<double>(before - best_.makespan);
+        cost_[walk] += static_cast<double>(nodes_ - spent);
+      }
     }
+  }
+
+  // The chance that a round is the walk's: its share of the nodes follows its recent gain per node against the
+  // other rounds' (between 5 % and 95 %; half each before either gained), and a walk round costs tabu_moves nodes
+  // where the others cost about one. On flexible job shops the walk finds nearly every improvement; on HTN cells
+  // with many independent nodes (the generated 1000-task cell, several flexible products) the large
+  // neighbourhoods keep most of the time.
+  double tabu_share() const {
+    const double walk = (gain_[1] + 1) / (cost_[1] + tabu_moves);
+    const double other = (gain_[0] + 1) / (cost_[0] + tabu_moves);
+    const double nodes = std::clamp(walk / (walk + other), 0.05, 0.95);
+    const double per_round = nodes / static_cast<double>(tabu_moves);
+    return per_round / (per_round + (1 - nodes));
   }
 
   // Large-neighbourhood search around the current schedule: free a stretch of a critical chain, one
@@ -396,6 +424,8 @@ class Search {
   detail::Neighbourhoods neighbourhoods_;
   detail::TabuWalk walk_;
   bool walking_ = false;  // walk_ stands on a schedule of this search
+  double gain_[2] = {0, 0};  // decayed makespan gains (ticks) of the other rounds [0] and the walk's [1]
+  double cost_[2] = {0, 0};  // and the nodes they took
   std::uint64_t restarts_ = 0;
   Time mean_duration_ = 1;
   bool use_dispatch_ = false;
@@ -428,9 +458,12 @@ class Search {
   // before the neighbourhood search; docs/performance.md).
   static constexpr std::uint64_t dispatch_only_iterations = 128;
   static constexpr std::size_t small_dispatch_tasks = 300;
-  static constexpr std::size_t max_tabu_tasks = 3000;
+  // Above this size a move costs as much as a whole rebuild and the walk lost to the large neighbourhoods (the
+  // generated 1000-task cell at 10 s, seeds 1-3: 4026-4030 s against 4013-4025 s without it).
+  static constexpr std::size_t max_tabu_tasks = 500;
   static constexpr std::uint64_t tabu_moves = 16;
   static constexpr std::uint64_t tabu_patience = 2000;
+  static constexpr double credit_decay = 0.998;
 };
 
 // A given schedule is taken when it is one for this problem: each task to schedule assigned once, to an
