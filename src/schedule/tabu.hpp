@@ -6,10 +6,10 @@
 // earliest starts these orders allow: a semi-active schedule, windows of unavailability skipped) give the
 // schedule; its tails, the longest chain after each job. A move takes one task of a critical path out of its
 // agent's sequence and inserts it elsewhere in that sequence or in the sequence of another capable agent. Every
-// insertion is first estimated from the heads and tails of the graph without the task (the longest path through
-// the task at its new place, exact for the paths through it), and only the best not-tabu one is evaluated in
-// full. The independent nodes' run order is kept during a walk (a move that would need another one makes a
-// cycle and is refused); a restart takes it anew from the schedule it starts from.
+// insertion is first estimated in O(1) from the heads and tails of the graph as it stands (the longest path
+// through the task at its new place), and only the few best not tabu are evaluated in full. The independent
+// nodes' run order is kept during a walk (a move that would need another one makes a cycle and is refused); a
+// restart takes it anew from the schedule it starts from.
 #include "decoder.hpp"
 
 #include <functional>
