@@ -3,8 +3,8 @@
 namespace mend::cli {
 
 void add_cell_arguments(CLI::App& app, frontend::CellInput& input, frontend::CellCount count, CellArgument form) {
-  const std::string what = "native (.yaml/.yml/.json) or the authors' problem description (its HTN and task model "
-                           "are read from beside it)";
+  const std::string what = "native (.yaml/.yml/.json), the authors' problem description (its HTN and task model "
+                           "are read from beside it) or a flexible job-shop (FJSP) text file";
   if (form == CellArgument::option) {
     app.add_option("--cell", input.paths, "The cell file: " + what)->expected(1);
   } else {

@@ -1,6 +1,6 @@
 #pragma once
-// The command-line forms of a cell, the same on every command that reads one: a CELL file (native, or the
-// authors' problem description) or --htn/--task-model/--problem, the authors' three files.
+// The command-line forms of a cell, the same on every command that reads one: a CELL file (native, the
+// authors' problem description or flexible job-shop text, told by its content) or --htn/--task-model/--problem, the authors' three files.
 #include <mend/frontend/cell_input.hpp>
 
 #include <CLI/CLI.hpp>

@@ -1,5 +1,5 @@
-// mend convert CELL [--format FORMAT] [-o OUT]: rewrites a cell in the native format (YAML or JSON) or the
-// authors' three files.
+// mend convert CELL [--from auto|fjsp] [--format FORMAT] [-o OUT]: rewrites a cell (native, the authors' or a
+// flexible job-shop text file) in the native format (YAML or JSON) or the authors' three files.
 #include "activity.hpp"
 #include "cell_arguments.hpp"
 #include "formats.hpp"
@@ -14,6 +14,7 @@ namespace {
 
 struct ConvertOptions {
   frontend::CellInput input;
+  std::string from = "auto";
   std::string format;
   std::string out;
   std::string stem;
@@ -50,9 +51,13 @@ int run(const ConvertOptions& o, const GlobalOptions& global) {
                               "cell's name",
                           o.json);
   const frontend::CellFiles& files = cells->front();
+  const io::InputFormat from = o.from == "fjsp" ? io::InputFormat::fjsp : io::InputFormat::detect;
+  if (from == io::InputFormat::fjsp && files.path.empty())
+    return report_usage("convert", "--from fjsp reads one flexible job-shop file: name it as CELL instead of "
+                                   "--htn/--task-model/--problem", o.json);
   auto loaded = [&] {
     const Activity reading("reading '" + files.label() + "'");
-    return frontend::load(files, global.compat);
+    return frontend::load(files, global.compat, from);
   }();
   if (!loaded) return report_error(files.label(), loaded.error(), o.json);
   const Activity writing("writing '" + (o.out.empty() ? std::string("standard output") : o.out) + "' from '" +
@@ -104,10 +109,16 @@ const Registration registration{Command{
           "(the HTN, task model and problem description files in -o DIR; what that format cannot hold is listed "
           "as warnings). The format is --format, else the suffix of -o (.json native-json, .yaml/.yml "
           "native-yaml), else native-yaml on standard output.\n"
+          "CELL may be a flexible job-shop (FJSP) text file, such as the Brandimarte, Hurink, Dauzere-Peres and "
+          "Paulli, Behnke or Fattahi instances: each job becomes a sequential node, each operation an atomic task "
+          "whose agents are its machines. It is recognised by its first character, a digit (every command reads "
+          "it so); --from fjsp reads the file as FJSP whatever it starts with.\n"
           "Exit codes: 0 written, 1 the cell has problems (run `mend validate`), 2 unreadable input, unwritable "
           "output or bad usage.");
       auto o = std::make_shared<ConvertOptions>();
       add_cell_arguments(app, o->input, frontend::CellCount::one);
+      app.add_option("--from", o->from, "Input format: auto (by content, default) or fjsp (flexible job-shop text)")
+          ->check(CLI::IsMember({"auto", "fjsp"}));
       add_format_option(app, o->format, cell_formats(),
                         "Output format: native-yaml, native-json or authors (--to is its older name)", "--format,--to");
       app.add_option("-o,--output", o->out, "Output file (native formats) or directory (authors)");

@@ -44,8 +44,8 @@ std::expected<std::vector<CellFiles>, model::Error> cells(const CellInput& input
   return out;
 }
 
-std::expected<io::LoadedCell, model::Error> load(const CellFiles& cell, io::Compat compat) {
-  const io::LoadOptions options{.compat = compat};
+std::expected<io::LoadedCell, model::Error> load(const CellFiles& cell, io::Compat compat, io::InputFormat format) {
+  const io::LoadOptions options{.compat = compat, .format = format};
   if (cell.path.empty()) return io::load_authors_cell(cell.htn, cell.task_model, cell.problem, options);
   return io::load_cell(cell.path, options);
 }

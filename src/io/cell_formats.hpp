@@ -80,6 +80,10 @@ std::expected<Reading, model::Error> read_authors(const std::filesystem::path& h
                                                   const std::filesystem::path& task_model,
                                                   const std::filesystem::path& problem_description,
                                                   const LoadOptions& options);
+// The flexible job-shop text format (fjsp_format.cpp): whether a file's text reads as one (its first
+// non-blank character is a digit: no YAML or JSON cell starts so), and the reading of it.
+bool looks_like_fjsp(std::string_view text);
+Reading read_fjsp(std::string_view text, const std::filesystem::path& path);
 // The kind and station the authors' ids imply (documented in docs/cell-format.md).
 model::AgentKind authors_agent_kind(std::string_view id);
 std::optional<std::string> authors_station(std::string_view id);

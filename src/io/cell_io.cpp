@@ -2,6 +2,7 @@
 // authors' compatibility reading if asked, and validate the result.
 #include "cell_formats.hpp"
 
+#include <mend/model/text_input.hpp>
 #include <mend/model/validate.hpp>
 
 #include <algorithm>
@@ -72,8 +73,30 @@ std::string describing(const std::filesystem::path& htn) {
   return out;
 }
 
+std::expected<LoadedCell, Error> fail_on_errors(LoadedCell&& loaded, bool unreadable, const std::string& source) {
+  if (!loaded.diagnostics.has_errors()) return std::move(loaded);
+  Error e;
+  e.kind = unreadable ? ErrorKind::unreadable : ErrorKind::invalid;
+  const auto errors = loaded.diagnostics.error_count();
+  e.message = source + ": " + std::to_string(errors) + (errors == 1 ? " error" : " errors") +
+              (unreadable ? " (some data has the wrong shape or is not a usable number)" : "") + "; the cell was not loaded";
+  e.details = std::move(loaded.diagnostics);
+  return std::unexpected(std::move(e));
+}
+
 std::expected<Reading, Error> read_any(const std::filesystem::path& path, const LoadOptions& options) {
-  auto doc = read_document(path);
+  auto text = model::read_input_text(path.string(), DocumentLimits{}.max_bytes);
+  if (!text) return std::unexpected(std::move(text.error()));
+  if (options.format == InputFormat::fjsp || detail::looks_like_fjsp(*text)) {
+    if (auto bad = model::plain_text_error(*text, path.string())) return std::unexpected(std::move(*bad));
+    Reading r = detail::read_fjsp(*text, path);
+    // A broken file leaves no cell to validate: its own problems are the whole report.
+    if (r.diagnostics.has_errors())
+      return std::unexpected(fail_on_errors({{}, std::move(r.diagnostics), {}}, true, path.string()).error());
+    return r;
+  }
+  auto doc = parse_read_text(*text, path);
+  text = std::string();  // the tree holds what it needs; the text of a large file is not kept beside it
   if (!doc) return std::unexpected(doc.error());
   switch (classify(*doc)) {
     case What::native: {
@@ -124,7 +147,8 @@ std::expected<Reading, Error> read_any(const std::filesystem::path& path, const 
     case What::unknown: break;
   }
   return std::unexpected(not_a_cell(path, "not a cell file: the top level has neither 'mend' (native format) nor "
-                                          "'htn_model_id'/'task_model_id' (authors' problem description)",
+                                          "'htn_model_id'/'task_model_id' (authors' problem description), and it "
+                                          "does not start with a number (flexible job-shop text)",
                                     "see docs/cell-format.md"));
 }
 
@@ -182,16 +206,6 @@ void release_document_memory(const std::vector<std::filesystem::path>& files) {
 #endif
 }
 
-std::expected<LoadedCell, Error> fail_on_errors(LoadedCell&& loaded, bool unreadable, const std::string& source) {
-  if (!loaded.diagnostics.has_errors()) return std::move(loaded);
-  Error e;
-  e.kind = unreadable ? ErrorKind::unreadable : ErrorKind::invalid;
-  const auto errors = loaded.diagnostics.error_count();
-  e.message = source + ": " + std::to_string(errors) + (errors == 1 ? " error" : " errors") +
-              (unreadable ? " (some data has the wrong shape or is not a usable number)" : "") + "; the cell was not loaded";
-  e.details = std::move(loaded.diagnostics);
-  return std::unexpected(std::move(e));
-}
 
 }  // namespace
 

@@ -554,16 +554,21 @@ std::expected<Value, model::Error> read_document(const std::filesystem::path& pa
   const std::string file = path.string();
   auto text = model::read_input_text(file, limits.max_bytes);
   if (!text) return std::unexpected(std::move(text.error()));
-  if (text->size() < (1u << 20)) return parse_file_text(*text, path, limits);
+  return parse_read_text(*text, path, limits);
+}
+
+std::expected<Value, model::Error> parse_read_text(const std::string& text, const std::filesystem::path& path,
+                                                   const DocumentLimits& limits) {
+  if (text.size() < (1u << 20)) return parse_file_text(text, path, limits);
   // A large document is parsed on a thread of its own, so that the tree and the parser's scratch memory are
   // taken from an allocator arena of their own: once the tree is freed, that arena is empty and its pages
   // can go back to the system, instead of being pinned by whatever the caller built in the meantime.
   std::optional<std::expected<Value, model::Error>> parsed;
   try {
-    std::thread([&] { parsed = parse_file_text(*text, path, limits); }).join();
+    std::thread([&] { parsed = parse_file_text(text, path, limits); }).join();
   } catch (const std::system_error&) {
     // No thread to be had (no memory left for its stack): parse here, sharing the caller's arena.
-    return parse_file_text(*text, path, limits);
+    return parse_file_text(text, path, limits);
   }
   return std::move(*parsed);
 }

@@ -21,6 +21,11 @@ std::filesystem::path lockheed_dir() {
   return std::filesystem::is_directory(dir) ? dir : std::filesystem::path{};
 }
 
+std::filesystem::path brandimarte_dir() {
+  std::filesystem::path dir = std::filesystem::path(MEND_SHARED_DIR) / "fjsp" / "brandimarte";
+  return std::filesystem::is_directory(dir) ? dir : std::filesystem::path{};
+}
+
 std::filesystem::path source_dir() { return MEND_SOURCE_DIR; }
 
 namespace {

@@ -13,6 +13,8 @@ namespace mend::test {
 
 // ../shared/lockheed beside the checkout; empty when absent.
 std::filesystem::path lockheed_dir();
+// ../shared/fjsp/brandimarte beside the checkout (the mk01-mk15 flexible job-shop files); empty when absent.
+std::filesystem::path brandimarte_dir();
 // The project's source tree (for examples/).
 std::filesystem::path source_dir();
 

@@ -46,8 +46,10 @@ enum class CellCount { one, many };
 // what to change: neither or both forms given, an incomplete set of three, several cells where one is read.
 [[nodiscard]] std::expected<std::vector<CellFiles>, model::Error> cells(const CellInput& input, CellCount count);
 
-// Strict load: fails when the content is invalid (what showing, converting and planning need).
-[[nodiscard]] std::expected<io::LoadedCell, model::Error> load(const CellFiles& cell, io::Compat compat);
+// Strict load: fails when the content is invalid (what showing, converting and planning need). A file's
+// format is told by its content unless `format` names it.
+[[nodiscard]] std::expected<io::LoadedCell, model::Error> load(const CellFiles& cell, io::Compat compat,
+                                                               io::InputFormat format = io::InputFormat::detect);
 // Lists every problem; fails only when the input cannot be read. The three files are read with the strict
 // loader, whose error then carries every content problem (kind invalid).
 [[nodiscard]] std::expected<io::LoadedCell, model::Error> check(const CellFiles& cell, io::Compat compat);

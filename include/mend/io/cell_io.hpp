@@ -16,8 +16,12 @@ namespace mend::io {
 // (each deviation reported as a warning).
 enum class Compat { strict, authors };
 
+// What a cell file is: told by its content (detect), or a flexible job-shop text file whatever it starts with.
+enum class InputFormat { detect, fjsp };
+
 struct LoadOptions {
   Compat compat = Compat::strict;
+  InputFormat format = InputFormat::detect;
 };
 
 struct LoadedCell {
@@ -28,7 +32,8 @@ struct LoadedCell {
 
 // Loads a cell from: a native file (.yaml/.yml/.json whose top level has the key `mend`), an authors'
 // problem description (top level has `htn_model_id`/`task_model_id`; the HTN and task model are found
-// beside it), or an authors' HTN file given alone (then a task model must be passed via load_authors_cell).
+// beside it), a flexible job-shop (FJSP) text file (its first non-blank character is a digit, or
+// InputFormat::fjsp), or an authors' HTN file given alone (then a task model must be passed via load_authors_cell).
 // On success the cell is valid (model::validate passes, with zero durations allowed in compat mode) and
 // diagnostics holds only warnings. On failure, Error.details lists EVERY problem found (not just the first).
 std::expected<LoadedCell, model::Error> load_cell(const std::filesystem::path& path, const LoadOptions& = {});

@@ -43,6 +43,11 @@ std::expected<Value, model::Error> read_document(const std::filesystem::path& pa
 std::expected<Value, model::Error> parse_file_text(std::string_view text, const std::filesystem::path& path,
                                                    const DocumentLimits& limits = {});
 
+// The same for text read with model::read_input_text, as read_document parses it (a large text on a thread
+// of its own, so that its tree's memory can go back to the system once freed).
+std::expected<Value, model::Error> parse_read_text(const std::string& text, const std::filesystem::path& path,
+                                                   const DocumentLimits& limits = {});
+
 // Where a value is, for messages: its file:line:column.
 [[nodiscard]] inline model::SourceMark mark_of(const Value& v) { return v.mark; }
 
