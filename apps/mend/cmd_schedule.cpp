@@ -70,7 +70,7 @@ void print_summary(std::ostream& out, const model::Cell& cell, const report::Pla
   out << "bounds: critical path " << seconds(bounds.critical_path) << ", agent load " << seconds(bounds.agent_load)
       << ", fractional load " << seconds(bounds.fractional_load) << ", subtree " << seconds(bounds.subtree)
       << ", weighted load " << seconds(bounds.weighted_load) << ", energetic " << seconds(bounds.energetic)
-      << ", one machine " << seconds(bounds.one_machine);
+      << ", one machine " << seconds(bounds.one_machine) << ", assignment load " << seconds(bounds.assignment_load);
   if (bounds.propagation > 0) out << ", propagation " << seconds(bounds.propagation);
   out << "\n";
   out << "time: first schedule " << model::format_number(st.time_to_first_s, 3) << " s, best "

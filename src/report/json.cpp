@@ -191,6 +191,7 @@ io::ScheduleFacts plan_facts(const PlanReport& p) {
           {"bound_weighted_load", p.bounds.weighted_load},
           {"bound_energetic", p.bounds.energetic},
           {"bound_one_machine", p.bounds.one_machine},
+          {"bound_assignment_load", p.bounds.assignment_load},
           {"bound_propagation", p.bounds.propagation},
           {"checker_errors", static_cast<double>(p.checked.error_count())}};
 }

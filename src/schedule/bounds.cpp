@@ -306,7 +306,8 @@ TickBounds compute_bounds(const model::Cell& cell, const Problem& p, bool flexib
   b.weighted_load = std::max(fixed_end, flexible.weighted_load);
   b.energetic = std::max(fixed_end, flexible.energetic);
   b.one_machine = std::max(fixed_end, flexible.one_machine);
-  b.best = std::max({known, b.weighted_load, b.energetic, b.one_machine});
+  b.assignment_load = std::max(fixed_end, flexible.assignment_load);
+  b.best = std::max({known, b.weighted_load, b.energetic, b.one_machine, b.assignment_load});
   return b;
 }
 
@@ -317,8 +318,16 @@ Bounds lower_bounds(const model::Cell& cell, const model::ExecutionState& state,
   if (!problem) return {};
   const auto t = detail::compute_bounds(cell, *problem);
   const auto s = [&](detail::Time v) { return problem->seconds(v); };
-  Bounds b{s(t.critical_path), s(t.agent_load), s(t.fractional_load), s(t.subtree), s(t.weighted_load),
-           s(t.energetic),     s(t.one_machine), 0,                    s(t.best)};
+  Bounds b{.critical_path = s(t.critical_path),
+           .agent_load = s(t.agent_load),
+           .fractional_load = s(t.fractional_load),
+           .subtree = s(t.subtree),
+           .weighted_load = s(t.weighted_load),
+           .energetic = s(t.energetic),
+           .one_machine = s(t.one_machine),
+           .assignment_load = s(t.assignment_load),
+           .propagation = 0,
+           .best = s(t.best)};
   // A schedule of `below` seconds ends by the tick at or above it.
   const auto below_ticks = static_cast<detail::Time>(std::ceil(below / problem->resolution - 1e-9));
   if (below_ticks > t.best) {

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <queue>
 
@@ -202,6 +203,158 @@ Time one_machine(std::vector<std::array<Time, 3>> tasks /* release, duration, ta
   return bound;
 }
 
+// The integer assignment test. For a makespan T, every task j runs on one agent a on which it can end
+// by T: max(h_j, free_a) + p_ja + q_j <= T (h_j its head, q_j the tail after it). The tasks an agent gets
+// run one at a time, so the agent's work starts no earlier than the least head among them (and than when
+// it is free), lasts the sum of their durations, and the least tail among them follows; the same holds for
+// those of them with head >= r and tail >= q, for thresholds r, q on a small grid. A depth-first search
+// over the assignments (tasks with fewer agents and longer durations first), checking these per-agent
+// conditions as tasks are placed and the remaining work against the agents' remaining room, proves that no
+// assignment fits T. It gives up after `node_limit` placements, and then proves nothing: the bound stays
+// valid, only less tight. Agents' known unavailability and independent nodes are left out (a relaxation).
+class AssignmentTest {
+ public:
+  AssignmentTest(const Problem& p, const std::vector<Time>& head, const std::vector<Time>& tail,
+                 const std::vector<Time>& agent_free)
+      : agent_free_(agent_free), agents_(p.agent_count) {
+    std::vector<Time> heads, tails;
+    for (auto j : p.topo) {
+      const Job& job = p.jobs[j];
+      if (job.kind != JobKind::task || job.blocked || job.options.empty()) continue;
+      tasks_.push_back({head[j], tail[j] - job.min_duration(), job.options, 0});
+      heads.push_back(head[j]);
+      tails.push_back(tail[j] - job.min_duration());
+    }
+    releases_ = spread(heads, grid);
+    tails_ = spread(tails, grid);
+    for (auto& t : tasks_)
+      for (std::size_t k = 0; k < releases_.size(); ++k)
+        for (std::size_t l = 0; l < tails_.size(); ++l)
+          if (t.head >= releases_[k] && t.tail_after >= tails_[l]) t.classes |= 1u << (k * grid + l);
+    std::sort(tasks_.begin(), tasks_.end(), [](const Task& a, const Task& b) {
+      if (a.options.size() != b.options.size()) return a.options.size() < b.options.size();
+      return a.options.front().duration > b.options.front().duration;
+    });
+  }
+
+  [[nodiscard]] std::size_t size() const { return tasks_.size(); }
+  [[nodiscard]] std::size_t nodes() const { return nodes_; }  // placements tried by the last test
+
+  bool infeasible(Time T, std::size_t node_limit) {
+    // Each task's agents that can end it by T; the least duration over them.
+    allowed_.assign(tasks_.size(), {});
+    candidates_.resize(tasks_.size());
+    least_.assign(tasks_.size() + 1, 0);
+    std::vector<Time> least_head(agents_, time_infinity), least_tail(agents_, time_infinity);
+    for (std::size_t i = 0; i < tasks_.size(); ++i) {
+      const Task& t = tasks_[i];
+      Time least = time_infinity;
+      for (const auto& o : t.options)
+        if (std::max(t.head, agent_free_[o.agent]) + o.duration + t.tail_after <= T) {
+          allowed_[i].push_back(o);
+          least = std::min(least, o.duration);
+          least_head[o.agent] = std::min(least_head[o.agent], t.head);
+          least_tail[o.agent] = std::min(least_tail[o.agent], t.tail_after);
+        }
+      if (allowed_[i].empty()) return true;  // the task ends by T on no agent
+      least_[i] = least;
+    }
+    for (std::size_t i = tasks_.size(); i-- > 0;) least_[i] += least_[i + 1];
+    // The most work all agents together can still take: each from its earliest possible start to T less
+    // its least possible tail.
+    room_ = 0;
+    for (std::size_t a = 0; a < agents_; ++a)
+      if (least_head[a] < time_infinity) room_ += T - std::max(agent_free_[a], least_head[a]) - least_tail[a];
+    state_.assign(agents_, {});
+    T_ = T;
+    nodes_ = 0;
+    limit_ = node_limit;
+    gave_up_ = false;
+    const bool fits = place(0);
+    return !fits && !gave_up_;
+  }
+
+ private:
+  static constexpr std::size_t grid = 4;  // thresholds per side: 16 classes, one bit each
+  struct Task {
+    Time head;
+    Time tail_after;
+    std::vector<Option> options;
+    std::uint32_t classes;  // bit k * grid + l: head >= releases_[k] and tail_after >= tails_[l]
+  };
+  struct AgentState {
+    Time load = 0;
+    Time least_head = time_infinity;
+    Time least_tail = time_infinity;
+    std::array<Time, grid * grid> class_load{};
+  };
+
+  // The earliest end of agent a's work plus its least tail, were task t added for d.
+  [[nodiscard]] bool fits(const AgentState& s, std::size_t a, const Task& t, Time d) const {
+    if (std::max(agent_free_[a], std::min(s.least_head, t.head)) + s.load + d + std::min(s.least_tail, t.tail_after) > T_)
+      return false;
+    for (std::uint32_t bits = t.classes; bits != 0; bits &= bits - 1) {
+      const int c = std::countr_zero(bits);
+      const Time r = releases_[static_cast<std::size_t>(c) / grid];
+      const Time q = tails_[static_cast<std::size_t>(c) % grid];
+      if (std::max(agent_free_[a], r) + s.class_load[static_cast<std::size_t>(c)] + d + q > T_) return false;
+    }
+    return true;
+  }
+
+  // Whether tasks i.. can be placed; false with gave_up_ set when the node limit is reached.
+  bool place(std::size_t i) {
+    if (i == tasks_.size()) return true;
+    if (least_[i] > room_) return false;  // the remaining work exceeds what the agents can still take
+    const Task& t = tasks_[i];
+    // Agents in order of the earliest end of their work with the task, so that a fitting assignment comes first.
+    auto& order = candidates_[i];
+    order.clear();
+    for (std::size_t k = 0; k < allowed_[i].size(); ++k) {
+      const auto& o = allowed_[i][k];
+      const AgentState& s = state_[o.agent];
+      if (!fits(s, o.agent, t, o.duration)) continue;
+      order.push_back({std::max(agent_free_[o.agent], std::min(s.least_head, t.head)) + s.load + o.duration, k});
+    }
+    std::sort(order.begin(), order.end());
+    for (const auto& [end, k] : order) {
+      if (++nodes_ > limit_) {
+        gave_up_ = true;
+        return false;
+      }
+      const auto& o = allowed_[i][k];
+      AgentState& s = state_[o.agent];
+      const AgentState saved = s;
+      s.load += o.duration;
+      s.least_head = std::min(s.least_head, t.head);
+      s.least_tail = std::min(s.least_tail, t.tail_after);
+      for (std::uint32_t bits = t.classes; bits != 0; bits &= bits - 1)
+        s.class_load[static_cast<std::size_t>(std::countr_zero(bits))] += o.duration;
+      room_ -= o.duration;
+      const bool placed = place(i + 1);
+      room_ += o.duration;
+      s = saved;
+      if (placed) return true;
+      if (gave_up_) return false;
+    }
+    return false;
+  }
+
+  const std::vector<Time>& agent_free_;
+  std::size_t agents_;
+  std::vector<Task> tasks_;
+  std::vector<Time> releases_, tails_;
+  std::vector<std::vector<Option>> allowed_;
+  std::vector<std::vector<std::pair<Time, std::size_t>>> candidates_;  // per depth, reused
+  std::vector<Time> least_;  // suffix sums of the least allowed durations
+  std::vector<AgentState> state_;
+  Time room_ = 0;
+  Time T_ = 0;
+  std::size_t nodes_ = 0;
+  std::size_t limit_ = 0;
+  bool gave_up_ = false;
+};
+
 }  // namespace
 
 FlexibleBounds flexible_bounds(const Problem& p, const std::vector<Time>& head, const std::vector<Time>& tail,
@@ -243,6 +396,22 @@ FlexibleBounds flexible_bounds(const Problem& p, const std::vector<Time>& head, 
           if ((from != start || tail_cut != cut) && test.infeasible(T, from, tail_cut, rounds)) return true;
       return test.infeasible(T, start, cut, rounds);
     });
+  // The assignment search, from the best bound so far, within a fixed number of placements in all (each
+  // test a share of it), so that it costs at most a few tens of milliseconds whatever the cell; cells of
+  // more tasks than its depth-first search should recurse through are left out.
+  AssignmentTest assignment(p, head, tail, agent_free);
+  if (assignment.size() <= 2000) {
+    std::size_t budget = 400'000;
+    b.assignment_load =
+        raise(std::max({known, b.weighted_load, b.energetic, b.one_machine}), horizon, [&](Time T) {
+          if (budget == 0) return false;
+          const std::size_t limit = std::min<std::size_t>(budget, 40'000);
+          const std::size_t before = budget;
+          const bool proven = assignment.infeasible(T, limit);
+          budget = before - std::min(before, assignment.nodes());
+          return proven;
+        });
+  }
   return b;
 }
 

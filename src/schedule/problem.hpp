@@ -102,6 +102,7 @@ struct TickBounds {
   Time weighted_load = 0;
   Time energetic = 0;
   Time one_machine = 0;
+  Time assignment_load = 0;
   Time best = 0;
 };
 // Without `flexible`, the flexible-cell bounds are left at 0 (the planner adds them only when the first
@@ -110,11 +111,12 @@ struct TickBounds {
 
 // The flexible-cell bounds (flexible_bounds.cpp), from heads, tails (tails()) and when each agent is
 // free. The weighted load is searched upward from the critical path, the energetic bound from `known`,
-// the best bound found before.
+// the best bound found before, and the assignment load from the best of those.
 struct FlexibleBounds {
   Time weighted_load = 0;
   Time energetic = 0;
   Time one_machine = 0;
+  Time assignment_load = 0;
 };
 [[nodiscard]] FlexibleBounds flexible_bounds(const Problem& problem, const std::vector<Time>& head,
                                              const std::vector<Time>& tail, const std::vector<Time>& agent_free,

@@ -230,7 +230,8 @@ htn:
 }
 
 TEST(ScheduleCli, SaysWhenPropagationProvesTheSchedule) {
-  // The two-product flexible cell: the other bounds stop at 541 s, propagation refutes everything below 551 s.
+  // The two-product flexible cell: the other bounds (the assignment load too) stop at 541 s, propagation refutes
+  // everything below 551 s.
   mend::test::TempDir dir;
   const auto product = mend::schedule::generate_flexible_cell({.tasks = 40, .seed = 1});
   const auto file = (dir.path / "flexible.yaml").string();
@@ -242,6 +243,6 @@ TEST(ScheduleCli, SaysWhenPropagationProvesTheSchedule) {
                        "lower bound 551 s"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("one machine 541 s, propagation 551 s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("one machine 541 s, assignment load 541 s, propagation 551 s"), std::string::npos) << r.out;
   EXPECT_NE(read_text(json).find("\"bound_propagation\": 551.0"), std::string::npos);
 }

@@ -167,7 +167,13 @@ TEST(IoFjsp, BrandimarteInstancesReadWithTheirSizes) {
     const model::Cell& cell = loaded->cell;
     EXPECT_EQ(cell.name, name);
     EXPECT_EQ(cell.node(cell.root).children.size(), instance["jobs"].get<std::size_t>());
-    EXPECT_EQ(cell.agents.size(), instance["machines"].get<std::size_t>());
+    // The machine count is the file's own header: instances.json says 15 for mk06, whose file declares and
+    // uses 10.
+    std::ifstream file(dir / (name + ".txt"));
+    std::size_t jobs = 0, machines = 0;
+    file >> jobs >> machines;
+    EXPECT_EQ(cell.agents.size(), machines);
+    if (name != "mk06") EXPECT_EQ(machines, instance["machines"].get<std::size_t>());
     // These copies number their machines from 0.
     EXPECT_EQ(cell.agents.front().name, "m0");
     for (model::NodeId job : cell.node(cell.root).children) EXPECT_EQ(cell.node(job).kind, model::NodeKind::sequential);

@@ -151,6 +151,49 @@ TEST(ScheduleBounds, OneMachineBoundOrdersTheHumansTasksByTheirHeadsAndTails) {
   EXPECT_EQ(result.schedule.status, schedule::Status::optimal);
 }
 
+TEST(ScheduleBounds, AssignmentLoadSeesThatTasksAreNotDivisible) {
+  // Three tasks of 6, 6 and 7 s, each on either of two agents: spread as a fluid they take 9.5 s, but
+  // whole tasks cannot end before 12 s (6 + 6 on one agent, 7 on the other).
+  model::Cell cell;
+  const AgentId r1 = cell.add_agent({.name = "r1"});
+  const AgentId r2 = cell.add_agent({.name = "r2"});
+  const auto root = cell.add_node("root", NodeKind::parallel, {});
+  add_task(cell, "a", root, {{r1, 6}, {r2, 6}});
+  add_task(cell, "b", root, {{r1, 6}, {r2, 6}});
+  add_task(cell, "c", root, {{r1, 7}, {r2, 7}});
+  const auto bounds = schedule::lower_bounds(cell, {});
+  EXPECT_DOUBLE_EQ(bounds.weighted_load, 10);
+  EXPECT_DOUBLE_EQ(bounds.assignment_load, 12);
+  EXPECT_DOUBLE_EQ(bounds.best, 12);
+  EXPECT_DOUBLE_EQ(test::plan_checked(cell).schedule.makespan, 12);
+}
+
+TEST(ScheduleBounds, AssignmentLoadCountsEachAgentsOwnReleaseAndTail) {
+  // Three jobs, each a 10 s task on r1 or r2 between a 10 s head and a 10 s tail on robots of their own.
+  // One of r1, r2 gets two of the middle tasks: 20 s of work that cannot start before 10 s and is
+  // followed by 10 s, so 40 s. Spread over both agents in the window [10, T - 10], the three tasks
+  // give only 35 s.
+  model::Cell cell;
+  const AgentId r1 = cell.add_agent({.name = "r1"});
+  const AgentId r2 = cell.add_agent({.name = "r2"});
+  const auto root = cell.add_node("root", NodeKind::parallel, {});
+  for (int k = 0; k < 3; ++k) {
+    const std::string n = std::to_string(k);
+    const AgentId before = cell.add_agent({.name = "b" + n});
+    const AgentId after = cell.add_agent({.name = "e" + n});
+    const auto job = cell.add_node("job" + n, NodeKind::sequential, root);
+    add_task(cell, "head" + n, job, {{before, 10}});
+    add_task(cell, "middle" + n, job, {{r1, 10}, {r2, 10}});
+    add_task(cell, "tail" + n, job, {{after, 10}});
+  }
+  const auto bounds = schedule::lower_bounds(cell, {});
+  EXPECT_LT(std::max({bounds.critical_path, bounds.subtree, bounds.fractional_load, bounds.weighted_load,
+                      bounds.energetic, bounds.one_machine}),
+            40);
+  EXPECT_DOUBLE_EQ(bounds.assignment_load, 40);
+  EXPECT_DOUBLE_EQ(test::plan_checked(cell).schedule.makespan, 40);
+}
+
 TEST(ScheduleBounds, NoBoundExceedsAProvenOptimum) {
   // Small cells of both generators, several products, from the start, from a state with a running
   // task, with an agent away for a while and with one away for good: where the exact search or the other bounds prove the
@@ -189,7 +232,7 @@ TEST(ScheduleBounds, NoBoundExceedsAProvenOptimum) {
         const auto with = schedule::lower_bounds(cell, state, optimum + 5);
         raised += with.propagation > b.best;
         for (double bound : {b.critical_path, b.agent_load, b.fractional_load, b.subtree, b.weighted_load,
-                             b.energetic, b.one_machine, with.propagation})
+                             b.energetic, b.one_machine, b.assignment_load, with.propagation})
           EXPECT_LE(bound, optimum) << "seed " << seed << ", " << cell.atomic_tasks().size() << " tasks";
       }
     }

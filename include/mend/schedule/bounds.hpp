@@ -22,6 +22,10 @@ struct Bounds {
                                // mandatory part inside the window
   double one_machine = 0;      // per agent, preemptive one-machine bound (heads, tails) of the tasks
                                // only it can do
+  double assignment_load = 0;  // the integer load relaxation: no assignment of the tasks to capable agents
+                               // (agent-specific durations) lets every agent's work, from the least head
+                               // to the least tail of its tasks, fit the makespan; proven by a capped
+                               // depth-first search, upward from the bounds above
   double propagation = 0;      // destructive: the smallest makespan that propagation with shaving does
                                // not refute, searched below a known schedule's makespan; 0: not computed
   double best = 0;             // max of the above
