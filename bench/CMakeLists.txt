@@ -10,3 +10,5 @@ endforeach()
 # The console's load benchmark talks HTTP to the server it runs.
 target_link_libraries(bench_console_load PRIVATE PkgConfig::HTTPLIB PkgConfig::BROTLI ZLIB::ZLIB OpenSSL::SSL
                                                   OpenSSL::Crypto nlohmann_json::nlohmann_json)
+# The flexible job-shop benchmark reads the instances' index (instances.json).
+target_link_libraries(bench_fjsp PRIVATE nlohmann_json::nlohmann_json)

@@ -41,7 +41,7 @@ std::string deciding(const schedule::Bounds& b) {
   const std::pair<const char*, double> named[] = {
       {"critical_path", b.critical_path}, {"agent_load", b.agent_load}, {"fractional_load", b.fractional_load},
       {"subtree", b.subtree}, {"weighted_load", b.weighted_load}, {"energetic", b.energetic},
-      {"one_machine", b.one_machine},
+      {"one_machine", b.one_machine}, {"assignment_load", b.assignment_load},
   };
   for (const auto& [name, value] : named)
     if (value == b.best) return name;
@@ -133,12 +133,12 @@ int main(int argc, char** argv) {
               << percent(last, best_bound) << " | " << gecode_cell << " |" << std::endl;
   }
   std::cout << "\nEach named bound (s):\n\n| cell | critical_path | agent_load | fractional_load | subtree | "
-               "weighted_load | energetic | one_machine |\n|---|---|---|---|---|---|---|---|\n";
+               "weighted_load | energetic | one_machine | assignment_load |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& instance : instances) {
     const auto b = schedule::lower_bounds(instance.cell, {});
     std::cout << "| " << instance.name;
     for (double v : {b.critical_path, b.agent_load, b.fractional_load, b.subtree, b.weighted_load, b.energetic,
-                     b.one_machine})
+                     b.one_machine, b.assignment_load})
       std::cout << " | " << fixed(v, 0);
     std::cout << " |\n";
   }
