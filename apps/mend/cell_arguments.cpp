@@ -3,8 +3,8 @@
 namespace mend::cli {
 namespace {
 
-const std::string file_forms = "native (.yaml/.yml/.json) or the authors' problem description (its HTN and task "
-                               "model are read from beside it)";
+const std::string file_forms = "native (.yaml/.yml/.json), the authors' problem description (its HTN and "
+                               "task model are read from beside it) or a flexible job-shop (FJSP) text file";
 
 }  // namespace
 

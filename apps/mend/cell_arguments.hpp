@@ -1,7 +1,7 @@
 #pragma once
 // The command-line forms of a cell, the same on every command that reads one (as `mend validate` takes
-// them): a cell file (native, or the authors' problem description, whose HTN and task model are read from
-// beside it) or --htn/--task-model/--problem, the authors' three files. A cell file given as an option is
+// them): a cell file (native, the authors' problem description, whose HTN and task model are read from
+// beside it, or flexible job-shop text, told by its content) or --htn/--task-model/--problem, the authors' three files. A cell file given as an option is
 // always --cell FILE; an option that names a cell by its name is --cell-name NAME.
 #include <mend/usecase/cell_input.hpp>
 
