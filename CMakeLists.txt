@@ -83,7 +83,7 @@ mend_module(generate    DEPENDS model procedure schedule llm)
 mend_module(repository  DEPENDS model procedure generate USES SQLite::SQLite3)
 mend_module(execute     DEPENDS model schedule procedure contingency generate repository USES nlohmann_json::nlohmann_json)
 mend_module(evaluate    DEPENDS model procedure schedule contingency generate repository execute)
-mend_module(report      DEPENDS model schedule procedure io contingency repository)
+mend_module(report      DEPENDS model schedule procedure io contingency generate repository execute)
 target_link_libraries(mend_report PUBLIC nlohmann_json::nlohmann_json)  # its header hands out nlohmann::json
 # The use cases every front end calls (the command line, the console): typed requests in, typed results out.
 mend_module(usecase     DEPENDS model schedule procedure io contingency llm generate repository execute evaluate report)

@@ -23,41 +23,65 @@ Json duration(const model::Duration& d) {
   return j;
 }
 
-Json tree(const model::Cell& cell, int max_depth, const model::ExecutionState* state) {
+Json capable(const model::Cell& cell, const model::Node& n) {
+  Json out = Json::array();
+  for (const model::Capability& c : n.capabilities) {
+    Json cj{{"agent", agent_name(cell, c.agent)}};
+    if (c.duration) cj["duration"] = duration(*c.duration);
+    out.push_back(std::move(cj));
+  }
+  return out;
+}
+
+NodeRole role_of(const std::string& path, bool failed, const NodeRoles& roles) {
+  const auto given = roles.find(path);
+  if (given != roles.end()) return given->second;
+  return failed ? NodeRole::failed : NodeRole::original;
+}
+
+// One node without its children: {id, path, kind, role?, line?, capable, parts?, status?, status_text?}.
+Json node(const model::Cell& cell, model::NodeId id, const CellView& view) {
+  const model::Node& n = cell.node(id);
+  const std::string path = cell.path(id);
+  const bool failed = view.state && view.state->status(id) == model::TaskStatus::failed;
+  Json j{{"id", n.name}, {"path", path}, {"kind", std::string(model::to_string(n.kind))}};
+  if (view.roles) j["role"] = std::string(to_string(role_of(path, failed, *view.roles)));
+  if (n.mark.line > 0) j["line"] = n.mark.line;
+  if (n.kind != model::NodeKind::atomic) return j;
+  j["capable"] = capable(cell, n);
+  Json parts = Json::array();
+  for (model::PartId p : n.parts)
+    if (p.valid() && p.index() < cell.parts.size()) parts.push_back(cell.part(p).name);
+  if (!parts.empty()) j["parts"] = std::move(parts);
+  if (view.state) {
+    j["status"] = std::string(model::to_string(view.state->status(id)));
+    j["status_text"] = task_status_text(cell, *view.state, id);
+  }
+  return j;
+}
+
+// The HTN as nested nodes, built from the leaves up (in reverse pre-order every child precedes its parent),
+// so that no depth needs a call stack.
+Json tree(const model::Cell& cell, const CellView& view) {
+  if (!cell.root.valid()) return nullptr;
   const auto order = cell.preorder();
   const auto depth = node_depths(cell, order);
-  Json nodes = Json::array();
-  for (model::NodeId id : order) {
-    if (max_depth >= 0 && depth[id.index()] > max_depth) continue;
+  std::vector<Json> built(cell.nodes.size());
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const model::NodeId id = *it;
+    if (view.max_depth >= 0 && depth[id.index()] > view.max_depth) continue;
+    Json j = node(cell, id, view);
     const model::Node& n = cell.node(id);
-    Json j{{"id", n.name},
-           {"kind", std::string(model::to_string(n.kind))},
-           {"depth", depth[id.index()]},
-           {"path", cell.path(id)}};
-    if (n.parent.valid()) j["parent"] = cell.node(n.parent).name;
-    if (n.kind == model::NodeKind::atomic) {
-      Json capable = Json::array();
-      for (const model::Capability& c : n.capabilities) {
-        Json cj{{"agent", agent_name(cell, c.agent)}};
-        if (c.duration) cj["duration"] = duration(*c.duration);
-        capable.push_back(std::move(cj));
-      }
-      j["capable"] = std::move(capable);
-      if (state) {
-        j["status"] = std::string(model::to_string(state->status(id)));
-        j["status_text"] = task_status_text(cell, *state, id);
-      }
-      Json parts = Json::array();
-      for (model::PartId p : n.parts)
-        if (p.valid() && p.index() < cell.parts.size()) parts.push_back(cell.part(p).name);
-      if (!parts.empty()) j["parts"] = std::move(parts);
-    } else {
-      j["children"] = n.children.size();
+    if (n.kind != model::NodeKind::atomic) {
+      Json children = Json::array();
+      if (view.max_depth >= 0 && depth[id.index()] == view.max_depth && !n.children.empty()) j["truncated"] = true;
+      else
+        for (model::NodeId c : n.children) children.push_back(std::move(built[c.index()]));
+      j["children"] = std::move(children);
     }
-    if (n.mark.line > 0) j["line"] = n.mark.line;
-    nodes.push_back(std::move(j));
+    built[id.index()] = std::move(j);
   }
-  return nodes;
+  return std::move(built[cell.root.index()]);
 }
 
 Json agents(const model::Cell& cell) {
@@ -105,13 +129,24 @@ Json diagnostics(const model::Diagnostics& found) {
   return list;
 }
 
-Json failure(const std::string& input, const model::Error& error) {
-  Json j;
-  if (!input.empty()) j["input"] = input;
-  j["ok"] = false;
-  j["error"] = error.message;
-  j["diagnostics"] = diagnostics(error.details);
-  return j;
+std::string_view error_kind(model::ErrorKind kind) {
+  switch (kind) {
+    case model::ErrorKind::invalid: return "invalid";
+    case model::ErrorKind::unreadable: return "unreadable";
+    case model::ErrorKind::unwritable: return "unwritable";
+  }
+  return "invalid";
+}
+
+Json failure(const Failure& f) {
+  Json error{{"kind", f.kind}, {"message", f.message}};
+  if (!f.where.empty()) error["where"] = f.where;
+  if (!f.fix.empty()) error["fix"] = f.fix;
+  return {{"ok", false}, {"error", std::move(error)}, {"diagnostics", diagnostics(f.details)}};
+}
+
+Json failure(const std::string& where, const model::Error& error, const std::string& fix) {
+  return failure({std::string(error_kind(error.kind)), error.message, where, fix, error.details});
 }
 
 Json validation(const std::string& cell, const model::Diagnostics& found) {
@@ -145,11 +180,37 @@ Json summary(const model::Summary& s) {
   return j;
 }
 
-Json cell(const std::string& label, const model::Cell& cell, const model::Summary& s,
-          const model::Diagnostics& warnings, const CellView& view) {
-  Json j{{"cell", label}, {"name", cell.name}, {"ok", true}, {"summary", summary(s)}, {"agents", agents(cell)}};
-  if (view.tree) j["nodes"] = tree(cell, view.max_depth, view.state);
-  if (view.state) j["state"] = state_of(cell, *view.state);
+std::string_view to_string(NodeRole role) {
+  switch (role) {
+    case NodeRole::original: return "original";
+    case NodeRole::failed: return "failed";
+    case NodeRole::undo: return "undo";
+    case NodeRole::redo: return "redo";
+    case NodeRole::recovery: return "recovery";
+  }
+  return "original";
+}
+
+NodeRoles node_roles(const contingency::Recovery& r) {
+  NodeRoles roles;
+  for (const auto& path : r.parents) roles[path] = NodeRole::recovery;
+  for (const auto& path : r.recovery) roles[path] = NodeRole::recovery;
+  for (const auto& path : r.undo) roles[path] = NodeRole::undo;
+  for (const auto& path : r.redo) roles[path] = NodeRole::redo;
+  return roles;
+}
+
+Json cell(const model::Cell& c, const CellView& view) {
+  Json j{{"name", c.name}, {"agents", agents(c)}};
+  if (view.tree) j["tree"] = tree(c, view);
+  if (view.state) j["state"] = state_of(c, *view.state);
+  return j;
+}
+
+Json cell(const std::string& label, const model::Cell& c, const model::Summary& s, const model::Diagnostics& warnings,
+          const CellView& view) {
+  Json j{{"cell", label}, {"ok", true}, {"summary", summary(s)}};
+  j.update(cell(c, view));
   j["diagnostics"] = diagnostics(warnings);
   return j;
 }

@@ -19,6 +19,8 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <map>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -34,20 +36,49 @@ using Json = nlohmann::ordered_json;  // fields stay in the order written: ok an
 [[nodiscard]] Json diagnostic(const model::Diagnostic& diagnostic);
 [[nodiscard]] Json diagnostics(const model::Diagnostics& diagnostics);
 
-// A request that failed: {input?, ok: false, error, diagnostics}; `input` names the file it concerns.
-[[nodiscard]] Json failure(const std::string& input, const model::Error& error);
+// A request that failed, the one error body of the command line (`--json`, which adds `exit_code`) and of the
+// console's API: {ok: false, error: {kind, message, where?, fix?}, diagnostics}. `kind` is a stable key (a
+// library error's kind: invalid, unreadable, unwritable; a front end's own: usage, unauthorized, forbidden,
+// not-found, conflict, too-large, ...); `where` names what the failure concerns (a file, an option, a part of
+// a request); `fix` says what to do; `diagnostics` holds each problem with its place.
+struct Failure {
+  std::string kind;
+  std::string message;
+  std::string where;
+  std::string fix;
+  model::Diagnostics details;
+};
+[[nodiscard]] Json failure(const Failure& failure);
+// A library error: its kind and message, its details as the diagnostics.
+[[nodiscard]] Json failure(const std::string& where, const model::Error& error, const std::string& fix = {});
+[[nodiscard]] std::string_view error_kind(model::ErrorKind kind);  // "invalid", "unreadable", "unwritable"
 
 // One cell checked: {cell, ok, errors, warnings, diagnostics}.
 [[nodiscard]] Json validation(const std::string& cell, const model::Diagnostics& found);
 
-// A cell shown: {cell, name, ok, summary, agents, nodes?, state?, diagnostics}. `nodes` is the HTN as a flat
-// pre-order list (any depth serialises without recursion), down to max_depth (-1 = all); left out when
-// tree is false. With a state, each task carries its status and the object a `state`.
+// What a node is in a cell that recovered: an original task, a failed one, or added by a recovery (a derived
+// undo or redo task, or a procedure's node), so that clients need not guess from names.
+enum class NodeRole { original, failed, undo, redo, recovery };
+[[nodiscard]] std::string_view to_string(NodeRole role);
+using NodeRoles = std::map<std::string, NodeRole>;  // by node path; a node not listed is original (or failed)
+// The roles of the nodes a recovery added: undo, redo and the procedures' nodes (their composite parents
+// count as recovery).
+[[nodiscard]] NodeRoles node_roles(const contingency::Recovery& recovery);
+
+// How much of a cell to serialise: the tree down to max_depth (-1 = all; a composite below it has
+// `truncated: true` and no children), each task's status with a state, each node's role with roles.
 struct CellView {
   bool tree = true;
   int max_depth = -1;
   const model::ExecutionState* state = nullptr;
+  const NodeRoles* roles = nullptr;
 };
+// The cell, one shape for every front end: {name, agents: [{id, kind, state, station?}], tree?, state?}. The
+// tree is the HTN itself, each node {id, path, kind, role?, line?, then children: [node] (composites) or
+// capable: [{agent, duration?}], parts?, status?, status_text? (atomic tasks)}; `state` is {now, tasks,
+// unavailable: [{agent, from, until?}]}. Built without recursion; its depth is the cell's, which readers bound.
+[[nodiscard]] Json cell(const model::Cell& cell, const CellView& view = {});
+// A cell shown (`mend show`): {cell: its label, ok, summary, name, agents, tree?, state?, diagnostics}.
 [[nodiscard]] Json cell(const std::string& label, const model::Cell& cell, const model::Summary& summary,
                         const model::Diagnostics& warnings, const CellView& view = {});
 [[nodiscard]] Json summary(const model::Summary& summary);
@@ -61,7 +92,8 @@ struct CellView {
 [[nodiscard]] Json schedule_check(const std::string& cell, const std::string& schedule_file,
                                   const io::LoadedSchedule& file, const model::Diagnostics& found);
 
-// A plan as mend's schedule document (docs/schedule-format.md) with its facts (search statistics, bounds,
+// A schedule has one shape, mend's schedule document (io::schedule_document, docs/schedule-format.md), for
+// files, `--json` and the API alike. A plan is that document with its facts (search statistics, bounds,
 // seed, products, checker errors), `ok` and the checker's diagnostics.
 struct PlanReport {
   const schedule::PlanResult& result;
