@@ -101,7 +101,7 @@ void expect_clean_refusal(const std::vector<std::string>& args, const std::strin
     EXPECT_EQ(j.at("ok"), false);
     EXPECT_EQ(j.at("exit_code"), 2);
     // validate reports per cell; the other commands name the input the refusal concerns
-    const auto& named = j.contains("cells") ? j["cells"].at(0).at("cell") : j.at("input");
+    const auto& named = j.contains("cells") ? j["cells"].at(0).at("cell") : j.at("error").at("where");
     EXPECT_TRUE(contains(named.get<std::string>(), file)) << j.dump();
     ASSERT_TRUE(j.at("diagnostics").is_array());
     EXPECT_FALSE(j["diagnostics"].empty()) << "a refusal says where: " << j.dump();

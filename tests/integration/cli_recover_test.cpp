@@ -47,7 +47,7 @@ TEST(CliRecover, TheStateAtDetectionIsAFileOrATimeNotBoth) {
   {
     MEND_ASSERT_JSON(j, parse_json(both));
     EXPECT_EQ(j.at("exit_code"), 2);
-    EXPECT_TRUE(contains(j.at("error").get<std::string>(), "--state FILE or --at SECONDS")) << j.dump();
+    EXPECT_TRUE(contains(j.at("error").at("message").get<std::string>(), "--state FILE or --at SECONDS")) << j.dump();
   }
   RunResult neither = run_mend(recover_args({}));
   EXPECT_EQ(neither.exit_code, 2);
@@ -67,10 +67,11 @@ TEST(CliRecover, AContingencyWithoutItsProcedureNamesBoth) {
                           "--procedure", procedure, "--json"});
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
   MEND_ASSERT_JSON(j, parse_json(r));
-  EXPECT_EQ(j.at("input"), procedure);
-  EXPECT_TRUE(contains(j.at("error").get<std::string>(), "no procedure named 'recovery_that_is_not_there'"))
-      << j.dump();
-  EXPECT_TRUE(contains(j["error"].get<std::string>(), "contingency 'engine_leak'")) << j.dump();
+  EXPECT_EQ(j.at("error").at("where"), procedure);
+  EXPECT_EQ(j["error"].at("kind"), "unreadable");
+  const std::string message = j["error"].at("message");
+  EXPECT_TRUE(contains(message, "no procedure named 'recovery_that_is_not_there'")) << j.dump();
+  EXPECT_TRUE(contains(message, "contingency 'engine_leak'")) << j.dump();
 }
 
 TEST(CliRecover, EachFileInTheFormatItsSuffixSays) {

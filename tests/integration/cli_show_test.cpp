@@ -74,8 +74,9 @@ TEST(CliShow, TaskStatesFromAStateFile) {
   EXPECT_EQ(j["exit_code"], 0);
   EXPECT_EQ(j["state"]["now"], 12);
   EXPECT_EQ(j["state"]["tasks"], "2 done, 1 running, 0 failed, 4 pending");
-  EXPECT_EQ(j["nodes"][2]["id"], "pick_base");
-  EXPECT_EQ(j["nodes"][2]["status"], "done");
+  const auto& pick_base = j["tree"]["children"][0]["children"][0];
+  EXPECT_EQ(pick_base["id"], "pick_base") << j["tree"].dump();
+  EXPECT_EQ(pick_base["status"], "done");
 
   auto bad = tmp.file("bad_state.yaml", "now: 3\ntasks:\n  no_such_task: {status: done}\n");
   RunResult refused = run_mend({"show", example("toy.yaml"), "--state", bad.string()});
@@ -93,17 +94,25 @@ TEST(CliShow, JsonTree) {
   EXPECT_EQ(j["exit_code"], 0);
   EXPECT_TRUE(j.at("diagnostics").is_array());
   EXPECT_TRUE(j.at("diagnostics").empty());
-  ASSERT_EQ(j["nodes"].size(), 148u);
-  EXPECT_EQ(j["nodes"][0]["id"], "atv_line");
-  EXPECT_EQ(j["nodes"][0]["depth"], 0);
+  EXPECT_EQ(j["tree"]["id"], "atv_line");
   EXPECT_EQ(j["agents"].size(), 24u);
+  // The tree nests every one of the 148 nodes under the root, each with its path.
+  std::size_t nodes = 0;
   int atomic = 0;
-  for (const auto& n : j["nodes"])
+  std::vector<const nlohmann::json*> stack{&j["tree"]};
+  while (!stack.empty()) {
+    const auto& n = *stack.back();
+    stack.pop_back();
+    ++nodes;
+    EXPECT_TRUE(n["path"] == "atv_line" || n["path"].get<std::string>().starts_with("atv_line/")) << n.dump();
     if (n["kind"] == "atomic") {
       ++atomic;
       EXPECT_FALSE(n["capable"].empty()) << n.dump();
-      EXPECT_TRUE(n["path"].get<std::string>().starts_with("atv_line/")) << n.dump();
+    } else {
+      for (const auto& c : n.at("children")) stack.push_back(&c);
     }
+  }
+  EXPECT_EQ(nodes, 148u);
   EXPECT_EQ(atomic, 94);
 }
 

@@ -65,13 +65,13 @@ TEST(ProcedureCli, CheckFindsProblemsAndBadInput) {
     MEND_ASSERT_JSON(j, parse_json(r));
     EXPECT_EQ(j.at("ok"), false);
     EXPECT_EQ(j.at("exit_code"), 2);
-    EXPECT_EQ(j.at("input"), broken.string());
+    EXPECT_EQ(j.at("error").at("where"), broken.string());
     ASSERT_FALSE(j.at("diagnostics").empty()) << j.dump(2);
     const auto& d = j["diagnostics"][0];
     EXPECT_EQ(d.at("file"), broken.string());
     EXPECT_EQ(d.at("line"), 2);
     EXPECT_EQ(d.at("column"), 5);
-    EXPECT_FALSE(contains(j.at("error").get<std::string>(), "\n")) << "the summary stays one line";
+    EXPECT_FALSE(contains(j.at("error").at("message").get<std::string>(), "\n")) << "the summary stays one line";
   }
   r = run_mend({"procedure", "check", (dir.path / "missing.py").string(), "--cell", procedure_example("screw_cell.yaml")});
   EXPECT_EQ(r.exit_code, 2);
