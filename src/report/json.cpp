@@ -191,8 +191,12 @@ std::string_view to_string(NodeRole role) {
   return "original";
 }
 
-NodeRoles node_roles(const contingency::Recovery& r) {
+NodeRoles node_roles(const contingency::Recovery& r, const model::Cell& detected_cell,
+                     const model::ExecutionState& detected_state) {
   NodeRoles roles;
+  for (const auto& [task, progress] : detected_state.tasks)
+    if (progress.status == model::TaskStatus::failed)
+      if (const auto kept = r.cell.find_node(detected_cell.node(task).name)) roles[r.cell.path(*kept)] = NodeRole::failed;
   for (const auto& path : r.parents) roles[path] = NodeRole::recovery;
   for (const auto& path : r.recovery) roles[path] = NodeRole::recovery;
   for (const auto& path : r.undo) roles[path] = NodeRole::undo;

@@ -95,7 +95,7 @@ TEST(ReportCell, WithAStateEachTaskHasItsStatusAndTheCellItsState) {
 TEST(ReportCell, RolesSayWhatARecoveryAddedAndWhichTaskFailed) {
   const Line l = make_line();
   const auto r = engine_leak(l);
-  const auto roles = mend::report::node_roles(r);
+  const auto roles = mend::report::node_roles(r, l.cell, at_leak(l));
   const Json j = mend::report::cell(r.cell, {.state = &r.state, .roles = &roles});
   std::map<std::string, std::size_t> count;
   std::map<std::string, std::string> role_of;
@@ -108,6 +108,8 @@ TEST(ReportCell, RolesSayWhatARecoveryAddedAndWhichTaskFailed) {
   EXPECT_EQ(count["recovery"], r.recovery.size() + r.parents.size());
   for (const auto& path : r.recovery) EXPECT_EQ(role_of[path], "recovery") << path;
   EXPECT_EQ(count["failed"], 1u);
+  for (const auto& [path, role] : role_of)
+    if (role == "failed") EXPECT_TRUE(path.ends_with("/fasten_cover3")) << path << ": the failed attempt, kept as history";
   EXPECT_EQ(role_of["line"], "original");
 }
 
