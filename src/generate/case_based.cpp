@@ -439,6 +439,7 @@ std::string join(const std::vector<std::string>& parts, std::string_view separat
 std::expected<Proposal, model::Error> CaseBasedGenerator::generate(const Request& request) const {
   if (auto checked = check_request(request); !checked) return std::unexpected(checked.error());
   Proposal proposal;
+  proposal.source = source();
   proposal.generator = std::string(name());
   std::vector<Candidate> candidates;
   std::vector<std::string> refusals;  // one line per example not offered, for the reason

@@ -5,6 +5,17 @@
 
 namespace mend::generate {
 
+std::string_view to_string(Source source) {
+  switch (source) {
+    case Source::case_based: return "case-based";
+    case Source::llm_code: return "llm-code";
+    case Source::llm_tree: return "llm-tree";
+    case Source::llm_language: return "llm-language";
+    case Source::instruction: return "instruction";
+  }
+  return "case-based";
+}
+
 std::expected<void, model::Error> check_request(const Request& request) {
   model::Error e;
   e.kind = model::ErrorKind::invalid;

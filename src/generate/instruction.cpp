@@ -703,6 +703,7 @@ Reading read_instruction(const Request& request) {
 std::expected<Proposal, model::Error> InstructionReader::generate(const Request& request) const {
   if (auto checked = check_request(request); !checked) return std::unexpected(checked.error());
   Proposal proposal;
+  proposal.source = source();
   proposal.generator = std::string(name());
   Reader reader(request);
   Reading reading = reader.read();

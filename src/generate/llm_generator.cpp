@@ -122,6 +122,7 @@ std::expected<Proposal, model::Error> LlmGenerator::generate(const Request& requ
     chat.messages = prompt.messages;
   }
   Proposal out;
+  out.source = source();
   out.generator = std::string(name());
   out.notes.push_back("prompt " + std::to_string(prompt.characters()) + " characters, " +
                       std::to_string(request.examples.size()) + " example(s), to " + client_.config().describe());

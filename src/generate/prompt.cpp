@@ -233,13 +233,13 @@ std::string naming(const procedure::Vocabulary& v) {
 
 }  // namespace
 
-std::string_view source_of(LlmFormat f) {
+Source source_of(LlmFormat f) {
   switch (f) {
-    case LlmFormat::code: return "llm-code";
-    case LlmFormat::language: return "llm-language";
-    case LlmFormat::tree: return "llm-tree";
+    case LlmFormat::code: return Source::llm_code;
+    case LlmFormat::language: return Source::llm_language;
+    case LlmFormat::tree: return Source::llm_tree;
   }
-  return "llm-code";
+  return Source::llm_code;
 }
 
 std::optional<LlmFormat> parse_llm_format(std::string_view s) {

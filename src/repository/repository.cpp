@@ -17,8 +17,8 @@ using detail::Connection;
 using detail::Statement;
 using model::ErrorKind;
 
-constexpr std::array<std::string_view, 6> source_words{"seed",     "case-based",   "llm-code",
-                                                        "llm-tree", "llm-language", "human"};
+constexpr std::array<std::string_view, 7> source_words{"seed",         "case-based", "llm-code",   "llm-tree",
+                                                        "llm-language", "human",      "instruction"};
 constexpr std::array<std::string_view, 4> status_words{"proposed", "approved", "rejected", "superseded"};
 
 template <class Enum, std::size_t N>
@@ -142,6 +142,17 @@ std::string not_proposed(const Entry& e) {
 std::string_view to_string(Source s) { return source_words.at(static_cast<std::size_t>(s)); }
 std::string_view to_string(Status s) { return status_words.at(static_cast<std::size_t>(s)); }
 std::optional<Source> parse_source(std::string_view text) { return parse_word<Source>(source_words, text); }
+
+Source source_of(generate::Source generator) {
+  switch (generator) {
+    case generate::Source::case_based: return Source::case_based;
+    case generate::Source::llm_code: return Source::llm_code;
+    case generate::Source::llm_tree: return Source::llm_tree;
+    case generate::Source::llm_language: return Source::llm_language;
+    case generate::Source::instruction: return Source::instruction;
+  }
+  return Source::case_based;
+}
 std::optional<Status> parse_status(std::string_view text) { return parse_word<Status>(status_words, text); }
 std::string source_names() {
   std::string out;

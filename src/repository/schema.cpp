@@ -124,11 +124,31 @@ WHERE status <> 'proposed'
   AND ((reviewer = 'simulated reviewer' AND reason GLOB 'simulated review: *')
        OR reason GLOB 'auto-approve policy (simulation): *');
 DROP TRIGGER reviewed_procedures_stay;
+)sql";
+// Since version 4: the columns a reviewed row never changes.
+constexpr std::string_view reviewed_procedures_stay = R"sql(
 CREATE TRIGGER reviewed_procedures_stay BEFORE UPDATE OF
   cell, name, code, contingency_name, category, failed, agent, part, description, source, reviewer, reason,
   reviewed_at, edits, created_at, simulated ON procedures
 WHEN old.status <> 'proposed'
 BEGIN SELECT RAISE(ABORT, 'a reviewed procedure is never rewritten: store an edit as a new proposal'); END;
+)sql";
+
+// Version 5 admits the source `instruction`, the instruction reader's procedures, which older versions stored
+// as `human`. The CHECK on the source is widened in place (SQLite's way of loosening a constraint without
+// copying the table: its text in the schema, and the schema's version moved on, so every connection reads it
+// anew); the entries the instruction reader wrote, known by their generation attempt, are then marked as its.
+// The triggers are lifted for that one correction of provenance; code, contingency and reviews stay as they were.
+constexpr std::string_view widen_source_check = R"sql(
+PRAGMA writable_schema = ON;
+UPDATE sqlite_schema SET sql = replace(sql, '''llm-language'', ''human'')', '''llm-language'', ''human'', ''instruction'')')
+WHERE type = 'table' AND name = 'procedures';
+)sql";
+constexpr std::string_view version_5 = R"sql(
+DROP TRIGGER reviewed_procedures_stay;
+UPDATE procedures SET source = 'instruction'
+WHERE source = 'human' AND edits IS NULL
+  AND id IN (SELECT procedure FROM attempts WHERE generator = 'instruction');
 )sql";
 
 std::expected<long long, model::Error> pragma_value(const Connection& db, std::string_view pragma) {
@@ -168,6 +188,26 @@ std::expected<void, model::Error> index_stored_procedures(const Connection& db) 
   }
 }
 
+// The CHECK of version 5 on the source, written over that of version 1; then the schema's version moves on.
+std::expected<void, model::Error> widen_source(const Connection& db) {
+  auto schema = pragma_value(db, "schema_version");
+  if (!schema) return std::unexpected(schema.error());
+  if (auto done = db.exec(widen_source_check, ErrorKind::unwritable); !done) return done;
+  bool widened = false;
+  {  // the statement ends before the schema's version moves
+    auto s = db.prepare("SELECT instr(sql, '''human'', ''instruction'')') FROM sqlite_schema WHERE name = 'procedures'",
+                        ErrorKind::unreadable);
+    if (!s) return std::unexpected(s.error());
+    auto row = s->step();
+    if (!row) return std::unexpected(row.error());
+    widened = *row && s->integer(0) > 0;
+  }
+  if (!widened)
+    return std::unexpected(unreadable(db, "has a procedures table of an unknown form: its source check is not version 1's"));
+  return db.exec("PRAGMA schema_version = " + std::to_string(*schema + 1) + "; PRAGMA writable_schema = OFF",
+                 ErrorKind::unwritable);
+}
+
 }  // namespace
 
 std::expected<bool, model::Error> up_to_date(const Connection& db) {
@@ -191,8 +231,12 @@ std::expected<void, model::Error> migrate(const Connection& db) {
   if (*current) return {};  // another process migrated it first
   auto version = pragma_value(db, "user_version");
   if (!version) return std::unexpected(version.error());
-  const std::array<std::string_view, 4> steps{version_1, version_2, version_3, version_4};
+  const std::array<std::string, 5> steps{std::string(version_1), std::string(version_2), std::string(version_3),
+                                         std::string(version_4) + std::string(reviewed_procedures_stay),
+                                         std::string(version_5) + std::string(reviewed_procedures_stay)};
   for (long long v = *version; v < Repository::schema_version; ++v) {
+    if (v + 1 == 5)
+      if (auto widened = widen_source(db); !widened) return widened;
     if (auto done = db.exec(steps.at(static_cast<std::size_t>(v)), ErrorKind::unwritable); !done) return done;
     if (v + 1 == 2)
       if (auto indexed = index_stored_procedures(db); !indexed) return indexed;

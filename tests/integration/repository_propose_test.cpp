@@ -89,7 +89,7 @@ TEST(RepositoryPropose, AnInstructionBecomesAProposal) {
   r = run_mend({"repo", "show", std::to_string(id), "--json", "--texts", "--repo", repo.string()});
   MEND_ASSERT_JSON(shown, parse_json(r));
   EXPECT_EQ(shown.at("entry").at("status"), "proposed");
-  EXPECT_EQ(shown.at("entry").at("source"), "human");
+  EXPECT_EQ(shown.at("entry").at("source"), "instruction") << "the instruction reader's reading, not a person's code";
   EXPECT_TRUE(contains(shown.at("attempts").at(0).at("prompt").get<std::string>(), "moves away"));
   // What the reader does not understand: no proposal.
   r = run_mend({"instruct", "frobnicate the widget", screw_cell(), "--at", "22", "--contingency",

@@ -357,7 +357,7 @@ TEST(LlmGenerator, PromptStaysFarBelowThePapersSize) {
   request.examples.resize(std::min<std::size_t>(3, request.examples.size()));
   for (LlmFormat f : {LlmFormat::code, LlmFormat::tree}) {
     const auto prompt = generate::build_prompt(request, f);
-    std::cout << "[prompt] atv_line engine leak, " << generate::source_of(f) << ": " << prompt.characters()
+    std::cout << "[prompt] atv_line engine leak, " << generate::to_string(generate::source_of(f)) << ": " << prompt.characters()
               << " characters, " << request.examples.size() << " examples\n";
     EXPECT_LT(prompt.characters(), 15000u);
     EXPECT_NE(prompt.text().find("L_screw_upper_cover (atomic: tech_L"), std::string::npos);

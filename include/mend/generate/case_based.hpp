@@ -28,7 +28,7 @@ class CaseBasedGenerator final : public Generator {
  public:
   // Below this a candidate is not offered: its example is too unlike the contingency to be adapted with trust.
   static constexpr double min_confidence = 0.55;
-  [[nodiscard]] std::string_view name() const override { return "case-based"; }
+  [[nodiscard]] Source source() const override { return Source::case_based; }
   [[nodiscard]] std::expected<Proposal, model::Error> generate(const Request& request) const override;
 };
 

@@ -49,8 +49,14 @@ struct Candidate {
   [[nodiscard]] bool valid() const { return !diagnostics.has_errors(); }
 };
 
+// Where a generated procedure came from: the generator that made it. The repository keeps it with every entry
+// (repository::Source adds the sources that are no generator: seed files and people).
+enum class Source { case_based, llm_code, llm_tree, llm_language, instruction };
+[[nodiscard]] std::string_view to_string(Source source);  // "case-based", "llm-code", ..., "instruction"
+
 struct Proposal {
-  std::string generator;              // "case-based", "instruction", ...
+  Source source = Source::case_based;  // the generator that answered (a fallback's, when it answered instead)
+  std::string generator;               // its name, to_string(source), as messages and attempts show it
   std::vector<Candidate> candidates;  // best first; empty = no confident procedure
   std::string no_confident_reason;    // why there is no candidate, when there is none
   std::vector<std::string> notes;     // about the attempt as a whole, e.g. examples skipped and why
@@ -63,7 +69,8 @@ struct Proposal {
 class Generator {
  public:
   virtual ~Generator() = default;
-  [[nodiscard]] virtual std::string_view name() const = 0;
+  [[nodiscard]] virtual Source source() const = 0;
+  [[nodiscard]] std::string_view name() const { return to_string(source()); }
   // Errors (kind invalid) are reserved for a request that cannot be answered at all: no cell, or a contingency
   // naming a node or agent the cell does not have. Everything else is a Proposal, possibly not confident.
   [[nodiscard]] virtual std::expected<Proposal, model::Error> generate(const Request& request) const = 0;

@@ -26,7 +26,7 @@ struct Reading {
 
 class InstructionReader final : public Generator {
  public:
-  [[nodiscard]] std::string_view name() const override { return "instruction"; }
+  [[nodiscard]] Source source() const override { return Source::instruction; }
   // One candidate (score 1, less for each estimated duration), or no confident procedure with "could not
   // read: ..." or the validation errors as the reason.
   [[nodiscard]] std::expected<Proposal, model::Error> generate(const Request& request) const override;

@@ -27,7 +27,7 @@ class LlmGenerator final : public Generator {
   // `client` and `fallback` must outlive the generator; `fallback` may be null (no fallback).
   LlmGenerator(LlmFormat format, const llm::Client& client, LlmOptions options = {},
                const Generator* fallback = nullptr);
-  [[nodiscard]] std::string_view name() const override { return source_of(format_); }
+  [[nodiscard]] Source source() const override { return source_of(format_); }
   // Errors only as check_request gives them, and for a language request without an instruction.
   [[nodiscard]] std::expected<Proposal, model::Error> generate(const Request& request) const override;
 

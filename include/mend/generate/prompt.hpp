@@ -21,8 +21,8 @@ enum class LlmFormat {
   language,  // language-to-code: turn the expert's instruction into that function
   tree,      // the baseline: the procedure as a nested dictionary of nodes
 };
-// The repository's source word: "llm-code", "llm-language", "llm-tree".
-[[nodiscard]] std::string_view source_of(LlmFormat);
+// The source of what a model writes in that format: llm_code, llm_language, llm_tree.
+[[nodiscard]] Source source_of(LlmFormat);
 [[nodiscard]] std::optional<LlmFormat> parse_llm_format(std::string_view);  // "code" | "language" | "tree"
 
 struct Prompt {

@@ -4,6 +4,7 @@
 // where it came from, its review, and every generation attempt; it finds the approved procedures most like a
 // new contingency. Nothing approved is ever lost: approved rows are never deleted or rewritten, an edit is a
 // new proposed row, and approving it supersedes the old one. Every write is one transaction.
+#include <mend/generate/generator.hpp>
 #include <mend/model/attempt.hpp>
 #include <mend/model/cell.hpp>
 #include <mend/model/contingency.hpp>
@@ -24,12 +25,15 @@
 namespace mend::repository {
 
 // Where a procedure came from.
-enum class Source { seed, case_based, llm_code, llm_tree, llm_language, human };
+// Where an entry came from: a seed file, a generator (generate::Source; `instruction` = the instruction
+// reader's reading of an expert's instruction) or a person (`human`: imported, or an expert's edit).
+enum class Source { seed, case_based, llm_code, llm_tree, llm_language, human, instruction };
 // proposed -> approved | rejected | superseded (an edit of it was approved); approved -> superseded.
 enum class Status { proposed, approved, rejected, superseded };
 [[nodiscard]] std::string_view to_string(Source);  // "seed", "case-based", "llm-code", ...
 [[nodiscard]] std::string_view to_string(Status);
 [[nodiscard]] std::optional<Source> parse_source(std::string_view);
+[[nodiscard]] Source source_of(generate::Source generator);  // the entry source of what a generator made
 [[nodiscard]] std::optional<Status> parse_status(std::string_view);
 [[nodiscard]] std::string source_names();  // "seed, case-based, ..." for messages and --help
 
@@ -167,7 +171,7 @@ struct Approval {
 class Repository {
  public:
   // The schema version this build writes; older files are migrated when opened.
-  static constexpr int schema_version = 4;
+  static constexpr int schema_version = 5;
 
   // `create` makes a new repository when the file is absent; `existing` refuses to (for commands that review or
   // run, so a mistyped name is an error, not a new empty file); `read` refuses to as well, and opens the file
