@@ -1,6 +1,7 @@
 #include <mend/execute/journal.hpp>
 #include <mend/execute/trace.hpp>
 #include <mend/procedure/syntax.hpp>
+#include <mend/schedule/status.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -27,13 +28,6 @@ bool is_end(std::string_view line) {
   }
 }
 
-std::optional<schedule::Status> parse_schedule_status(std::string_view text) {
-  for (auto s : {schedule::Status::optimal, schedule::Status::feasible, schedule::Status::infeasible,
-                 schedule::Status::none})
-    if (schedule::to_string(s) == text) return s;
-  return std::nullopt;
-}
-
 }  // namespace
 
 std::string plan_record(const schedule::Schedule& s) {
@@ -51,7 +45,7 @@ std::expected<schedule::Schedule, model::Error> read_plan_record(std::string_vie
   try {
     const auto j = ordered_json::parse(body);
     schedule::Schedule s;
-    const auto status = parse_schedule_status(j.at("status").get<std::string>());
+    const auto status = schedule::parse_status(j.at("status").get<std::string>());
     if (!status) return std::unexpected(log_error("a logged plan has an unknown status"));
     s.status = *status;
     s.makespan = j.at("makespan").get<double>();

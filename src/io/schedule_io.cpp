@@ -2,6 +2,7 @@
 
 #include <mend/model/number.hpp>
 #include <mend/model/text_input.hpp>
+#include <mend/schedule/status.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -175,13 +176,10 @@ std::expected<LoadedSchedule, model::Error> from_document(const Value& doc, cons
       loaded.has_claims = true;
       s.makespan = b.time(*makespan, "makespan").value_or(0);
       s.lower_bound = b.time(*bound, "lower_bound").value_or(0);
-      bool known = false;
-      for (auto st : {schedule::Status::optimal, schedule::Status::feasible, schedule::Status::infeasible,
-                      schedule::Status::none})
-        if (schedule::to_string(st) == status->text) s.status = st, known = true;
-      if (!known)
+      if (const auto known = schedule::parse_status(status->text)) s.status = *known;
+      else
         b.out.error("bad-status", "unknown status '" + status->text + "'", mark_of(*status), {},
-                    "one of optimal, feasible, infeasible, none");
+                    "one of " + schedule::status_names());
     }
   } else if (doc.is_sequence()) {
     loaded.format = "authors-yaml";

@@ -1,6 +1,8 @@
 #include <mend/schedule/schedule.hpp>
+#include <mend/schedule/status.hpp>
 
 #include <algorithm>
+#include <array>
 
 namespace mend::schedule {
 
@@ -12,6 +14,22 @@ std::string_view to_string(Status status) {
     case Status::none: return "none";
   }
   return "none";
+}
+
+namespace {
+constexpr std::array statuses{Status::optimal, Status::feasible, Status::infeasible, Status::none};
+}
+
+std::optional<Status> parse_status(std::string_view text) {
+  for (Status s : statuses)
+    if (to_string(s) == text) return s;
+  return std::nullopt;
+}
+
+std::string status_names() {
+  std::string out;
+  for (Status s : statuses) out += (out.empty() ? "" : ", ") + std::string(to_string(s));
+  return out;
 }
 
 std::vector<std::vector<std::size_t>> Schedule::by_agent(std::size_t agent_count) const {
