@@ -168,10 +168,15 @@ Server::Server(Limits limits) : limits_(limits) {}
 Server::~Server() { stop(); }
 
 void Server::Get(const std::string& pattern, Handler handler) {
-  routes_.push_back({"GET", std::regex(pattern), std::move(handler)});
+  routes_.push_back({"GET", pattern, std::regex(pattern), std::move(handler)});
 }
 void Server::Post(const std::string& pattern, Handler handler) {
-  routes_.push_back({"POST", std::regex(pattern), std::move(handler)});
+  routes_.push_back({"POST", pattern, std::regex(pattern), std::move(handler)});
+}
+std::vector<Server::RouteName> Server::routes() const {
+  std::vector<RouteName> out;
+  for (const auto& r : routes_) out.push_back({r.method, r.text});
+  return out;
 }
 
 std::expected<int, std::string> Server::listen(const std::string& host, int port) {

@@ -25,7 +25,8 @@ TEST(CliOutput, ConvertOntoItsInputIsRefusedAndTheInputKept) {
   TempDir dir;
   const fs::path cell = copy_example(dir, "examples/cells/atv.yaml", "atv.yaml");
   const std::string before = read_file(cell);
-  ASSERT_EQ(before.size(), 22265u);
+  ASSERT_FALSE(before.empty());
+  ASSERT_EQ(before, read_file(source_dir() / "examples/cells/atv.yaml")) << "the copy is the example";
   fs::create_symlink(cell, dir.path / "link.yaml");
   for (const fs::path& out : {cell, dir.path / "." / "atv.yaml", dir.path / "link.yaml"}) {
     for (const char* to : {"native-yaml", "native-json"}) {

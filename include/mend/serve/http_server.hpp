@@ -88,6 +88,13 @@ class Server {
   // Routes: `pattern` must match the whole path (a std::regex; its groups land in Request::matches).
   void Get(const std::string& pattern, Handler handler);
   void Post(const std::string& pattern, Handler handler);
+  // The routes registered, in order: each method with its pattern as written, so that a description of the
+  // API can be checked against what the server answers.
+  struct RouteName {
+    std::string method;
+    std::string pattern;
+  };
+  [[nodiscard]] std::vector<RouteName> routes() const;
   // Files of `folder` answer GET requests no route takes ("/" is index.html).
   void mount(std::filesystem::path folder) { files_ = std::move(folder); }
   void on_refusal(Refusal refusal) { refusal_ = std::move(refusal); }
@@ -103,6 +110,7 @@ class Server {
   struct Connection;
   struct Route {
     std::string method;
+    std::string text;
     std::regex pattern;
     Handler handler;
   };
