@@ -7,7 +7,7 @@
 namespace mend::execute {
 
 repository::Source source_of(const generate::Proposal& proposal) {
-  return repository::parse_source(proposal.generator).value_or(repository::Source::human);
+  return repository::source_of(proposal.source);
 }
 
 ProposalStore::ProposalStore(repository::Repository& repo, const model::Cell& cell,

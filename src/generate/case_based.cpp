@@ -602,6 +602,7 @@ class Adapter {
 std::expected<Proposal, model::Error> CaseBasedGenerator::generate(const Request& request) const {
   if (auto checked = check_request(request); !checked) return std::unexpected(checked.error());
   Proposal proposal;
+  proposal.source = source();
   proposal.generator = std::string(name());
   std::vector<Candidate> candidates;
   std::vector<std::string> refusals;  // one line per example not offered, for the reason
