@@ -180,17 +180,6 @@ Json summary(const model::Summary& s) {
   return j;
 }
 
-std::string_view to_string(NodeRole role) {
-  switch (role) {
-    case NodeRole::original: return "original";
-    case NodeRole::failed: return "failed";
-    case NodeRole::undo: return "undo";
-    case NodeRole::redo: return "redo";
-    case NodeRole::recovery: return "recovery";
-  }
-  return "original";
-}
-
 NodeRoles node_roles(const contingency::Recovery& r, const model::Cell& detected_cell,
                      const model::ExecutionState& detected_state) {
   NodeRoles roles;

@@ -5,6 +5,7 @@
 // diff, a recovery. Every result object carries `ok` and a `diagnostics` array of one shape; front ends
 // add their own fields (the command line adds `exit_code`).
 #include <mend/contingency/recover.hpp>
+#include <mend/execute/executor.hpp>
 #include <mend/io/schedule_io.hpp>
 #include <mend/model/cell.hpp>
 #include <mend/model/diagnostic.hpp>
@@ -58,8 +59,8 @@ struct Failure {
 
 // What a node is in a cell that recovered: an original task, a failed one, or added by a recovery (a derived
 // undo or redo task, or a procedure's node), so that clients need not guess from names.
-enum class NodeRole { original, failed, undo, redo, recovery };
-[[nodiscard]] std::string_view to_string(NodeRole role);
+// (the executor's roles, as it reports a recovery's nodes to live runs: one enum, one to_string)
+using NodeRole = execute::NodeRole;
 using NodeRoles = std::map<std::string, NodeRole>;  // by node path; a node not listed is original, or failed
                                                     // when the state shown says so
 // The roles in a recovered cell: the nodes the recovery added (undo, redo, the procedures' nodes; their
