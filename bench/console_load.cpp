@@ -4,12 +4,10 @@
 // errors and the latency percentiles, and what the stream clients received.
 // Usage: bench_console_load [--seconds S] [--rate R] [--streams N]
 #include <mend/evaluate/evaluation.hpp>
-#include <mend/generate/case_based.hpp>
-#include <mend/generate/instruction.hpp>
 #include <mend/io/cell_io.hpp>
-#include <mend/io/scenario_io.hpp>
 #include <mend/io/suite_io.hpp>
 #include <mend/serve/console.hpp>
+#include <mend/usecase/run_session.hpp>
 
 #include <httplib.h>
 #include <nlohmann/json.hpp>
@@ -67,24 +65,37 @@ int main(int argc, char** argv) {
     std::cerr << suite.error().str() << "\n";
     return 2;
   }
-  auto scenario = io::read_scenario(source / "examples/scenarios/atv_run/scenario.yaml", loaded->cell);
   const auto folder = std::filesystem::temp_directory_path() / ("mend-console-load-" + std::to_string(::getpid()));
   std::filesystem::create_directories(folder);
   auto repo = repository::Repository::open(folder / "mend.db");
-  if (!scenario || !repo || !evaluate::seed_repository(*repo, *suite, loaded->cell, {})) {
-    std::cerr << "cannot prepare the run\n";
+  if (!repo || !evaluate::seed_repository(*repo, *suite, loaded->cell, {})) {
+    std::cerr << "cannot prepare the repository\n";
+    return 2;
+  }
+  // The console's run as `mend serve` starts it: the ATV run scenario, reviewed by the bench's expert, offline.
+  usecase::RunRequest request;
+  request.cell = {.path = (source / "examples/cells/atv.yaml").string()};
+  request.scenario_file = (source / "examples/scenarios/atv_run/scenario.yaml").string();
+  request.seed = 7;
+  request.time_limit_s = 2;
+  request.review = usecase::ReviewMode::person;
+  request.llm.offline = true;
+  auto inputs = usecase::read_run_inputs(std::move(request));
+  if (!inputs) {
+    std::cerr << "cannot read the run: " << inputs.error().error.str() << "\n";
+    return 2;
+  }
+  auto session = usecase::RunSession::start(std::move(*inputs), {&*repo, (folder / "mend.db").string(), {}});
+  if (!session) {
+    std::cerr << "cannot start the run: " << session.error().error.str() << "\n";
     return 2;
   }
   auto tokens = serve::parse_tokens(std::string("viewer v ") + viewer + "\nexpert e " + expert + "\noperator o " +
                                         operator_ + "\n",
                                     "bench");
   // The run lasts about as long as the measurement: 1350 cell seconds at this speed.
-  serve::ConsoleOptions options{.port = 0, .speed = 1400 / seconds, .tokens = *tokens};
-  options.run.seed = 7;
-  options.run.recover.plan.time_limit_s = 2;
-  const generate::CaseBasedGenerator case_based;
-  const generate::InstructionReader reader;
-  serve::Console console(loaded->cell, *scenario, *repo, case_based, reader, options);
+  const double speed = 1400 / seconds;
+  serve::Console console(std::move(*session), *repo, {.port = 0, .speed = speed, .tokens = *tokens});
   const int port = *console.start();
   httplib::Client control("127.0.0.1", port);
   control.Post("/api/run/start", bearer(operator_), "", "application/json");
@@ -160,7 +171,7 @@ int main(int argc, char** argv) {
   std::filesystem::remove_all(folder);
 
   std::printf("console load: %d stream clients, reads at %.0f/s for %.0f s on loopback (the run at %.1f cell s per s)\n",
-              streams, rate, seconds, options.speed);
+              streams, rate, seconds, speed);
   std::printf("%-22s %9s %7s %9s %9s %9s %9s\n", "endpoint", "requests", "errors", "p50 ms", "p90 ms", "p99 ms", "max ms");
   std::vector<double> all;
   int all_errors = 0;

@@ -99,6 +99,12 @@ void print_summary(std::ostream& out, const model::Cell& cell, const report::Pla
   }
 }
 
+// What an out-of-memory report names: the replication for --products is part of planning.
+std::string planning_activity(const ScheduleArgs& args, const usecase::CellFiles& files) {
+  return "planning '" + files.label() + "'" +
+         (args.products > 0 ? " for " + std::to_string(args.products) + " products" : std::string());
+}
+
 // The cell (replicated for --products) and the state to plan from; a failure already reported, as its code.
 struct Problem {
   model::Cell cell;
@@ -113,6 +119,7 @@ std::expected<Problem, int> read_problem(const ScheduleArgs& args, const usecase
   if (!loaded) return std::unexpected(report_error(files.label(), loaded.error(), args.json));
   Problem p{std::move(loaded->cell), {}};
   if (args.products > 0) {
+    const Activity planning(planning_activity(args, files));
     auto many = schedule::replicate_products(p.cell, args.products);
     if (!many) return std::unexpected(report_usage("schedule", many.error().message, args.json));
     p.cell = std::move(*many);
@@ -167,8 +174,7 @@ int run_schedule(const ScheduleArgs& args, const GlobalOptions& global) {
   const usecase::CellFiles& files = cells->front();
   auto problem = read_problem(args, files, global);
   if (!problem) return problem.error();
-  const Activity planning("planning '" + files.label() + "'" +
-                          (args.products > 0 ? " for " + std::to_string(args.products) + " products" : std::string()));
+  const Activity planning(planning_activity(args, files));
   const model::Cell& cell = problem->cell;
   const model::ExecutionState& state = problem->state;
   const schedule::PlanOptions options{

@@ -155,15 +155,15 @@ TEST(Console, AnExpertsEditIsCheckedAppliedAndStoredAsAnEdit) {
   EXPECT_EQ(f.post("/api/reviews/1/edit", operator_, nlohmann::json{{"code", code}}.dump())->status, 403);
   EXPECT_EQ(f.post("/api/reviews/1/edit", expert, R"({"code": 3})")->status, 400);
   auto unknown_agent = f.post("/api/reviews/1/edit", expert,
-                              nlohmann::json{{"code", Fixture::replace_all(code, "agent=\"tech_K\"", "agent=\"tech_Z9\"")}}.dump());
+                              nlohmann::json{{"code", Fixture::replace_all(code, "agent=\"tech_X\"", "agent=\"tech_Z9\"")}}.dump());
   EXPECT_EQ(unknown_agent->status, 422);
   EXPECT_TRUE(contains(unknown_agent->body, "tech_Z9")) << unknown_agent->body;
   EXPECT_TRUE(contains(unknown_agent->body, R"("file":"edit","line":9,"column":5)")) << "the place of the finding";
   EXPECT_TRUE(contains(unknown_agent->body, "\"diagnostics\"")) << unknown_agent->body;
   EXPECT_EQ(f.status().at("reviews_waiting"), 1) << "a refused edit leaves the review open";
 
-  // The technician takes longer to align the calipers than the generator estimated.
-  const std::string longer = Fixture::replace_all(code, "agent=\"tech_K\", duration=8", "agent=\"tech_K\", duration=40");
+  // The repair technician takes longer to align the calipers than the generator estimated.
+  const std::string longer = Fixture::replace_all(code, "agent=\"tech_X\", duration=8", "agent=\"tech_X\", duration=40");
   ASSERT_NE(longer, code);
   auto edited = f.post("/api/reviews/1/edit", expert, nlohmann::json{{"code", longer}, {"reason", "align takes longer"}}.dump());
   ASSERT_EQ(edited->status, 200) << edited->body;

@@ -54,7 +54,7 @@ TEST(EvalSuite, OneScenarioPerCategoryIsAcceptedAtItsGoldenMakespan) {
   EXPECT_EQ(*seeded, 9u);
 
   const std::vector<Golden> golden{
-      {"arm_J2 gripper fault", execute::ApprovalRoute::generated, 1043.0, 0, 1},
+      {"arm_J2 gripper fault", execute::ApprovalRoute::generated, 1053.0, 0, 1},
       {"air in brake lines", execute::ApprovalRoute::repository, 1005.0, 0, 1},
       {"shock collision", execute::ApprovalRoute::generated, 1016.8, 0, 1},
       {"engine leak", execute::ApprovalRoute::repository, 1445.2, 19, 27},

@@ -37,9 +37,13 @@ model::Cell two_chains_and_a_free_task() {
   return cell;
 }
 
-TEST(ExactSearch, ProvesAnOptimumTheBoundsCannotReach) {
+// The other bounds give 6 here; the assignment load (no agent can take the free task within 6) gives 7, and
+// the exact search proves 7 by exhausting the schedules.
+TEST(ExactSearch, ProvesTheOptimumOfTwoCrossedChainsAndAFreeTask) {
   const auto cell = two_chains_and_a_free_task();
-  EXPECT_DOUBLE_EQ(schedule::lower_bounds(cell, {}).best, 6);
+  const auto bounds = schedule::lower_bounds(cell, {});
+  EXPECT_DOUBLE_EQ(bounds.assignment_load, 7);
+  EXPECT_DOUBLE_EQ(bounds.best, 7);
   const auto result = plan_checked(cell, {}, {.time_limit_s = 2});
   EXPECT_EQ(result.schedule.status, schedule::Status::optimal);
   EXPECT_TRUE(result.stats.exhaustive);

@@ -36,7 +36,7 @@ usecase::ProposalRequest engine_leak() {
 // Answers with fixed candidates and attempts, as an LLM generator would after repair rounds.
 struct FixedGenerator : generate::Generator {
   generate::Proposal answer;
-  std::string_view name() const override { return "llm-code"; }
+  generate::Source source() const override { return generate::Source::llm_code; }
   std::expected<generate::Proposal, model::Error> generate(const generate::Request&) const override { return answer; }
 };
 
@@ -49,7 +49,7 @@ model::Attempt attempt(model::AttemptOutcome outcome, std::string answer) {
 generate::Proposal two_candidates_after_a_failed_request(const usecase::ProposalInputs& in,
                                                          const repository::Repository& repo) {
   const generate::CaseBasedGenerator case_based;
-  generate::Proposal answer{.generator = "llm-code"};
+  generate::Proposal answer{.source = generate::Source::llm_code, .generator = "llm-code"};
   answer.attempts = {attempt(model::AttemptOutcome::invalid, "not code"),
                      attempt(model::AttemptOutcome::valid, "two procedures")};
   auto asked = usecase::generator_request(in, repo);
@@ -150,7 +150,7 @@ TEST(StoreProposal, EveryAttemptIsKeptOnceInTheOrderMade) {
 
 TEST(StoreProposal, AnAnswerWithoutCandidatesKeepsItsAttemptsAndTheReason) {
   Seeded seeded;
-  generate::Proposal nothing{.generator = "llm-code",
+  generate::Proposal nothing{.source = generate::Source::llm_code, .generator = "llm-code",
                              .candidates = {},
                              .no_confident_reason = "no example fits",
                              .notes = {},
