@@ -115,7 +115,7 @@ try {
   // An edit naming an agent the cell lacks is refused with the place; the review stays open.
   await page.click('.review .edit');
   const draft = await page.locator('.review textarea.edit-code').inputValue();
-  await page.fill('.review textarea.edit-code', draft.replace('agent="tech_K"', 'agent="tech_Z9"'));
+  await page.fill('.review textarea.edit-code', draft.replace(/agent="[^"]+"/, 'agent="tech_Z9"'));  // the first added task's
   await page.click('.review .approve-edit');
   await page.waitForFunction(() => document.getElementById('error').textContent.includes('does not validate'));
   const findings = await page.locator('.review .findings').textContent();
