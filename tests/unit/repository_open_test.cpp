@@ -7,7 +7,6 @@
 #include <mend/execute/pipeline.hpp>
 #include <mend/repository/files.hpp>
 
-#include <chrono>
 #include <fstream>
 #include <sstream>
 
@@ -23,9 +22,7 @@ using repository::Status;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // Another process's write transaction, as `mend run --review terminal` holds one while its reviewer decides:
 // a connection of its own with the write lock taken and a row written but not committed.
@@ -108,20 +105,15 @@ TEST(RepositoryOpen, ReadersAnswerAtOnceWhileAnotherProcessHoldsTheWriteLock) {
   const auto file = dir.path / "mend.db";
   fill(file);
   HeldWriteLock writer(file);
-  auto start = Clock::now();
+  // The writer holds its lock to the end of the test: a reader that waited for it would time out and fail.
   EXPECT_EQ(read_everything(file), "");
-  EXPECT_LT(seconds_since(start), 1.0) << "a reader waited for the writer";
   // Opening to write takes no lock either, until something is written (the read side of `mend run`).
-  start = Clock::now();
   auto repo = Repository::open(file, Repository::Open::existing);
   ASSERT_TRUE(repo) << repo.error().str();
   ASSERT_TRUE(repo->list());
-  EXPECT_LT(seconds_since(start), 1.0);
-  // A write waits for the lock, then says who holds it and what to do.
-  start = Clock::now();
+  // A write waits for the lock (how long is measured in bench/, not here), then says who holds it and what to do.
   auto id = repo->propose(proposal(collision));
   ASSERT_FALSE(id);
-  EXPECT_GE(seconds_since(start), 4.0) << "a writer waits a while for the other one first";
   EXPECT_EQ(id.error().kind, model::ErrorKind::unwritable);
   EXPECT_NE(id.error().message.find(file.string() + ": another process is writing to the repository"),
             std::string::npos)
