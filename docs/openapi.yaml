@@ -5,11 +5,13 @@ info:
   version: "1"
   description: >
     One run of a cell, watched and reviewed over HTTP. Every /api call needs a bearer token of a role:
-    viewer (read), operator (run control, events), expert (reviews, instructions). Errors are
-    {"error": text, "fix": text}: 400 bad body or parameter, 401 no valid token, 403 wrong role,
-    404 unknown, 409 not now, 413 body over 64 KiB (chunked or not); the server's own limits (docs/console.md,
-    "Limits") give 408 request not whole within 5 s, 414 request line over 8 KiB, 431 head over 16 KiB or
-    64 header lines, 501 a transfer coding other than chunked, 503 busy. The token is checked from the head,
+    viewer (read), operator (run control, events), expert (reviews, instructions). A refusal has the body
+    `mend ... --json` gives for a failure, {ok: false, error: {kind, message, where?, fix?}, diagnostics}
+    (docs/cli.md, "JSON shapes"); kind is a stable key beside the status: 400 bad-request (bad body or parameter), 401 unauthorized (no valid token), 403 forbidden (wrong role),
+    404 not-found, 409 conflict (not now), 413 too-large (body over 64 KiB, chunked or not), 422 invalid (an
+    edit that does not validate or apply); the server's own limits (docs/console.md, "Limits") give 408
+    timeout (request not whole within 5 s), 414 and 431 too-large (request line over 8 KiB, head over 16 KiB
+    or 64 header lines), 501 not-implemented (a transfer coding other than chunked), 503 unavailable (busy). The token is checked from the head,
     before a body is read.
 servers:
   - url: http://127.0.0.1:8080
@@ -21,8 +23,21 @@ components:
   schemas:
     Error:
       type: object
-      properties: {error: {type: string}, fix: {type: string}}
-      required: [error]
+      properties:
+        ok: {type: boolean, enum: [false]}
+        error:
+          type: object
+          properties:
+            kind: {type: string}
+            message: {type: string}
+            where: {type: string}
+            fix: {type: string}
+          required: [kind, message]
+        diagnostics:
+          description: each problem with its place (severity, code, message, line?, column?, node_path?, hint?)
+          type: array
+          items: {type: object}
+      required: [ok, error, diagnostics]
     Status:
       type: object
       properties:
@@ -42,9 +57,11 @@ components:
           type: integer
           nullable: true
     Node:
+      description: a node of the HTN, the shape `mend show --json` gives (docs/cli.md, "JSON shapes")
       type: object
       properties:
         id: {type: string}
+        path: {type: string, description: the node's address, as diagnostics' node_path give it}
         kind: {type: string, enum: [sequential, parallel, independent, atomic]}
         role:
           description: >
@@ -53,17 +70,30 @@ components:
             recovery (a procedure's tasks and the groups a recovery added)
           type: string
           enum: [original, failed, undo, redo, recovery]
-        status: {type: string, enum: [pending, running, done, failed], description: atomic tasks only}
+        line: {type: integer}
         children: {type: array, items: {$ref: '#/components/schemas/Node'}, description: composite nodes only}
-      required: [id, kind, role]
+        capable:
+          description: atomic tasks only, the agents that can do it
+          type: array
+          items: {type: object, properties: {agent: {type: string}, duration: {type: object}}}
+        parts: {type: array, items: {type: string}}
+        status: {type: string, enum: [pending, running, done, failed], description: atomic tasks only}
+        status_text: {type: string, description: 'e.g. "running on arm1 since 12 s"'}
+      required: [id, path, kind, role]
     Cell:
       type: object
       properties:
         name: {type: string}
         agents:
           type: array
-          items: {type: object, properties: {id: {type: string}, kind: {type: string}}}
+          items:
+            type: object
+            properties: {id: {type: string}, kind: {type: string}, state: {type: string}, station: {type: string}}
         tree: {$ref: '#/components/schemas/Node'}
+        state:
+          description: the cell clock and who is away
+          type: object
+          properties: {now: {type: number}, tasks: {type: object}, unavailable: {type: array, items: {type: object}}}
     TraceEvent:
       type: object
       properties:
@@ -76,32 +106,40 @@ components:
         makespan: {type: number}
         done: {type: integer}
         total: {type: integer}
-    Review:
+    Proposal:
+      description: >
+        a candidate with what approving it would do, the shape of `mend propose --json` candidates (docs/cli.md,
+        "JSON shapes"): recovery is the re-plan from the moment of detection (the shape of `mend recover --json`:
+        makespan, nominal_makespan, procedures with each change, undo and redo counts, ...), or null with
+        recovery_error saying why it would not apply
       type: object
       properties:
-        id: {type: integer}
-        contingency: {type: string}
+        name: {type: string}
         code: {type: string}
         score: {type: number}
+        valid: {type: boolean}
+        example: {type: string}
         notes: {type: array, items: {type: string}}
         implausible:
           description: plausibility findings against the cell's own ranges (review.md, "Plausibility"); empty when plausible
           type: array
           items: {type: string}
-        state: {type: string, enum: [waiting, approved, rejected, edited]}
-        diff: {type: array, items: {type: string}}
-        makespan_before: {type: number}
-        makespan_after: {type: number, nullable: true}
-        preview_problem: {type: string}
-        reviewer: {type: string}
-        reason: {type: string}
-        edited:
-          description: the expert's changed version, approved in place of the code (state edited)
-          type: object
+        diagnostics: {type: array, items: {type: object}}
+        entry: {type: integer, nullable: true}
+        recovery: {type: object, nullable: true}
+        recovery_error: {type: object, properties: {kind: {type: string}, message: {type: string}}}
+    Review:
+      description: a proposal in the inbox, with the review's own fields
+      allOf:
+        - {$ref: '#/components/schemas/Proposal'}
+        - type: object
           properties:
-            code: {type: string}
-            diff: {type: array, items: {type: string}}
-            makespan_after: {type: number, nullable: true}
+            id: {type: integer}
+            contingency: {type: object, description: '{name?, category?, failed?, agent?, part?, description?}'}
+            state: {type: string, enum: [waiting, approved, rejected, edited]}
+            reviewer: {type: string}
+            reason: {type: string}
+            edited: {$ref: '#/components/schemas/Proposal'}
   responses:
     Refused:
       description: refused (401, 403, 404, 409, 400, 413, or 422 for an edit that does not validate or apply)
@@ -195,7 +233,7 @@ paths:
       parameters: [{name: id, in: path, required: true, schema: {type: integer}}]
       requestBody: {content: {application/json: {schema: {type: object, properties: {reason: {type: string}}}}}}
       responses:
-        "200": {description: approved}
+        "200": {description: 'the review, approved', content: {application/json: {schema: {$ref: '#/components/schemas/Review'}}}}
         default: {$ref: '#/components/responses/Refused'}
   /api/reviews/{id}/reject:
     post:
@@ -203,7 +241,7 @@ paths:
       parameters: [{name: id, in: path, required: true, schema: {type: integer}}]
       requestBody: {content: {application/json: {schema: {type: object, properties: {reason: {type: string}}}}}}
       responses:
-        "200": {description: rejected}
+        "200": {description: 'the review, rejected', content: {application/json: {schema: {$ref: '#/components/schemas/Review'}}}}
         default: {$ref: '#/components/responses/Refused'}
   /api/reviews/{id}/edit:
     post:
@@ -217,7 +255,9 @@ paths:
           application/json:
             schema: {type: object, properties: {code: {type: string}, reason: {type: string}}, required: [code]}
       responses:
-        "200": {description: 'the edit, approved: its canonical code, diff and makespan_after'}
+        "200":
+          description: 'the review, its edit approved (edited: the canonical code and what it does)'
+          content: {application/json: {schema: {$ref: '#/components/schemas/Review'}}}
         "422": {description: 'the edit does not validate (diagnostics: each finding with its place) or does not apply'}
         default: {$ref: '#/components/responses/Refused'}
   /api/instruction:
@@ -241,5 +281,7 @@ paths:
       summary: the approved procedures most like the words (viewer)
       parameters: [{name: q, in: query, schema: {type: string}}]
       responses:
-        "200": {description: the entries, content: {application/json: {schema: {type: object}}}}
+        "200":
+          description: 'the matches, best first, each {rank, score, ..., entry}: the shapes of `mend repo search --json`'
+          content: {application/json: {schema: {type: object, properties: {matches: {type: array, items: {type: object}}}}}}
         default: {$ref: '#/components/responses/Refused'}

@@ -14,11 +14,36 @@ function api(path, options = {}) {
   return fetch(path, Object.assign({}, options, { headers }));
 }
 
+// What a refusal says, from the one error body {ok: false, error: {kind, message, where?, fix?}, diagnostics}.
+function refusal(body, res) {
+  const e = body.error || {};
+  return (e.message || res.statusText) + (e.fix ? ' (' + e.fix + ')' : '');
+}
+
 async function json(path, options) {
   const res = await api(path, options);
   const body = await res.json().catch(() => ({}));
-  if (!res.ok) throw new Error((body.error || res.statusText) + (body.fix ? ' (' + body.fix + ')' : ''));
+  if (!res.ok) throw new Error(refusal(body, res));
   return body;
+}
+
+// One line per change a proposal's recovery makes, from each procedure's diff.
+function diffLines(recovery) {
+  const lines = [];
+  const s = (x) => Number(x).toFixed(1) + ' s';
+  for (const d of recovery ? recovery.procedures : []) {
+    for (const n of d.added_nodes)
+      lines.push('+ ' + n.path + ' (' + n.type + ', position ' + n.position + (n.agent ? ', ' + n.agent + ' ' + s(n.duration || 0) : '') + ')');
+    for (const m of d.agent_models) lines.push('+ model ' + m.task + ': ' + m.agent + ' ' + s(m.duration));
+    for (const a of d.agent_states) lines.push('~ agent ' + a.agent + ': ' + a.from + ' -> ' + a.to + (a.until !== undefined ? ' until ' + a.until : ''));
+  }
+  return lines;
+}
+
+// What approving a proposal would do to the plan in force.
+function effectText(p) {
+  if (!p.recovery) return 'it would not apply: ' + (p.recovery_error ? p.recovery_error.message : '?');
+  return 'plan makespan ' + p.recovery.nominal_makespan.toFixed(1) + ' s -> ' + p.recovery.makespan.toFixed(1) + ' s';
 }
 
 // The status line, and the last refusal beside it (kept until the next action succeeds).
@@ -127,18 +152,16 @@ async function drawInbox() {
     div.className = 'review';
     div.dataset.review = r.id;
     const title = document.createElement('div');
-    title.textContent = 'Contingency ' + r.contingency + ', score ' + r.score.toFixed(2);
+    title.textContent = 'Contingency ' + r.contingency.name + ', score ' + r.score.toFixed(2);
     const code = document.createElement('pre');
     code.className = 'code';
     code.textContent = r.code;
     const effect = document.createElement('div');
     effect.className = 'effect';
-    effect.textContent = r.makespan_after === null
-      ? 'it would not apply: ' + (r.preview_problem || '?')
-      : 'plan makespan ' + r.makespan_before.toFixed(1) + ' s -> ' + r.makespan_after.toFixed(1) + ' s';
+    effect.textContent = effectText(r);
     const diff = document.createElement('pre');
     diff.className = 'diff';
-    diff.textContent = r.diff.join('\n');
+    diff.textContent = diffLines(r.recovery).join('\n');
     const notes = document.createElement('ul');
     r.notes.forEach((n) => { const li = document.createElement('li'); li.textContent = n; notes.appendChild(li); });
     // Plausibility findings against the cell's own ranges: the expert weighs them before approving.
@@ -182,10 +205,10 @@ async function drawInbox() {
 
 // The proposal over the plan pane: its code beside what it changes, and the makespan before and after.
 function compare(r, effect) {
-  $('compare-title').textContent = 'Proposal ' + r.id + ' for ' + r.contingency + ' (score ' + r.score.toFixed(2) + ')';
+  $('compare-title').textContent = 'Proposal ' + r.id + ' for ' + r.contingency.name + ' (score ' + r.score.toFixed(2) + ')';
   $('compare-effect').textContent = effect;
   $('compare-code').textContent = r.code;
-  $('compare-diff').textContent = r.diff.join('\n');
+  $('compare-diff').textContent = diffLines(r.recovery).join('\n');
   $('compare').hidden = false;
 }
 
@@ -195,7 +218,7 @@ async function sendEdit(id, code, findings) {
     const body = await res.json().catch(() => ({}));
     findings.textContent = '';
     if (!res.ok) {
-      say((body.error || res.statusText) + (body.fix ? ' (' + body.fix + ')' : ''), true);
+      say(refusal(body, res), true);
       for (const d of body.diagnostics || []) {
         const li = document.createElement('li');
         li.textContent = 'line ' + d.line + ':' + d.column + ': ' + d.message + (d.hint ? ' (' + d.hint + ')' : '');
@@ -357,14 +380,14 @@ $('stop').onclick = () => {
 $('search').onsubmit = async (ev) => {
   ev.preventDefault();
   try {
-    const { entries } = await json('/api/repository?q=' + encodeURIComponent($('query').value));
+    const { matches } = await json('/api/repository?q=' + encodeURIComponent($('query').value));
     $('found').textContent = '';
-    for (const e of entries) {
+    for (const m of matches) {
       const d = document.createElement('details');
       const s = document.createElement('summary');
-      s.textContent = 'entry ' + e.id + ': ' + e.contingency + ' (' + e.score.toFixed(2) + ')';
+      s.textContent = 'entry ' + m.entry.id + ': ' + (m.entry.contingency.name || m.entry.name) + ' (' + m.score.toFixed(2) + ')';
       const pre = document.createElement('pre');
-      pre.textContent = e.code;
+      pre.textContent = m.entry.code;
       d.append(s, pre);
       $('found').appendChild(d);
     }

@@ -209,6 +209,7 @@ void add_review_options(CLI::App& app, RunArgs& a) {
       ->check(CLI::IsMember({"simulated", "terminal"}))
       ->capture_default_str();
   add_reviewer_option(app, a.request.reviewer);
+  add_retrieval_options(app, a.request.k, a.request.candidates);
   execute::ReviewDelay& delay = a.request.review_delay;
   app.add_option("--review-median", delay.median_s, "Simulated reviewer: median delay, seconds")
       ->check(seconds_option(0.001, 1e6))

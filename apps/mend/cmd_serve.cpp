@@ -156,6 +156,7 @@ const Registration registration{Command{
       app.add_option("--host", a->host, "Address to listen on")->capture_default_str();
       app.add_option("--port", a->port, "Port (0: any free one, printed)")->check(CLI::Range(0, 65535))->capture_default_str();
       app.add_option("--speed", a->speed, "Cell seconds per wall second")->check(number_option(0.01, 1e6))->capture_default_str();
+      add_retrieval_options(app, a->request.k, a->request.candidates);
       app.add_option("--seed", a->request.seed, "Seed of the sampled durations (default: the scenario's, else 1)");
       app.add_flag("--mean-durations", a->request.mean_durations, "Every task takes its mean duration");
       app.add_option("--time-limit", a->request.time_limit_s, "Planner time limit per plan, seconds")

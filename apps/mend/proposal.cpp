@@ -6,6 +6,7 @@
 #include "repository_arguments.hpp"
 
 #include <mend/model/number.hpp>
+#include <mend/report/proposal.hpp>
 #include <mend/report/repository.hpp>
 #include <mend/report/text.hpp>
 #include <mend/usecase/propose.hpp>
@@ -25,12 +26,12 @@ void print_offer(std::size_t rank, const generate::Candidate& c, const Offer& o)
             << (c.example_id.empty() ? std::string() : "  adapted from " + c.example_id) << "\n";
   for (const auto& n : c.notes) std::cout << "   note: " << n << "\n";
   std::cout << c.diagnostics.str();
-  for (const auto& f : o.implausible) std::cout << "   WARNING: " << f << "\n";
-  if (!o.recovery) {
-    std::cout << "   not re-planned: " << o.replan_error << "\n";
+  for (const auto& f : c.implausible) std::cout << "   WARNING: " << f << "\n";
+  if (!o.preview.recovery) {
+    std::cout << "   not re-planned: " << o.preview.problem->message << "\n";
     return;
   }
-  const auto& r = *o.recovery;
+  const auto& r = *o.preview.recovery;
   for (const auto& line : report::diff_lines(r.diffs.front())) std::cout << "   " << line << "\n";
   std::cout << "   re-planned makespan " << model::format_number(r.plan.schedule.makespan) << " s (nominal "
             << model::format_number(r.nominal_makespan) << " s, delta " << (r.delta() >= 0 ? "+" : "")
@@ -70,35 +71,11 @@ int print_prompt(const generate::Prompt& p, bool json) {
   return Exit::ok;
 }
 
-report::Json offer_json(std::size_t rank, const generate::Candidate& c, const Offer& o) {
-  report::Json out{{"rank", rank},
-                   {"entry", o.entry ? report::Json(*o.entry) : report::Json(nullptr)},
-                   {"name", c.procedure.name},
-                   {"score", c.score},
-                   {"valid", c.valid()},
-                   {"example", c.example_id},
-                   {"notes", c.notes},
-                   {"implausible", o.implausible},
-                   {"code", c.code},
-                   {"diagnostics", report::diagnostics(c.diagnostics)}};
-  if (o.recovery) {
-    const auto& r = *o.recovery;
-    out["diff"] = report::diff(r.diffs.front());
-    out["makespan"] = r.plan.schedule.makespan;
-    out["delta"] = r.delta();
-    out["status"] = std::string(schedule::to_string(r.plan.schedule.status));
-    out["undo"] = r.undo.size();
-    out["redo"] = r.redo.size();
-  } else {
-    out["replan_error"] = o.replan_error;
-  }
-  return out;
-}
-
 int proposal_json(const usecase::ProposalResult& r, const std::string& repo_file, int code) {
   const auto& p = r.proposal;
   report::Json list = report::Json::array();
-  for (std::size_t i = 0; i < r.offers.size(); ++i) list.push_back(offer_json(i + 1, p.candidates[i], r.offers[i]));
+  for (std::size_t i = 0; i < r.offers.size(); ++i)
+    list.push_back(report::proposal(usecase::proposal_view(p.candidates[i], r.offers[i].preview, r.offers[i].entry)));
   report::Json examples = report::Json::array();
   for (const auto& m : r.examples) examples.push_back(report::match(examples.size() + 1, m));
   report::Json attempts = report::Json::array();
@@ -133,7 +110,8 @@ void print_proposal(const usecase::ProposalResult& r, const ProposalArgs& a, con
     std::cout << "auto-approved entry " << *r.auto_approved << " (policy for simulation, reviewer '" << reviewer
               << "'; a simulated approval: only simulations reuse it)\n";
   else if (a.auto_approve &&
-           std::any_of(r.offers.begin(), r.offers.end(), [](const Offer& o) { return !o.implausible.empty(); }))
+           std::any_of(p.candidates.begin(), p.candidates.end(),
+                       [](const generate::Candidate& c) { return !c.implausible.empty(); }))
     std::cout << "nothing auto-approved: the policy never approves an implausible candidate (see the warnings)\n";
   else if (r.confident())
     std::cout << "nothing is applied until approved: mend review approve ID --cell CELL, then mend recover ... "
@@ -162,12 +140,7 @@ void add_proposal_options(CLI::App& app, ProposalArgs& a) {
   add_cell_arguments(app, a.input, usecase::CellCount::one);
   add_detection_options(app, a.detection, "Contingency file (docs/contingency.md), one contingency");
   add_repository_option(app, a.repo);
-  app.add_option("-k", a.k, "How many approved procedures to retrieve as examples")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
-  app.add_option("--candidates", a.candidates, "How many candidates to offer at most")
-      ->check(CLI::Range(1, 20))
-      ->capture_default_str();
+  add_retrieval_options(app, a.k, a.candidates);
   add_example_cell_arguments(app, a.example_cells);
   app.add_flag("--auto-approve", a.auto_approve,
                "Policy for simulation: approve the best plausible candidate whose re-plan is complete, as a "

@@ -24,6 +24,15 @@ void add_repository_option(CLI::App& app, std::string& file) {
                  std::string("The repository file (SQLite); default: $MEND_REPO, else ./") + default_repository);
 }
 
+void add_retrieval_options(CLI::App& app, std::size_t& k, std::size_t& candidates) {
+  app.add_option("-k", k, "How many approved procedures to retrieve as examples")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  app.add_option("--candidates", candidates, "How many candidates to offer at most")
+      ->check(CLI::Range(1, 20))
+      ->capture_default_str();
+}
+
 std::string repository_file(const std::string& option) {
   if (!option.empty()) return option;
   if (auto env = environment("MEND_REPO"); !env.empty()) return env;

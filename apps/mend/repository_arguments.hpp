@@ -28,6 +28,9 @@ void add_repository_option(CLI::App& app, std::string& file);
 [[nodiscard]] std::expected<repository::Repository, model::Error> open_repository(const std::string& option,
                                                                                 repository::Repository::Open mode);
 
+// Adds -k N (approved procedures retrieved as a generator's examples) and --candidates N (offered at most).
+void add_retrieval_options(CLI::App& app, std::size_t& k, std::size_t& candidates);
+
 // Adds --reviewer NAME to a command.
 void add_reviewer_option(CLI::App& app, std::string& reviewer);
 // The reviewer: the option, else $USER; empty when neither says.

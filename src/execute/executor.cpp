@@ -29,22 +29,26 @@ struct Away {
   std::optional<double> until;
 };
 
-// The nodes a recovery added, by name (its lists hold node paths in the recovered cell).
-std::vector<std::pair<std::string, NodeRole>> added_nodes(const contingency::Recovery& r) {
-  std::map<std::string, NodeRole> by_path;
-  for (const auto& p : r.parents) by_path[p] = NodeRole::recovery;
-  for (const auto& p : r.recovery) by_path[p] = NodeRole::recovery;
-  for (const auto& p : r.undo) by_path[p] = NodeRole::undo;
-  for (const auto& p : r.redo) by_path[p] = NodeRole::redo;
-  std::vector<std::pair<std::string, NodeRole>> out;
-  for (std::uint32_t i = 0; i < r.cell.nodes.size(); ++i) {
-    const auto role = by_path.find(r.cell.path(NodeId(i)));
-    if (role != by_path.end()) out.emplace_back(r.cell.nodes[i].name, role->second);
-  }
-  return out;
-}
-
 }  // namespace
+
+NodeRoles node_roles(const contingency::Recovery& r, const model::Cell& detected_cell,
+                     const model::ExecutionState& detected_state, const std::vector<model::Contingency>& contingencies) {
+  NodeRoles roles;
+  auto failed = [&](const std::string& name) {
+    if (const auto kept = r.cell.find_node(name)) roles[r.cell.path(*kept)] = NodeRole::failed;
+  };
+  for (const auto& [task, progress] : detected_state.tasks)
+    if (progress.status == model::TaskStatus::failed) failed(detected_cell.node(task).name);
+  // A task a contingency names fails whether or not it had started (a part found bad before it is fitted).
+  for (const auto& c : contingencies)
+    if (const auto named = detected_cell.find_node(c.failed); named && detected_cell.node(*named).kind == model::NodeKind::atomic)
+      failed(c.failed);
+  for (const auto& path : r.parents) roles[path] = NodeRole::recovery;
+  for (const auto& path : r.recovery) roles[path] = NodeRole::recovery;
+  for (const auto& path : r.undo) roles[path] = NodeRole::undo;
+  for (const auto& path : r.redo) roles[path] = NodeRole::redo;
+  return roles;
+}
 
 std::string_view to_string(NodeRole role) {
   switch (role) {
@@ -367,7 +371,8 @@ class Simulation {
     contingency::RecoverOptions options = options_.recover;
     options.plan = plan_options();
     options.nominal_makespan = plan_makespan_;
-    auto recovery = contingency::recover(cell_, snapshot(), handlings, options);
+    const model::ExecutionState at_recovery = snapshot();
+    auto recovery = contingency::recover(cell_, at_recovery, handlings, options);
     if (cut_short()) return;
     if (!recovery) {
       result_.stopped = "the recovery could not be applied: " + recovery.error().str();
@@ -389,7 +394,7 @@ class Simulation {
     handled.undo = recovery->undo.size();
     handled.redo = recovery->redo.size();
     handled.recovery = recovery->recovery.size();
-    handled.added = added_nodes(*recovery);
+    handled.roles = node_roles(*recovery, cell_, at_recovery, handled.contingencies);
     adopt(std::move(recovery->cell), recovery->state, recovery->plan.schedule);
     handled.after = current_;
     emit({.time = now_, .kind = TraceKind::replan,

@@ -180,19 +180,6 @@ Json summary(const model::Summary& s) {
   return j;
 }
 
-NodeRoles node_roles(const contingency::Recovery& r, const model::Cell& detected_cell,
-                     const model::ExecutionState& detected_state) {
-  NodeRoles roles;
-  for (const auto& [task, progress] : detected_state.tasks)
-    if (progress.status == model::TaskStatus::failed)
-      if (const auto kept = r.cell.find_node(detected_cell.node(task).name)) roles[r.cell.path(*kept)] = NodeRole::failed;
-  for (const auto& path : r.parents) roles[path] = NodeRole::recovery;
-  for (const auto& path : r.recovery) roles[path] = NodeRole::recovery;
-  for (const auto& path : r.undo) roles[path] = NodeRole::undo;
-  for (const auto& path : r.redo) roles[path] = NodeRole::redo;
-  return roles;
-}
-
 Json cell(const model::Cell& c, const CellView& view) {
   Json j{{"name", c.name}, {"agents", agents(c)}};
   if (view.tree) j["tree"] = tree(c, view);

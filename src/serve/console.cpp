@@ -3,6 +3,8 @@
 #include <mend/execute/trace.hpp>
 #include <mend/io/schedule_io.hpp>
 #include <mend/report/json.hpp>
+#include <mend/report/proposal.hpp>
+#include <mend/report/repository.hpp>
 #include <mend/serve/console.hpp>
 #include <mend/serve/http_server.hpp>
 #include <mend/viz/gantt.hpp>
@@ -29,10 +31,27 @@ void reply(http::Response& res, int status, const Json& body) {
   res.set_content(text_of(body), "application/json");
 }
 
-void refuse(http::Response& res, int status, const std::string& message, const std::string& fix = {}) {
-  Json body{{"error", message}};
-  if (!fix.empty()) body["fix"] = fix;
-  reply(res, status, body);
+// The failure's kind, a stable key beside the HTTP status.
+std::string_view failure_kind(int status) {
+  switch (status) {
+    case 400: return "bad-request";
+    case 401: return "unauthorized";
+    case 403: return "forbidden";
+    case 404: return "not-found";
+    case 408: return "timeout";
+    case 409: return "conflict";
+    case 413: case 414: case 431: return "too-large";
+    case 422: return "invalid";
+    case 501: return "not-implemented";
+    case 503: return "unavailable";
+    default: return status >= 500 ? "internal" : "bad-request";
+  }
+}
+
+// report's one error body, as the command line's --json gives it.
+void refuse(http::Response& res, int status, const std::string& message, const std::string& fix = {},
+            model::Diagnostics details = {}) {
+  reply(res, status, report::failure({std::string(failure_kind(status)), message, {}, fix, std::move(details)}));
 }
 
 // A whole number written in decimal digits only, within range; nothing else.
@@ -43,30 +62,7 @@ std::optional<std::size_t> whole_number(std::string_view text) {
   return n;
 }
 
-Json preview_json(const usecase::Preview& p) {
-  Json j{{"diff", p.diff}, {"makespan_after", p.makespan_after ? Json(*p.makespan_after) : Json()}};
-  if (!p.problem.empty()) j["preview_problem"] = p.problem;
-  return j;
-}
-
 Json optional_number(const std::optional<double>& x) { return x ? Json(*x) : Json(); }
-
-// Each node with its role in the run (what it is to the cell it started as), and each task with its status.
-Json node_json(const CellView& view, model::NodeId id) {
-  const auto& n = view.cell.node(id);
-  const auto role = view.roles.find(n.name);
-  Json j{{"id", n.name}, {"kind", model::to_string(n.kind)},
-         {"role", execute::to_string(role == view.roles.end() ? execute::NodeRole::original : role->second)}};
-  if (n.kind == model::NodeKind::atomic) {
-    const auto s = view.status.find(n.name);
-    j["status"] = model::to_string(s == view.status.end() ? model::TaskStatus::pending : s->second);
-  } else {
-    Json kids = Json::array();
-    for (model::NodeId c : n.children) kids.push_back(node_json(view, c));
-    j["children"] = std::move(kids);
-  }
-  return j;
-}
 
 Json event_json(const execute::TraceEvent& e, std::size_t seq) {
   Json j = Json::parse(execute::trace_line(e));
@@ -81,13 +77,13 @@ Json status_json(const Status& s) {
           {"instruction_wanted", s.instruction_wanted}, {"run", s.run ? Json(*s.run) : Json()}};
 }
 
+// A review: {id, contingency, state, reviewer?, reason?}, the proposal's fields (report::proposal), and the
+// expert's changed version as a proposal of its own (`edited`).
 Json review_json(const Review& r) {
-  Json j{{"id", r.id}, {"contingency", r.contingency.name}, {"code", r.code}, {"score", r.score},
-         {"notes", r.notes}, {"implausible", r.implausible}, {"state", to_string(r.state())},
-         {"makespan_before", r.makespan_before}};
-  j.update(preview_json(r.preview));
+  Json j{{"id", r.id}, {"contingency", report::contingency(r.contingency)}, {"state", to_string(r.state())}};
   if (r.verdict) j["reviewer"] = r.verdict->reviewer, j["reason"] = r.verdict->reason;
-  if (!r.edited_code.empty()) j["edited"] = Json{{"code", r.edited_code}}, j["edited"].update(preview_json(r.edited_preview));
+  j.update(report::proposal(usecase::proposal_view(r.candidate, r.preview)));
+  if (r.edited) j["edited"] = report::proposal(usecase::proposal_view(*r.edited, r.edited_preview));
   return j;
 }
 
@@ -101,12 +97,7 @@ int http_status(Refusal::Kind kind) {
   return 400;
 }
 
-void refuse(http::Response& res, const Refusal& r) {
-  Json body{{"error", r.message}};
-  if (!r.fix.empty()) body["fix"] = r.fix;
-  if (!r.diagnostics.items.empty()) body["diagnostics"] = report::diagnostics(r.diagnostics);
-  reply(res, http_status(r.kind), body);
-}
+void refuse(http::Response& res, const Refusal& r) { refuse(res, http_status(r.kind), r.message, r.fix, r.diagnostics); }
 
 // The body of a POST: a JSON object whose `required` fields (if any) are non-empty texts and whose
 // `optional` ones, when present, are texts; nothing when it is not.
@@ -170,9 +161,7 @@ struct Console::State {
     server.Get("/api/cell", [this](const http::Request& req, http::Response& res) {
       if (!allowed(req, res, Role::viewer)) return;
       const CellView view = session.cell();
-      Json agents = Json::array();
-      for (const auto& a : view.cell.agents) agents.push_back({{"id", a.name}, {"kind", model::to_string(a.kind)}});
-      reply(res, 200, {{"name", view.cell.name}, {"agents", agents}, {"tree", node_json(view, view.cell.root)}});
+      reply(res, 200, report::cell(view.cell, {.state = &view.state, .roles = &view.roles}));
     });
     server.Get("/api/schedule", [this](const http::Request& req, http::Response& res) {
       if (!allowed(req, res, Role::viewer)) return;
@@ -250,13 +239,10 @@ struct Console::State {
     server.Get("/api/repository", [this](const http::Request& req, http::Response& res) {
       if (!allowed(req, res, Role::viewer)) return;
       auto found = session.search(req.get_param_value("q"));
-      if (!found) return refuse(res, 500, found.error().str());
+      if (!found) return reply(res, 500, report::failure("the repository", found.error()));
       Json list = Json::array();
-      for (const auto& match : *found)
-        list.push_back({{"id", match.entry.id}, {"name", match.entry.procedure.name}, {"cell", match.entry.cell},
-                        {"contingency", match.entry.procedure.contingency.name}, {"score", match.score},
-                        {"code", match.entry.code}});
-      reply(res, 200, {{"entries", list}});
+      for (const auto& match : *found) list.push_back(report::match(list.size() + 1, match));
+      reply(res, 200, {{"matches", list}});
     });
   }
 
@@ -269,8 +255,7 @@ struct Console::State {
         return refuse(res, 400, "the body must be a JSON object, with an optional text 'reason'",
                       "send {\"reason\": \"...\"} or nothing");
       const bool approve = req.matches[2] == "approve";
-      answer(res, session.decide(review_id(req), approve, who->name, body->value("reason", "")), 200,
-             [&](const Review& r) -> Json { return {{"id", r.id}, {"state", to_string(r.state())}, {"reviewer", who->name}}; });
+      answer(res, session.decide(review_id(req), approve, who->name, body->value("reason", "")), 200, review_json);
     });
     // An expert's changed version of a waiting review, from the body's `code` (any procedure syntax), checked
     // at the moment of detection; then it is approved in place of the candidate.
@@ -281,13 +266,7 @@ struct Console::State {
       if (!body)
         return refuse(res, 400, "the body must be a JSON object with a non-empty text 'code' and an optional text 'reason'",
                       "send {\"code\": \"def recovery(): ...\"}, the reviewed code with your changes");
-      answer(res, session.edit(review_id(req), (*body)["code"], who->name, body->value("reason", "")), 200,
-             [&](const Review& r) {
-               Json out{{"id", r.id}, {"state", to_string(r.state())}, {"reviewer", who->name}, {"code", r.edited_code},
-                        {"makespan_before", r.makespan_before}};
-               out.update(preview_json(r.edited_preview));
-               return out;
-             });
+      answer(res, session.edit(review_id(req), (*body)["code"], who->name, body->value("reason", "")), 200, review_json);
     });
     // The expert's instruction, when the console asks for one (status: instruction_wanted).
     server.Post("/api/instruction", [this](const http::Request& req, http::Response& res) {
@@ -354,6 +333,8 @@ std::expected<int, model::Error> Console::start() {
 }
 
 Session& Console::session() { return state_->session; }
+
+std::vector<http::Server::RouteName> Console::routes() const { return state_->server.routes(); }
 
 void Console::wait(const std::atomic<bool>* interrupted) { state_->session.wait(interrupted); }
 

@@ -83,9 +83,11 @@ struct Session::State {
   std::size_t done = 0, total = 0;
   std::optional<double> makespan;
   std::vector<execute::TraceEvent> events;
-  std::map<std::string, model::TaskStatus> status;  // by task name
-  std::map<std::string, execute::NodeRole> roles;   // by node name
-  std::optional<execute::PlanSnapshot> plan;
+  std::optional<execute::PlanSnapshot> plan;  // in force; its state is kept up to date by the trace
+  // The nodes' roles: the last recovery's by path in the plan's cell; the earlier ones' by name, since a later
+  // recovery may move a node (a split) but keeps its name.
+  execute::NodeRoles last_roles;
+  std::map<std::string, execute::NodeRole> earlier_roles;
   std::vector<Review> reviews;
   std::deque<std::string> reported;  // events from outside, as sent, not yet taken by the run
   std::string outcome;
@@ -114,10 +116,23 @@ struct Session::State {
       s.done = e.done;
       s.total = e.total;
       if (e.makespan) s.makespan = e.makespan;
-      if (e.kind == execute::TraceKind::start) s.status[e.task] = model::TaskStatus::running;
-      if (e.kind == execute::TraceKind::done) s.status[e.task] = model::TaskStatus::done;
-      if (e.kind == execute::TraceKind::failed) s.status[e.task] = model::TaskStatus::failed;
+      if (s.plan) follow(*s.plan, e);
       s.changed.notify_all();
+    }
+    // What a task's start, end or failure changes in the state of the plan in force.
+    static void follow(execute::PlanSnapshot& plan, const execute::TraceEvent& e) {
+      using execute::TraceKind;
+      plan.state.now = e.time;
+      if (e.kind != TraceKind::start && e.kind != TraceKind::done && e.kind != TraceKind::failed) return;
+      const auto task = plan.cell.find_node(e.task);
+      if (!task) return;
+      model::TaskProgress& p = plan.state.tasks[*task];
+      if (e.kind == TraceKind::start) {
+        p = {model::TaskStatus::running, plan.cell.find_agent(e.agent).value_or(p.agent), e.time, std::nullopt};
+        return;
+      }
+      p.status = e.kind == TraceKind::done ? model::TaskStatus::done : model::TaskStatus::failed;
+      p.end = e.time;
     }
   };
 
@@ -129,7 +144,7 @@ struct Session::State {
 
   // The expert's verdict on a candidate, from the inbox; the cell waits the real time it takes.
   execute::Verdict review(const generate::Candidate& c, const model::Contingency& contingency) {
-    Review shown;
+    Review shown{.contingency = contingency, .candidate = c};
     {
       std::lock_guard lock(m);
       shown.makespan_before = makespan.value_or(0);
@@ -140,11 +155,6 @@ struct Session::State {
     std::unique_lock lock(m);
     Review& r = reviews.emplace_back(std::move(shown));
     r.id = reviews.size();
-    r.contingency = contingency;
-    r.code = c.code;
-    r.score = c.score;
-    r.notes = c.notes;
-    r.implausible = c.implausible;
     r.asked = Clock::now();
     const std::size_t id = r.id;
     phase = Phase::review;
@@ -225,8 +235,12 @@ struct Session::State {
     };
     hooks.on_handled = [this](const execute::HandledContingency& h) {
       std::lock_guard lock(m);
-      for (const auto& c : h.contingencies) roles[c.failed] = execute::NodeRole::failed;
-      for (const auto& [name, role] : h.added) roles[name] = role;
+      const model::Cell& before = h.before.cell;  // the cell the previous recovery's paths are in
+      for (std::uint32_t i = 0; i < before.nodes.size(); ++i) {
+        const auto role = last_roles.find(before.path(model::NodeId(i)));
+        if (role != last_roles.end()) earlier_roles[before.nodes[i].name] = role->second;
+      }
+      last_roles = h.roles;
     };
     hooks.observers = {&feed};
     hooks.cancel = &cancel;
@@ -349,7 +363,12 @@ Answer<Review> Session::edit(std::size_t id, const std::string& code, const std:
   auto open = s.waiting(id);
   if (!open) return std::unexpected(open.error());
   Review& r = s.reviews[id - 1];
-  r.edited_code = procedure::print_code({checked->procedure});
+  r.edited = generate::Candidate{.procedure = checked->procedure,
+                                 .code = procedure::print_code({checked->procedure}),
+                                 .diagnostics = std::move(checked->warnings),
+                                 .score = r.candidate.score,
+                                 .notes = {"changed by " + reviewer + " from candidate " + std::to_string(id)},
+                                 .example_id = r.candidate.example_id};
   r.edited_preview = std::move(*checked->preview);
   r.verdict = execute::Verdict{true, reviewer, reason.empty() ? "edited and approved in the console" : reason, 0,
                                std::move(checked->procedure)};
@@ -376,7 +395,15 @@ Status Session::status() const {
 CellView Session::cell() const {
   const State& s = *state_;
   std::lock_guard lock(s.m);
-  return {s.cell_in_force(), s.status, s.roles};
+  if (!s.plan) return {s.run_session.cell(), {}, {}};
+  execute::PlanSnapshot p = *s.plan;
+  p.state.now = s.now;
+  execute::NodeRoles roles = s.last_roles;
+  for (std::uint32_t i = 0; i < p.cell.nodes.size(); ++i) {
+    const auto earlier = s.earlier_roles.find(p.cell.nodes[i].name);
+    if (earlier != s.earlier_roles.end()) roles.try_emplace(p.cell.path(model::NodeId(i)), earlier->second);
+  }
+  return {std::move(p.cell), std::move(p.state), std::move(roles)};
 }
 
 std::optional<execute::PlanSnapshot> Session::plan() const {

@@ -24,24 +24,25 @@ repository::Use use_of(const ProposalRequest& request) {
 }
 
 // Each candidate re-planned as a recovery would be (against one nominal plan) and checked for plausibility.
-std::vector<Offer> offers(const ProposalInputs& in, const generate::Proposal& proposal,
+std::vector<Offer> offers(const ProposalInputs& in, generate::Proposal& proposal,
                           const contingency::RecoverOptions& options) {
   const model::Cell& cell = in.detection.cell;
   const auto ranges = contingency::cell_ranges(cell, options.nominal_makespan);
   std::vector<Offer> out;
-  for (const auto& c : proposal.candidates) {
+  for (auto& c : proposal.candidates) {
     Offer o;
     if (!c.valid()) {
-      o.replan_error = "the candidate does not validate";
+      o.preview.problem = model::Error{"the candidate does not validate", c.diagnostics, model::ErrorKind::invalid};
       out.push_back(std::move(o));
       continue;
     }
     auto r = contingency::recover(cell, in.detection.state, {{in.contingency, c.procedure}}, options);
-    if (r) o.recovery = std::move(*r);
-    else o.replan_error = r.error().message;
-    o.implausible = contingency::implausibilities(
+    if (r) o.preview.recovery = std::move(*r);
+    else o.preview.problem = std::move(r.error());
+    const auto& recovery = o.preview.recovery;
+    c.implausible = contingency::implausibilities(
         c.procedure, cell, ranges, in.detection.state.now,
-        o.recovery ? std::optional(o.recovery->plan.schedule.makespan) : std::nullopt);
+        recovery ? std::optional(recovery->plan.schedule.makespan) : std::nullopt);
     out.push_back(std::move(o));
   }
   return out;
@@ -51,12 +52,15 @@ std::vector<Offer> offers(const ProposalInputs& in, const generate::Proposal& pr
 // completely.
 std::expected<void, model::Error> auto_approve(const ProposalInputs& in, repository::Repository& repo,
                                                ProposalResult& result) {
-  for (const Offer& o : result.offers) {
-    if (!o.entry || !o.implausible.empty() || !o.recovery || !report::complete(o.recovery->plan.schedule, {}))
+  for (std::size_t i = 0; i < result.offers.size(); ++i) {
+    const Offer& o = result.offers[i];
+    const auto& recovery = o.preview.recovery;
+    if (!o.entry || !result.proposal.candidates[i].implausible.empty() || !recovery ||
+        !report::complete(recovery->plan.schedule, {}))
       continue;
     const std::string reason = "auto-approve policy (simulation): best of " + std::to_string(result.offers.size()) +
                                " candidate(s), re-planned makespan " +
-                               model::format_number(o.recovery->plan.schedule.makespan) + " s";
+                               model::format_number(recovery->plan.schedule.makespan) + " s";
     auto ok = repo.approve(*o.entry, {{in.request.reviewer, reason, {}, true}, &in.detection.cell,
                                       in.detection.options.validate});
     if (!ok) return std::unexpected(ok.error());

@@ -1,5 +1,4 @@
 #include <mend/procedure/validate.hpp>
-#include <mend/report/text.hpp>
 #include <mend/usecase/review.hpp>
 
 namespace mend::usecase {
@@ -8,16 +7,15 @@ Preview preview(const Moment& at, const model::Contingency& contingency, const p
                 const contingency::RecoverOptions& options) {
   contingency::RecoverOptions recover = options;
   recover.nominal_makespan = at.makespan_before;
-  Preview p;
   auto what_if = contingency::recover(*at.cell, *at.state, {{contingency, procedure}}, recover);
-  if (!what_if) {
-    p.problem = what_if.error().str();
-    return p;
-  }
-  for (const auto& d : what_if->diffs)
-    for (auto& line : report::diff_lines(d)) p.diff.push_back(std::move(line));
-  p.makespan_after = what_if->plan.schedule.makespan;
-  return p;
+  if (!what_if) return {std::nullopt, std::move(what_if.error())};
+  return {std::move(*what_if), std::nullopt};
+}
+
+report::ProposalView proposal_view(const generate::Candidate& candidate, const Preview& preview,
+                                   std::optional<repository::EntryId> entry) {
+  return {candidate, preview.recovery ? &*preview.recovery : nullptr, preview.problem ? &*preview.problem : nullptr,
+          entry};
 }
 
 std::expected<CheckedEdit, model::Error> check_edit(std::vector<procedure::Procedure> parsed, const std::string& edit,
@@ -39,9 +37,9 @@ std::expected<CheckedEdit, model::Error> check_edit(std::vector<procedure::Proce
   out.warnings = std::move(found);
   if (!at.state) return out;
   out.preview = preview(at, reviewed, out.procedure, options);
-  if (!out.preview->makespan_after)
+  if (!out.preview->recovery)
     return std::unexpected(model::Error{edit + ": the edit cannot be applied at the moment of detection: " +
-                                            out.preview->problem,
+                                            out.preview->problem->str(),
                                         {}, model::ErrorKind::invalid});
   return out;
 }

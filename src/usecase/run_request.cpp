@@ -53,7 +53,8 @@ Json request_json(const RunRequest& r) {
           {"spread_samples", r.samples},
           {"review",
            {{"mode", to_string(r.review)}, {"reviewer", r.reviewer}, {"delay_median_s", r.review_delay.median_s},
-            {"delay_sigma", r.review_delay.sigma}, {"delay_cap_s", r.review_delay.cap_s}}},
+            {"delay_sigma", r.review_delay.sigma}, {"delay_cap_s", r.review_delay.cap_s},
+            {"examples", r.k}, {"candidates", r.candidates}}},
           {"llm",
            {{"url", r.llm.url}, {"model", r.llm.model}, {"offline", r.llm.offline},
             {"repair_rounds", r.llm.repair_rounds}, {"temperature", r.llm.temperature},
@@ -80,6 +81,9 @@ RunRequest request_from(const Json& j) {
   r.reviewer = review.at("reviewer").get<std::string>();
   r.review_delay = {review.at("delay_median_s").get<double>(), review.at("delay_sigma").get<double>(),
                     review.at("delay_cap_s").get<double>()};
+  // Logged before runs chose them: the numbers those runs used.
+  r.k = review.value("examples", std::size_t{3});
+  r.candidates = review.value("candidates", std::size_t{3});
   const auto& llm = j.at("llm");
   r.llm = {llm.at("url").get<std::string>(), llm.at("model").get<std::string>(), llm.at("offline").get<bool>(),
            llm.at("repair_rounds").get<int>(), llm.at("temperature").get<double>(),

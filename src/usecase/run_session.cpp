@@ -294,7 +294,9 @@ execute::PipelineOptions RunSession::State::pipeline_options(const RunHooks& hoo
   // With the simulated reviewer the run is a simulation: its approvals serve simulations only, and only it
   // may take those of earlier simulations. A run a person reviews takes only approvals of persons.
   const bool simulated = r.review == ReviewMode::simulated;
-  return {.reviewer = hooks.reviewer ? hooks.reviewer
+  return {.k = r.k,
+          .candidates = r.candidates,
+          .reviewer = hooks.reviewer ? hooks.reviewer
                                      : execute::simulated_reviewer(r.review_delay, "simulated reviewer", options.seed),
           .validate = options.recover.validate,
           .plan = options.recover.plan,

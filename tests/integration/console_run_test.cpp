@@ -116,7 +116,7 @@ TEST(ConsoleRun, TheConsoleProposesThroughTheConfiguredLlm) {
   ASSERT_EQ(served.post("/api/run/start", operator_), 200);
   ASSERT_TRUE(served.until([&] { return served.status().value("reviews_waiting", 0) == 1; })) << served.status().dump();
   const auto review = served.get("/api/reviews").at("reviews").at(0);
-  EXPECT_EQ(review.at("contingency"), "front caliper misaligned");
+  EXPECT_EQ(review.at("contingency").at("name"), "front caliper misaligned");
   EXPECT_TRUE(contains(review.at("code").get<std::string>(), "recovery-llm_realign_caliper")) << review.dump(2);
   ASSERT_FALSE(llm.requests().empty());
   EXPECT_EQ(llm.requests()[0].authorization, std::string("Bearer ") + key);

@@ -4,6 +4,7 @@
 #include "cli_support.hpp"
 #include "console_run.hpp"
 
+#include <mend/io/document.hpp>
 #include <mend/serve/console.hpp>
 
 #include <httplib.h>
@@ -11,6 +12,7 @@
 #include <chrono>
 #include <map>
 #include <random>
+#include <regex>
 #include <thread>
 
 using namespace mend;
@@ -105,7 +107,7 @@ TEST(Console, AnExpertApprovesTheGeneratedProcedureAndTheRunGoesOn) {
   EXPECT_EQ(f.status().at("phase"), "review");
   auto reviews = nlohmann::json::parse(f.get("/api/reviews", viewer)->body).at("reviews");
   ASSERT_EQ(reviews.size(), 1u);
-  EXPECT_EQ(reviews[0].at("contingency"), "front caliper misaligned");
+  EXPECT_EQ(reviews[0].at("contingency").at("name"), "front caliper misaligned");
   EXPECT_TRUE(contains(reviews[0].at("code").get<std::string>(), "def recovery_"));
   EXPECT_EQ(f.post("/api/reviews/1/approve", viewer)->status, 403);
   auto approved = f.post("/api/reviews/1/approve", expert, R"({"reason": "looks right"})");
@@ -169,10 +171,11 @@ TEST(Console, AnExpertsEditIsCheckedAppliedAndStoredAsAnEdit) {
   ASSERT_EQ(edited->status, 200) << edited->body;
   const auto answer = nlohmann::json::parse(edited->body);
   EXPECT_EQ(answer.at("state"), "edited");
-  EXPECT_TRUE(contains(answer.at("code").get<std::string>(), "duration=40"));
-  ASSERT_TRUE(answer.at("makespan_after").is_number()) << answer.dump(1);
-  ASSERT_TRUE(review.at("makespan_after").is_number()) << review.dump(1);
-  EXPECT_GT(answer.at("makespan_after").get<double>(), review.at("makespan_after").get<double>())
+  const auto& edit = answer.at("edited");
+  EXPECT_TRUE(contains(edit.at("code").get<std::string>(), "duration=40"));
+  ASSERT_TRUE(edit.at("recovery").is_object()) << answer.dump(1);
+  ASSERT_TRUE(review.at("recovery").is_object()) << review.dump(1);
+  EXPECT_GT(edit["recovery"].at("makespan").get<double>(), review["recovery"].at("makespan").get<double>())
       << "a longer recovery step gives a longer plan";
   EXPECT_EQ(f.post("/api/reviews/1/approve", expert)->status, 409) << "decided once";
   ASSERT_TRUE(f.until([&] { return f.status().at("phase") == "finished"; })) << f.status().dump();
@@ -313,24 +316,58 @@ TEST(Console, AfterEveryCandidateIsRejectedTheExpertsInstructionIsRead) {
   auto reviews = nlohmann::json::parse(f.get("/api/reviews", expert)->body).at("reviews");
   const auto& last = reviews.back();
   EXPECT_TRUE(contains(last.at("code").get<std::string>(), "wait")) << last.dump(2);
-  EXPECT_FALSE(last.at("diff").empty()) << last.dump(2);
-  ASSERT_TRUE(last.at("makespan_after").is_number()) << last.dump(2);
-  EXPECT_GT(last.at("makespan_after").get<double>(), last.at("makespan_before").get<double>());
+  ASSERT_TRUE(last.at("recovery").is_object()) << last.dump(2);
+  EXPECT_FALSE(last["recovery"].at("procedures").at(0).at("added_nodes").empty()) << last.dump(2);
+  EXPECT_GT(last["recovery"].at("makespan").get<double>(), last["recovery"].at("nominal_makespan").get<double>());
   ASSERT_EQ(f.post("/api/reviews/" + std::to_string(last.at("id").get<int>()) + "/approve", expert)->status, 200);
   ASSERT_TRUE(f.until([&] { return status().at("phase") == "finished"; })) << status().dump();
   EXPECT_EQ(status().at("outcome"), "every task done");
 }
 
-// The OpenAPI description names every route the server has.
-TEST(Console, TheOpenApiDescriptionListsEveryRoute) {
-  const std::string spec = read_text(source_dir() / "docs/openapi.yaml");
-  const std::string server = read_text(source_dir() / "src/serve/console.cpp");
-  for (const char* path : {"/api/status:", "/api/me:", "/api/cell:", "/api/schedule:", "/api/gantt.svg:", "/api/events:",
-                           "/api/stream:", "/api/contingencies:", "/api/reviews:", "/api/reviews/{id}/approve:",
-                           "/api/reviews/{id}/reject:", "/api/reviews/{id}/edit:", "/api/instruction:", "/api/run/{action}:", "/api/repository:"})
-    EXPECT_TRUE(contains(spec, std::string("  ") + path)) << path;
-  std::size_t routes = 0;
-  for (std::size_t at = server.find("server.Get(\""); at != std::string::npos; at = server.find("server.Get(\"", at + 1)) ++routes;
-  for (std::size_t at = server.find("server.Post("); at != std::string::npos; at = server.find("server.Post(", at + 1)) ++routes;
-  EXPECT_EQ(routes, 15u) << "a route was added or removed: update docs/openapi.yaml and this list";
+// docs/openapi.yaml describes exactly the routes the server registers: each described method and path is
+// answered by a route, and each route is described.
+TEST(Console, TheOpenApiDescriptionIsTheRoutesTheServerRegisters) {
+  Fixture f;
+  auto spec = io::read_document(source_dir() / "docs/openapi.yaml");
+  ASSERT_TRUE(spec) << spec.error().str();
+  const model::Value* paths = spec->find("paths");
+  ASSERT_TRUE(paths && paths->is_map());
+  // Each described method and path, its path parameters filled in: an enum by each of its values, others by 1.
+  std::vector<std::pair<std::string, std::string>> described;
+  for (std::size_t i = 0; i < paths->keys.size(); ++i) {
+    const model::Value& item = paths->items[i];
+    for (std::size_t m = 0; m < item.keys.size(); ++m) {
+      std::string method = item.keys[m].name;
+      if (method != "get" && method != "post") continue;
+      for (char& c : method) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      std::vector<std::string> filled{paths->keys[i].name};
+      if (const model::Value* params = item.items[m].find("parameters"))
+        for (std::size_t p = 0; p < params->items.size(); ++p) {
+          const model::Value& param = params->items[p];
+          if (!param.find("in") || param.find("in")->text != "path") continue;
+          const std::string slot = "{" + param.find("name")->text + "}";
+          std::vector<std::string> values{"1"};
+          if (const model::Value* schema = param.find("schema"); schema && schema->find("enum")) {
+            values.clear();
+            for (std::size_t v = 0; v < schema->find("enum")->items.size(); ++v) values.push_back(schema->find("enum")->items[v].text);
+          }
+          std::vector<std::string> next;
+          for (const auto& path : filled)
+            for (const auto& v : values) next.push_back(std::string(path).replace(path.find(slot), slot.size(), v));
+          filled = std::move(next);
+        }
+      for (const auto& path : filled) described.emplace_back(method, path);
+    }
+  }
+  const auto routes = f.console->routes();
+  ASSERT_FALSE(routes.empty());
+  auto serves = [](const serve::http::Server::RouteName& r, const std::pair<std::string, std::string>& d) {
+    return r.method == d.first && std::regex_match(d.second, std::regex(r.pattern));
+  };
+  for (const auto& d : described)
+    EXPECT_TRUE(std::any_of(routes.begin(), routes.end(), [&](const auto& r) { return serves(r, d); }))
+        << d.first << " " << d.second << " is described in docs/openapi.yaml but the server has no such route";
+  for (const auto& r : routes)
+    EXPECT_TRUE(std::any_of(described.begin(), described.end(), [&](const auto& d) { return serves(r, d); }))
+        << r.method << " " << r.pattern << " is served but docs/openapi.yaml does not describe it";
 }

@@ -58,7 +58,7 @@ TEST(ProposeLlm, TheConfiguredModelAnswersAndItsAttemptIsStoredWithoutTheKey) {
   EXPECT_TRUE(j["attempts"][0].at("tokens").at("prompt").is_number());
   ASSERT_FALSE(j.at("candidates").empty());
   const auto entry = j["candidates"][0].at("entry").get<long long>();
-  EXPECT_TRUE(j["candidates"][0].at("makespan").is_number());
+  EXPECT_TRUE(j["candidates"][0].at("recovery").at("makespan").is_number());
   ASSERT_EQ(c.server.requests().size(), 1u);
   EXPECT_EQ(c.server.requests()[0].authorization, std::string("Bearer ") + secret);
 

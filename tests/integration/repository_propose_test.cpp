@@ -35,8 +35,8 @@ TEST(RepositoryPropose, CandidatesAreReplannedAndStoredAsProposed) {
   ASSERT_FALSE(j.at("candidates").empty()) << j.dump(2);
   const auto& best = j["candidates"][0];
   ASSERT_TRUE(best.at("entry").is_number()) << best.dump(2);
-  EXPECT_TRUE(best.at("makespan").is_number()) << best.dump(2);
-  EXPECT_FALSE(best.at("diff").at("added_nodes").empty()) << best.dump(2);
+  EXPECT_TRUE(best.at("recovery").at("makespan").is_number()) << best.dump(2);
+  EXPECT_FALSE(best.at("recovery").at("procedures").at(0).at("added_nodes").empty()) << best.dump(2);
   EXPECT_TRUE(j.at("auto_approved").is_null());
   EXPECT_EQ(count(repo, "approved"), 16u);  // nothing approved by proposing
   EXPECT_EQ(count(repo, "proposed"), j["candidates"].size());

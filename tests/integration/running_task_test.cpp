@@ -72,8 +72,8 @@ TEST(ProposeRunningTask, AnInstructionHandingOverTheRunningFailedTaskIsValidInEv
     ASSERT_EQ(j.at("candidates").size(), 1u) << j.dump(2);
     const auto& best = j["candidates"][0];
     EXPECT_EQ(best.at("valid"), true) << best.dump(2);
-    EXPECT_TRUE(best.at("makespan").is_number()) << best.dump(2);
-    EXPECT_GE(best.at("redo").get<int>(), 1) << best.dump(2);
+    EXPECT_TRUE(best.at("recovery").at("makespan").is_number()) << best.dump(2);
+    EXPECT_GE(best.at("recovery").at("added").at("redo").size(), 1u) << best.dump(2);
   }
 }
 
@@ -96,5 +96,5 @@ TEST(ProposeRunningTask, TheCaseBasedAdaptationOfAnAgentFaultIsValidInsideTheFai
   const auto& best = j["candidates"][0];
   EXPECT_EQ(best.at("valid"), true) << best.dump(2);
   EXPECT_TRUE(contains(best.at("code").get<std::string>(), "add_agent_model(\"C_insert_transmission\"")) << best.dump(2);
-  EXPECT_TRUE(best.at("makespan").is_number()) << best.dump(2);
+  EXPECT_TRUE(best.at("recovery").at("makespan").is_number()) << best.dump(2);
 }

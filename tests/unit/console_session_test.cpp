@@ -89,13 +89,13 @@ TEST(ConsoleSession, AReviewWaitsForTheExpertAndAnEditIsCheckedAtTheMomentOfDete
   EXPECT_EQ(s->status().phase, serve::Phase::review);
   const auto waiting = s->reviews().at(0);
   EXPECT_EQ(waiting.contingency.name, "front caliper misaligned");
-  EXPECT_TRUE(waiting.preview.makespan_after.has_value()) << waiting.preview.problem;
+  EXPECT_TRUE(waiting.preview.recovery.has_value()) << waiting.preview.problem->str();
 
   // The same check as `mend review edit`, with the state at detection: an agent the cell lacks is a finding.
   auto broken = s->edit(1, "def recovery(:\n", "erin", "");
   ASSERT_FALSE(broken);
   EXPECT_EQ(broken.error().kind, serve::Refusal::Kind::malformed);
-  std::string unknown_agent = waiting.code;
+  std::string unknown_agent = waiting.candidate.code;
   ASSERT_NE(unknown_agent.find("agent=\""), std::string::npos) << unknown_agent;
   unknown_agent.replace(unknown_agent.find("agent=\""), 7, "agent=\"nobody_");
   auto refused = s->edit(1, unknown_agent, "erin", "");
@@ -114,16 +114,22 @@ TEST(ConsoleSession, AReviewWaitsForTheExpertAndAnEditIsCheckedAtTheMomentOfDete
   EXPECT_EQ(s->status().outcome, "every task done");
   EXPECT_EQ(s->handlings().size(), 3u);
 
-  // The recovered cell says what each node is: the failed tasks, and what the recoveries added.
+  // The recovered cell says what each node is: what the recoveries added, and the tasks that failed (here
+  // every failed task was still pending when its contingency came, so it moved into its redo copy and no
+  // failed attempt stays in the cell).
   const auto view = s->cell();
   std::map<execute::NodeRole, std::size_t> roles;
-  for (const auto& [name, role] : view.roles) ++roles[role];
-  EXPECT_GE(roles[execute::NodeRole::failed], 2u) << "the caliper's and the cover's tasks failed";
+  for (const auto& [path, role] : view.roles) ++roles[role];
   EXPECT_GE(roles[execute::NodeRole::recovery], 1u);
   EXPECT_GE(roles[execute::NodeRole::undo], 1u) << "the engine leak undoes work";
   EXPECT_GE(roles[execute::NodeRole::redo], 1u);
-  EXPECT_EQ(view.roles.count(view.cell.node(view.cell.root).name), 0u) << "the root is an original node";
-  EXPECT_EQ(view.roles.at("G_mount_front_calipers"), execute::NodeRole::failed);
+  EXPECT_EQ(view.roles.count(view.cell.path(view.cell.root)), 0u) << "the root is an original node";
+  EXPECT_FALSE(view.cell.find_node("G_mount_front_calipers")) << "the pending caliper task moved";
+  const auto redo = view.cell.find_node("redo-G_mount_front_calipers");
+  ASSERT_TRUE(redo);
+  EXPECT_EQ(view.roles.at(view.cell.path(*redo)), execute::NodeRole::redo) << "an earlier recovery's node keeps its role";
+  for (const auto& [task, progress] : view.state.tasks)
+    if (progress.status == model::TaskStatus::failed) EXPECT_EQ(view.roles.at(view.cell.path(task)), execute::NodeRole::failed);
 }
 
 TEST(ConsoleSession, AStopInAReviewStoresNoVerdictAndEndsTheRunStopped) {

@@ -95,7 +95,7 @@ TEST(ReportCell, WithAStateEachTaskHasItsStatusAndTheCellItsState) {
 TEST(ReportCell, RolesSayWhatARecoveryAddedAndWhichTaskFailed) {
   const Line l = make_line();
   const auto r = engine_leak(l);
-  const auto roles = mend::report::node_roles(r, l.cell, at_leak(l));
+  const auto roles = mend::report::node_roles(r, l.cell, at_leak(l), {});
   const Json j = mend::report::cell(r.cell, {.state = &r.state, .roles = &roles});
   std::map<std::string, std::size_t> count;
   std::map<std::string, std::string> role_of;

@@ -78,8 +78,8 @@ TEST(UsecasePropose, EveryValidCandidateIsReplannedAndStoredAsProposedNothingApp
   EXPECT_GT(r->nominal_makespan, 0);
   for (const auto& o : r->offers) {
     ASSERT_TRUE(o.entry);
-    ASSERT_TRUE(o.recovery) << o.replan_error;
-    EXPECT_GT(o.recovery->plan.schedule.makespan, 0);
+    ASSERT_TRUE(o.preview.recovery) << o.preview.problem->str();
+    EXPECT_GT(o.preview.recovery->plan.schedule.makespan, 0);
   }
   EXPECT_FALSE(r->auto_approved);
   EXPECT_EQ(seeded.count("procedures WHERE status = 'proposed'"), std::to_string(r->offers.size()));

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <expected>
 #include <functional>
+#include <map>
 #include <optional>
 #include <random>
 #include <string>
@@ -105,6 +106,13 @@ struct RunOptions {
 // tasks with the groups that hold them (recovery).
 enum class NodeRole { original, failed, undo, redo, recovery };
 [[nodiscard]] std::string_view to_string(NodeRole role);
+using NodeRoles = std::map<std::string, NodeRole>;  // by node path; a node not listed is original
+// The roles in a recovered cell: the nodes the recovery added (undo, redo, the procedures' nodes; their
+// composite parents count as recovery) and the failed tasks: those failed at detection (which the recovery
+// keeps as history beside their redo copies) and each atomic task a contingency names as failed.
+[[nodiscard]] NodeRoles node_roles(const contingency::Recovery& recovery, const model::Cell& detected_cell,
+                                   const model::ExecutionState& detected_state,
+                                   const std::vector<model::Contingency>& contingencies);
 
 struct HandledContingency {
   std::vector<model::Contingency> contingencies;  // detected together
@@ -113,7 +121,7 @@ struct HandledContingency {
   std::vector<std::string> origins;
   std::size_t parents = 0, undo = 0, redo = 0, recovery = 0;  // nodes added, by role
   std::vector<std::string> undone, redone;  // original task ids the recovery undid and redoes
-  std::vector<std::pair<std::string, NodeRole>> added;  // the nodes the recovery added, by name, with their role
+  NodeRoles roles;  // in `after.cell`: the nodes the recovery added and the failed tasks
   std::vector<procedure::Procedure> procedures;  // as approved, one per contingency
   std::vector<procedure::Diff> diffs;            // what each changed, in the order applied
   PlanSnapshot before, after;                    // the plan in force before, and the re-plan

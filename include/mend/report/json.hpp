@@ -61,13 +61,8 @@ struct Failure {
 // undo or redo task, or a procedure's node), so that clients need not guess from names.
 // (the executor's roles, as it reports a recovery's nodes to live runs: one enum, one to_string)
 using NodeRole = execute::NodeRole;
-using NodeRoles = std::map<std::string, NodeRole>;  // by node path; a node not listed is original, or failed
-                                                    // when the state shown says so
-// The roles in a recovered cell: the nodes the recovery added (undo, redo, the procedures' nodes; their
-// composite parents count as recovery) and the tasks that had failed at detection (which the recovery keeps
-// as history, done, beside their redo copies).
-[[nodiscard]] NodeRoles node_roles(const contingency::Recovery& recovery, const model::Cell& detected_cell,
-                                   const model::ExecutionState& detected_state);
+using NodeRoles = execute::NodeRoles;  // a node not listed is original, or failed when the state shown says so
+using execute::node_roles;
 
 // How much of a cell to serialise: the tree down to max_depth (-1 = all; a composite below it has
 // `truncated: true` and no children), each task's status with a state, each node's role with roles.

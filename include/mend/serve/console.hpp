@@ -41,6 +41,8 @@ class Console {
   // the front end starts the session, to resume a logged run).
   std::expected<int, model::Error> start();
   Session& session();
+  // The routes the server answers (method and path pattern), once started: what docs/openapi.yaml describes.
+  [[nodiscard]] std::vector<http::Server::RouteName> routes() const;
   // Blocks until an operator stops the console (POST /api/run/stop) or `interrupted` becomes true.
   void wait(const std::atomic<bool>* interrupted = nullptr);
   void stop();

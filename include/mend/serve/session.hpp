@@ -63,25 +63,23 @@ enum class ReviewState { waiting, approved, rejected, edited };
 struct Review {
   std::size_t id = 0;
   model::Contingency contingency;
-  std::string code;
-  double score = 0;
-  std::vector<std::string> notes;
-  std::vector<std::string> implausible;  // plausibility findings, for the expert to weigh
+  generate::Candidate candidate;  // as the generator offered it, with its plausibility findings
+  usecase::Preview preview;       // what approving it would do at the moment of detection
+  double makespan_before = 0;     // of the plan in force at detection
   std::optional<execute::Verdict> verdict;
   std::chrono::steady_clock::time_point asked;
-  double makespan_before = 0;
-  usecase::Preview preview;
-  // The expert's changed version, when the verdict approved an edit.
-  std::string edited_code;
+  // The expert's changed version, when the verdict approved an edit, and what it does.
+  std::optional<generate::Candidate> edited;
   usecase::Preview edited_preview;
   [[nodiscard]] ReviewState state() const;
 };
 
-// The cell as it is now: the plan's cell (recoveries included), each task's status, each node's role.
+// The cell as it is now: the plan's cell (recoveries included), its state (each task's progress, who is
+// away), each node's role by path.
 struct CellView {
   model::Cell cell;
-  std::map<std::string, model::TaskStatus> status;  // by task name; absent: pending
-  std::map<std::string, execute::NodeRole> roles;   // by node name; absent: original
+  model::ExecutionState state;
+  execute::NodeRoles roles;
 };
 
 // One contingency operation so far, from the trace: what was detected, the procedures, the plans around it.

@@ -9,6 +9,7 @@
 #include <mend/generate/generator.hpp>
 #include <mend/generate/prompt.hpp>
 #include <mend/repository/repository.hpp>
+#include <mend/usecase/review.hpp>
 #include <mend/usecase/failure.hpp>
 #include <mend/usecase/recovery_input.hpp>
 
@@ -42,13 +43,11 @@ struct ProposalInputs {
 // Input failures name the file (the cell, rules, state, contingency, an example cell).
 [[nodiscard]] std::expected<ProposalInputs, Failure> read_proposal_inputs(const ProposalRequest& request);
 
-// A candidate as offered: the recovery its re-plan gives (or why there is none), where it was stored, and
-// what is implausible about it (valid candidates only).
+// A candidate as offered: the recovery its re-plan gives (or why there is none) and where it was stored.
+// What is implausible about a valid candidate is in the candidate's own `implausible`.
 struct Offer {
-  std::optional<contingency::Recovery> recovery;
-  std::string replan_error;
+  Preview preview;
   std::optional<repository::EntryId> entry;
-  std::vector<std::string> implausible;
 };
 
 struct ProposalResult {

@@ -9,6 +9,7 @@
 #include <mend/model/diagnostic.hpp>
 #include <mend/model/state.hpp>
 #include <mend/procedure/procedure.hpp>
+#include <mend/report/proposal.hpp>
 
 #include <expected>
 #include <optional>
@@ -25,13 +26,15 @@ struct Moment {
   double makespan_before = 0;
 };
 
-// What approving `procedure` would do at the moment: the structural diff and the re-plan's makespan, or why
+// What approving a procedure would do at the moment: the recovery it leads to (its diff and re-plan), or why
 // it would not apply.
 struct Preview {
-  std::vector<std::string> diff;
-  std::optional<double> makespan_after;
-  std::string problem;
+  std::optional<contingency::Recovery> recovery;
+  std::optional<model::Error> problem;  // set when there is no recovery
 };
+// A candidate with its preview, in report's one proposal shape.
+[[nodiscard]] report::ProposalView proposal_view(const generate::Candidate& candidate, const Preview& preview,
+                                                 std::optional<repository::EntryId> entry = std::nullopt);
 
 // Runs the planner: needs the cell and the state.
 [[nodiscard]] Preview preview(const Moment& at, const model::Contingency& contingency,

@@ -43,6 +43,8 @@ struct RunRequest {
   ReviewMode review = ReviewMode::simulated;
   execute::ReviewDelay review_delay;  // the simulated reviewer's
   std::string reviewer;               // the person reviewing (ReviewMode::person)
+  std::size_t k = 3;                  // approved procedures retrieved as a generator's examples
+  std::size_t candidates = 3;         // candidates a generator offers the reviewer at most
   LlmSettings llm;
   RunOutputs outputs;
 
