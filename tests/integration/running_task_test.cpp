@@ -98,3 +98,26 @@ TEST(ProposeRunningTask, TheCaseBasedAdaptationOfAnAgentFaultIsValidInsideTheFai
   EXPECT_TRUE(contains(best.at("code").get<std::string>(), "add_agent_model(\"C_insert_transmission\"")) << best.dump(2);
   EXPECT_TRUE(best.at("makespan").is_number()) << best.dump(2);
 }
+
+// `mend propose --at` inside the failed task, in every category, from the seed repository: whatever the
+// case-based generator adapts (agent models, re-attempts, steps under the failed task's parent) is valid there.
+TEST(ProposeRunningTask, EveryCaseBasedCandidateIsValidInsideTheFailedTaskInEveryCategory) {
+  TempDir dir;
+  const auto repo = dir.path / "mend.db";
+  auto r = run_mend({"repo", "import", (source_dir() / "examples/repository").string(), "--cell", example("atv.yaml"),
+                     "--cell", (source_dir() / "examples/procedures/screw_cell.yaml").string(), "--approve",
+                     "--reviewer", "lead", "--repo", repo.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  for (const auto& c : running_cases()) {
+    SCOPED_TRACE(c.category);
+    r = run_mend({"propose", example("atv.yaml"), "--at", c.at, "--contingency", contingency_file(dir, c).string(), "--repo",
+                  repo.string(), "--offline", "--time-limit", "1", "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    MEND_ASSERT_JSON(j, parse_json(r));
+    ASSERT_FALSE(j.at("candidates").empty()) << j.dump(2);
+    for (const auto& candidate : j["candidates"]) {
+      EXPECT_EQ(candidate.at("valid"), true) << candidate.dump(2);
+      EXPECT_TRUE(candidate.at("makespan").is_number()) << candidate.dump(2);
+    }
+  }
+}

@@ -31,7 +31,7 @@ struct DevCase {
   std::vector<std::vector<std::string>> needs;
   std::vector<std::string> agents;  // who may get work (added tasks, agent models); empty = anyone
   std::vector<std::string> forbid;  // words no added task may hold
-  bool declines = false;            // the right answer is no confident procedure
+  bool declines = false;            // no confident procedure is right too (an offered one is checked as above)
   std::string cell = "atv_line";
 };
 
@@ -119,6 +119,57 @@ const std::vector<DevCase>& dev_cases() {
        "screw_cell"},
       {c("screw head stripped", Category::task, "screw_screw1", "r2", "", "the screwdriver slips on the screw head"), 34,
        {{"screw|retry|reattempt"}}, {"r2", "r1", "H"}, {"transmission", "brake"}, false, "screw_cell"},
+  };
+  return cases;
+}
+
+// Written as a new user of the ATV line would describe them, before the generator was changed for them: other
+// stations, parts and wordings than the cases above; the counts before and after are in docs/generation.md.
+const std::vector<DevCase>& new_user_cases() {
+  static const std::vector<DevCase> cases{
+      {c("arm_G2 joint fault", Category::agent, "G_mount_rear_caliper", "arm_G2", "", "arm_G2 stops with a joint overload"),
+       0, {}, {"arm_G1", "tech_X"}},
+      {c("arm_B1 fault", Category::agent, "B_insert_engine", "arm_B1", "", "arm_B1 loses power while it inserts the engine"),
+       0, {}, {"arm_B2", "tech_X"}},
+      {c("tech_H unwell", Category::agent, "H_fasten_tank_straps", "tech_H", "", "the fuel station's technician feels dizzy"),
+       0, {}, {"tech_X"}},
+      {c("arm_K1 fault", Category::agent, "K_mount_handlebar", "arm_K1", "", "arm_K1 stops with a drive error"),
+       0, {}, {"tech_K", "tech_X"}},
+      {c("handlebar bolt torque low", Category::task, "K_fasten_handlebar", "tech_K", "handlebar",
+         "a handlebar clamp bolt does not reach its torque"),
+       0, {{"fasten|retry|reattempt"}}, {"tech_K", "tech_X"}, {"transmission"}},
+      {c("tank strap not tight", Category::task, "H_fasten_tank_straps", "tech_H", "fuel_tank",
+         "a tank strap buckle does not lock"),
+       0, {{"fasten|retry|reattempt"}}, {"tech_H", "tech_X"}, {"transmission", "brake"}},
+      {c("rear axle bolt torque low", Category::task, "C_fasten_rear_axle", "tech_C", "rear_axle",
+         "an axle bearing bolt stops short of its torque"),
+       0, {{"fasten|retry|reattempt"}}, {"tech_C", "arm_C1", "tech_X"}, {"transmission"}},
+      {c("steering column bolt loose", Category::task, "F_fasten_steering_column", "arm_F1", "steering_column",
+         "a steering column bolt turns freely after fastening"),
+       0, {{"fasten|retry|reattempt"}}, {"arm_F1", "tech_X"}, {"transmission"}},
+      {c("frame placement off", Category::motion, "A_place_frame", "arm_A1", "", "the frame lands beside the fixture pins"),
+       0, {{"move|retreat"}, {"reattempt|retry"}}, {"arm_A1", "tech_A", "tech_X"}, {"engine", "handlebar"}},
+      {c("front caliper mount blocked", Category::motion, "G_mount_front_calipers", "arm_G1", "",
+         "the front caliper hits the brake disc while arm_G1 mounts it"),
+       0, {{"move|retreat"}, {"reattempt|retry"}}, {"arm_G1", "arm_G2", "tech_X"}, {"engine", "handlebar"}},
+      {c("transmission insertion blocked", Category::motion, "C_insert_transmission", "arm_C1", "",
+         "the transmission catches on the frame rail while arm_C1 inserts it"),
+       0, {{"move|retreat"}, {"reattempt|retry"}}, {"arm_C1", "tech_C", "tech_X"}, {"engine", "handlebar"}},
+      {c("brake line cracked", Category::part, "G_route_brake_lines", "arm_G1", "brake_system",
+         "the front brake line has a crack near its banjo"),
+       0, {{"remove", "line|brake"}, {"install|replace|route", "line|brake"}}, {"arm_G1", "arm_G2", "tech_X"},
+       {"hose", "vent"}},
+      {c("wheel fr tyre flat", Category::part, "J_fasten_wheel_fr", "arm_J1", "wheel_fr",
+         "the front right tyre is flat"),
+       0, {{"remove", "wheel"}, {"place|fetch|install", "wheel"}}, {"arm_J1", "arm_J2", "agv", "tech_X"}, {"wheel_fl"}},
+      {c("seat cover torn", Category::part, "K_place_seat", "arm_K1", "seat", "the seat cover is torn at its edge"),
+       0, {{"remove|replace|install|place|fetch", "seat"}}, {"arm_K1", "tech_K", "agv", "tech_X"}, {"wheel", "hose", "engine"}},
+      {c("rear fender screw stripped", Category::misc, "L_screw_rear_fender", "tech_L", "body_panels",
+         "a rear fender screw spins without biting"),
+       0, {{"screw"}}, {"tech_L", "tech_X"}, {"vin", "label"}},
+      {c("brake test fails", Category::misc, "L_test_brakes", "tech_L", "brake_system",
+         "the brakes do not hold at the final test"),
+       0, {}, {"tech_L", "tech_X"}, {"fender", "vin", "screw"}, true},
   };
   return cases;
 }
@@ -213,36 +264,45 @@ const schedule::Schedule& nominal_plan(const std::string& cell) {
   return plans.at(cell);
 }
 
+// When a case is detected: its `at`, or (0) the middle of its failed task on the nominal plan.
+double detection_time(const DevCase& dev) {
+  if (dev.at > 0) return dev.at;
+  const auto task = *test::example_cell(dev.cell).find_node(dev.contingency.failed);
+  for (const auto& a : nominal_plan(dev.cell).assignments)
+    if (a.task == task) return (a.start + a.end) / 2;
+  throw std::runtime_error(dev.contingency.failed + " is not on the nominal plan");
+}
+
 // The state at detection as the front ends make it: off the nominal plan, the failed task stopped.
 model::ExecutionState detected(const DevCase& dev) {
-  auto state = schedule::state_at(nominal_plan(dev.cell), dev.at);
+  auto state = schedule::state_at(nominal_plan(dev.cell), detection_time(dev));
   model::stop_failed_work(test::example_cell(dev.cell), state, dev.contingency);
   return state;
 }
 
-}  // namespace
-
-TEST(CaseBasedDevSet, EveryCaseIsDetectedWhileItsFailedTaskRuns) {
-  for (const auto& dev : dev_cases()) {
-    const auto task = *test::example_cell(dev.cell).find_node(dev.contingency.failed);
-    EXPECT_EQ(schedule::state_at(nominal_plan(dev.cell), dev.at).status(task), model::TaskStatus::running)
-        << dev.contingency.name;
-  }
-}
-
-TEST(CaseBasedDevSet, CandidatesAreValidAndHaveTheStepsTheSituationNeeds) {
-  const auto examples = seed_examples();
-  ASSERT_EQ(examples.size(), 16u);
-  std::map<Category, std::pair<int, int>> met;  // per category: (met, cases)
-  int valid = 0, confident = 0, fitting = 0;
+struct Measured {
+  int fitting = 0;
   std::string failures;
-  for (const auto& dev : dev_cases()) {
+};
+
+// Proposes for each case from the seed repository: every candidate must be valid; counts the cases whose best
+// candidate has what the situation needs (or, for a case to decline, that none is offered), and prints them.
+Measured measure(const std::vector<DevCase>& cases, const std::string& label) {
+  const auto examples = seed_examples();
+  EXPECT_EQ(examples.size(), 16u);
+  std::map<Category, std::pair<int, int>> met;  // per category: (met, cases)
+  int valid = 0, confident = 0;
+  Measured m;
+  for (const auto& dev : cases) {
     const auto& cell = test::example_cell(dev.cell);
     const auto state = detected(dev);
     auto request = test::request_for(cell, dev.contingency, examples);
     request.state = &state;
     const auto proposal = generate::propose(request);
-    ASSERT_TRUE(proposal) << proposal.error().str();
+    if (!proposal) {
+      ADD_FAILURE() << proposal.error().str();
+      continue;
+    }
     for (const auto& cand : proposal->candidates) EXPECT_TRUE(cand.valid()) << dev.contingency.name << "\n" << cand.code;
     ++met[*dev.contingency.category].second;
     std::string why;
@@ -254,21 +314,42 @@ TEST(CaseBasedDevSet, CandidatesAreValidAndHaveTheStepsTheSituationNeeds) {
       why = "no confident procedure: " + proposal->no_confident_reason;
     }
     if (why.empty()) {
-      ++fitting;
+      ++m.fitting;
       ++met[*dev.contingency.category].first;
     } else {
-      failures += dev.contingency.name + ": " + why + "\n" +
-                  (proposal->confident() ? proposal->candidates.front().code + test::notes_of(*proposal) : "") + "\n";
+      m.failures += dev.contingency.name + ": " + why + "\n" +
+                    (proposal->confident() ? proposal->candidates.front().code + test::notes_of(*proposal) : "") + "\n";
     }
   }
-  std::cout << "case-based on " << dev_cases().size() << " new contingencies: " << confident << " with candidates, "
-            << valid << " with a valid best candidate, " << fitting << " with what the situation needs\n";
-  for (const auto& [category, m] : met)
-    std::cout << "  " << model::to_string(category) << ": " << m.first << "/" << m.second << "\n";
+  std::cout << label << ": case-based on " << cases.size() << " new contingencies: " << confident << " with candidates, "
+            << valid << " with a valid best candidate, " << m.fitting << " with what the situation needs\n";
+  for (const auto& [category, n] : met) std::cout << "  " << model::to_string(category) << ": " << n.first << "/" << n.second << "\n";
+  std::cout << m.failures;
+  return m;
+}
+
+}  // namespace
+
+TEST(CaseBasedDevSet, EveryCaseIsDetectedWhileItsFailedTaskRuns) {
+  for (const auto* cases : {&dev_cases(), &new_user_cases()})
+    for (const auto& dev : *cases) {
+      const auto task = *test::example_cell(dev.cell).find_node(dev.contingency.failed);
+      EXPECT_EQ(schedule::state_at(nominal_plan(dev.cell), detection_time(dev)).status(task), model::TaskStatus::running)
+          << dev.contingency.name;
+    }
+}
+
+TEST(CaseBasedDevSet, CandidatesAreValidAndHaveTheStepsTheSituationNeeds) {
   // Measured here (all 16 examples offered at once): 22 of 26. What it still misses is printed: no example
   // re-attempts a connection, and the motion examples nearest to some placements have no retreat.
-  std::cout << failures;
-  EXPECT_GE(fitting, 22) << failures;
+  const auto m = measure(dev_cases(), "dev set");
+  EXPECT_GE(m.fitting, 22) << m.failures;
+}
+
+TEST(CaseBasedDevSet, ANewUsersContingenciesGetTheStepsTheyNeed) {
+  const auto m = measure(new_user_cases(), "new user's set");
+  // Measured before the changes they called for: 13 of 16; after: 15 (brake line cracked still lacks an install step).
+  EXPECT_GE(m.fitting, 15) << m.failures;
 }
 
 // A dropped step gets a note, and the confidence falls with what was dropped.

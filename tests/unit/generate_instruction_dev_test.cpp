@@ -52,8 +52,10 @@ std::string describe(const generate::Proposal& proposal) {
   return out;
 }
 
-// Whether `got` matches `want`, where "~" in `want` stands for any (estimated) duration.
+// Whether `got` matches `want`, where "~" in `want` stands for any (estimated) duration, and a `want` of
+// "?WORDS" asks for no procedure, with WORDS in the reason (a question or a message at the step).
 bool matches(const std::string& want, const std::string& got) {
+  if (want.starts_with("?")) return got.starts_with("(none: ") && got.find(want.substr(1)) != std::string::npos;
   std::size_t w = 0, g = 0;
   while (w < want.size() && g < got.size()) {
     if (want[w] == '~') {
@@ -230,6 +232,94 @@ const std::vector<DevCase>& fresh_set() {
   return cases;
 }
 
+// Written as a new user of the ATV line would write them, before the reader was changed for them: other
+// contingencies, other stations, other verbs; the counts before and after are in docs/generation.md.
+const model::Contingency chain{.name = "drive chain off", .category = Category::part, .failed = "C_connect_drive_chain", .agent = "tech_C"};
+const model::Contingency weld{.name = "weld crack", .category = Category::part, .failed = "A_inspect_welds", .agent = "tech_A"};
+const model::Contingency lever{.name = "brake lever loose", .category = Category::task, .failed = "K_attach_brake_levers", .agent = "tech_K"};
+const model::Contingency bleed{.name = "air in the brake lines", .category = Category::task, .failed = "G_bleed_brakes", .agent = "arm_G1"};
+const model::Contingency fender{.name = "front fender cracked", .category = Category::part, .failed = "L_place_front_fender", .agent = "tech_L"};
+const model::Contingency lights{.name = "light connector bent", .category = Category::part, .failed = "I_connect_lights", .agent = "tech_I"};
+const model::Contingency agv_flat{.name = "agv battery flat", .category = Category::agent, .agent = "agv"};
+const model::Contingency h1_down{.name = "arm_H1 fault", .category = Category::agent, .agent = "arm_H1"};
+const model::Contingency k_away{.name = "tech_K called away", .category = Category::agent, .agent = "tech_K"};
+const model::Contingency column{.name = "steering column misaligned", .category = Category::motion, .failed = "F_insert_steering_column", .agent = "arm_F1"};
+const model::Contingency tank{.name = "fuel tank dropped", .category = Category::motion, .failed = "H_place_fuel_tank", .agent = "arm_H1"};
+const model::Contingency mount{.name = "engine mount bolt stripped", .category = Category::task, .failed = "B_fasten_mount_left", .agent = "arm_B2"};
+const model::Contingency axle{.name = "rear axle jammed", .category = Category::motion, .failed = "C_insert_rear_axle", .agent = "arm_C1"};
+const model::Contingency caliper{.name = "rear caliper bolt missing", .category = Category::part, .failed = "G_fasten_rear_caliper", .agent = "arm_G2"};
+const model::Contingency shock{.name = "right shock seized", .category = Category::part, .failed = "D_insert_shock_right", .agent = "arm_D2"};
+
+const std::string k_tasks_to_x =
+    "model K_fasten_handlebar tech_X 12 | model K_attach_throttle_lever tech_X 9 | model K_attach_brake_levers tech_X 11 | "
+    "model K_place_seat tech_X 10 | model K_fasten_seat tech_X 7";
+
+const std::vector<DevCase>& new_user_set() {
+  static const std::vector<DevCase> cases{
+      {"atv_line", chain, "tech_C lifts the chain back onto the sprocket (15 s), then tensions it, 10 s.", "tech_C lift 15 | tech_C tension 10"},
+      {"atv_line", chain, "The technician at station C re-fits the drive chain; it takes about 20 seconds.", "tech_C refit 20"},
+      {"atv_line", chain, "Have the roaming technician check the sprocket for wear (30 s) while tech_C waits.", "[tech_X check 30 & tech_C wait ~]"},
+      {"atv_line", chain, "Please have tech_C re-tension the chain, 12 s.", "tech_C retension 12"},
+      {"atv_line", weld, "tech_A marks the cracked weld, 5 s, and the platform carries the frame to station X (40 s).", "tech_A mark 5 | agv carry 40"},
+      {"atv_line", weld, "The repair technician re-welds the seam for half an hour.", "tech_X reweld 1800"},
+      {"atv_line", weld, "arm_A1 holds the frame steady while tech_X grinds the crack out (2 min).", "[arm_A1 hold ~ & tech_X grind 120]"},
+      {"atv_line", lever, "tech_K tightens the brake lever bolts again, 6 s.", "tech_K tighten 6"},
+      {"atv_line", lever, "Whoever attaches the brake levers re-attaches them.", "tech_K reattach ~"},
+      {"atv_line", lever, "tech_K removes the lever (4 s), fits a new one (8 s) and tests the brake (5 s).", "tech_K remove 4 | tech_K fit 8 | tech_K test 5"},
+      {"atv_line", bleed, "arm_G1 bleeds the brakes a second time.", "arm_G1 bleed ~"},
+      {"atv_line", bleed, "The robot that bleeds the brakes stops, then the repair technician tops up the brake fluid (20 s) and arm_G1 bleeds them again (25 s).",
+       "arm_G1 stop ~ | tech_X top 20 | arm_G1 bleed 25"},
+      {"atv_line", bleed, "Both arms at station G step back, 3 s, so that tech_X can check the lines for air (45 s).",
+       "[arm_G1 move 3 & arm_G2 move 3] | tech_X check 45"},
+      {"atv_line", bleed, "tech_X tests the brakes.", "tech_X test ~"},
+      {"atv_line", fender, "tech_L takes the cracked fender off (6 s) and the platform brings a new one, 30 s.", "tech_L take 6 | agv bring 30"},
+      {"atv_line", fender, "tech_L places a new front fender, 12 s, and screws it down, 10 s.", "tech_L place 12 | tech_L screw 10"},
+      {"atv_line", fender, "The human at station L throws away the broken fender.", "tech_L throw ~"},
+      {"atv_line", fender, "tech_X takes over fastening a fender.", "?which task is"},
+      {"atv_line", lights, "tech_I unplugs the light connector (3 s), straightens the pins with pliers (20 s) and plugs it back in (4 s).",
+       "tech_I unplug 3 | tech_I straighten 20 | tech_I plug 4"},
+      {"atv_line", lights, "tech_X takes over the connection of the lights (12 s).", "model I_connect_lights tech_X 12"},
+      {"atv_line", lights, "The operator at station I swaps the connector, about a minute, then reconnects the lights.", "tech_I swap 60 | tech_I reconnect ~"},
+      {"atv_line", agv_flat, "The agv is out of order until further notice.", "state agv unavailable"},
+      {"atv_line", agv_flat, "The agv is charging for 20 minutes.", "state agv unavailable until 1200"},
+      {"atv_line", agv_flat, "The AGV will be back in 15 min.", "state agv unavailable until 900"},
+      {"atv_line", h1_down, "arm_H1 faults. tech_H takes over placing the fuel tank, 15 s.", "state arm_H1 unavailable | model H_place_fuel_tank tech_H 15"},
+      {"atv_line", h1_down, "arm_H1 is down for 5 minutes and the repair technician does its tasks in the meantime.",
+       "state arm_H1 unavailable until 300 | model H_pick_fuel_tank tech_X 7 | model H_place_fuel_tank tech_X 9"},
+      {"atv_line", h1_down, "Switch off arm_H1. The human at station H takes over picking the fuel tank, 12 s.",
+       "state arm_H1 unavailable | model H_pick_fuel_tank tech_H 12"},
+      {"atv_line", h1_down, "arm_H1 will be out for roughly a quarter of an hour.", "state arm_H1 unavailable until 900"},
+      {"atv_line", k_away, "tech_K has to leave for about twenty minutes; tech_X covers for him.", "state tech_K unavailable until 1200 | " + k_tasks_to_x},
+      {"atv_line", k_away, "The human at station K is gone until further notice.", "state tech_K unavailable"},
+      {"atv_line", k_away, "tech_K goes on lunch break for 45 minutes.", "state tech_K unavailable until 2700"},
+      {"atv_line", column, "arm_F1 pulls the steering column out (5 s), realigns it (4 s) and inserts it again.", "arm_F1 pull 5 | arm_F1 realign 4 | arm_F1 insert 12"},
+      {"atv_line", column, "The robot at station F backs away 2 s; the repair technician guides the column in by hand, 25 s.", "arm_F1 move 2 | tech_X guide 25"},
+      {"atv_line", column, "Freeze arm_F1 for 10 s, then let it re-insert the steering column.", "arm_F1 wait 10 | arm_F1 reinsert 12"},
+      {"atv_line", tank, "arm_H1 picks up the dropped tank and places it again, 7 s and 9 s.", "arm_H1 pick 7 | arm_H1 place 9"},
+      {"atv_line", tank, "tech_H looks the tank over for dents, about 40 seconds.", "tech_H look 40"},
+      {"atv_line", tank, "Every agent at station H stops for 5 s.", "[arm_H1 stop 5 & tech_H stop 5]"},
+      {"atv_line", mount, "arm_B2 backs the bolt out (3 s), arm_B1 holds the engine (10 s) and arm_B2 fastens a new bolt.",
+       "arm_B2 back 3 | arm_B1 hold 10 | arm_B2 fasten 6"},
+      {"atv_line", mount, "The technician from station X re-taps the thread, 90 seconds; meanwhile arm_B2 idles.", "[tech_X retap 90 & arm_B2 wait ~]"},
+      {"atv_line", mount, "arm_B1 fastens the left engine mount instead of arm_B2 (7 s).", "arm_B1 fasten 7"},
+      {"atv_line", axle, "arm_C1 wiggles the axle free, about 5 s, then inserts it again at lower speed, 15 s.", "arm_C1 wiggle 5 | arm_C1 insert 15"},
+      {"atv_line", axle, "Halt every robot at station C.", "arm_C1 halt ~"},
+      {"atv_line", axle, "tech_C greases the axle splines for 30 s after arm_C1 has pulled the axle back (4 s).", "arm_C1 pull 4 | tech_C grease 30"},
+      // A stationary robot may not move parts on the ATV line: the reading does not validate and is not offered.
+      {"atv_line", caliper, "arm_G2 fetches a new bolt from the feeder (6 s) and fastens the rear caliper again.", "?only humans and mobile agents move parts"},
+      {"atv_line", caliper, "The roaming technician hands a spare bolt to arm_G2, 20 s.", "tech_X hand 20"},
+      {"atv_line", caliper, "Whoever mounts the rear caliper checks it is seated, 4 s.", "arm_G2 check 4"},
+      {"atv_line", latch, "The robot that fastens the seat retracts.", "?no agent"},
+      {"atv_line", latch, "Whoever fastens the seat holds the latch open for 3 s while arm_K1 lifts the seat (4 s).", "[tech_K hold 3 & arm_K1 lift 4]"},
+      {"atv_line", shock, "Every robot at station D stops, then tech_X checks the right shock (20 s).", "[arm_D1 stop ~ & arm_D2 stop ~] | tech_X check 20"},
+      {"atv_line", shock, "arm_D2 twists the shock loose (5 s), draws it out (4 s) and discards it.", "arm_D2 twist 5 | arm_D2 draw 4 | arm_D2 discard ~"},
+      {"atv_line", shock, "Next, arm_D2 re-inserts a new right shock, about 10 s.", "arm_D2 reinsert 10"},
+      {"atv_line", shock, "arm_D1 takes over inserting the right shock (9 s) while arm_D2 is repaired for 10 minutes.",
+       "model D_insert_shock_right arm_D1 9 | state arm_D2 unavailable until 600"},
+  };
+  return cases;
+}
+
 // How many of the cases read as the steps they ask for; every other one is a failure with what it gave.
 int read_right(const std::vector<DevCase>& cases) {
   int good = 0;
@@ -261,4 +351,9 @@ TEST(GenerateInstructionDev, PlainLanguageGivesTheStepsAskedFor) {
 TEST(GenerateInstructionDev, FreshPhrasingsGiveTheStepsAskedFor) {
   const int good = read_right(fresh_set());
   std::cout << "fresh set: " << good << "/" << fresh_set().size() << " sentences gave the steps asked for\n";
+}
+
+TEST(GenerateInstructionDev, ANewUsersWordingGivesTheStepsAskedFor) {
+  const int good = read_right(new_user_set());
+  std::cout << "new user's set: " << good << "/" << new_user_set().size() << " sentences gave the steps asked for\n";
 }
