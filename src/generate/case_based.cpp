@@ -257,8 +257,10 @@ class Adapter {
         fit = kind_fit + (same_place ? 4 : 0) + (capable == was_capable ? 2 : 0);
       }
       fit += agent.name == name ? 1 : 0;
-      // A taker fits exactly when it can do that work as the example's could; any other role needs its kind too.
-      const bool exact = same_place && capable == was_capable && (taker || same_kind);
+      // A taker fits exactly when it can do that work as the example's could, or when no one here can and it is
+      // the cell's repair or roaming human (what that agent is there for); any other role needs its kind too.
+      const bool repair_human = agent.kind == model::AgentKind::human && (place == detail::Place::repair || place == detail::Place::roaming);
+      const bool exact = (same_place && capable == was_capable && (taker || same_kind)) || (taker && !capable && repair_human);
       if (fit > best_fit) best = id, best_fit = fit, best_exact = exact;
     }
     if (!best || best_fit < 0) {
@@ -336,9 +338,12 @@ class Adapter {
       add(object_e, object_t);
     }
     add(ce_.part, req_.contingency.part);
+    // A part's name without what tells one of several apart: trailing digits (screw1: screw) and a two-letter
+    // position (wheel_fl: wheel), so that a spare wheel becomes a spare seat.
     auto stem = [](const std::string& part) {
       std::string s = part;
       while (!s.empty() && std::isdigit(static_cast<unsigned char>(s.back()))) s.pop_back();
+      if (s.size() > 3 && s[s.size() - 3] == '_') s.resize(s.size() - 3);
       return s.size() >= 3 ? s : std::string();
     };
     add(stem(ce_.part), stem(req_.contingency.part).empty() ? req_.contingency.part : stem(req_.contingency.part));

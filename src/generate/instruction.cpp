@@ -55,12 +55,13 @@ std::optional<After> strip_marker(Tokens& t) {
   };
   if (t.empty()) return std::nullopt;
   for (auto phrase : {std::initializer_list<std::string_view>{"after", "that"}, {"after", "this"}, {"after", "which"},
-                      {"and", "then"}, {"once", "done"}, {"when", "done"}, {"once", "that", "is", "done"}})
+                      {"and", "then"}, {"once", "done"}, {"when", "done"}, {"once", "that", "is", "done"}, {"so", "that"}})
     if (reads(t, 0, phrase)) return drop(phrase.size(), After::previous);
-  for (auto phrase : {std::initializer_list<std::string_view>{"at", "the", "same", "time"}, {"in", "parallel"}})
+  for (auto phrase : {std::initializer_list<std::string_view>{"at", "the", "same", "time"}, {"in", "parallel"},
+                      {"in", "the", "meantime"}})
     if (reads(t, 0, phrase)) return drop(phrase.size(), After::together);
   if (is(t[0], {"then", "next", "afterwards", "afterward", "finally", "first", "firstly", "subsequently", "lastly", "and",
-                "second", "secondly", "third", "thirdly", "so"}) &&
+                "second", "secondly", "third", "thirdly", "so", "please", "kindly"}) &&
       !(t.size() > 1 && t[0].lower == "second" && !is(t[1], {","})))
     return drop(1, After::previous);
   if (is(t[0], {"meanwhile", "simultaneously", "concurrently"})) return drop(1, After::together);
@@ -124,6 +125,7 @@ class Reader {
         sentence.push_back(t);
     }
     flush();
+    give_durations_to_their_steps(clauses);
     if (clauses.empty()) not_read_.push_back("the instruction holds no step; write e.g. \"r1 moves away (10 s). Then the human checks for damage, 6 s.\"");
     for (std::size_t i = 0; i < clauses.size(); ++i) read_step(clauses[i], i + 1);
     reading.notes = notes_;
@@ -144,6 +146,54 @@ class Reader {
   }
 
   // ---- sentences into clauses ----
+
+  // A clause that is only a duration ("it takes about 20 seconds") times the step before it; durations listed
+  // at the end of the last of several steps ("picks up the tank and places it, 7 s and 9 s") go one to each of
+  // the steps of its sentence that have none.
+  void give_durations_to_their_steps(std::vector<Clause>& clauses) const {
+    auto durations_of = [](const Tokens& t) {
+      std::optional<std::size_t> count_at;
+      return detail::find_durations(t, count_at);
+    };
+    for (std::size_t i = 1; i < clauses.size(); ++i) {
+      const Tokens& t = clauses[i].tokens;
+      const auto found = durations_of(t);
+      if (found.empty()) continue;
+      Tokens rest;
+      std::size_t next = 0;
+      for (const auto& d : found) rest.insert(rest.end(), t.begin() + static_cast<std::ptrdiff_t>(next), t.begin() + static_cast<std::ptrdiff_t>(d.from)), next = d.to;
+      rest.insert(rest.end(), t.begin() + static_cast<std::ptrdiff_t>(next), t.end());
+      std::erase_if(rest, [](const Token& x) { return x.text == "," || x.text == "(" || x.text == ")" || is(x, {"and", "it", "this", "that", "which"}); });
+      auto& before = clauses[i - 1].tokens;
+      if (rest.empty() && found.size() == 1 && durations_of(before).empty()) {
+        before.push_back({",", ","});
+        before.insert(before.end(), t.begin() + static_cast<std::ptrdiff_t>(found.front().from), t.begin() + static_cast<std::ptrdiff_t>(found.front().to));
+        clauses.erase(clauses.begin() + static_cast<std::ptrdiff_t>(i--));
+        continue;
+      }
+      // Several durations for what reads as one verb: the steps before it in the sentence take the first ones.
+      const std::size_t n = found.size();
+      if (n < 2 || i + 1 < n) continue;
+      bool one_verb = true;
+      for (std::size_t k = 0; k + 1 < found.front().from; ++k)
+        if ((t[k].lower == "and" || t[k].text == ",") && detail::verb_like(t, k + 1, verbs_)) one_verb = false;
+      bool takers = true;
+      for (std::size_t k = i + 1 - n; k < i; ++k)
+        if (!durations_of(clauses[k].tokens).empty() || (k > i + 1 - n && clauses[k].opens_sentence)) takers = false;
+      if (!one_verb || !takers || clauses[i].opens_sentence) continue;
+      for (std::size_t m = 0; m + 1 < n; ++m) {
+        auto& to = clauses[i + 1 - n + m].tokens;
+        to.push_back({",", ","});
+        to.insert(to.end(), t.begin() + static_cast<std::ptrdiff_t>(found[m].from), t.begin() + static_cast<std::ptrdiff_t>(found[m].to));
+      }
+      Tokens kept;
+      std::size_t from = 0;
+      for (std::size_t m = 0; m + 1 < n; ++m)
+        kept.insert(kept.end(), t.begin() + static_cast<std::ptrdiff_t>(from), t.begin() + static_cast<std::ptrdiff_t>(found[m].from)), from = found[m].to;
+      kept.insert(kept.end(), t.begin() + static_cast<std::ptrdiff_t>(from), t.end());
+      clauses[i].tokens = std::move(kept);
+    }
+  }
 
   detail::AgentReading agents_at(const Tokens& t, std::size_t i) const { return detail::read_agents(scene_, t, i, last_agents_); }
 
@@ -189,7 +239,7 @@ class Reader {
       Tokens right = slice(t, i);
       if (is(t[i], {"then", "afterwards"}) || (is(t[i], {"next", "finally"}) && (at_comma || starts_clause(t, i + 1))) || reads(t, i, {"and", "then"}) ||
           reads(t, i, {"after", "that"}) || reads(t, i, {"after", "which"}) ||
-          (at_comma && t[i].lower == "so" && starts_clause(t, i + 1))) {
+          (at_comma && t[i].lower == "so" && (starts_clause(t, i + 1) || (i + 1 < t.size() && t[i + 1].lower == "that" && starts_clause(t, i + 2))))) {
         out.push_back({left, relation});
         split_sentence(right, After::previous, out);
         return;
@@ -228,7 +278,7 @@ class Reader {
       }
     // A trailing "at the same time" / "simultaneously" / "in parallel" joins the step to the previous one.
     for (auto phrase : {std::initializer_list<std::string_view>{"at", "the", "same", "time"}, {"in", "parallel"},
-                        {"simultaneously"}, {"concurrently"}, {"meanwhile"}})
+                        {"in", "the", "meantime"}, {"simultaneously"}, {"concurrently"}, {"meanwhile"}})
       if (t.size() > phrase.size() && reads(t, t.size() - phrase.size(), phrase)) {
         t.resize(t.size() - phrase.size());
         if (!t.empty() && t.back().text == ",") t.pop_back();
@@ -361,6 +411,7 @@ class Reader {
     while (i < verb_phrase.size() &&
            (detail::is_adverb(verb_phrase[i]) || is(verb_phrase[i], {"will", "should", "must", "can", "shall", "may", "could", "would"}) ||
             (is(verb_phrase[i], {"needs", "need", "has", "have", "is", "are"}) && i + 1 < verb_phrase.size() && verb_phrase[i + 1].lower == "to") ||
+            (is(verb_phrase[i], {"has", "have", "had"}) && i + 1 < verb_phrase.size() && verb_phrase[i + 1].lower.ends_with("ed")) ||
             (verb_phrase[i].lower == "to" && i > 0)))
       ++i;
     if (i >= verb_phrase.size()) {
@@ -387,6 +438,9 @@ class Reader {
                                             "ill", "absent", "injured", "gone", "missing", "disabled", "defective", "busy",
                                             "out", "unresponsive", "dead", "hurt", "unwell", "off"};
     static const std::set<std::string> back{"available", "back", "online", "repaired", "fixed", "operational", "ready"};
+    // What keeps an agent busy with itself: "the agv is charging", "arm_J1 is rebooting".
+    static const std::set<std::string> occupied{"charging", "recharging", "rebooting", "booting", "recalibrating", "calibrating",
+                                                "cooling", "updating", "refuelling", "refueling", "restarting", "homing"};
     static const std::set<std::string> faults{"fault", "failure", "problem", "breakdown", "malfunction", "error", "defect",
                                               "issue", "accident", "injury", "emergency", "crash"};
     std::optional<std::string> state;
@@ -401,7 +455,7 @@ class Reader {
       if (word(at) == "at" && word(at + 1) == "lunch") return std::pair{std::string("unavailable"), at + 2};
       if (is(v.size() > at ? v[at] : Token{}, {"taken", "called", "shut", "switched", "locked", "powered", "sent"}))
         return std::pair{std::string("unavailable"), std::min(v.size(), at + 2)};
-      if (away.contains(word(at))) return std::pair{std::string("unavailable"), at + 1};
+      if (away.contains(word(at)) || occupied.contains(word(at))) return std::pair{std::string("unavailable"), at + 1};
       if (back.contains(word(at)) || (word(at) == "in" && word(at + 1) == "service"))
         return std::pair{std::string("available"), at + (word(at) == "in" ? 2 : 1)};
       return std::nullopt;
@@ -684,7 +738,7 @@ class Reader {
       while (i < v.size() && v[i].text != "," && !detail::is_preposition(v[i]) && v[i].lower != "and" && np.size() < 3) {
         if (is(v[i], {"is", "are", "was", "were"})) break;
         const Token& w = v[i++];
-        if (detail::is_determiner(w) || detail::is_pronoun(w) || detail::is_adverb(w) || w.lower == "again") continue;
+        if (detail::is_determiner(w) || detail::is_pronoun(w) || (detail::is_adverb(w) && !detail::names_side(v, i - 1)) || w.lower == "again") continue;
         if (w.number) {  // a measure: "the 3 mm pin"
           if (i < v.size() && !detail::is_preposition(v[i]) && v[i].text != ",") ++i;
           continue;
@@ -728,12 +782,13 @@ class Reader {
   }
 
   // The id words of a verb and its particle, with the motions that have a meaning of their own named alike:
-  // waiting ("pauses", "holds still", "stands by") is wait, retreating ("backs off", "withdraws") is move_away.
+  // waiting ("pauses", "holds still", "stands by") is wait, retreating ("backs off", "withdraws") is move_away
+  // ("backs the bolt out" has an object: it is no retreat).
   static std::vector<std::string> canonical(const std::string& verb, const std::string& particle, bool object) {
     if (is(Token{verb, verb}, {"pause", "idle", "standby", "freeze"}) || (verb == "hold" && particle.empty() && !object) ||
         (verb == "stand" && particle == "by") || (verb == "stay" && particle.empty()))
       return {"wait"};
-    if (is(Token{verb, verb}, {"retreat", "withdraw"}) || (verb == "back" && (particle.empty() || is(Token{particle, particle}, {"off", "away", "up", "out"}))) ||
+    if (is(Token{verb, verb}, {"retreat", "withdraw"}) || (verb == "back" && !object && (particle.empty() || is(Token{particle, particle}, {"off", "away", "up", "out"}))) ||
         (verb == "step" && is(Token{particle, particle}, {"back", "away", "aside"})))
       return {"move", "away"};
     std::vector<std::string> out{detail::slug(verb)};

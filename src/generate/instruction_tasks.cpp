@@ -23,9 +23,10 @@ bool is_position(const std::string& w) {
 // The words of a phrase that can name a task: not little words, pronouns, numbers or "task"/"work".
 std::vector<std::string> content_words(const Tokens& phrase) {
   std::vector<std::string> out;
-  for (const auto& t : phrase) {
+  for (std::size_t i = 0; i < phrase.size(); ++i) {
+    const Token& t = phrase[i];
     if (t.number || t.lower.empty() || !std::isalpha(static_cast<unsigned char>(t.lower[0]))) continue;
-    if (is_determiner(t) || is_preposition(t) || is_pronoun(t) || is_adverb(t)) continue;
+    if (is_determiner(t) || is_preposition(t) || is_pronoun(t) || (is_adverb(t) && !names_side(phrase, i))) continue;
     if (is(t, {"and", "or", "task", "tasks", "work", "job", "jobs", "step", "operation", "duty", "duties", "new", "old", "spare"}))
       continue;
     out.push_back(lower(t.text));

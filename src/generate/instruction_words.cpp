@@ -191,6 +191,10 @@ bool is_adverb(const Token& t) {
                 "afterwards", "finally", "last", "soon", "instead", "manually", "further"});
 }
 
+bool names_side(const Tokens& t, std::size_t i) {
+  return i < t.size() && t[i].lower == "right" && !(i + 1 < t.size() && is(t[i + 1], {"away", "now", "there", "here", "after"}));
+}
+
 bool inflected(const Token& t, const std::set<std::string>& verbs) {
   return t.lower.size() > 1 && t.lower.back() == 's' && lemma(t.lower, verbs) != t.lower;
 }
@@ -237,7 +241,7 @@ std::optional<double> number_word(std::string_view w) {
   return std::nullopt;
 }
 
-// A quantity at i ("10", "ten", "10-15", "a", "half an", "a couple of", "a few"): its value, its end, and
+// A quantity at i ("10", "ten", "10-15", "a", "half an", "a quarter of an", "one and a half", "a couple of", "a few"): its value, its end, and
 // whether it was a range.
 struct Quantity {
   double value = 0;
@@ -253,6 +257,8 @@ std::optional<Quantity> quantity(const Tokens& t, std::size_t i) {
     return number_word(t[k].lower);
   };
   if (auto v = value(i)) {
+    if (reads(t, i + 1, {"and", "a", "half"})) return Quantity{*v + 0.5, i + 4};  // "one and a half hours"
+    if (reads(t, i + 1, {"quarters", "of", "an"}) || reads(t, i + 1, {"quarters", "of", "a"})) return Quantity{*v / 4, i + 4};
     if (i + 2 < t.size() && is(t[i + 1], {"-", "to", "or"}))
       if (auto w = value(i + 2); w && *w > *v) return Quantity{(*v + *w) / 2, i + 3, true};
     return Quantity{*v, i + 1};
@@ -260,6 +266,7 @@ std::optional<Quantity> quantity(const Tokens& t, std::size_t i) {
   if (reads(t, i, {"a", "couple", "of"})) return Quantity{2, i + 3};
   if (reads(t, i, {"a", "few"})) return Quantity{3, i + 2};
   if (reads(t, i, {"half", "a"}) || reads(t, i, {"half", "an"})) return Quantity{0.5, i + 2};
+  if (reads(t, i, {"a", "quarter", "of", "an"}) || reads(t, i, {"a", "quarter", "of", "a"})) return Quantity{0.25, i + 4};
   if (is(t[i], {"a", "an"})) return Quantity{1, i + 1};
   return std::nullopt;
 }
@@ -282,6 +289,8 @@ std::vector<Duration> find_durations(const Tokens& t, std::optional<std::size_t>
       continue;
     }
     Duration d{i, q->end + 1, q->value * *unit, q->range};
+    // "an hour and a half": half the unit more.
+    if (reads(t, d.to, {"and", "a", "half"})) d.seconds += *unit / 2, d.to += 3;
     // "1 min 30 s", "2 minutes and 30 seconds": a smaller unit right after adds to it.
     std::size_t next = d.to + (d.to < t.size() && is(t[d.to], {"and"}) ? 1 : 0);
     if (auto more = quantity(t, next); more && t[next].number && more->end < t.size())

@@ -43,6 +43,8 @@ using Tokens = std::vector<Token>;
 [[nodiscard]] bool is_particle(const Token& t);
 [[nodiscard]] bool is_pronoun(const Token& t);  // it, them, him, her, they, he, she
 [[nodiscard]] bool is_adverb(const Token& t);   // -ly words and then, again, also, ... (skipped before a verb)
+// Whether the adverb-looking word at i names a side ("the right shock"), not a moment ("right away", "right now").
+[[nodiscard]] bool names_side(const Tokens& t, std::size_t i);
 // Whether the word at i can be the verb that starts a clause: a listed verb (the validator's, the common ones,
 // `verbs`) or any word in the third person (-s) followed by what a verb takes ("unbolts the", "lifts it").
 [[nodiscard]] bool verb_like(const Tokens& t, std::size_t i, const std::set<std::string>& verbs);
