@@ -376,3 +376,44 @@ TEST(CaseBasedDevSet, AStepAboutSomethingElseIsLeftOutWithANoteAndLowersTheConfi
   const auto sim = generate::similarity(dev.contingency, cell, &state, generate::parse_example(hose.front())->contingency, &cell);
   EXPECT_LT(best.score, sim.score);
 }
+
+// A human fault that no one at its station can cover (arm_H1 cannot do tech_H's tasks) goes to the repair
+// technician, and that is the role the example's local operator had, not the closest stand-in: no lowered confidence.
+TEST(CaseBasedDevSet, WorkNoOneAtTheStationCanDoGoesToTheRepairHumanAsAFittingRole) {
+  const auto& dev = new_user_cases()[2];
+  ASSERT_EQ(dev.contingency.name, "tech_H unwell");
+  const auto& cell = test::example_cell(dev.cell);
+  const auto state = detected(dev);
+  auto request = test::request_for(cell, dev.contingency, seed_examples());
+  request.state = &state;
+  const auto proposal = generate::propose(request);
+  ASSERT_TRUE(proposal && proposal->confident()) << (proposal ? test::notes_of(*proposal) : proposal.error().str());
+  const auto& best = proposal->candidates.front();
+  int models = 0;
+  for (const auto& op : best.procedure.operations)
+    if (const auto* m = std::get_if<procedure::AddAgentModel>(&op.op)) {
+      ++models;
+      EXPECT_EQ(m->agent, "tech_X") << best.code;
+    }
+  EXPECT_GT(models, 0) << best.code;
+  EXPECT_EQ(test::notes_of(*proposal).find("no agent here fits the role of"), std::string::npos) << test::notes_of(*proposal);
+}
+
+// The spare wheel of the dented-rim example becomes a spare seat: the part's name without its position is renamed.
+TEST(CaseBasedDevSet, APartsNameWithoutItsPositionIsRenamed) {
+  const auto& dev = new_user_cases()[13];
+  ASSERT_EQ(dev.contingency.name, "seat cover torn");
+  const auto& cell = test::example_cell(dev.cell);
+  const auto state = detected(dev);
+  std::vector<generate::Example> rim;
+  for (const auto& e : seed_examples())
+    if (e.id.find("wheel_rim") != std::string::npos) rim.push_back(e);
+  ASSERT_EQ(rim.size(), 1u);
+  auto request = test::request_for(cell, dev.contingency, rim);
+  request.state = &state;
+  const auto proposal = generate::propose(request);
+  ASSERT_TRUE(proposal && proposal->confident()) << (proposal ? test::notes_of(*proposal) : proposal.error().str());
+  const auto& code = proposal->candidates.front().code;
+  EXPECT_NE(code.find("recovery-place_spare_seat"), std::string::npos) << code;
+  EXPECT_EQ(code.find("wheel"), std::string::npos) << code;
+}
