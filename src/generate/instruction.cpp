@@ -261,7 +261,8 @@ class Reader {
         }
         return;
       }
-      const bool at_and = t[i].lower == "and" && starts_clause(t, i + 1) && !verbs_joined(t, i);
+      // "tech_E and tech_X remove the shock": an "and" inside the subject joins agents, not clauses.
+      const bool at_and = t[i].lower == "and" && starts_clause(t, i + 1) && !verbs_joined(t, i) && agents_at(t, 0).used <= i;
       if (at_and || (at_comma && starts_clause(t, i))) {
         if (at_and) right.erase(right.begin());
         out.push_back({left, relation});

@@ -144,13 +144,16 @@ AgentReading read_agents(const AgentScene& scene, const Tokens& t, std::size_t i
     r.agents.clear();
     if (k < t.size() && is(t[k], {"concerned", "involved", "affected"})) which = Which::same, ++k;
   }
-  // Where: "at station E", "of the repair cell", "from the contingency station".
+  // Where: "at station E", "at E", "of the repair cell", "from the contingency station".
   std::optional<std::vector<model::NodeId>> doing;  // "that fastens the seat"
   std::string doing_words;
   for (bool more = !whoever; more;) {
     more = false;
     if (k + 2 < t.size() && is(t[k], {"at", "of", "from", "in", "on"}) && t[k + 1].lower == "station") {
       station = t[k + 2].text, k += 3, more = true;
+    } else if (k + 1 < t.size() && is(t[k], {"at", "of", "from", "in", "on"}) &&
+               std::ranges::any_of(cell.stations, [&](const model::Station& s) { return s.name == t[k + 1].text; })) {
+      station = t[k + 1].text, k += 2, more = true;  // "the robot at E": a station's id as written
     } else if (k + 1 < t.size() && is(t[k], {"at", "of", "from", "in"})) {
       std::size_t j = k + 1;
       if (t[j].lower == "the") ++j;

@@ -267,3 +267,25 @@ TEST(GenerateInstruction, TimeAwayWithAndWithoutAReturn) {
     EXPECT_EQ(s.until, until) << text;
   }
 }
+
+TEST(GenerateInstruction, AgentsJoinedInTheSubjectAndAStationByItsIdAlone) {
+  const auto& atv = test::example_cell("atv_line");
+  const model::Contingency shock{.name = "front shock leaking", .category = Category::part, .failed = "E_insert_front_shocks",
+                                 .agent = "arm_E1"};
+  // "tech_E and tech_X" is one subject: both remove the shock, at once; not a step of tech_E with no action.
+  const auto both = instruct(atv, shock, "tech_E and tech_X remove the shock together, 8 s.");
+  ASSERT_TRUE(both.confident()) << test::notes_of(both);
+  const auto tasks = test::atomic_tasks(both.candidates.front().procedure);
+  ASSERT_EQ(tasks.size(), 2u) << both.candidates.front().code;
+  EXPECT_EQ(tasks[0].agent, "tech_E");
+  EXPECT_EQ(tasks[1].agent, "tech_X");
+  EXPECT_EQ(tasks[0].parent.name, tasks[1].parent.name);
+  EXPECT_NE(tasks[0].parent.name.find("together"), std::string::npos) << both.candidates.front().code;
+  // "the human at E": the station's id without the word "station".
+  const auto at_e = instruct(atv, shock, "The human at E lifts the shock out (6 s).");
+  ASSERT_TRUE(at_e.confident()) << test::notes_of(at_e);
+  const auto lifted = test::atomic_tasks(at_e.candidates.front().procedure);
+  ASSERT_EQ(lifted.size(), 1u);
+  EXPECT_EQ(lifted[0].agent, "tech_E");
+  EXPECT_EQ(lifted[0].id, "recovery-lift_out_shock");
+}
