@@ -239,7 +239,8 @@ class Reader {
       Tokens right = slice(t, i);
       if (is(t[i], {"then", "afterwards"}) || (is(t[i], {"next", "finally"}) && (at_comma || starts_clause(t, i + 1))) || reads(t, i, {"and", "then"}) ||
           reads(t, i, {"after", "that"}) || reads(t, i, {"after", "which"}) ||
-          (at_comma && t[i].lower == "so" && (starts_clause(t, i + 1) || (i + 1 < t.size() && t[i + 1].lower == "that" && starts_clause(t, i + 2))))) {
+          (t[i].lower == "so" && (at_comma || agents_at(t, i + 1).used > 0 || (i + 1 < t.size() && t[i + 1].lower == "that")) &&
+           (starts_clause(t, i + 1) || (i + 1 < t.size() && t[i + 1].lower == "that" && starts_clause(t, i + 2))))) {
         out.push_back({left, relation});
         split_sentence(right, After::previous, out);
         return;
@@ -250,7 +251,10 @@ class Reader {
         split_sentence(right, After::together, out);
         return;
       }
-      if ((t[i].lower == "after" || t[i].lower == "before") && agents_at(t, i + 1).used > 0) {
+      // "X after Y does Z", "X before fastening the strap" (a gerund: the same agent's next step).
+      if ((t[i].lower == "after" || t[i].lower == "before") &&
+          (agents_at(t, i + 1).used > 0 || (i + 1 < t.size() && t[i + 1].lower.size() > 4 && t[i + 1].lower.ends_with("ing") &&
+                                            detail::verb_like(t, i + 1, verbs_)))) {
         right.erase(right.begin());
         if (t[i].lower == "after") {
           split_sentence(right, relation, out);
@@ -831,13 +835,19 @@ class Reader {
                                                                      detail::words(a->id).front() == verb)
           return noted(*a->duration, "the example " + example.id + " (" + a->id + ")");
     }
-    std::vector<double> own;
-    for (auto task : cell_.atomic_tasks())
-      if (auto d = detail::duration_of(cell_, task, agent)) own.push_back(*d);
-    if (!own.empty()) {
-      std::ranges::sort(own);
-      return noted(own[own.size() / 2], "the median of " + who + "'s " + std::to_string(own.size()) +
-                                            " task times (no like task; check it)");
+    // No like task: the middle of the agent's own task times, else (an agent with no task of its own, such as a
+    // repair technician) of the task times of agents of its kind.
+    for (const bool kind : {false, true}) {
+      std::vector<double> times;
+      for (auto task : cell_.atomic_tasks())
+        for (const auto& c : cell_.node(task).capabilities)
+          if (kind ? cell_.agent(c.agent).kind == cell_.agent(agent).kind : c.agent == agent)
+            if (auto d = detail::duration_of(cell_, task, c.agent)) times.push_back(*d);
+      if (times.empty()) continue;
+      std::ranges::sort(times);
+      const std::string whose = kind ? "the " + std::string(model::to_string(cell_.agent(agent).kind)) + "s' " : who + "'s ";
+      return noted(times[times.size() / 2], "the median of " + whose + std::to_string(times.size()) + " task times (no like task" +
+                                                (kind ? ", and " + who + " has no task of its own" : "") + "; check it)");
     }
     fail(step.number, step.text, "no duration given and no like task to estimate it from; add one, e.g. '(10 s)'");
     return std::nullopt;

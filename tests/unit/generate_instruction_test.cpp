@@ -289,3 +289,27 @@ TEST(GenerateInstruction, AgentsJoinedInTheSubjectAndAStationByItsIdAlone) {
   EXPECT_EQ(lifted[0].agent, "tech_E");
   EXPECT_EQ(lifted[0].id, "recovery-lift_out_shock");
 }
+
+TEST(GenerateInstruction, BeforeAGerundSoWithoutACommaAndAnEstimateForAnAgentWithNoTaskOfItsOwn) {
+  const auto& atv = test::example_cell("atv_line");
+  const model::Contingency strap{.name = "tank strap torn", .category = Category::part, .failed = "H_fasten_tank_straps",
+                                 .agent = "tech_H"};
+  auto steps = [](const generate::Proposal& p) {
+    std::vector<std::pair<std::string, double>> out;
+    for (const auto& t : test::atomic_tasks(p.candidates.front().procedure)) out.emplace_back(t.id, t.duration.value_or(0));
+    return out;
+  };
+  using Steps = std::vector<std::pair<std::string, double>>;
+  const auto before = instruct(atv, strap, "tech_H inspects the tank for damage for about half a minute before fastening the new strap (12 s).");
+  ASSERT_TRUE(before.confident()) << test::notes_of(before);
+  EXPECT_EQ(steps(before), (Steps{{"recovery-inspect_tank", 30}, {"recovery-fasten_new_strap", 12}}));
+  const auto so = instruct(atv, strap, "arm_H1 lifts the tank 2 cm (3 s) so tech_H can thread the strap under it (8 s).");
+  ASSERT_TRUE(so.confident()) << test::notes_of(so);
+  EXPECT_EQ(steps(so), (Steps{{"recovery-lift_tank", 3}, {"recovery-thread_strap", 8}}));
+  // tech_X has no task in the task model: the humans' task times give the estimate, and the note says so.
+  const auto brought = instruct(atv, strap, "tech_X brings a new strap from the store, then tech_H fastens it (12 s).");
+  ASSERT_TRUE(brought.confident()) << test::notes_of(brought);
+  EXPECT_NE(test::notes_of(brought).find("the median of the humans' "), std::string::npos) << test::notes_of(brought);
+  EXPECT_NE(test::notes_of(brought).find("tech_X has no task of its own; check it"), std::string::npos) << test::notes_of(brought);
+  EXPECT_LT(brought.candidates.front().score, 1.0);
+}
