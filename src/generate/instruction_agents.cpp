@@ -32,7 +32,8 @@ std::optional<RoleNoun> role_noun(const Token& t) {
       {"employee", K::human},   {"associate", K::human}, {"expert", K::human},    {"robot", K::robot},
       {"arm", K::robot},        {"cobot", K::robot},     {"manipulator", K::robot}, {"platform", K::mobile},
       {"agv", K::mobile},       {"amr", K::mobile},      {"transporter", K::mobile}, {"cart", K::mobile},
-      {"shuttle", K::mobile},   {"vehicle", K::mobile},  {"agent", std::nullopt}, {"one", std::nullopt}};
+      {"shuttle", K::mobile},   {"vehicle", K::mobile},  {"agent", std::nullopt}, {"one", std::nullopt},
+      {"someone", K::human},    {"somebody", K::human}};
   if (auto it = nouns.find(t.lower); it != nouns.end()) return RoleNoun{it->second, false};
   if (t.lower == "people") return RoleNoun{K::human, true};
   if (t.lower.size() > 3 && t.lower.back() == 's')
@@ -117,12 +118,28 @@ AgentReading read_agents(const AgentScene& scene, const Tokens& t, std::size_t i
     }
   }
   std::optional<RoleNoun> noun;
+  std::optional<std::vector<model::NodeId>> doing;  // "that fastens the seat", "the rear wheel robot"
+  std::string doing_words;
   if (!whoever) {
     if (k >= t.size()) {
       if (determiner || all) r.used = k - i, r.error = "no agent";
       return r;
     }
     noun = role_noun(t[k]);
+    // Words of a task before the role: "the rear wheel robot" (the robot that does a rear wheel's task).
+    if (!noun && (determiner || all))
+      for (std::size_t j = k + 1; j < std::min(t.size(), k + 4) && !verb_like(t, j - 1, scene.verbs); ++j) {
+        if (!role_noun(t[j])) continue;
+        const Tokens words(t.begin() + static_cast<std::ptrdiff_t>(k), t.begin() + static_cast<std::ptrdiff_t>(j));
+        if (auto fits = rank_tasks(cell, words); !fits.empty()) {
+          doing.emplace();
+          for (std::size_t n = 0; n < tied_best(fits); ++n) doing->push_back(fits[n].task);
+          doing_words = join(words);
+          k = j;
+          noun = role_noun(t[k]);
+        }
+        break;
+      }
     if (!noun) {
       if (determiner || all || which != Which::any || repair || adjective_kind) {
         r.used = k + 1 - i;
@@ -145,8 +162,6 @@ AgentReading read_agents(const AgentScene& scene, const Tokens& t, std::size_t i
     if (k < t.size() && is(t[k], {"concerned", "involved", "affected"})) which = Which::same, ++k;
   }
   // Where: "at station E", "at E", "of the repair cell", "from the contingency station".
-  std::optional<std::vector<model::NodeId>> doing;  // "that fastens the seat"
-  std::string doing_words;
   for (bool more = !whoever; more;) {
     more = false;
     if (k + 2 < t.size() && is(t[k], {"at", "of", "from", "in", "on"}) && t[k + 1].lower == "station") {

@@ -313,3 +313,20 @@ TEST(GenerateInstruction, BeforeAGerundSoWithoutACommaAndAnEstimateForAnAgentWit
   EXPECT_NE(test::notes_of(brought).find("tech_X has no task of its own; check it"), std::string::npos) << test::notes_of(brought);
   EXPECT_LT(brought.candidates.front().score, 1.0);
 }
+
+TEST(GenerateInstruction, ARoleNamedByTaskWordsBeforeItOrBySomeone) {
+  const auto& atv = test::example_cell("atv_line");
+  const model::Contingency wheel{.name = "rear wheel off the hub", .category = Category::motion, .failed = "J_place_wheel_rr",
+                                 .agent = "arm_J2"};
+  // "the rear wheel robot": the robot that does the tasks "rear wheel" names best (arm_J2 places and fastens them).
+  const auto rear = instruct(atv, wheel, "The rear wheel robot backs off; tech_X checks the hub studs (15 s).");
+  ASSERT_TRUE(rear.confident()) << test::notes_of(rear);
+  const auto tasks = test::atomic_tasks(rear.candidates.front().procedure);
+  ASSERT_EQ(tasks.size(), 2u);
+  EXPECT_EQ(tasks[0].agent, "arm_J2");
+  EXPECT_EQ(tasks[0].id, "recovery-move_away");
+  // "someone from the repair cell" is a human there.
+  const auto someone = instruct(atv, wheel, "Someone from the repair cell re-applies the VIN label, about 10 s.");
+  ASSERT_TRUE(someone.confident()) << test::notes_of(someone);
+  EXPECT_EQ(test::atomic_tasks(someone.candidates.front().procedure).front().agent, "tech_X");
+}
