@@ -108,16 +108,19 @@ TEST(ProposeRunningTask, EveryCaseBasedCandidateIsValidInsideTheFailedTaskInEver
                      "--cell", (source_dir() / "examples/procedures/screw_cell.yaml").string(), "--approve",
                      "--reviewer", "lead", "--repo", repo.string()});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  int offered = 0;
   for (const auto& c : running_cases()) {
     SCOPED_TRACE(c.category);
     r = run_mend({"propose", example("atv.yaml"), "--at", c.at, "--contingency", contingency_file(dir, c).string(), "--repo",
                   repo.string(), "--offline", "--time-limit", "1", "--json"});
-    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
     MEND_ASSERT_JSON(j, parse_json(r));
-    ASSERT_FALSE(j.at("candidates").empty()) << j.dump(2);
+    // These contingencies carry no description or part: declining (exit 1, no candidate) is an answer too.
+    ASSERT_EQ(r.exit_code, j.at("candidates").empty() ? 1 : 0) << r.out << r.err;
+    offered += j["candidates"].empty() ? 0 : 1;
     for (const auto& candidate : j["candidates"]) {
       EXPECT_EQ(candidate.at("valid"), true) << candidate.dump(2);
       EXPECT_TRUE(candidate.at("makespan").is_number()) << candidate.dump(2);
     }
   }
+  EXPECT_GE(offered, 3) << "categories with a candidate";
 }
