@@ -410,6 +410,13 @@ class Reader {
         verb_phrase = t;
       }
     }
+    // "arm_E1 waits until tech_E has checked the seals": a step bound to another agent's step is not guessed at.
+    for (std::size_t k = 0; k + 1 < verb_phrase.size(); ++k)
+      if (is(verb_phrase[k], {"until", "till"}) && agents_at(verb_phrase, k + 1).used > 0 && agents_at(verb_phrase, k + 1).error.empty()) {
+        fail(number, text, "a step that lasts until another agent's step is not read" + stopped_at(verb_phrase, k) +
+                               "; write both with 'while', e.g. 'tech_E checks the seals (20 s) while arm_E1 waits'");
+        return;
+      }
     last_agents_ = agents;
     Step step{number, text, clause.relation, {}, {}};
     std::size_t i = 0;

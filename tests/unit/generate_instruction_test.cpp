@@ -169,6 +169,9 @@ TEST(GenerateInstruction, WhatItCannotReadIsNamed) {
            {"r1 moves away (2 s). Then H does not touch the cover.", "step 2 (\"H does not touch the cover\"): a negation is not read"},
            {"r1 moves away (2 s). Then tech_Q checks it (3 s).", "step 2 (\"tech_Q checks it (3 s)\"): could not tell who: 'tech_Q'"},
            {"The robot that welds the frame moves away (2 s).", "'that welds the frame' names no task of the cell"},
+           {"r1 waits until H has checked the cover (5 s).",
+            "step 1 (\"r1 waits until H has checked the cover (5 s)\"): a step that lasts until another agent's step is not read "
+            "(stopped at 'until H has checked the cover')"},
            {"H takes over the weld seam (5 s).", "'the weld seam' names no task of the cell"},
            {"", "the instruction holds no step"},
            {std::string(20000, 'x'), "the instruction is 20000 bytes"},
