@@ -169,6 +169,9 @@ TEST(GenerateInstruction, WhatItCannotReadIsNamed) {
            {"r1 moves away (2 s). Then H does not touch the cover.", "step 2 (\"H does not touch the cover\"): a negation is not read"},
            {"r1 moves away (2 s). Then tech_Q checks it (3 s).", "step 2 (\"tech_Q checks it (3 s)\"): could not tell who: 'tech_Q'"},
            {"The robot that welds the frame moves away (2 s).", "'that welds the frame' names no task of the cell"},
+           {"r1 waits until H has checked the cover (5 s).",
+            "step 1 (\"r1 waits until H has checked the cover (5 s)\"): a step that lasts until another agent's step is not read "
+            "(stopped at 'until H has checked the cover')"},
            {"H takes over the weld seam (5 s).", "'the weld seam' names no task of the cell"},
            {"", "the instruction holds no step"},
            {std::string(20000, 'x'), "the instruction is 20000 bytes"},
@@ -266,4 +269,67 @@ TEST(GenerateInstruction, TimeAwayWithAndWithoutAReturn) {
     EXPECT_EQ(s.state, "unavailable") << text;
     EXPECT_EQ(s.until, until) << text;
   }
+}
+
+TEST(GenerateInstruction, AgentsJoinedInTheSubjectAndAStationByItsIdAlone) {
+  const auto& atv = test::example_cell("atv_line");
+  const model::Contingency shock{.name = "front shock leaking", .category = Category::part, .failed = "E_insert_front_shocks",
+                                 .agent = "arm_E1"};
+  // "tech_E and tech_X" is one subject: both remove the shock, at once; not a step of tech_E with no action.
+  const auto both = instruct(atv, shock, "tech_E and tech_X remove the shock together, 8 s.");
+  ASSERT_TRUE(both.confident()) << test::notes_of(both);
+  const auto tasks = test::atomic_tasks(both.candidates.front().procedure);
+  ASSERT_EQ(tasks.size(), 2u) << both.candidates.front().code;
+  EXPECT_EQ(tasks[0].agent, "tech_E");
+  EXPECT_EQ(tasks[1].agent, "tech_X");
+  EXPECT_EQ(tasks[0].parent.name, tasks[1].parent.name);
+  EXPECT_NE(tasks[0].parent.name.find("together"), std::string::npos) << both.candidates.front().code;
+  // "the human at E": the station's id without the word "station".
+  const auto at_e = instruct(atv, shock, "The human at E lifts the shock out (6 s).");
+  ASSERT_TRUE(at_e.confident()) << test::notes_of(at_e);
+  const auto lifted = test::atomic_tasks(at_e.candidates.front().procedure);
+  ASSERT_EQ(lifted.size(), 1u);
+  EXPECT_EQ(lifted[0].agent, "tech_E");
+  EXPECT_EQ(lifted[0].id, "recovery-lift_out_shock");
+}
+
+TEST(GenerateInstruction, BeforeAGerundSoWithoutACommaAndAnEstimateForAnAgentWithNoTaskOfItsOwn) {
+  const auto& atv = test::example_cell("atv_line");
+  const model::Contingency strap{.name = "tank strap torn", .category = Category::part, .failed = "H_fasten_tank_straps",
+                                 .agent = "tech_H"};
+  auto steps = [](const generate::Proposal& p) {
+    std::vector<std::pair<std::string, double>> out;
+    for (const auto& t : test::atomic_tasks(p.candidates.front().procedure)) out.emplace_back(t.id, t.duration.value_or(0));
+    return out;
+  };
+  using Steps = std::vector<std::pair<std::string, double>>;
+  const auto before = instruct(atv, strap, "tech_H inspects the tank for damage for about half a minute before fastening the new strap (12 s).");
+  ASSERT_TRUE(before.confident()) << test::notes_of(before);
+  EXPECT_EQ(steps(before), (Steps{{"recovery-inspect_tank", 30}, {"recovery-fasten_new_strap", 12}}));
+  const auto so = instruct(atv, strap, "arm_H1 lifts the tank 2 cm (3 s) so tech_H can thread the strap under it (8 s).");
+  ASSERT_TRUE(so.confident()) << test::notes_of(so);
+  EXPECT_EQ(steps(so), (Steps{{"recovery-lift_tank", 3}, {"recovery-thread_strap", 8}}));
+  // tech_X has no task in the task model: the humans' task times give the estimate, and the note says so.
+  const auto brought = instruct(atv, strap, "tech_X brings a new strap from the store, then tech_H fastens it (12 s).");
+  ASSERT_TRUE(brought.confident()) << test::notes_of(brought);
+  EXPECT_NE(test::notes_of(brought).find("the median of the humans' "), std::string::npos) << test::notes_of(brought);
+  EXPECT_NE(test::notes_of(brought).find("tech_X has no task of its own; check it"), std::string::npos) << test::notes_of(brought);
+  EXPECT_LT(brought.candidates.front().score, 1.0);
+}
+
+TEST(GenerateInstruction, ARoleNamedByTaskWordsBeforeItOrBySomeone) {
+  const auto& atv = test::example_cell("atv_line");
+  const model::Contingency wheel{.name = "rear wheel off the hub", .category = Category::motion, .failed = "J_place_wheel_rr",
+                                 .agent = "arm_J2"};
+  // "the rear wheel robot": the robot that does the tasks "rear wheel" names best (arm_J2 places and fastens them).
+  const auto rear = instruct(atv, wheel, "The rear wheel robot backs off; tech_X checks the hub studs (15 s).");
+  ASSERT_TRUE(rear.confident()) << test::notes_of(rear);
+  const auto tasks = test::atomic_tasks(rear.candidates.front().procedure);
+  ASSERT_EQ(tasks.size(), 2u);
+  EXPECT_EQ(tasks[0].agent, "arm_J2");
+  EXPECT_EQ(tasks[0].id, "recovery-move_away");
+  // "someone from the repair cell" is a human there.
+  const auto someone = instruct(atv, wheel, "Someone from the repair cell re-applies the VIN label, about 10 s.");
+  ASSERT_TRUE(someone.confident()) << test::notes_of(someone);
+  EXPECT_EQ(test::atomic_tasks(someone.candidates.front().procedure).front().agent, "tech_X");
 }
