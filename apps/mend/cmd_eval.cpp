@@ -1,6 +1,8 @@
-// mend eval SUITE: the paper's evaluation on a suite of contingency scenarios (docs/eval.md): success per
-// category and generator, t_gen and t' against a human programmer, the recovered plans' spread under sampled
-// durations, and the case study next to the published figures; as a table, JSON and an offline HTML report.
+// mend eval SUITE...: the paper's evaluation on suites of contingency scenarios (docs/eval.md), each suite a
+// split (a dev and a held-back one) run once per seed: success per category and generator, t_gen (measured
+// and simulated apart) and t' against a human programmer, with 95 % intervals over seeds, the recovered
+// plans' spread under sampled durations, and the case study next to the published figures; the splits side by
+// side and every setting, as tables, JSON and an offline HTML report.
 #include "interrupt.hpp"
 #include "llm_choice.hpp"
 #include "output.hpp"
@@ -19,6 +21,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <iostream>
@@ -31,8 +34,9 @@ using model::format_number;
 using evaluate::Table;
 
 struct EvalArgs {
-  std::string suite;
+  std::vector<std::string> suites;
   std::uint64_t seed = 1;
+  std::size_t seeds = 1;
   std::size_t samples = 1000;
   bool sampled = false;
   double time_limit = 10;
@@ -42,18 +46,23 @@ struct EvalArgs {
   usecase::LlmSettings llm;
 };
 
+// The width of a cell on a terminal: its UTF-8 characters ("±" is one).
+std::size_t width(const std::string& text) {
+  return static_cast<std::size_t>(std::ranges::count_if(text, [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+}
+
 void print_table(std::ostream& out, const std::string& title, const Table& t) {
   out << "\n" << title << "\n";
   std::vector<std::size_t> widths;
   for (const auto& row : t)
     for (std::size_t i = 0; i < row.size(); ++i) {
       if (widths.size() <= i) widths.push_back(0);
-      widths[i] = std::max(widths[i], row[i].size());
+      widths[i] = std::max(widths[i], width(row[i]));
     }
   for (const auto& row : t) {
     out << " ";
     for (std::size_t i = 0; i < row.size(); ++i)
-      out << " " << row[i] << std::string(widths[i] - row[i].size() + (i + 1 < row.size() ? 1 : 0), ' ');
+      out << " " << row[i] << std::string(widths[i] - width(row[i]) + (i + 1 < row.size() ? 1 : 0), ' ');
     out << "\n";
   }
 }
@@ -62,7 +71,69 @@ report::Json spread_json(const execute::Distribution& d) {
   return {{"samples", d.samples}, {"mean", d.mean}, {"min", d.min}, {"p90", d.p90}, {"max", d.max}};
 }
 
-report::Json mean_sd_json(const evaluate::MeanSd& m) { return {{"mean", m.mean}, {"sd", m.sd}}; }
+report::Json interval_json(const evaluate::Interval& i) {
+  if (i.seeds == 0) return nullptr;
+  return {{"mean", i.mean}, {"ci95_half_width", i.seeds > 1 ? report::Json(i.half) : report::Json(nullptr)},
+          {"seeds", i.seeds}};
+}
+
+report::Json spread_sd_json(const evaluate::Interval& i, const evaluate::MeanSd& spread) {
+  report::Json j = interval_json(i);
+  if (!j.is_null()) j["sd_over_scenarios"] = spread.sd;
+  return j;
+}
+
+report::Json intervals_json(const std::map<std::string, evaluate::Interval>& m) {
+  report::Json j = report::Json::object();
+  for (const auto& [key, i] : m) j[key] = interval_json(i);
+  return j;
+}
+
+report::Json group_json(const evaluate::GroupFigures& x) {
+  return {{"scenarios", x.scenarios},
+          {"accepted_share", interval_json(x.accepted)},
+          {"routes", intervals_json(x.routes)},
+          {"scored_share", intervals_json(x.scored)},
+          {"t_gen_measured_s", interval_json(x.t_measured)},
+          {"t_gen_simulated_s", interval_json(x.t_simulated)},
+          {"t_gen_share_of_t", spread_sd_json(x.t_gen, x.t_gen_spread)},
+          {"human_wait_s", interval_json(x.t_wait_human)},
+          {"human_t_gen_share_of_t", spread_sd_json(x.t_gen_human, x.t_gen_human_spread)},
+          {"makespan_s", spread_sd_json(x.makespan, x.makespan_spread)},
+          {"makespan_human_s", spread_sd_json(x.makespan_human, x.makespan_human_spread)},
+          {"p90_s", interval_json(x.p90)}};
+}
+
+report::Json delay_json(const execute::ReviewDelay& d, std::string_view source) {
+  return {{"form", "lognormal"}, {"median_s", d.median_s}, {"sigma", d.sigma}, {"cap_s", d.cap_s}, {"source", source}};
+}
+
+// Every setting the figures depend on, the paper's constants marked as the paper's.
+report::Json settings_json(const evaluate::EvalOptions& o) {
+  auto per_category = [](const std::map<model::Category, std::pair<double, double>>& m) {
+    report::Json j = report::Json::object();
+    for (const auto& [c, v] : m) j[std::string(model::to_string(c))] = {{"mean", v.first}, {"sd", v.second}};
+    return j;
+  };
+  report::Json seeds = report::Json::array();
+  for (std::size_t i = 0; i < std::max<std::size_t>(1, o.seeds); ++i) seeds.push_back(o.seed + i);
+  return {{"seeds", seeds},
+          {"sampled_durations", o.sample_durations},
+          {"samples", o.samples},
+          {"k", o.k},
+          {"time_limit_s", o.time_limit_s},
+          {"review", delay_json(o.review, "this project's choice")},
+          {"availability", delay_json(o.human.availability,
+                                      "form and cap: the paper's Fig. 10; median and sigma: this project's choice")},
+          {"availability_applies_to", {"the expert who writes an instruction", "the human programmer"}},
+          {"instruction_writing", delay_json(o.instruction, "this project's choice")},
+          {"human_programming_share_of_t", {{"form", "normal, cut at 0"},
+                                            {"per_category", per_category(o.human.programming)},
+                                            {"source", "the paper's Table I, human column"}}},
+          {"paper_llm_t_gen_share_of_t", {{"per_category", per_category(evaluate::paper_llm_t_gen())},
+                                          {"source", "the paper's Table I, LLM column (not measured here)"}}},
+          {"interval", "95 % Student's t-interval over seeds (n - 1 degrees of freedom); none for one seed"}};
+}
 
 report::Json table_json(const Table& t) {
   report::Json rows = report::Json::array();
@@ -74,71 +145,105 @@ report::Json table_json(const Table& t) {
   return rows;
 }
 
-report::Json scenario_json(const evaluate::ScenarioOutcome& o) {
+report::Json scenario_json(const evaluate::ScenarioOutcome& o, std::uint64_t seed) {
   report::Json scored = report::Json::object();
   for (const auto& [label, a] : o.scored) scored[label] = {{"success", a.success}, {"why", a.why}};
-  return {{"name", o.name}, {"category", model::to_string(o.category)}, {"seeded", o.seeded},
+  return {{"name", o.name}, {"seed", seed}, {"category", model::to_string(o.category)}, {"seeded", o.seeded},
           {"success", o.success()}, {"route", evaluate::route_name(o)}, {"origin", o.origin},
-          {"findings", o.findings}, {"scored", scored}, {"t_gen", o.t_gen}, {"t_gen_human", o.t_gen_human},
+          {"findings", o.findings}, {"scored", scored}, {"t_gen", o.t_gen},
+          {"t_gen_parts", {{"measured", o.t_measured}, {"review", o.t_review}, {"expert_wait", o.t_expert_wait},
+                           {"writing", o.t_writing}}},
+          {"t_gen_human", o.t_gen_human},
           {"t_wait_human", o.t_wait_human}, {"makespan", o.makespan}, {"makespan_human", o.makespan_human},
           {"nodes", {{"parents", o.parents}, {"undo", o.undo}, {"redo", o.redo}, {"recovery", o.recovery}}},
           {"spread", spread_json(o.spread)}};
 }
 
-report::Json evaluation_json(const evaluate::Evaluation& e, const evaluate::Summary& s,
-                             const evaluate::EvalOptions& options) {
+report::Json split_json(const evaluate::SplitEvaluation& split, const evaluate::SplitSummary& s) {
   report::Json scenarios = report::Json::array();
-  for (const auto& o : e.outcomes) scenarios.push_back(scenario_json(o));
+  for (const auto& run : split.runs)
+    for (const auto& o : run.outcomes) scenarios.push_back(scenario_json(o, run.seed));
   report::Json categories = report::Json::object();
-  for (const auto& [c, x] : s.figures)
-    categories[std::string(model::to_string(c))] = {
-        {"scenarios", x.scenarios}, {"seeded", x.seeded}, {"accepted", x.successes}, {"routes", x.routes},
-        {"scored", x.scored}, {"t_gen", mean_sd_json(x.t_gen)}, {"t_gen_human", mean_sd_json(x.t_gen_human)},
-        {"makespan", mean_sd_json(x.makespan)}, {"makespan_human", mean_sd_json(x.makespan_human)}};
-  return {{"ok", !e.interrupted},
-          {"suite", e.suite},
-          {"nominal_makespan", e.nominal},
-          {"nominal_spread", spread_json(e.nominal_spread)},
-          {"seed", options.seed},
-          {"sampled_durations", options.sample_durations},
-          {"human_model", s.human_model},
+  for (const auto& [c, x] : s.figures.categories) categories[std::string(model::to_string(c))] = group_json(x);
+  const evaluate::Evaluation* first = split.runs.empty() ? nullptr : &split.runs.front();
+  return {{"split", split.split},
+          {"suite", first ? first->suite : ""},
+          {"cell", split.cell},
+          {"seed_procedures", split.seed_procedures},
+          {"seeds_run", split.runs.size()},
+          {"interrupted", split.interrupted()},
+          {"nominal_makespan", first ? first->nominal : 0},
+          {"nominal_spread", spread_json(first ? first->nominal_spread : execute::Distribution{})},
           {"categories", categories},
+          {"without_seed", group_json(s.figures.unseeded)},
+          {"seeded", group_json(s.figures.seeded)},
           {"case_study", table_json(s.case_table)},
-          {"scenarios", scenarios},
+          {"scenarios", scenarios}};
+}
+
+report::Json evaluation_json(const std::vector<evaluate::SplitEvaluation>& splits, const evaluate::Summary& s,
+                             const evaluate::EvalOptions& options) {
+  report::Json per_split = report::Json::array();
+  bool interrupted = false;
+  for (std::size_t i = 0; i < splits.size(); ++i) {
+    per_split.push_back(split_json(splits[i], s.per_split[i]));
+    interrupted = interrupted || splits[i].interrupted();
+  }
+  return {{"ok", !interrupted},
+          {"settings", settings_json(options)},
+          {"notes", s.notes},
+          {"side_by_side", table_json(s.splits)},
+          {"splits", per_split},
           {"diagnostics", report::Json::array()}};
 }
 
-void print_text(const EvalArgs& a, const evaluate::Evaluation& e, const evaluate::Summary& s) {
-  std::cout << "mend eval " << a.suite << ": " << s.notes.front() << "\n";
+void print_split(const evaluate::SplitEvaluation& split, const evaluate::SplitSummary& s, std::size_t samples) {
+  std::cout << "\n== " << s.notes.front() << "\n";
+  for (std::size_t i = 1; i < s.notes.size(); ++i) std::cout << "  " << s.notes[i] << "\n";
   print_table(std::cout, "Success per category (paper Fig. 9):", s.success);
-  print_table(std::cout, "t_gen, until an accepted procedure exists, as a share of t (paper Table I):", s.t_gen);
-  std::cout << "  " << s.human_model << "\n";
+  print_table(std::cout, "t_gen, until an accepted procedure exists (paper Table I):", s.t_gen);
   print_table(std::cout, "t', the new makespan (paper Fig. 10):", s.makespan);
-  if (a.samples > 0)
-    std::cout << "\nRobustness (" << a.samples << " sampled runs per plan): nominal plan mean "
-              << format_number(e.nominal_spread.mean, 1) << " s, P90 " << format_number(e.nominal_spread.p90, 1)
-              << " s, max " << format_number(e.nominal_spread.max, 1) << " s; each recovered plan's figures are in "
-              << "the JSON and the report\n";
-  print_table(std::cout, "Case study (paper Section VII-E):", s.case_table);
+  if (samples > 0 && !split.runs.empty()) {
+    const auto& nominal = split.runs.front().nominal_spread;
+    std::cout << "\nRobustness (" << samples << " sampled runs per plan): nominal plan mean "
+              << format_number(nominal.mean, 1) << " s, P90 " << format_number(nominal.p90, 1) << " s, max "
+              << format_number(nominal.max, 1) << " s; each recovered plan's figures are in the JSON and the report\n";
+  }
+  if (s.case_table.size() > 1) print_table(std::cout, "Case study (paper Section VII-E):", s.case_table);
   std::size_t rejected = 0;
-  for (const auto& o : e.outcomes)
-    if (!o.success()) {
-      if (rejected++ == 0) std::cout << "\nNot accepted:\n";
-      std::cout << "  " << model::to_string(o.category) << " '" << o.name << "' (" << evaluate::route_name(o)
-                << "): " << (o.findings.empty() ? std::string("-") : o.findings.front()) << "\n";
-    }
+  if (!split.runs.empty())
+    for (const auto& o : split.runs.front().outcomes)
+      if (!o.success()) {
+        if (rejected++ == 0) std::cout << "\nNot accepted (seed " << split.runs.front().seed << "):\n";
+        std::cout << "  " << model::to_string(o.category) << " '" << o.name << "' (" << evaluate::route_name(o)
+                  << (o.seeded ? ", seeded" : "") << "): " << (o.findings.empty() ? std::string("-") : o.findings.front())
+                  << "\n";
+      }
+}
+
+void print_text(const EvalArgs& a, const std::vector<evaluate::SplitEvaluation>& splits, const evaluate::Summary& s) {
+  std::cout << "mend eval:";
+  for (const auto& suite : a.suites) std::cout << " " << suite;
+  std::cout << "\n";
+  for (const auto& note : s.notes) std::cout << "  " << note << "\n";
+  std::cout << "\nSettings:\n";
+  for (const auto& line : s.settings) std::cout << "  " << line << "\n";
+  print_table(std::cout, "The splits side by side:", s.splits);
+  for (std::size_t i = 0; i < splits.size(); ++i) print_split(splits[i], s.per_split[i], a.samples);
   if (!a.report.empty()) std::cout << "\nreport: " << a.report << "\n";
 }
 
-// The suite with its cell, keeping only the categories --only names.
+// A suite with its cell, keeping only the categories --only names.
 struct LoadedSuite {
+  std::string file;
   model::Suite suite;
   std::optional<io::LoadedCell> cell;
 };
 
-std::expected<LoadedSuite, model::Error> load_suite(const EvalArgs& a, io::Compat compat) {
+std::expected<LoadedSuite, model::Error> load_suite(const std::string& file, const EvalArgs& a, io::Compat compat) {
   LoadedSuite out;
-  auto suite = io::read_suite(a.suite, [&](const std::filesystem::path& path) -> std::expected<const model::Cell*, model::Error> {
+  out.file = file;
+  auto suite = io::read_suite(file, [&](const std::filesystem::path& path) -> std::expected<const model::Cell*, model::Error> {
     auto cell = usecase::load({.path = path.string()}, compat);
     if (!cell) {
       model::Error e = cell.error();
@@ -160,17 +265,18 @@ std::expected<LoadedSuite, model::Error> load_suite(const EvalArgs& a, io::Compa
 evaluate::EvalOptions eval_options(const EvalArgs& a, io::Compat compat, const std::atomic<bool>* cancel) {
   evaluate::EvalOptions options;
   options.seed = a.seed;
+  options.seeds = a.seeds;
   options.samples = a.samples;
   options.sample_durations = a.sampled;
   options.time_limit_s = a.time_limit;
   options.validate = usecase::validate_options(compat);
   options.cancel = cancel;
   const bool terminal = isatty(STDERR_FILENO) != 0;
-  options.progress = [terminal](std::size_t i, std::size_t n, const std::string& name) {
+  options.progress = [terminal](std::size_t i, std::size_t n, const std::string& name, std::uint64_t seed) {
     if (terminal)
-      std::cerr << "\r\033[K" << "eval: " << i + 1 << "/" << n << " " << name << std::flush;
+      std::cerr << "\r\033[K" << "eval: seed " << seed << ", " << i + 1 << "/" << n << " " << name << std::flush;
     else if ((i + 1) % 10 == 0 || i + 1 == n)  // a log gets a line per ten scenarios
-      std::cerr << "eval: " << i + 1 << " of " << n << " scenarios done\n";
+      std::cerr << "eval: seed " << seed << ", " << i + 1 << " of " << n << " scenarios done\n";
   };
   return options;
 }
@@ -196,51 +302,69 @@ std::expected<void, model::Error> choose(EvalGenerators& g, const usecase::LlmSe
 
 int run(const EvalArgs& a, const GlobalOptions& global) {
   const StopOnInterrupt interrupt;
-  auto loaded = load_suite(a, global.compat);
-  if (!loaded) return report_error(a.suite, loaded.error(), a.json);
-  const model::Cell& cell = loaded->cell->cell;
-  // A repository of its own, holding only the suite's seeds: the user's repository is never touched.
+  std::vector<LoadedSuite> suites;
+  for (const auto& file : a.suites) {
+    auto loaded = load_suite(file, a, global.compat);
+    if (!loaded) return report_error(file, loaded.error(), a.json);
+    for (const auto& other : suites)
+      if (other.suite.split == loaded->suite.split)
+        return report_usage("eval", other.file + " and " + file + " are both the split '" + loaded->suite.split +
+                                        "': give each suite its own split: key",
+                            a.json);
+    suites.push_back(std::move(*loaded));
+  }
+  // A repository of its own per split, holding only the suite's seeds: the user's repository is never touched.
   const TemporaryFolder scratch("mend-eval");
   if (scratch.path().empty())
     return report_usage("eval", std::string("cannot make a temporary folder in $TMPDIR or /tmp (") +
                                     std::strerror(errno) + ")",
                         a.json);
-  const std::filesystem::path db = scratch.path() / "eval.db";
-  auto repo = repository::Repository::open(db);
-  if (!repo) return report_error(db.string(), repo.error(), a.json);
   const evaluate::EvalOptions options = eval_options(a, global.compat, interrupt.flag());
-  auto seeded = evaluate::seed_repository(*repo, loaded->suite, cell, options.validate);
-  if (!seeded) return report_error(a.suite, seeded.error(), a.json);
   EvalGenerators g;
   if (auto chosen = choose(g, a.llm); !chosen) return report_usage("eval", chosen.error().str(), a.json);
-  auto e = evaluate::evaluate(loaded->suite, cell, *repo, g.generators, options);
-  if (isatty(STDERR_FILENO) != 0) std::cerr << "\n";
-  if (!e) return report_error(a.suite, e.error(), a.json);
-  const evaluate::Summary summary = evaluate::summarise(*e, {cell.name, *seeded, &options});
+  std::vector<evaluate::SplitEvaluation> splits;
+  for (std::size_t i = 0; i < suites.size(); ++i) {
+    const std::filesystem::path db = scratch.path() / ("eval-" + std::to_string(i) + ".db");
+    auto repo = repository::Repository::open(db);
+    if (!repo) return report_error(db.string(), repo.error(), a.json);
+    auto split = evaluate::evaluate_split(suites[i].suite, suites[i].cell->cell, *repo, g.generators, options);
+    if (isatty(STDERR_FILENO) != 0) std::cerr << "\n";
+    if (!split) return report_error(suites[i].file, split.error(), a.json);
+    splits.push_back(std::move(*split));
+    if (splits.back().interrupted()) break;
+  }
+  const evaluate::Summary summary = evaluate::summarise(splits, options);
   if (!a.report.empty())
-    if (auto written = io::write_outputs({{a.report, usecase::evaluation_page(*e, summary, options)}},
-                                         {a.suite, loaded->suite.cell});
+    if (auto written = io::write_outputs({{a.report, usecase::evaluation_page(splits, summary, options)}},
+                                         {a.suites.front(), suites.front().suite.cell});
         !written)
       return report_error(a.report, written.error(), a.json);
-  const int code = e->interrupted ? Exit::problems : Exit::ok;
-  if (a.json) return print_json(evaluation_json(*e, summary, options), code);
-  print_text(a, *e, summary);
+  const bool interrupted = std::ranges::any_of(splits, &evaluate::SplitEvaluation::interrupted);
+  const int code = interrupted ? Exit::problems : Exit::ok;
+  if (a.json) return print_json(evaluation_json(splits, summary, options), code);
+  print_text(a, splits, summary);
   return code;
 }
 
 const Registration registration{Command{
     "eval",
     [](CLI::App& app, const GlobalOptions& global) -> std::function<int()> {
-      app.description("Evaluate mend on a suite of contingency scenarios, as the paper does (success, t_gen, t')");
+      app.description("Evaluate mend on suites of contingency scenarios, as the paper does (success, t_gen, t')");
       app.footer(
-          "Each scenario runs the suite's cell through its contingency in a repository of the suite's seed\n"
-          "procedures only (a temporary one; yours is not touched). A procedure is accepted when it has the\n"
-          "properties the scenario states; when every candidate is rejected, the scenario's expert instruction\n"
-          "is read instead. With an LLM configured, its code and tree formats are scored too.\n"
+          "Each suite is a split (its split: key), reported side by side. Each scenario runs the suite's cell\n"
+          "through its contingency in a repository of the suite's seed procedures but its own (a temporary one;\n"
+          "yours is not touched). A procedure is accepted when it has the properties the scenario states; when\n"
+          "every candidate is rejected, the scenario's expert instruction is read instead. With an LLM\n"
+          "configured, its code and tree formats are scored too. For the paper's figures, with 95 % intervals:\n"
+          "  mend eval examples/suites/atv.yaml examples/suites/atv-heldout.yaml --seeds 10\n"
           "Exit codes: 0 done, 1 interrupted, 2 bad usage or unreadable input.");
       auto a = std::make_shared<EvalArgs>();
-      app.add_option("suite", a->suite, "Suite file (docs/eval.md), e.g. examples/suites/atv.yaml")->required();
-      app.add_option("--seed", a->seed, "Seed of durations, review and human delays")->capture_default_str();
+      app.add_option("suite", a->suites, "Suite files (docs/eval.md), one per split, e.g. examples/suites/atv.yaml")
+          ->required();
+      app.add_option("--seed", a->seed, "First seed of durations, review and human delays")->capture_default_str();
+      app.add_option("--seeds", a->seeds, "Runs per split, with seeds --seed, --seed + 1, ... (95 % intervals from 2)")
+          ->check(CLI::Range(1, 1000))
+          ->capture_default_str();
       app.add_option("--samples", a->samples, "Sampled runs per plan for the makespan spread (0: none)")
           ->check(CLI::Range(0, 100000))
           ->capture_default_str();

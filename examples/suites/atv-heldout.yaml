@@ -16,6 +16,7 @@
 # the approved procedures `make demo` imports), none of them written for these contingencies, so what the
 # generators find there are examples to adapt, never a scenario's own answer.
 suite: atv line held-back contingencies
+split: held-back
 cell: ../cells/atv.yaml
 seeds:
   - ../repository/atv_agent_agv_battery_low.py

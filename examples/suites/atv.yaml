@@ -5,6 +5,7 @@
 # procedures did; the other 41 must be solved by generation. Times are on the cell clock of the nominal
 # plan with mean durations (977 s).
 suite: atv line contingencies
+split: dev
 cell: ../cells/atv.yaml
 
 # The paper's case study: an engine leak found while the upper cover is screwed on.

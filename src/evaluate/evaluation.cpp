@@ -22,6 +22,12 @@ std::uint64_t seed_for(std::uint64_t seed, const std::string& name, std::string_
   return model::text_seed(seed, name + '\n' + std::string(purpose));
 }
 
+// Whether two paths name one file (a scenario's seed may also be listed among the shared seeds).
+bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
+  std::error_code ignored;
+  return std::filesystem::weakly_canonical(a, ignored) == std::filesystem::weakly_canonical(b, ignored);
+}
+
 double draw(const execute::ReviewDelay& d, std::mt19937_64& rng) {
   return std::min(d.cap_s, std::lognormal_distribution<double>(std::log(d.median_s), d.sigma)(rng));
 }
@@ -58,13 +64,15 @@ class ScenarioRun {
     // The suite's reviewer approves a candidate only when it has the scenario's properties.
     const model::Cell* at_cell = nullptr;
     const model::ExecutionState* at_state = nullptr;
-    double reviewed_s = 0;
+    double judging_s = 0;  // the suite reviewer's own wall time: it stands in for a person, not mend's work
     execute::Reviewer reviewer = [&](const generate::Candidate& c, const model::Contingency&) {
+      const auto judging = Clock::now();
       const double delay = draw(options_.review, review_rng);
-      reviewed_s += delay;
+      out_.t_review += delay;
       // An automatic reviewer: an implausible candidate is rejected whatever its properties.
       auto findings = c.implausible;
       if (findings.empty()) findings = judge_procedure(s_, *at_cell, *at_state, c.procedure, options_.validate);
+      judging_s += seconds_since(judging);
       return execute::Verdict{.approve = findings.empty(),
                               .reviewer = "suite reviewer",
                               .reason = findings.empty() ? "has the scenario's properties" : findings.front(),
@@ -90,17 +98,20 @@ class ScenarioRun {
       for (const auto& [label, generator] : generators_.scored) out_.scored[label] = score(*generator, *request, s_);
       const auto started = Clock::now();
       auto approval = pipeline(c, state, contingency, {});
-      double written = 0;
       if (!approval && !s_.instruction.empty()) {
-        // Every candidate rejected: the expert writes the instruction, and the instruction reader answers.
-        written = draw(options_.instruction, review_rng);
+        // Every candidate rejected: the expert is called, as the human programmer would be, writes the
+        // instruction, and the instruction reader answers.
+        std::mt19937_64 expert_rng(seed_for(options_.seed, s_.name, "expert"));
+        out_.t_expert_wait = draw(options_.human.availability, expert_rng);
+        out_.t_writing = draw(options_.instruction, expert_rng);
         approval = pipeline(c, state, contingency, s_.instruction);
       }
       if (!approval) return std::unexpected(approval.error());
       out_.route = approval->route;
       out_.origin = approval->origin;
-      approval->delay_s = seconds_since(started) + reviewed_s + written;
-      out_.t_gen = approval->delay_s;
+      out_.t_measured = std::max(0.0, seconds_since(started) - judging_s);
+      out_.t_gen = out_.t_measured + out_.t_simulated();
+      approval->delay_s = out_.t_gen;
       return approval;
     };
     execute::TraceRecorder trace;
@@ -169,17 +180,33 @@ class ScenarioRun {
 
 }  // namespace
 
-std::expected<std::size_t, model::Error> seed_repository(repository::Repository& repo, const model::Suite& suite,
-                                                         const model::Cell& cell,
-                                                         const procedure::ValidateOptions& validate) {
+std::size_t SeedSet::procedures() const {
+  std::size_t n = 0;
+  for (const auto& [file, procedures] : files) n += procedures.size();
+  return n;
+}
+
+std::expected<SeedSet, model::Error> read_seeds(const model::Suite& suite) {
   std::vector<std::filesystem::path> files = suite.seeds;
   for (const auto& s : suite.scenarios)
     if (!s.seed.empty()) files.push_back(s.seed);
-  std::size_t stored = 0;
+  SeedSet set;
   for (const auto& seed : files) {
     auto file = repository::read_procedure_file(seed.string());
     if (!file) return std::unexpected(file.error());
-    for (auto& p : *file) {
+    set.files.emplace_back(seed, std::move(*file));
+  }
+  return set;
+}
+
+std::expected<std::size_t, model::Error> store_seeds(repository::Repository& repo, const SeedSet& seeds,
+                                                     const model::Cell& cell,
+                                                     const procedure::ValidateOptions& validate,
+                                                     const std::filesystem::path& except) {
+  std::size_t stored = 0;
+  for (const auto& [seed, procedures] : seeds.files) {
+    if (!except.empty() && same_file(seed, except)) continue;
+    for (const auto& p : procedures) {
       auto id = repo.propose({p.procedure, cell.name, p.source.value_or(repository::Source::seed),
                               repository::signals(p.procedure.contingency, cell)});
       if (!id) return std::unexpected(id.error());
@@ -195,11 +222,20 @@ std::expected<std::size_t, model::Error> seed_repository(repository::Repository&
   return stored;
 }
 
+std::expected<std::size_t, model::Error> seed_repository(repository::Repository& repo, const model::Suite& suite,
+                                                         const model::Cell& cell,
+                                                         const procedure::ValidateOptions& validate) {
+  auto seeds = read_seeds(suite);
+  if (!seeds) return std::unexpected(seeds.error());
+  return store_seeds(repo, *seeds, cell, validate);
+}
+
 std::expected<Evaluation, model::Error> evaluate(const model::Suite& suite, const model::Cell& cell,
-                                                 repository::Repository& repo, const Generators& generators,
-                                                 const EvalOptions& options) {
+                                                 repository::Repository& repo, const SeedSet& seeds,
+                                                 const Generators& generators, const EvalOptions& options) {
   Evaluation e;
   e.suite = suite.name;
+  e.seed = options.seed;
   e.case_study = suite.case_study;
   e.references = suite.references;
   for (const auto& [label, g] : generators.scored) e.scored.push_back(label);
@@ -216,18 +252,39 @@ std::expected<Evaluation, model::Error> evaluate(const model::Suite& suite, cons
       e.interrupted = true;
       break;
     }
+    const model::SuiteScenario& scenario = suite.scenarios[i];
     std::optional<std::expected<ScenarioOutcome, model::Error>> outcome;
-    // What the scenario stores is rolled back, so the next one starts from the seeds again.
+    // The seeds but the scenario's own, and what the scenario stores, are rolled back after it.
     auto kept = repo.transaction([&]() -> std::expected<void, model::Error> {
-      outcome = ScenarioRun(suite.scenarios[i], cell, repo, generators, options, e.nominal).run();
+      if (auto stored = store_seeds(repo, seeds, cell, options.validate, scenario.seed); !stored)
+        outcome = std::unexpected(stored.error());
+      else
+        outcome = ScenarioRun(scenario, cell, repo, generators, options, e.nominal).run();
       return std::unexpected(model::Error{"rolled back"});
     });
     if (!outcome) return std::unexpected(kept.error());  // the transaction could not even begin
     if (!*outcome) return std::unexpected(outcome->error());
     e.outcomes.push_back(std::move(**outcome));
-    if (options.progress) options.progress(i, suite.scenarios.size(), suite.scenarios[i].name);
+    if (options.progress) options.progress(i, suite.scenarios.size(), scenario.name, options.seed);
   }
   return e;
+}
+
+std::expected<SplitEvaluation, model::Error> evaluate_split(const model::Suite& suite, const model::Cell& cell,
+                                                            repository::Repository& repo, const Generators& generators,
+                                                            const EvalOptions& options) {
+  auto seeds = read_seeds(suite);
+  if (!seeds) return std::unexpected(seeds.error());
+  SplitEvaluation split{.split = suite.split, .cell = cell.name, .seed_procedures = seeds->procedures(), .runs = {}};
+  EvalOptions run = options;
+  for (std::size_t i = 0; i < std::max<std::size_t>(1, options.seeds); ++i) {
+    run.seed = options.seed + i;
+    auto e = evaluate(suite, cell, repo, *seeds, generators, run);
+    if (!e) return std::unexpected(e.error());
+    split.runs.push_back(std::move(*e));
+    if (split.interrupted()) break;
+  }
+  return split;
 }
 
 std::string_view route_name(const ScenarioOutcome& outcome) {

@@ -8,7 +8,7 @@
 namespace mend::io {
 namespace {
 
-constexpr std::string_view top_keys[] = {"suite", "cell", "seeds", "case_study", "scenarios"};
+constexpr std::string_view top_keys[] = {"suite", "split", "cell", "seeds", "case_study", "scenarios"};
 constexpr std::string_view scenario_keys[] = {"name", "category", "at", "failed", "agent", "part", "description",
                                               "instruction", "seed", "expect"};
 constexpr std::string_view contingency_keys[] = {"name", "category", "failed", "agent", "part", "description"};
@@ -221,6 +221,8 @@ std::expected<model::Suite, model::Error> read_suite(const std::filesystem::path
   model::Suite out;
   out.name = reader.text(*doc, "suite", false, "name the suite");
   if (out.name.empty()) out.name = path.stem().string();
+  out.split = reader.text(*doc, "split", false, "name the split, e.g. split: dev");
+  if (out.split.empty()) out.split = path.stem().string();
   const std::string cell = reader.text(*doc, "cell", true, "give the cell file, relative to the suite file");
   if (cell.empty()) return fail(model::ErrorKind::invalid);
   out.cell = path.parent_path() / cell;

@@ -1,5 +1,5 @@
 // Golden runs of the evaluation suite (examples/suites/atv.yaml) through the harness behind `mend eval`: one
-// scenario per category, in a repository of the suite's nine seeds, with mean durations. Each must be
+// scenario per category, in a repository of the suite's nine seeds but the scenario's own, with mean durations. Each must be
 // accepted on the route stated, end at the makespan stated, and leave a sound trace (every task done once,
 // none on an agent that was away, every undone task redone: the harness's findings would say otherwise).
 #include "test_support.hpp"
@@ -49,9 +49,9 @@ TEST(EvalSuite, OneScenarioPerCategoryIsAcceptedAtItsGoldenMakespan) {
   test::TempDir dir;
   auto repo = repository::Repository::open(dir.path / "eval.db");
   ASSERT_TRUE(repo) << repo.error().str();
-  auto seeded = evaluate::seed_repository(*repo, *suite, loaded->cell, {});
-  ASSERT_TRUE(seeded) << seeded.error().str();
-  EXPECT_EQ(*seeded, 9u);
+  auto seeds = evaluate::read_seeds(*suite);
+  ASSERT_TRUE(seeds) << seeds.error().str();
+  EXPECT_EQ(seeds->procedures(), 9u);
 
   const std::vector<Golden> golden{
       {"arm_J2 gripper fault", execute::ApprovalRoute::generated, 1053.0, 0, 1},
@@ -69,7 +69,8 @@ TEST(EvalSuite, OneScenarioPerCategoryIsAcceptedAtItsGoldenMakespan) {
   const generate::InstructionReader reader;
   evaluate::EvalOptions options;
   options.samples = 50;
-  auto e = evaluate::evaluate(reduced, loaded->cell, *repo, {&case_based, &reader, {{"case-based", &case_based}}}, options);
+  auto e = evaluate::evaluate(reduced, loaded->cell, *repo, *seeds, {&case_based, &reader, {{"case-based", &case_based}}},
+                              options);
   ASSERT_TRUE(e) << e.error().str();
   EXPECT_EQ(e->nominal, 977);
   ASSERT_EQ(e->outcomes.size(), golden.size());
@@ -89,8 +90,8 @@ TEST(EvalSuite, OneScenarioPerCategoryIsAcceptedAtItsGoldenMakespan) {
     EXPECT_EQ(o.spread.samples, 50u);
     EXPECT_LE(o.spread.min, o.spread.p90);
   }
-  // The seeds are untouched: what each scenario stored was rolled back.
+  // The repository is as it was: the seeds and what each scenario stored were rolled back.
   auto entries = repo->list();
   ASSERT_TRUE(entries);
-  EXPECT_EQ(entries->size(), 9u);
+  EXPECT_EQ(entries->size(), 0u);
 }

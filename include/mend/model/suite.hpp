@@ -51,6 +51,7 @@ struct Reference {
 
 struct Suite {
   std::string name;
+  std::string split;  // the split it is reported as (`split:`, e.g. dev, held-back); default: the file's name
   std::filesystem::path cell;  // relative paths are resolved against the suite file's folder
   // Approved procedures stored before the run that are no scenario's own (a held-back suite takes its
   // examples from another's seed set this way).
