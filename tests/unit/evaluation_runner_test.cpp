@@ -201,7 +201,7 @@ TEST(EvalStats, EverySettingIsNamedAndThePapersConstantsAreMarked) {
                            "review of each candidate (simulated): lognormal, median 30 s, sigma 0.5, capped at 600 s",
                            "the expert who writes an instruction and the human programmer",
                            "median 120 s, sigma 0.75", "writing of an instruction", "median 60 s",
-                           "agent +0.10t ± 0.03t", "(the paper's Table I, human column)",
+                           "agent +0.1t ± 0.03t", "(the paper's Table I, human column)",
                            "the paper's Table I, LLM column: agent +0.01t ± 0.01t"})
     EXPECT_NE(all.find(part), std::string::npos) << part << "\n" << all;
 }
