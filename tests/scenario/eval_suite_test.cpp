@@ -49,16 +49,17 @@ TEST(EvalSuite, OneScenarioPerCategoryIsAcceptedAtItsGoldenMakespan) {
   test::TempDir dir;
   auto repo = repository::Repository::open(dir.path / "eval.db");
   ASSERT_TRUE(repo) << repo.error().str();
-  auto seeds = evaluate::read_seeds(*suite);
-  ASSERT_TRUE(seeds) << seeds.error().str();
-  EXPECT_EQ(seeds->procedures(), 9u);
+  auto seed_set = evaluate::read_seeds(*suite);
+  ASSERT_TRUE(seed_set) << seed_set.error().str();
+  EXPECT_EQ(seed_set->procedures(), 9u);
 
   const std::vector<Golden> golden{
       {"arm_J2 gripper fault", execute::ApprovalRoute::generated, 1053.0, 0, 1},
-      {"air in brake lines", execute::ApprovalRoute::repository, 1005.0, 0, 1},
+      {"rear axle bolt loose", execute::ApprovalRoute::generated, 1054.9, 0, 1},
       {"shock collision", execute::ApprovalRoute::generated, 1016.8, 0, 1},
-      {"engine leak", execute::ApprovalRoute::repository, 1445.2, 19, 27},
-      {"light curtain tripped", execute::ApprovalRoute::instruction, 1097.8, 0, 1},
+      {"transmission leak", execute::ApprovalRoute::generated, 1079.6, 0, 1},
+      // The expert waits for availability (lognormal, median 120 s), then writes the instruction.
+      {"light curtain tripped", execute::ApprovalRoute::instruction, 1096.0, 0, 1},
   };
   model::Suite reduced = *suite;
   std::erase_if(reduced.scenarios, [&](const model::SuiteScenario& s) {
@@ -69,7 +70,7 @@ TEST(EvalSuite, OneScenarioPerCategoryIsAcceptedAtItsGoldenMakespan) {
   const generate::InstructionReader reader;
   evaluate::EvalOptions options;
   options.samples = 50;
-  auto e = evaluate::evaluate(reduced, loaded->cell, *repo, *seeds, {&case_based, &reader, {{"case-based", &case_based}}},
+  auto e = evaluate::evaluate(reduced, loaded->cell, *repo, *seed_set, {&case_based, &reader, {{"case-based", &case_based}}},
                               options);
   ASSERT_TRUE(e) << e.error().str();
   EXPECT_EQ(e->nominal, 977);
