@@ -172,7 +172,7 @@ std::string evaluation_page(const std::vector<evaluate::SplitEvaluation>& splits
     if (split.runs.empty()) continue;
     const evaluate::Evaluation& first = split.runs.front();
     if (options.samples > 0) page.sections.push_back(spread_section(first, options.samples));
-    page.sections.push_back(case_section(first, s));
+    if (!first.case_study.empty()) page.sections.push_back(case_section(first, s));
   }
   // The scenarios of each split's first seed, with their procedures and plans.
   for (const auto& split : splits)
