@@ -1,5 +1,5 @@
 // Golden runs of the evaluation suite (examples/suites/atv.yaml) through the harness behind `mend eval`: one
-// scenario per category, in a repository of the suite's nine seeds, with mean durations. Each must be
+// scenario per category, in a repository of the suite's nine seeds but the scenario's own, with mean durations. Each must be
 // accepted on the route stated, end at the makespan stated, and leave a sound trace (every task done once,
 // none on an agent that was away, every undone task redone: the harness's findings would say otherwise).
 #include "test_support.hpp"
@@ -49,16 +49,17 @@ TEST(EvalSuite, OneScenarioPerCategoryIsAcceptedAtItsGoldenMakespan) {
   test::TempDir dir;
   auto repo = repository::Repository::open(dir.path / "eval.db");
   ASSERT_TRUE(repo) << repo.error().str();
-  auto seeded = evaluate::seed_repository(*repo, *suite, loaded->cell, {});
-  ASSERT_TRUE(seeded) << seeded.error().str();
-  EXPECT_EQ(*seeded, 9u);
+  auto seed_set = evaluate::read_seeds(*suite);
+  ASSERT_TRUE(seed_set) << seed_set.error().str();
+  EXPECT_EQ(seed_set->procedures(), 9u);
 
   const std::vector<Golden> golden{
       {"arm_J2 gripper fault", execute::ApprovalRoute::generated, 1053.0, 0, 1},
-      {"air in brake lines", execute::ApprovalRoute::repository, 1005.0, 0, 1},
+      {"rear axle bolt loose", execute::ApprovalRoute::generated, 1054.9, 0, 1},
       {"shock collision", execute::ApprovalRoute::generated, 1016.8, 0, 1},
-      {"engine leak", execute::ApprovalRoute::repository, 1445.2, 19, 27},
-      {"light curtain tripped", execute::ApprovalRoute::instruction, 1097.8, 0, 1},
+      {"transmission leak", execute::ApprovalRoute::generated, 1079.6, 0, 1},
+      // The expert waits for availability (lognormal, median 120 s), then writes the instruction.
+      {"light curtain tripped", execute::ApprovalRoute::instruction, 1096.0, 0, 1},
   };
   model::Suite reduced = *suite;
   std::erase_if(reduced.scenarios, [&](const model::SuiteScenario& s) {
@@ -69,7 +70,8 @@ TEST(EvalSuite, OneScenarioPerCategoryIsAcceptedAtItsGoldenMakespan) {
   const generate::InstructionReader reader;
   evaluate::EvalOptions options;
   options.samples = 50;
-  auto e = evaluate::evaluate(reduced, loaded->cell, *repo, {&case_based, &reader, {{"case-based", &case_based}}}, options);
+  auto e = evaluate::evaluate(reduced, loaded->cell, *repo, *seed_set, {&case_based, &reader, {{"case-based", &case_based}}},
+                              options);
   ASSERT_TRUE(e) << e.error().str();
   EXPECT_EQ(e->nominal, 977);
   ASSERT_EQ(e->outcomes.size(), golden.size());
@@ -89,8 +91,8 @@ TEST(EvalSuite, OneScenarioPerCategoryIsAcceptedAtItsGoldenMakespan) {
     EXPECT_EQ(o.spread.samples, 50u);
     EXPECT_LE(o.spread.min, o.spread.p90);
   }
-  // The seeds are untouched: what each scenario stored was rolled back.
+  // The repository is as it was: the seeds and what each scenario stored were rolled back.
   auto entries = repo->list();
   ASSERT_TRUE(entries);
-  EXPECT_EQ(entries->size(), 9u);
+  EXPECT_EQ(entries->size(), 0u);
 }
