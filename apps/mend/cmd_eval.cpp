@@ -7,6 +7,7 @@
 #include "seconds_option.hpp"
 
 #include <mend/evaluate/evaluation.hpp>
+#include <mend/evaluate/judge_check.hpp>
 #include <mend/evaluate/summary.hpp>
 #include <mend/usecase/cell_input.hpp>
 #include <mend/usecase/eval_report.hpp>
@@ -130,6 +131,38 @@ void print_text(const EvalArgs& a, const evaluate::Evaluation& e, const evaluate
   if (!a.report.empty()) std::cout << "\nreport: " << a.report << "\n";
 }
 
+// The judge's own check (docs/eval.md): run when the suite names a negative set.
+std::expected<std::optional<evaluate::JudgeCheck>, model::Error> judge_check(const model::Suite& suite,
+                                                                             const model::Cell& cell,
+                                                                             const evaluate::EvalOptions& options) {
+  if (std::ranges::none_of(suite.judge_cases, [](const model::JudgeCase& c) { return !c.correct; }))
+    return std::nullopt;
+  auto cases = suite.judge_cases;
+  for (auto& c : evaluate::seed_cases(suite)) cases.push_back(std::move(c));
+  return evaluate::check_judge(suite, cell, cases, options);
+}
+
+report::Json judge_check_json(const evaluate::JudgeCheck& j) {
+  report::Json cases = report::Json::array();
+  for (const auto& c : j.cases)
+    cases.push_back({{"file", c.judge_case.file.filename().string()}, {"scenario", c.judge_case.scenario},
+                     {"correct", c.judge_case.correct}, {"rejected", c.rejected()}, {"findings", c.findings}});
+  return {{"negatives", j.negatives}, {"negatives_rejected", j.negatives_rejected}, {"positives", j.positives},
+          {"positives_accepted", j.positives_accepted}, {"precision", j.precision()}, {"recall", j.recall()},
+          {"cases", cases}};
+}
+
+void print_judge_check(std::ostream& out, const evaluate::JudgeCheck& j) {
+  out << "\nThe judge on known procedures: " << j.negatives_rejected << " of " << j.negatives
+      << " wrong ones rejected (recall " << format_number(j.recall(), 2) << "), " << j.positives_accepted << " of "
+      << j.positives << " correct ones accepted (precision " << format_number(j.precision(), 2) << ")\n";
+  for (const auto& c : j.cases)
+    if (!c.right())
+      out << "  " << (c.judge_case.correct ? "correct but rejected: " : "wrong but accepted: ")
+          << c.judge_case.file.filename().string() << " ('" << c.judge_case.scenario << "')"
+          << (c.findings.empty() ? std::string() : ": " + c.findings.front()) << "\n";
+}
+
 // The suite with its cell, keeping only the categories --only names.
 struct LoadedSuite {
   model::Suite suite;
@@ -150,10 +183,14 @@ std::expected<LoadedSuite, model::Error> load_suite(const EvalArgs& a, io::Compa
   });
   if (!suite) return std::unexpected(suite.error());
   out.suite = std::move(*suite);
-  if (!a.only.empty())
+  if (!a.only.empty()) {
     std::erase_if(out.suite.scenarios, [&](const model::SuiteScenario& s) {
       return std::ranges::find(a.only, std::string(model::to_string(*s.contingency.category))) == a.only.end();
     });
+    std::erase_if(out.suite.judge_cases, [&](const model::JudgeCase& c) {
+      return std::ranges::find(out.suite.scenarios, c.scenario, &model::SuiteScenario::name) == out.suite.scenarios.end();
+    });
+  }
   return out;
 }
 
@@ -222,9 +259,16 @@ int run(const EvalArgs& a, const GlobalOptions& global) {
                                          {a.suite, loaded->suite.cell});
         !written)
       return report_error(a.report, written.error(), a.json);
+  auto judged = judge_check(loaded->suite, cell, options);
+  if (!judged) return report_error(a.suite, judged.error(), a.json);
   const int code = e->interrupted ? Exit::problems : Exit::ok;
-  if (a.json) return print_json(evaluation_json(*e, summary, options), code);
+  if (a.json) {
+    report::Json json = evaluation_json(*e, summary, options);
+    if (*judged) json["judge"] = judge_check_json(**judged);
+    return print_json(json, code);
+  }
   print_text(a, *e, summary);
+  if (*judged) print_judge_check(std::cout, **judged);
   return code;
 }
 

@@ -17,6 +17,8 @@
 # generators find there are examples to adapt, never a scenario's own answer.
 suite: atv line held-back contingencies
 cell: ../cells/atv.yaml
+requirements: atv-heldout-requirements.yaml
+negatives: atv-negative/manifest.yaml
 seeds:
   - ../repository/atv_agent_agv_battery_low.py
   - ../repository/atv_agent_arm_C1_fault.py
@@ -103,7 +105,7 @@ scenarios:
     part: wheel_fl
     description: the torque check finds two nuts of the front left wheel below spec
     instruction: The front wheel robot re-torques the front left wheel nuts, 10 s, and then the torque check is run once more, 8 s.
-    expect: {agents: [arm_J1, arm_J2, tech_X], agents_not: [tech_K, tech_L], redo: true}
+    expect: {agents: [arm_J1, arm_J2, tech_X], agents_not: [tech_K, tech_L]}
 
   - name: front shock bolt spinning
     category: task
@@ -113,7 +115,7 @@ scenarios:
     part: front_suspension
     description: the upper bolt of the right front shock spins freely; the nut behind the bracket was not held
     instruction: tech_E holds the nut with a spanner and does the shock bolts up again. Allow him 20 s.
-    expect: {steps: [human], agents: [tech_E, arm_E1, tech_X], redo: true}
+    expect: {steps: [human], agents: [tech_E, arm_E1, tech_X]}
 
   - name: handlebar clamp under torque
     category: task
@@ -123,7 +125,7 @@ scenarios:
     part: handlebar
     description: the click wrench was still on the seat setting, so the handlebar clamp bolts are under torque
     instruction: Have the station K operator set his wrench back to 25 Nm, about 5 s, and re-torque the four clamp bolts, 12 s.
-    expect: {steps: [human], agents: [tech_K, tech_X], agents_not: [arm_K1], redo: true}
+    expect: {steps: [human], agents: [tech_K, tech_X], agents_not: [arm_K1]}
 
   - name: ignition and starter plugs swapped
     category: task
@@ -133,7 +135,7 @@ scenarios:
     part: wiring_harness
     description: the ignition lead went onto the starter socket; the starter plug cannot go in
     instruction: tech_I unplugs the ignition lead (3 s) and pushes it onto the right socket until it clicks, 8 s. The starter is then connected as normal.
-    expect: {steps: [human], agents: [tech_I, tech_X], redo: true}
+    expect: {steps: [human], agents: [tech_I, tech_X]}
 
   - name: fuel tank only half full
     category: task
@@ -143,7 +145,7 @@ scenarios:
     part: fuel_tank
     description: the filling nozzle clicked off early and the gauge reads half full
     instruction: tech_L tops the tank up to the mark. Roughly 15 seconds.
-    expect: {steps: [human], agents: [tech_L, tech_X], agents_not: [agv], redo: true}
+    expect: {steps: [human], agents: [tech_L, tech_X], agents_not: [agv]}
 
   - name: engine mount bolt cross-threaded
     category: task
@@ -153,7 +155,7 @@ scenarios:
     part: engine
     description: the left engine mount bolt went in cross-threaded and stalled the nut runner
     instruction: arm_B2 backs the bolt out, 4 s. tech_X chases the thread in the mount with a tap, about half a minute, and then the robot runs a new bolt in, 6 s.
-    expect: {steps: [human], agents: [arm_B2, arm_B1, tech_X], agents_not: [tech_A, tech_C], redo: true}
+    expect: {steps: [human], agents: [arm_B2, arm_B1, tech_X], agents_not: [tech_A, tech_C]}
 
   - name: frame clamp half closed
     category: task
@@ -162,7 +164,7 @@ scenarios:
     agent: arm_A1
     description: the fixture clamp at the rear left corner of the frame did not close all the way
     instruction: arm_A1 opens the clamp and closes it again, 2 s and 4 s.
-    expect: {agents: [arm_A1, tech_A, tech_X], redo: true}
+    expect: {agents: [arm_A1, tech_A, tech_X]}
 
   # ---- motion: a motion is stopped (contact, misalignment); the robot backs off and tries again
   - name: rear axle sprocket catches
@@ -172,7 +174,7 @@ scenarios:
     agent: arm_C1
     description: the sprocket of the rear axle catches on the frame cross tube during insertion and arm_C1 stops on force
     instruction: arm_C1 retracts the axle a few centimetres along its line, about 3 s, then comes in again slowly and inserts it, 14 s.
-    expect: {steps: [retreat, reattempt], agents: [arm_C1, tech_C, tech_X], redo: true}
+    expect: {steps: [retreat, reattempt], agents: [arm_C1, tech_C, tech_X]}
 
   - name: front shock eye misses bracket
     category: motion
@@ -181,7 +183,7 @@ scenarios:
     agent: arm_E1
     description: the upper eye of the front shock misses its bracket by a few millimetres and the robot stops on contact
     instruction: The front suspension robot backs off 4 s, tech_E lines the shock eye up by hand, 6 s, and the robot puts the shocks in again, 10 s.
-    expect: {steps: [retreat, reattempt], agents: [arm_E1, tech_E, tech_X], redo: true}
+    expect: {steps: [retreat, reattempt], agents: [arm_E1, tech_E, tech_X]}
 
   - name: rear left wheel tilted on hub
     category: motion
@@ -190,7 +192,7 @@ scenarios:
     agent: arm_J2
     description: the rear left wheel went onto the hub tilted and the robot's force limit tripped
     instruction: "The rear wheel robot pulls the wheel straight back off the studs and re-homes: 3 s, then 5 s. Then it places the wheel again, 6 s."
-    expect: {steps: [retreat, reattempt], agents: [arm_J2, arm_J1, tech_X], redo: true}
+    expect: {steps: [retreat, reattempt], agents: [arm_J2, arm_J1, tech_X]}
 
   - name: harness snagged on frame edge
     category: motion
@@ -199,7 +201,7 @@ scenarios:
     agent: arm_I1
     description: the robot at station I dragged a harness connector over the frame edge and stopped when it snagged
     instruction: Halt arm_I1 and move it clear, 3 s. The wiring technician frees the connector, about 10 s, and finishes laying the harness in by hand, 14 s.
-    expect: {steps: [retreat, human], agents: [arm_I1, tech_I, tech_X], redo: true}
+    expect: {steps: [retreat, human], agents: [arm_I1, tech_I, tech_X]}
 
   - name: fuel tank slipped in gripper
     category: motion
@@ -208,7 +210,7 @@ scenarios:
     agent: arm_H1
     description: the fuel tank slipped in the gripper during the pick and now hangs at an angle
     instruction: The robot that handles the fuel tank lowers it back onto the rack, 5 s, and takes it again with the gripper re-centred, 7 s.
-    expect: {steps: [reattempt], agents: [arm_H1, tech_H, tech_X], redo: true}
+    expect: {steps: [reattempt], agents: [arm_H1, tech_H, tech_X]}
 
   - name: engine pick off target
     category: motion
@@ -217,7 +219,7 @@ scenarios:
     agent: arm_B1
     description: arm_B1 missed the lifting eye of the engine; the pallet was pushed a few millimetres off its stop
     instruction: tech_X pushes the pallet back against its stop, 15 s. Meanwhile arm_B1 goes back to its home position, 10 s; after that it picks the engine again, 8 s.
-    expect: {steps: [retreat, reattempt, human], agents: [arm_B1, arm_B2, tech_X], redo: true}
+    expect: {steps: [retreat, reattempt, human], agents: [arm_B1, arm_B2, tech_X]}
 
   - name: rear caliper hits the disc
     category: motion
@@ -226,7 +228,7 @@ scenarios:
     agent: arm_G2
     description: the rear caliper strikes the edge of the disc on its way in and arm_G2 stops
     instruction: arm_G2 withdraws the caliper, 3 s, waits a second for the disc to stop rocking, and mounts it again on a slower path, 11 s.
-    expect: {steps: [retreat, reattempt], agents: [arm_G2, arm_G1, tech_X], redo: true}
+    expect: {steps: [retreat, reattempt], agents: [arm_G2, arm_G1, tech_X]}
 
   # ---- part: a part is defective; it is repaired or exchanged (mend derives what must come off first)
   - name: handlebar bent
@@ -237,7 +239,7 @@ scenarios:
     part: handlebar
     description: the handlebar is bent on the right side; the grip end sits about 8 mm low
     instruction: "Scrap the bent bar: the technician at the repair cell takes it off, about 8 s, and fits a new handlebar from stock, 12 s."
-    expect: {steps: [remove, replace], agents: [tech_X, tech_K, arm_K1, agv], redo: true}
+    expect: {steps: [remove, replace], agents: [tech_X, tech_K, arm_K1, agv]}
 
   - name: master cylinder cracked
     category: part
@@ -247,7 +249,7 @@ scenarios:
     part: brake_system
     description: brake fluid seeps from a hairline crack in the master cylinder reservoir
     instruction: Swap the master cylinder. tech_X takes the cracked one out in about 20 s and installs a new unit, 30 s; the brake robot then connects it as usual.
-    expect: {steps: [remove, replace], agents: [tech_X, arm_G1, arm_G2, agv], redo: true}
+    expect: {steps: [remove, replace], agents: [tech_X, arm_G1, arm_G2, agv]}
 
   - name: rear left tyre soft
     category: part
@@ -257,7 +259,7 @@ scenarios:
     part: wheel_rl
     description: the rear left tyre is soft; the valve core leaks
     instruction: Take the rear left wheel off and put a new one on, 6 s and 6 s for the rear wheel robot, then it fastens it again.
-    expect: {steps: [remove, replace], agents: [arm_J2, arm_J1, agv, tech_X], redo: true}
+    expect: {steps: [remove, replace], agents: [arm_J2, arm_J1, agv, tech_X]}
 
   - name: tie rod bent
     category: part
@@ -267,7 +269,7 @@ scenarios:
     part: steering_column
     description: the left tie rod is bent and its ball joint will not line up with the steering knuckle
     instruction: The repair technician unbolts the left tie rod, 15 s, and fits a new one, 20 s. Do not straighten it, a bent tie rod is scrap.
-    expect: {steps: [remove, replace], agents: [tech_X, arm_F1, agv], redo: true}
+    expect: {steps: [remove, replace], agents: [tech_X, arm_F1, agv]}
 
   - name: fuel tank dented
     category: part
@@ -277,7 +279,7 @@ scenarios:
     part: fuel_tank
     description: the fuel tank has a dent on its underside, probably from the pallet
     instruction: arm_H1 lifts the dented tank off again (7 s) and puts it on the reject cart, 5 s. A fresh tank is then picked and placed as usual.
-    expect: {steps: [remove], agents: [arm_H1, tech_H, agv, tech_X], redo: true}
+    expect: {steps: [remove], agents: [arm_H1, tech_H, agv, tech_X]}
 
   - name: right A-arm casting crack
     category: part
@@ -287,7 +289,7 @@ scenarios:
     part: front_suspension
     description: a casting crack shows next to the bushing of the right A-arm
     instruction: Replace the right A-arm. tech_E unbolts it, 8 s, the arm robot lifts it out, 6 s, and sets a new one in, 8 s; then tech_E bolts it up, 12 s.
-    expect: {steps: [remove, replace], agents: [tech_E, arm_E1, agv, tech_X], redo: true}
+    expect: {steps: [remove, replace], agents: [tech_E, arm_E1, agv, tech_X]}
 
   - name: frame weld cracked
     category: part
@@ -297,7 +299,7 @@ scenarios:
     part: frame
     description: the weld inspection finds a crack in the seam of the front cross member
     instruction: Send the frame over to the repair cell. There tech_X re-welds the seam, about three minutes, and grinds it flush, 40 s; after that the welds get inspected again.
-    expect: {steps: [human], agents: [tech_X, tech_A, agv], agents_not: [arm_A1], redo: true}
+    expect: {steps: [human], agents: [tech_X, tech_A, agv], agents_not: [arm_A1]}
 
   # ---- misc: the cell, a tool or the surroundings stop the work
   - name: pallet in the scanner field at A
@@ -307,7 +309,7 @@ scenarios:
     agent: arm_A1
     description: a forklift left a pallet inside the area scanner field at station A and arm_A1 halted
     instruction: Everything at A halts until the forklift driver has moved the pallet, around two minutes. Then the robot carries on marking the datums.
-    expect: {steps: [wait, reattempt], agents: [arm_A1, tech_A, tech_X], redo: true}
+    expect: {steps: [wait, reattempt], agents: [arm_A1, tech_A, tech_X]}
 
   - name: nut runner calibration expired
     category: misc
@@ -316,7 +318,7 @@ scenarios:
     agent: tech_E
     description: the calibration sticker of the station E nut runner expired yesterday and quality will not accept its torques
     instruction: tech_E fetches the calibrated spare from the tool crib, about 90 s, and re-torques the left A-arm bolts with it, 12 s.
-    expect: {steps: [human], agents: [tech_E, tech_X], redo: true}
+    expect: {steps: [human], agents: [tech_E, tech_X]}
 
   - name: engine serial does not scan
     category: misc
@@ -325,7 +327,7 @@ scenarios:
     agent: arm_B1
     description: the barcode of the engine serial number will not scan, and traceability blocks the insert
     instruction: Somebody keys the serial in by hand. The roaming technician types it at the station B terminal, roughly 30 s, and the insert continues.
-    expect: {steps: [human, reattempt], agents: [tech_X, arm_B1, arm_B2], agents_not: [tech_A, tech_C], redo: true}
+    expect: {steps: [human, reattempt], agents: [tech_X, arm_B1, arm_B2], agents_not: [tech_A, tech_C]}
 
   - name: oil on the floor at G
     category: misc
@@ -334,7 +336,7 @@ scenarios:
     agent: arm_G1
     description: a hydraulic hose of the fixture at station G drips oil and the floor in the robot zone is slippery
     instruction: Stop station G. tech_X spreads absorbent and wipes the floor, about two minutes, then the brake robot resumes the front calipers.
-    expect: {steps: [human, reattempt], agents: [tech_X, arm_G1, arm_G2], redo: true}
+    expect: {steps: [human, reattempt], agents: [tech_X, arm_G1, arm_G2]}
 
   - name: parts cart blocks the platform
     category: misc
@@ -343,7 +345,7 @@ scenarios:
     agent: agv
     description: a parts cart left in the aisle blocks the platform's path to station K
     instruction: The technician at station K pushes the cart out of the way, 20 s; the platform waits for that and then drives on.
-    expect: {steps: [human, wait], agents: [tech_K, agv, tech_X], redo: true}
+    expect: {steps: [human, wait], agents: [tech_K, agv, tech_X]}
 
   - name: lamp out above station I
     category: misc
@@ -352,7 +354,7 @@ scenarios:
     agent: tech_I
     description: the overhead lamp above station I went out; the technician cannot see the clip positions
     instruction: tech_I waits for the electrician, five minutes or so, then resumes routing the harness.
-    expect: {steps: [wait, reattempt], agents: [tech_I, arm_I1, tech_X], redo: true}
+    expect: {steps: [wait, reattempt], agents: [tech_I, arm_I1, tech_X]}
 
   - name: fire alarm test
     category: misc

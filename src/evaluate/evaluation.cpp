@@ -120,7 +120,7 @@ class ScenarioRun {
     if (out_.route == execute::ApprovalRoute::repository)  // applied without review: judged here
       for (auto& f : judge_procedure(s_, detected_cell_, detected_state_, h.procedures.front(), options_.validate))
         out_.findings.push_back("the stored procedure: " + f);
-    for (auto& f : judge_recovery(s_, h.undo, h.redo)) out_.findings.push_back(std::move(f));
+    for (auto& f : judge_recovery(h, result->makespan)) out_.findings.push_back(std::move(f));
     for (auto& f : execute::check_run(*result, trace.events)) out_.findings.push_back("the run: " + f);
     human_run(h);
     if (options_.samples > 0) out_.spread = execute::makespan_distribution(h.after, options_.samples, options_.seed);
@@ -129,19 +129,8 @@ class ScenarioRun {
   }
 
  private:
-  // The scenario's one event, and how each of its runs goes.
-  model::Scenario scenario() const {
-    return {.name = s_.name, .events = {{.at = s_.at, .contingencies = {s_.contingency}}}};
-  }
-  execute::RunOptions run_options() const {
-    execute::RunOptions o;
-    o.seed = options_.seed;
-    o.sample_durations = options_.sample_durations;
-    o.recover.plan.time_limit_s = options_.time_limit_s;
-    o.recover.plan.cancel = options_.cancel;
-    o.recover.validate = options_.validate;
-    return o;
-  }
+  model::Scenario scenario() const { return scenario_of(s_); }
+  execute::RunOptions run_options() const { return evaluate::run_options(options_); }
 
   // The same recovery, programmed by the human model: its availability delay, then its programming time.
   void human_run(const execute::HandledContingency& h) {
@@ -168,6 +157,20 @@ class ScenarioRun {
 };
 
 }  // namespace
+
+execute::RunOptions run_options(const EvalOptions& options) {
+  execute::RunOptions o;
+  o.seed = options.seed;
+  o.sample_durations = options.sample_durations;
+  o.recover.plan.time_limit_s = options.time_limit_s;
+  o.recover.plan.cancel = options.cancel;
+  o.recover.validate = options.validate;
+  return o;
+}
+
+model::Scenario scenario_of(const model::SuiteScenario& s) {
+  return {.name = s.name, .events = {{.at = s.at, .contingencies = {s.contingency}}}};
+}
 
 std::expected<std::size_t, model::Error> seed_repository(repository::Repository& repo, const model::Suite& suite,
                                                          const model::Cell& cell,

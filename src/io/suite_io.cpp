@@ -8,12 +8,19 @@
 namespace mend::io {
 namespace {
 
-constexpr std::string_view top_keys[] = {"suite", "cell", "seeds", "case_study", "scenarios"};
+constexpr std::string_view top_keys[] = {"suite", "cell", "seeds", "requirements", "negatives", "positives",
+                                         "case_study", "scenarios"};
 constexpr std::string_view scenario_keys[] = {"name", "category", "at", "failed", "agent", "part", "description",
                                               "instruction", "seed", "expect"};
 constexpr std::string_view contingency_keys[] = {"name", "category", "failed", "agent", "part", "description"};
 constexpr std::string_view expect_keys[] = {"steps", "unavailable", "idle_agent", "nothing_blocked", "agents",
-                                            "agents_not", "disassembly", "redo"};
+                                            "agents_not"};
+constexpr std::string_view requirements_top_keys[] = {"requirements_for", "scenarios"};
+constexpr std::string_view requirements_keys[] = {"name", "why", "required", "allowed_agents", "forbidden_agents"};
+constexpr std::string_view required_keys[] = {"action", "object", "agent", "duration_s", "until_s"};
+constexpr std::string_view manifest_top_keys[] = {"entries"};
+constexpr std::string_view manifest_keys[] = {"file", "suite", "scenario", "category", "failed", "at",
+                                              "makespan_in_situ", "kind", "wrong", "why"};
 constexpr std::string_view case_keys[] = {"scenario", "reference"};
 constexpr std::string_view reference_keys[] = {"what", "nodes", "makespan", "increase_percent", "source"};
 
@@ -74,15 +81,20 @@ class Reader {
   }
 
   std::vector<std::string> agents(const Value& map, std::string_view key, const model::Cell& cell) {
-    std::vector<std::string> out;
     const Value* v = map.find(key);
-    if (!v) return out;
-    if (!v->is_sequence()) {
-      problems_.error("wrong-type", "'" + std::string(key) + "' must be a list of agent ids", v->mark, {},
+    return v ? agent_ids(*v, key, cell, false) : std::vector<std::string>{};
+  }
+
+  // A list of agent ids (or one id, when `one_ok`), each an agent of the cell.
+  std::vector<std::string> agent_ids(const Value& v, std::string_view key, const model::Cell& cell, bool one_ok) {
+    std::vector<std::string> out;
+    if (!v.is_sequence() && !(one_ok && v.is_scalar())) {
+      problems_.error("wrong-type", "'" + std::string(key) + "' must be a list of agent ids", v.mark, {},
                       "write [arm_A1, tech_A]");
       return out;
     }
-    for (const Value& item : v->items) {
+    const std::span<const Value> items = v.is_sequence() ? std::span<const Value>(v.items) : std::span<const Value>(&v, 1);
+    for (const Value& item : items) {
       if (!item.is_scalar() || !cell.find_agent(item.text))
         problems_.error("unknown-agent", "'" + item.text + "' is not an agent of the cell", item.mark, {},
                         "use an agent id of " + cell.name);
@@ -114,9 +126,148 @@ class Reader {
     e.nothing_blocked = flag(v, "nothing_blocked").value_or(false);
     e.agents = agents(v, "agents", cell);
     e.agents_not = agents(v, "agents_not", cell);
-    e.disassembly = flag(v, "disassembly");
-    e.redo = flag(v, "redo");
     return e;
+  }
+
+  // [lo, hi] in seconds, 0 <= lo <= hi.
+  std::optional<model::SecondsRange> range(const Value& v, std::string_view key) {
+    const auto lo = v.is_sequence() && v.items.size() == 2 ? v.items[0].number() : std::nullopt;
+    const auto hi = v.is_sequence() && v.items.size() == 2 ? v.items[1].number() : std::nullopt;
+    if (!lo || !hi || *lo < 0 || *hi < *lo || model::time_range_problem(*hi)) {
+      problems_.error("wrong-type", "'" + std::string(key) + "' must be [LO, HI] seconds with 0 <= LO <= HI", v.mark,
+                      {}, "write " + std::string(key) + ": [8, 25]");
+      return std::nullopt;
+    }
+    return model::SecondsRange{*lo, *hi};
+  }
+
+  void required_action(const Value& v, const model::Cell& cell, model::Requirements& out) {
+    if (!is_map(v, "a required action", "write {action: fasten, object: wheel_fl, agent: arm_J1, duration_s: [8, 14]}"))
+      return;
+    known(v, required_keys, "a required action");
+    model::RequiredAction a;
+    a.mark = v.mark;
+    const std::string action = text(v, "action", true, "name the action: " + model::step_kind_names());
+    const auto kind = model::parse_step_kind(action);
+    if (!action.empty() && (!kind || *kind == model::StepKind::human))
+      problems_.error("unknown-action", "'" + action + "' is not an action", v.find("action")->mark, {},
+                      "use one of " + model::step_kind_names() + " (not human)");
+    if (kind) a.action = *kind;
+    a.object = text(v, "object", true, "name the part, task or (for set_unavailable) agent acted on");
+    const bool agent_object = a.action == model::StepKind::set_unavailable;
+    if (!a.object.empty() &&
+        (agent_object ? !cell.find_agent(a.object) : !cell.find_part(a.object) && !cell.find_node(a.object)))
+      problems_.error("unknown-object", "'" + a.object + "' is not " + (agent_object ? "an agent" : "a part or task") +
+                                            " of the cell",
+                      v.find("object")->mark, {}, agent_object ? "use an agent id" : "use a part id or a task id");
+    if (const Value* agent = v.find("agent")) a.agents = agent_ids(*agent, "agent", cell, true);
+    if (const Value* d = v.find("duration_s")) a.duration = range(*d, "duration_s");
+    if (const Value* u = v.find("until_s")) {
+      if (!agent_object)
+        problems_.error("wrong-key", "'until_s' is only for set_unavailable", u->mark, {}, "remove until_s");
+      if (u->is_scalar() && u->text == "none")
+        a.no_return = true;
+      else
+        a.until = range(*u, "until_s");
+    }
+    out.required.push_back(std::move(a));
+  }
+
+  // The suite's requirements file: one entry per scenario, by name.
+  void requirements(const Value& v, const model::Cell& cell, model::Suite& out) {
+    const auto path = file_named(v, "a requirements file");
+    if (path.empty()) return;
+    auto doc = read_document(path);
+    if (!doc) {
+      problems_.error("unreadable", doc.error().str(), v.mark, {}, "fix the requirements file");
+      return;
+    }
+    if (!is_map(*doc, "a requirements file", "write requirements_for: SUITE and scenarios: [...]")) return;
+    known(*doc, requirements_top_keys, "a requirements file");
+    const Value* list = doc->find("scenarios");
+    if (!list || !list->is_sequence()) {
+      problems_.error("missing-scenarios", "a requirements file needs a list of scenarios", doc->mark, {},
+                      "add scenarios: [{name: ..., required: [...]}]");
+      return;
+    }
+    for (const Value& item : list->items) {
+      if (!is_map(item, "a scenario's requirements", "write {name: ..., required: [...], allowed_agents: [...]}"))
+        continue;
+      known(item, requirements_keys, "a scenario's requirements");
+      const std::string name = text(item, "name", true, "name the scenario");
+      auto scenario = std::ranges::find(out.scenarios, name, &model::SuiteScenario::name);
+      if (scenario == out.scenarios.end()) {
+        if (!name.empty())
+          problems_.error("unknown-scenario", "'" + name + "' is not a scenario of the suite", item.mark, {},
+                          "use the name of one of the suite's scenarios");
+        continue;
+      }
+      if (scenario->requirements) {
+        problems_.error("duplicate-name", "requirements for '" + name + "' are given twice", item.mark, {},
+                        "give each scenario's requirements once");
+        continue;
+      }
+      model::Requirements r;
+      r.mark = item.mark;
+      r.why = text(item, "why", false, "say in one line why these actions are right");
+      if (const Value* req = item.find("required")) {
+        if (!req->is_sequence())
+          problems_.error("wrong-type", "'required' must be a list of actions", req->mark, {},
+                          "write required: [{action: ..., object: ...}]");
+        else
+          for (const Value& a : req->items) required_action(a, cell, r);
+      }
+      if (item.find("allowed_agents")) r.allowed_agents = agents(item, "allowed_agents", cell);
+      r.forbidden_agents = agents(item, "forbidden_agents", cell);
+      scenario->requirements = std::move(r);
+    }
+    for (const auto& s : out.scenarios)
+      if (!s.requirements)
+        problems_.error("missing-requirements", "scenario '" + s.name + "' has no requirements in " + path.string(),
+                        v.mark, {}, "add {name: " + s.name + ", required: [...]} to the requirements file");
+  }
+
+  // A manifest of judge check procedures; only the entries for this suite (`suite` its file name) are kept.
+  void judge_set(const Value& v, bool correct, const model::Cell& cell, const std::string& suite_file,
+                 model::Suite& out) {
+    const auto path = file_named(v, "a manifest");
+    if (path.empty()) return;
+    auto doc = read_document(path);
+    if (!doc) {
+      problems_.error("unreadable", doc.error().str(), v.mark, {}, "fix the manifest");
+      return;
+    }
+    if (!is_map(*doc, "a manifest", "write entries: [{file: ..., suite: ..., scenario: ...}]")) return;
+    known(*doc, manifest_top_keys, "a manifest");
+    const Value* entries = doc->find("entries");
+    if (!entries || !entries->is_sequence()) {
+      problems_.error("missing-entries", "a manifest needs a list of entries", doc->mark, {}, "add entries: [...]");
+      return;
+    }
+    Reader inner(path.parent_path(), problems_);
+    for (const Value& e : entries->items) {
+      if (!is_map(e, "a manifest entry", "write {file: ..., suite: ..., scenario: ..., failed: ..., at: ...}")) continue;
+      known(e, manifest_keys, "a manifest entry");
+      if (text(e, "suite", true, "name the suite file the entry is for") != suite_file) continue;
+      model::JudgeCase c;
+      c.mark = e.mark;
+      c.correct = correct;
+      c.scenario = text(e, "scenario", true, "name the scenario");
+      if (!c.scenario.empty() && std::ranges::find(out.scenarios, c.scenario, &model::SuiteScenario::name) ==
+                                     out.scenarios.end())
+        problems_.error("unknown-scenario", "'" + c.scenario + "' is not a scenario of " + suite_file,
+                        e.find("scenario")->mark, {}, "use the name of one of its scenarios");
+      c.failed = text(e, "failed", true, "name the task that fails at `at`");
+      if (!c.failed.empty() && !cell.find_node(c.failed))
+        problems_.error("unknown-node", "'" + c.failed + "' is not a node of the cell", e.find("failed")->mark, {},
+                        "use a task id of " + cell.name);
+      if (auto at = number(e, "at", "write at: SECONDS (the detection time)")) c.at = *at;
+      if (const Value* f = e.find("file")) c.file = inner.file_named(*f, "a procedure file");
+      else problems_.error("missing-file", "the entry names no procedure file", e.mark, {}, "add file: NAME.py");
+      c.kind = text(e, "kind", false, "name the kind of error");
+      c.wrong = text(e, "wrong", false, "say what is wrong");
+      out.judge_cases.push_back(std::move(c));
+    }
   }
 
   void scenario(const Value& v, const model::Cell& cell, model::Suite& out) {
@@ -149,19 +300,23 @@ class Reader {
     out.scenarios.push_back(std::move(s));
   }
 
-  // A procedure file named relative to the suite, which must be there.
-  std::filesystem::path seed_file(const Value& v) {
+  // A file named relative to this reader's folder, which must be there; empty when it is not.
+  std::filesystem::path file_named(const Value& v, const std::string& what) {
     if (!v.is_scalar() || v.text.empty()) {
-      problems_.error("wrong-type", "a seed must be the path of a procedure file", v.mark, {},
-                      "give the path of the approved procedure, relative to the suite file");
+      problems_.error("wrong-type", what + " must be given as a path", v.mark, {},
+                      "give the path of " + what + ", relative to the file that names it");
       return {};
     }
     auto path = folder_ / v.text;
-    if (!std::filesystem::is_regular_file(path))
-      problems_.error("missing-file", "seed procedure " + path.string() + " is not there", v.mark, {},
-                      "give the path of a procedure file, relative to the suite file");
+    if (!std::filesystem::is_regular_file(path)) {
+      problems_.error("missing-file", what + " " + path.string() + " is not there", v.mark, {},
+                      "give the path of " + what + ", relative to the file that names it");
+      return {};
+    }
     return path;
   }
+
+  std::filesystem::path seed_file(const Value& v) { return file_named(v, "seed procedure"); }
 
   // Approved procedures stored before the run that belong to no scenario (a held-back suite's examples).
   void seeds(const Value& v, model::Suite& out) {
@@ -234,6 +389,10 @@ std::expected<model::Suite, model::Error> read_suite(const std::filesystem::path
   else
     for (const Value& item : scenarios->items) reader.scenario(item, **loaded, out);
   if (const Value* c = doc->find("case_study")) reader.case_study(*c, out);
+  if (const Value* r = doc->find("requirements")) reader.requirements(*r, **loaded, out);
+  const std::string suite_file = path.filename().string();
+  if (const Value* n = doc->find("negatives")) reader.judge_set(*n, false, **loaded, suite_file, out);
+  if (const Value* p = doc->find("positives")) reader.judge_set(*p, true, **loaded, suite_file, out);
   if (problems.has_errors()) {
     const bool shape = std::ranges::any_of(problems.items, [](const model::Diagnostic& d) { return d.code == "wrong-type"; });
     return fail(shape ? model::ErrorKind::unreadable : model::ErrorKind::invalid);

@@ -6,15 +6,27 @@
 namespace mend::model {
 namespace {
 
-constexpr std::array<std::pair<StepKind, std::string_view>, 9> step_names{{
+constexpr std::array<std::pair<StepKind, std::string_view>, 21> step_names{{
     {StepKind::set_unavailable, "set_unavailable"},
     {StepKind::reassign, "reassign"},
     {StepKind::retreat, "retreat"},
+    {StepKind::home, "home"},
     {StepKind::reattempt, "reattempt"},
     {StepKind::wait, "wait"},
     {StepKind::inspect, "inspect"},
     {StepKind::remove, "remove"},
     {StepKind::replace, "replace"},
+    {StepKind::repair, "repair"},
+    {StepKind::finish, "finish"},
+    {StepKind::fasten, "fasten"},
+    {StepKind::connect, "connect"},
+    {StepKind::fill, "fill"},
+    {StepKind::adjust, "adjust"},
+    {StepKind::clean, "clean"},
+    {StepKind::fetch, "fetch"},
+    {StepKind::move_aside, "move_aside"},
+    {StepKind::enter_data, "enter_data"},
+    {StepKind::discard, "discard"},
     {StepKind::human, "human"},
 }};
 

@@ -50,16 +50,28 @@ std::expected<model::Suite, model::Error> read(const test::TempDir& dir, const s
 
 }  // namespace
 
-TEST(EvaluateJudge, StepsAreKnownByTheirVerbs) {
+TEST(EvaluateJudge, StepsAreKnownByTheMeaningOfTheirVerbs) {
   using model::StepKind;
-  EXPECT_TRUE(evaluate::is_step("recovery-move_away_engine", StepKind::retreat));
-  EXPECT_TRUE(evaluate::is_step("recovery-reattempt_engine_insertion", StepKind::reattempt));
-  EXPECT_TRUE(evaluate::is_step("wait_for_reset", StepKind::wait));
-  EXPECT_TRUE(evaluate::is_step("recovery-locate_leak", StepKind::inspect));
-  EXPECT_TRUE(evaluate::is_step("recovery-remove_wheel_fl", StepKind::remove));
-  EXPECT_TRUE(evaluate::is_step("recovery-fetch_spare_wheel", StepKind::replace));
-  EXPECT_FALSE(evaluate::is_step("recovery-inspect_hub", StepKind::retreat));
-  EXPECT_FALSE(evaluate::is_step("recovery-wait", StepKind::reattempt));
+  EXPECT_EQ(evaluate::action_of("recovery-move_away_engine"), StepKind::retreat);
+  EXPECT_EQ(evaluate::action_of("recovery-retract_axle"), StepKind::retreat);
+  EXPECT_EQ(evaluate::action_of("recovery-withdraw_arm"), StepKind::retreat);
+  EXPECT_EQ(evaluate::action_of("recovery-back_off_from_disc"), StepKind::retreat);
+  EXPECT_EQ(evaluate::action_of("recovery-reattempt_engine_insertion"), StepKind::reattempt);
+  EXPECT_EQ(evaluate::action_of("wait_for_reset"), StepKind::wait);
+  EXPECT_EQ(evaluate::action_of("recovery-locate_leak"), StepKind::inspect);
+  EXPECT_EQ(evaluate::action_of("recovery-remove_wheel_fl"), StepKind::remove);
+  EXPECT_EQ(evaluate::action_of("recovery-unbolt_bracket"), StepKind::remove);
+  EXPECT_EQ(evaluate::action_of("recovery-exchange_seat"), StepKind::replace);
+  EXPECT_EQ(evaluate::action_of("recovery-fit_new_hose"), StepKind::replace);
+  EXPECT_EQ(evaluate::action_of("recovery-torque_clamp_bolts"), StepKind::fasten);
+  EXPECT_EQ(evaluate::action_of("recovery-re_torque_clamp_bolts"), StepKind::fasten);
+  EXPECT_EQ(evaluate::action_of("recovery-screw_rear_fender_screw"), StepKind::fasten) << "a screw is fastened, not replaced";
+  EXPECT_EQ(evaluate::action_of("recovery-reconnect_ignition"), StepKind::connect);
+  EXPECT_EQ(evaluate::action_of("recovery-top_up_fuel"), StepKind::fill);
+  EXPECT_EQ(evaluate::action_of("recovery-move_cart_aside"), StepKind::move_aside);
+  EXPECT_EQ(evaluate::action_of("recovery-straighten_handlebar"), StepKind::repair);
+  EXPECT_EQ(evaluate::action_of("recovery-fetch_spare_wheel"), StepKind::fetch);
+  EXPECT_EQ(evaluate::action_of("recovery-dance"), std::nullopt);
 }
 
 TEST(EvaluateJudge, AnAgentFaultProcedureMustIdleTheAgentAndLeaveNothingBlocked) {
@@ -104,12 +116,6 @@ TEST(EvaluateJudge, AllowedAgentsAndReattemptsByTheFailedTasksVerb) {
   const auto findings = evaluate::judge_procedure(s, atv(), {}, p);
   ASSERT_EQ(findings.size(), 1u) << "fasten_new_bolts re-does the fastening";
   EXPECT_EQ(findings.front(), "it gives work to tech_L, which should take no part");
-  s.expect.redo = true;
-  s.expect.disassembly = true;
-  const auto recovery = evaluate::judge_recovery(s, 0, 0);
-  EXPECT_TRUE(has(recovery, "undoes no finished work, but disassembly is expected"));
-  EXPECT_TRUE(has(recovery, "redoes nothing, but a redo is expected"));
-  EXPECT_TRUE(evaluate::judge_recovery(s, 2, 3).empty());
 }
 
 TEST(SuiteReader, ProblemsAreReportedAtTheirPlaceWithTheFix) {
@@ -125,14 +131,15 @@ TEST(SuiteReader, ProblemsAreReportedAtTheirPlaceWithTheFix) {
                                 "    agent: nobody\n"
                                 "    seed: missing.py\n"
                                 "    colour: red\n"
-                                "    expect: {redo: maybe}\n",
+                                "    expect: {unavailable: maybe, redo: true}\n",
                                 "case_study: {scenario: b}\n"));
   ASSERT_FALSE(r);
   const std::string text = r.error().str();
   for (const char* part : {"suite.yaml:9:22: error: 'dance' is not a kind of step", "use one of set_unavailable, reassign",
                            "'arm_Z9' is not an agent of the cell", "two scenarios are named 'a'",
                            "'at' must be a number of at least 0", "agent 'nobody'", "seed procedure", "is not there",
-                           "unknown key 'colour' in a scenario", "'redo' must be true or false",
+                           "unknown key 'colour' in a scenario", "'unavailable' must be true or false",
+                           "unknown key 'redo' in 'expect'",
                            "the case study 'b' is not a scenario of the suite"})
     EXPECT_NE(text.find(part), std::string::npos) << part << "\n" << text;
 }
@@ -155,11 +162,11 @@ TEST(SuiteReader, SeedsOfNoScenarioAreFilesBesideTheSuite) {
                                                                  "    category: motion\n"
                                                                  "    at: 10\n"
                                                                  "    failed: A_place_frame\n"
-                                                                 "    expect: {redo: true}\n"));
+                                                                 "    expect: {}\n"));
   ASSERT_FALSE(r);
   const std::string text = r.error().str();
   for (const char* part : {"suite.yaml:1:9: error: seed procedure", "absent.py is not there",
-                           "suite.yaml:1:20: error: a seed must be the path of a procedure file"})
+                           "suite.yaml:1:20: error: seed procedure must be given as a path"})
     EXPECT_NE(text.find(part), std::string::npos) << part << "\n" << text;
 }
 

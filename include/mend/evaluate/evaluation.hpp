@@ -102,6 +102,10 @@ struct Evaluation {
   bool interrupted = false;
 };
 
+// How `mend eval` runs a scenario: the options of each of its runs, and its one event.
+[[nodiscard]] execute::RunOptions run_options(const EvalOptions& options);
+[[nodiscard]] model::Scenario scenario_of(const model::SuiteScenario& scenario);
+
 // Stores each seed procedure of the suite as approved (reviewer "seed set"). Errors name the file.
 std::expected<std::size_t, model::Error> seed_repository(repository::Repository& repo, const model::Suite& suite,
                                                          const model::Cell& cell,

@@ -13,8 +13,12 @@
 
 namespace mend::model {
 
-// The kinds of steps a procedure can be required to have (docs/eval.md lists what each accepts).
-enum class StepKind { set_unavailable, reassign, retreat, reattempt, wait, inspect, remove, replace, human };
+// The kinds of action a procedure can be required to have, by meaning (docs/eval.md lists the verbs of each);
+// `human` (an added task done by a human) is a step of `expect` only.
+enum class StepKind {
+  set_unavailable, reassign, retreat, home, reattempt, wait, inspect, remove, replace, repair, finish, fasten,
+  connect, fill, adjust, clean, fetch, move_aside, enter_data, discard, human
+};
 [[nodiscard]] std::string_view to_string(StepKind);
 [[nodiscard]] std::optional<StepKind> parse_step_kind(std::string_view);
 [[nodiscard]] std::string step_kind_names();  // "set_unavailable, reassign, ..." for messages
@@ -26,8 +30,32 @@ struct Expectation {
   bool nothing_blocked = false;         // no task is left that no available agent can do
   std::vector<std::string> agents;      // the agents that may do added work (empty: any)
   std::vector<std::string> agents_not;  // agents that must not
-  std::optional<bool> disassembly;      // the recovery must (not) undo finished work
-  std::optional<bool> redo;             // the recovery must (not) redo tasks
+};
+
+// A closed range of seconds.
+struct SecondsRange {
+  double lo = 0, hi = 0;
+  [[nodiscard]] bool contains(double x) const { return x >= lo && x <= hi; }
+};
+
+// One action the procedure itself must contain (docs/eval.md, "Requirements").
+struct RequiredAction {
+  StepKind action = StepKind::reattempt;
+  std::string object;               // a part, a task, or for set_unavailable the agent
+  std::vector<std::string> agents;  // who must do it: any one of these (empty: anyone)
+  std::optional<SecondsRange> duration;
+  std::optional<SecondsRange> until;  // set_unavailable: the return time on the cell clock
+  bool no_return = false;             // set_unavailable: no return time may be given
+  SourceMark mark;
+};
+
+// What a correct procedure must do, more precisely than `expect`: from the suite's requirements file.
+struct Requirements {
+  std::string why;
+  std::vector<RequiredAction> required;
+  std::optional<std::vector<std::string>> allowed_agents;  // added work only to these; empty list: to none
+  std::vector<std::string> forbidden_agents;
+  SourceMark mark;
 };
 
 struct SuiteScenario {
@@ -37,6 +65,20 @@ struct SuiteScenario {
   std::string instruction;     // the expert's, when generation fails
   std::filesystem::path seed;  // the approved procedure it seeds the repository with; empty for most
   Expectation expect;
+  std::optional<Requirements> requirements;
+  SourceMark mark;
+};
+
+// A procedure of a judge check set (docs/eval.md, "The judge's own check"): known to be wrong (a negative)
+// or correct (a positive) for one scenario, with the detection time and failed task it is applied at.
+struct JudgeCase {
+  std::filesystem::path file;
+  std::string scenario;
+  double at = 0;
+  std::string failed;
+  bool correct = false;
+  std::string kind;   // negatives: the kind of error
+  std::string wrong;  // negatives: what is wrong
   SourceMark mark;
 };
 
@@ -56,6 +98,8 @@ struct Suite {
   // examples from another's seed set this way).
   std::vector<std::filesystem::path> seeds;
   std::vector<SuiteScenario> scenarios;
+  // Known-wrong and known-good procedures for this suite's scenarios, from the manifests it names.
+  std::vector<JudgeCase> judge_cases;
   std::string case_study;  // the name of a scenario
   std::vector<Reference> references;
 };
