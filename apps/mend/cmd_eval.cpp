@@ -146,9 +146,11 @@ report::Json judge_check_json(const evaluate::JudgeCheck& j) {
   report::Json cases = report::Json::array();
   for (const auto& c : j.cases)
     cases.push_back({{"file", c.judge_case.file.filename().string()}, {"scenario", c.judge_case.scenario},
-                     {"correct", c.judge_case.correct}, {"rejected", c.rejected()}, {"findings", c.findings}});
+                     {"correct", c.judge_case.correct}, {"rejected", c.rejected()}, {"findings", c.findings},
+                     {"inapplicable", c.inapplicable}});
   return {{"negatives", j.negatives}, {"negatives_rejected", j.negatives_rejected}, {"positives", j.positives},
-          {"positives_accepted", j.positives_accepted}, {"precision", j.precision()}, {"recall", j.recall()},
+          {"positives_accepted", j.positives_accepted}, {"inapplicable", j.inapplicable},
+          {"precision", j.precision()}, {"recall", j.recall()},
           {"cases", cases}};
 }
 
@@ -157,7 +159,10 @@ void print_judge_check(std::ostream& out, const evaluate::JudgeCheck& j) {
       << " wrong ones rejected (recall " << format_number(j.recall(), 2) << "), " << j.positives_accepted << " of "
       << j.positives << " correct ones accepted (precision " << format_number(j.precision(), 2) << ")\n";
   for (const auto& c : j.cases)
-    if (!c.right())
+    if (!c.inapplicable.empty())
+      out << "  not counted, it does not apply at " << format_number(c.judge_case.at) << " s: "
+          << c.judge_case.file.filename().string() << " ('" << c.judge_case.scenario << "'): " << c.inapplicable << "\n";
+    else if (!c.right())
       out << "  " << (c.judge_case.correct ? "correct but rejected: " : "wrong but accepted: ")
           << c.judge_case.file.filename().string() << " ('" << c.judge_case.scenario << "')"
           << (c.findings.empty() ? std::string() : ": " + c.findings.front()) << "\n";

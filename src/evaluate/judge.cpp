@@ -215,12 +215,15 @@ class Reader {
     // Fitting the same part again is a re-attempt, not an exchange ("refit_same_wheel").
     if (r.repeated && r.action == StepKind::replace) a.actions = {StepKind::reattempt};
     if (r.repeated) a.actions.insert(StepKind::reattempt);
+    // Named in full: every word of a task's object, or of a part's id.
+    bool named = false;
     std::size_t best = 0;
     for (const auto& task : tasks_) best = std::max(best, overlap(r.object, task.object));
     if (best > 0)
       for (const auto& task : tasks_)
         if (overlap(r.object, task.object) == best) {
           a.tasks.insert(task.node->name);
+          named = named || best == task.object.size();
           // The failed task's own verb on its object is the failed task done again ("fasten_new_bolts").
           if (task.verb == r.verb) a.actions.insert(StepKind::reattempt);
         }
@@ -228,8 +231,13 @@ class Reader {
     for (const auto& part : parts_) best = std::max(best, overlap(r.object, part.words));
     if (best > 0)
       for (const auto& part : parts_)
-        if (overlap(r.object, part.words) == best) a.parts.insert(part.part->name);
-    if (a.tasks.empty() && a.parts.empty()) {  // it names nothing of the cell: it is about the failed task
+        if (overlap(r.object, part.words) == best) {
+          a.parts.insert(part.part->name);
+          named = named || overlap(r.object, words_of(part.part->name)) == words_of(part.part->name).size();
+        }
+    // It names nothing of the cell in full ("wait_for_drives": a word of the drive chain): it is about the
+    // failed task and the contingency's part.
+    if (!named) {
       if (!contingency_.failed.empty()) {
         a.tasks.insert(contingency_.failed);
         if (const auto* failed = task_named(contingency_.failed); failed && failed->verb == r.verb)
@@ -238,8 +246,7 @@ class Reader {
       if (!contingency_.part.empty()) a.parts.insert(contingency_.part);
     }
     // A task on one part acts on that part; one that joins several (the drive chain) is a thing of its own.
-    if (a.parts.empty())
-      for (const auto& task : a.tasks)
+    for (const auto& task : a.tasks)
         if (auto id = cell_.find_node(task); id && cell_.node(*id).parts.size() == 1)
           a.parts.insert(cell_.part(cell_.node(*id).parts.front()).name);
     return a;

@@ -1,5 +1,6 @@
 #include <mend/evaluate/judge.hpp>
 #include <mend/evaluate/judge_check.hpp>
+#include <mend/procedure/apply.hpp>
 #include <mend/repository/files.hpp>
 
 #include <algorithm>
@@ -7,24 +8,30 @@
 namespace mend::evaluate {
 namespace {
 
-// The findings of one procedure applied in situ for its scenario.
-std::expected<std::vector<std::string>, model::Error> judge_in_situ(const model::SuiteScenario& scenario,
-                                                                   const model::Cell& cell,
-                                                                   const procedure::Procedure& procedure,
-                                                                   const EvalOptions& options) {
-  std::vector<std::string> findings;
-  execute::Procure procure = [&](const model::Cell& c, const model::ExecutionState& state, const model::Contingency&,
+// The verdict on one procedure applied in situ for its scenario.
+std::expected<JudgedCase, model::Error> judge_in_situ(const model::JudgeCase& c, const model::SuiteScenario& scenario,
+                                                      const model::Cell& cell, const procedure::Procedure& procedure,
+                                                      const EvalOptions& options) {
+  JudgedCase out{c, {}, {}};
+  execute::Procure procure = [&](const model::Cell& at_cell, const model::ExecutionState& state,
+                                 const model::Contingency&,
                                  const std::string&) -> std::expected<execute::Approval, model::Error> {
-    findings = judge_procedure(scenario, c, state, procedure, options.validate);
+    if (auto applied = procedure::apply(procedure, at_cell, state, options.validate); !applied) {
+      const auto& e = applied.error();
+      out.inapplicable = e.details.items.empty() ? e.message : e.details.items.front().message;
+      return std::unexpected(applied.error());
+    }
+    out.findings = judge_procedure(scenario, at_cell, state, procedure, options.validate);
     return execute::Approval{procedure, 0, "judge check"};
   };
   auto result = execute::run(cell, scenario_of(scenario), procure, run_options(options));
   if (!result) return std::unexpected(result.error());
+  if (!out.inapplicable.empty()) return out;
   if (result->handled.empty())
-    findings.push_back(result->stopped.empty() ? "the contingency was not handled" : "the run: " + result->stopped);
+    out.findings.push_back(result->stopped.empty() ? "the contingency was not handled" : "the run: " + result->stopped);
   else
-    for (auto& f : judge_recovery(result->handled.front(), result->makespan)) findings.push_back(std::move(f));
-  return findings;
+    for (auto& f : judge_recovery(result->handled.front(), result->makespan)) out.findings.push_back(std::move(f));
+  return out;
 }
 
 }  // namespace
@@ -61,17 +68,22 @@ std::expected<JudgeCheck, model::Error> check_judge(const model::Suite& suite, c
     auto file = repository::read_procedure_file(c.file.string());
     if (!file) return std::unexpected(file.error());
     for (const auto& p : *file) {
-      auto findings = judge_in_situ(at, cell, p.procedure, options);
-      if (!findings) {
-        model::Error e = findings.error();
+      auto judged = judge_in_situ(c, at, cell, p.procedure, options);
+      if (!judged) {
+        model::Error e = judged.error();
         e.message = c.file.string() + ": " + e.message;
         return std::unexpected(std::move(e));
       }
-      JudgedCase judged{c, std::move(*findings)};
-      (c.correct ? check.positives : check.negatives) += 1;
-      if (c.correct && !judged.rejected()) ++check.positives_accepted;
-      if (!c.correct && judged.rejected()) ++check.negatives_rejected;
-      check.cases.push_back(std::move(judged));
+      if (!judged->inapplicable.empty()) {
+        ++check.inapplicable;
+      } else if (c.correct) {
+        ++check.positives;
+        if (!judged->rejected()) ++check.positives_accepted;
+      } else {
+        ++check.negatives;
+        if (judged->rejected()) ++check.negatives_rejected;
+      }
+      check.cases.push_back(std::move(*judged));
     }
   }
   return check;

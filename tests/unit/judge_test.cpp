@@ -142,10 +142,12 @@ TEST(JudgeCheck, EveryNegativeIsRejectedAndEveryPositiveAccepted) {
     options.samples = 0;
     auto check = evaluate::check_judge(*suite, atv(), cases, options);
     ASSERT_TRUE(check) << check.error().str();
-    for (const auto& c : check->cases)
+    for (const auto& c : check->cases) {
+      if (!c.judge_case.correct) EXPECT_EQ(c.inapplicable, "") << c.judge_case.file << ": every negative applies cleanly";
       EXPECT_TRUE(c.right()) << name << ": " << c.judge_case.file.filename().string() << " ("
                              << (c.judge_case.correct ? "correct" : "wrong") << ") "
                              << (c.findings.empty() ? std::string("accepted") : c.findings.front());
+    }
     EXPECT_EQ(check->negatives_rejected, check->negatives);
     EXPECT_EQ(check->positives_accepted, check->positives);
     negatives += check->negatives;

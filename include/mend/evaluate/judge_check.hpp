@@ -16,13 +16,17 @@ namespace mend::evaluate {
 struct JudgedCase {
   model::JudgeCase judge_case;
   std::vector<std::string> findings;  // why the judge rejects it; empty: accepted
+  // Why it is not counted: it does not apply at the case's moment (refusing it is the validator's work, not the
+  // judge's; a seed written for another moment of the line).
+  std::string inapplicable;
   [[nodiscard]] bool rejected() const { return !findings.empty(); }
-  [[nodiscard]] bool right() const { return rejected() != judge_case.correct; }
+  [[nodiscard]] bool right() const { return !inapplicable.empty() || rejected() != judge_case.correct; }
 };
 
 struct JudgeCheck {
   std::vector<JudgedCase> cases;
   std::size_t negatives = 0, negatives_rejected = 0, positives = 0, positives_accepted = 0;
+  std::size_t inapplicable = 0;  // not counted above
   [[nodiscard]] double recall() const;     // negatives rejected / negatives (1 when there are none)
   [[nodiscard]] double precision() const;  // negatives rejected / procedures rejected (1 when none is)
 };
