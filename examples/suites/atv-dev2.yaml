@@ -54,7 +54,7 @@ scenarios:
     failed: G_mount_front_calipers
     agent: arm_G1
     description: the teach pendant of the front brake robot went black and the controller refuses to run without it
-    instruction: "Lock out the front brake robot at G, maintenance won't look at that pendant before tomorrow. The other robot at G hangs the front calipers once the rear one is done, about ten seconds, nips them up in eight, and does the bleeding too, give it twenty."
+    instruction: "Lock out the front brake robot at G until further notice, maintenance won't look at that pendant before tomorrow. The other robot at G hangs the front calipers once the rear one is done, about ten seconds, nips them up in eight, and does the bleeding too, give it twenty."
     expect: {steps: [set_unavailable, reassign], unavailable: true, idle_agent: true, nothing_blocked: true, agents: [arm_G2, tech_X]}
 
   - name: arm_A1 needs a reteach
@@ -141,7 +141,6 @@ scenarios:
     at: 958                        # L_test_lights runs 954-962
     failed: L_test_lights
     agent: tech_L
-    part: wiring_harness
     description: the light test shows the headlamp beam about two degrees too high
     instruction: "Headlamp's pointing at the ceiling. tech_L winds the aim screw down, about fifteen seconds, and runs the light test over."
     expect: {steps: [human], agents: [tech_L, tech_X], agents_not: [tech_I, agv], redo: true}
