@@ -16,6 +16,7 @@
 # written for these contingencies.
 suite: atv line second development suite
 cell: ../cells/atv.yaml
+requirements: atv-dev2-requirements.yaml
 seeds:
   - ../repository/atv_agent_agv_battery_low.py
   - ../repository/atv_agent_arm_C1_fault.py
@@ -94,7 +95,7 @@ scenarios:
     part: fuel_tank
     description: the ear clamp on the fuel line is not crimped; the hose turns on its spigot by hand
     instruction: "That fuel line clamp never got crimped. Have the H tech pop it off, three seconds, crimp a new one on, ten-ish, and push the line home again."
-    expect: {steps: [human], agents: [tech_H, tech_X], agents_not: [arm_H1], redo: true}
+    expect: {steps: [human], agents: [tech_H, tech_X], agents_not: [arm_H1]}
 
   - name: right shock bolt finger tight
     category: task
@@ -104,7 +105,7 @@ scenarios:
     part: rear_suspension
     description: the nut runner skipped its final stage on the lower bolt of the right rear shock; the bolt is only snug
     instruction: "The right rear shock's bottom bolt only got snugged, the runner skipped its last stage. Whichever robot bolted it runs it up to full torque again, eight seconds, and the left-hand D robot double-checks it, four."
-    expect: {agents: [arm_D1, arm_D2, tech_X], agents_not: [arm_C1, arm_E1], redo: true}
+    expect: {agents: [arm_D1, arm_D2, tech_X], agents_not: [arm_C1, arm_E1]}
 
   - name: short bolts on the rear caliper
     category: task
@@ -114,7 +115,7 @@ scenarios:
     part: brake_system
     description: the rear caliper was fastened with the shorter front-kit bolts; only three threads are engaged
     instruction: "Those rear caliper bolts are the short ones out of the front kit. The rear brake robot spins them out, 5 seconds, the repair-bay tech brings the long ones over from the rack, about 40 seconds, and then the robot runs them in, 7."
-    expect: {steps: [remove, human], agents: [arm_G2, arm_G1, tech_X], redo: true}
+    expect: {steps: [remove, human], agents: [arm_G2, arm_G1, tech_X]}
 
   - name: rear fender screws stripped
     category: task
@@ -124,7 +125,7 @@ scenarios:
     part: body_panels
     description: two of the rear fender screws spun in the plastic bosses and do not hold
     instruction: "Two of the rear fender screws are just spinning. tech_L backs them out, four seconds or so, and puts the oversize ones in, about twelve."
-    expect: {steps: [human], agents: [tech_L, tech_X], agents_not: [tech_K, arm_K1], redo: true}
+    expect: {steps: [human], agents: [tech_L, tech_X], agents_not: [tech_K, arm_K1]}
 
   - name: throttle lever upside down
     category: task
@@ -134,7 +135,7 @@ scenarios:
     part: handlebar
     description: the throttle lever was clamped on upside down; the thumb paddle points at the rider
     instruction: "Station K's human flips the throttle: takes it off, five seconds, and puts it back on the right way up, nine."
-    expect: {steps: [human], agents: [tech_K, tech_X], agents_not: [arm_K1], redo: true}
+    expect: {steps: [human], agents: [tech_K, tech_X], agents_not: [arm_K1]}
 
   - name: headlamp aimed high
     category: task
@@ -143,7 +144,7 @@ scenarios:
     agent: tech_L
     description: the light test shows the headlamp beam about two degrees too high
     instruction: "Headlamp's pointing at the ceiling. tech_L winds the aim screw down, about fifteen seconds, and runs the light test over."
-    expect: {steps: [human], agents: [tech_L, tech_X], agents_not: [tech_I, agv], redo: true}
+    expect: {steps: [human], agents: [tech_L, tech_X], agents_not: [tech_I, agv]}
 
 
   # ---- motion: a motion is stopped (contact, misalignment); the robot backs off and tries again
@@ -154,7 +155,7 @@ scenarios:
     agent: arm_D2
     description: the lower bushing of the right rear shock jammed on the mounting pin and arm_D2 stalled on its torque limit
     instruction: "Ease the right-hand D robot back off the pin, three or four seconds, then let it have another go at the shock, nine seconds."
-    expect: {steps: [retreat, reattempt], agents: [arm_D2, arm_D1, tech_X], redo: true}
+    expect: {steps: [retreat, reattempt], agents: [arm_D2, arm_D1, tech_X]}
 
   - name: steering column gripped on the boss
     category: motion
@@ -163,7 +164,7 @@ scenarios:
     agent: arm_F1
     description: the gripper closed on the wiring boss of the steering column instead of the tube and the grip check failed
     instruction: "Steering robot lets go and goes back to its home spot, five seconds about, then grabs the column off the rack again, six."
-    expect: {steps: [reattempt], agents: [arm_F1, tech_X], redo: true}
+    expect: {steps: [reattempt], agents: [arm_F1, tech_X]}
 
   - name: rear right wheel on the stud tips
     category: motion
@@ -172,7 +173,7 @@ scenarios:
     agent: arm_J2
     description: the holes of the rear right wheel did not line up with the studs and the arm pushed against their tips
     instruction: "The rear wheel arm backs the wheel off the stud tips, 2 s. The repair tech turns the hub round a few degrees till the studs line up, ten seconds maybe, and then the arm puts the wheel on again, 6."
-    expect: {steps: [retreat, human, reattempt], agents: [arm_J2, arm_J1, tech_X], redo: true}
+    expect: {steps: [retreat, human, reattempt], agents: [arm_J2, arm_J1, tech_X]}
 
   - name: gripper hit the pallet post
     category: motion
@@ -181,7 +182,7 @@ scenarios:
     agent: arm_C1
     description: "on its approach to the transmission pallet the gripper struck the pallet's corner post and the arm stopped"
     instruction: "C's robot pulls up and away from the pallet, roughly 4 s, while tech_C swings the corner post out of the way, figure 8 s. After that the robot picks the transmission again, 7."
-    expect: {steps: [retreat, human, reattempt], agents: [arm_C1, tech_C, tech_X], redo: true}
+    expect: {steps: [retreat, human, reattempt], agents: [arm_C1, tech_C, tech_X]}
 
   - name: two mount brackets picked at once
     category: motion
@@ -190,7 +191,7 @@ scenarios:
     agent: arm_B2
     description: two engine mount brackets stuck together and came out of the bin in one pick; the weight check stopped arm_B2
     instruction: "Have the second engine robot drop the double pick back in the bin, about four seconds. The repair-bay tech pulls the brackets apart, fifteen seconds or so, and the robot picks again, 5."
-    expect: {steps: [human, reattempt], agents: [arm_B2, arm_B1, tech_X], redo: true}
+    expect: {steps: [human, reattempt], agents: [arm_B2, arm_B1, tech_X]}
 
   - name: frame swinging on the hooks
     category: motion
@@ -199,7 +200,7 @@ scenarios:
     agent: arm_A1
     description: "the frame swung on the cart hooks as the robot closed in, and arm_A1 entered its own protective stop zone"
     instruction: "Send arm_A1 home, about six seconds, and while it's going tech_A steadies the frame on the cart, ten seconds. Then the robot picks it again, nine."
-    expect: {steps: [human, reattempt], agents: [arm_A1, tech_A, tech_X], redo: true}
+    expect: {steps: [human, reattempt], agents: [arm_A1, tech_A, tech_X]}
 
 
   # ---- part: a part is defective; it is repaired or exchanged (mend derives what must come off first)
@@ -211,7 +212,7 @@ scenarios:
     part: rear_axle
     description: "putting the chain on, tech_C sees two chipped teeth on the rear axle sprocket"
     instruction: "Swap the sprocket, not the whole axle. The repair-bay tech unbolts the chipped one, 25 s-ish, and bolts a new sprocket on, say 35."
-    expect: {steps: [remove, replace], agents: [tech_X, tech_C, arm_C1, agv], redo: true}
+    expect: {steps: [remove, replace], agents: [tech_X, tech_C, arm_C1, agv]}
 
   - name: upper cover tab warped
     category: part
@@ -221,7 +222,7 @@ scenarios:
     part: body_panels
     description: a mounting tab of the upper cover is warped and the cover will not sit flush
     instruction: "Bin that cover, it's warped. tech_L lifts it back off, six seconds, and the roaming tech brings a new one up from stores, about a minute; tech_L puts it on like normal."
-    expect: {steps: [remove, human], agents: [tech_L, tech_X, agv], redo: true}
+    expect: {steps: [remove, human], agents: [tech_L, tech_X, agv]}
 
   - name: right shock reservoir dented
     category: part
@@ -231,7 +232,7 @@ scenarios:
     part: rear_suspension
     description: the pick camera shows a dent in the reservoir of the right rear shock
     instruction: "That right shock is junk. The D robot on the right drops it in the scrap bin, 4 s, and picks a fresh one off the rack, same 6 s as always."
-    expect: {agents: [arm_D2, arm_D1, tech_X, agv], agents_not: [arm_C1], redo: true}
+    expect: {agents: [arm_D2, arm_D1, tech_X, agv], agents_not: [arm_C1]}
 
   - name: starter terminal crushed
     category: part
@@ -241,7 +242,7 @@ scenarios:
     part: wiring_harness
     description: the ring terminal on the starter lead is crushed flat and will not go over the stud
     instruction: "Cut the crushed terminal off the starter lead and crimp a new one on: the wiring tech, about 25 s all in. Then he plugs it in."
-    expect: {steps: [human], agents: [tech_I, tech_X], agents_not: [arm_I1, tech_H], redo: true}
+    expect: {steps: [human], agents: [tech_I, tech_X], agents_not: [arm_I1, tech_H]}
 
   - name: rear brake hose chafed
     category: part
@@ -251,7 +252,7 @@ scenarios:
     part: brake_system
     description: the brake test shows a soft rear brake; the rear brake hose is chafed through its cover
     instruction: "The rear brake hose is chafed through, it gets changed. tech_X takes the old hose out, forty seconds, puts a new one in, a minute, and then the brakes get tested again."
-    expect: {steps: [remove, replace], agents: [tech_X, tech_L, agv, arm_G1, arm_G2], redo: true}
+    expect: {steps: [remove, replace], agents: [tech_X, tech_L, agv, arm_G1, arm_G2]}
 
   - name: A-arm ball joint boot torn
     category: part
@@ -261,7 +262,7 @@ scenarios:
     part: front_suspension
     description: the rubber boot of the right A-arm ball joint is torn; grease is showing
     instruction: "The robot lifts the right A-arm back out, 6 s, and the E technician puts a new boot on the ball joint at the bench, forty-five seconds or so; then it goes in as usual."
-    expect: {steps: [remove, human], agents: [arm_E1, tech_E, tech_X, agv], redo: true}
+    expect: {steps: [remove, human], agents: [arm_E1, tech_E, tech_X, agv]}
 
 
   # ---- misc: the cell, a tool or the surroundings stop the work
@@ -272,7 +273,7 @@ scenarios:
     agent: arm_C1
     description: "someone left the chain hoist hanging inside the drive-train robot's reach and its zone monitor stopped it"
     instruction: "arm_C1 holds until the repair tech has swung the hoist back to its bay, forty seconds or thereabouts; after that it grabs the rear axle again."
-    expect: {steps: [human, reattempt], agents: [tech_X, arm_C1, tech_C], redo: true}
+    expect: {steps: [human, reattempt], agents: [tech_X, arm_C1, tech_C]}
 
   - name: fuel vapour alarm at H
     category: misc
@@ -281,7 +282,7 @@ scenarios:
     agent: tech_H
     description: the fuel-vapour detector at station H alarms; the extraction fans run up
     instruction: "The sniffer at H went off. tech_H steps back and waits for the fans to clear it, call it three minutes, then carries on strapping the tank down."
-    expect: {steps: [wait, reattempt], agents: [tech_H, arm_H1, tech_X], redo: true}
+    expect: {steps: [wait, reattempt], agents: [tech_H, arm_H1, tech_X]}
 
   - name: brake fluid drum empty
     category: misc
@@ -290,7 +291,7 @@ scenarios:
     agent: arm_G1
     description: "the bleeding unit sucks air: the brake fluid drum at station G has run dry"
     instruction: "Drum's empty. The bleeding robot sits tight while the repair tech fetches a new drum from stores, about four minutes, then it bleeds the brakes start to finish."
-    expect: {steps: [human, reattempt], agents: [tech_X, arm_G1, arm_G2], redo: true}
+    expect: {steps: [human, reattempt], agents: [tech_X, arm_G1, arm_G2]}
 
   - name: loose nut in the wheel cell
     category: misc
@@ -299,7 +300,7 @@ scenarios:
     agent: arm_J1
     description: a wheel nut fell off the feeder and rolled into the robot zone at station J; the zone scanner stopped both arms
     instruction: "A wheel nut rolled into the J robot zone. Both robots freeze till the repair-bay tech has picked it up off the floor, thirty seconds or so, then the front robot puts the front left wheel on again."
-    expect: {steps: [human, reattempt], agents: [tech_X, arm_J1, arm_J2], redo: true}
+    expect: {steps: [human, reattempt], agents: [tech_X, arm_J1, arm_J2]}
 
   - name: brake rig not zeroed
     category: misc
@@ -308,7 +309,7 @@ scenarios:
     agent: tech_L
     description: "the roller brake tester at station L refuses to start: its daily zero has not been done"
     instruction: "The brake rig at L won't run until it's been zeroed for the day. tech_L zeroes it, twenty seconds about, and does the brake test over."
-    expect: {steps: [human, reattempt], agents: [tech_L, tech_X], redo: true}
+    expect: {steps: [human, reattempt], agents: [tech_L, tech_X]}
 
   - name: aisle closed for a truck
     category: misc
@@ -317,4 +318,4 @@ scenarios:
     agent: agv
     description: "a delivery truck is being unloaded across the aisle between stations H and I; the forklift blocks the platform's path"
     instruction: "They're unloading a truck across the aisle between H and I. The platform sits where it is till the forklift is gone, around four minutes, then takes the chassis on to I."
-    expect: {steps: [wait], agents: [agv, tech_X], redo: true}
+    expect: {steps: [wait], agents: [agv, tech_X]}

@@ -19,6 +19,7 @@ suite: atv line held-back contingencies
 cell: ../cells/atv.yaml
 requirements: atv-heldout-requirements.yaml
 negatives: atv-negative/manifest.yaml
+positives: atv-positive/manifest.yaml
 seeds:
   - ../repository/atv_agent_agv_battery_low.py
   - ../repository/atv_agent_arm_C1_fault.py

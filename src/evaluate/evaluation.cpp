@@ -120,7 +120,8 @@ class ScenarioRun {
     if (out_.route == execute::ApprovalRoute::repository)  // applied without review: judged here
       for (auto& f : judge_procedure(s_, detected_cell_, detected_state_, h.procedures.front(), options_.validate))
         out_.findings.push_back("the stored procedure: " + f);
-    for (auto& f : judge_recovery(h, result->makespan)) out_.findings.push_back(std::move(f));
+    if (result->complete)
+      for (auto& f : judge_recovery(h, result->makespan)) out_.findings.push_back(std::move(f));
     for (auto& f : execute::check_run(*result, trace.events)) out_.findings.push_back("the run: " + f);
     human_run(h);
     if (options_.samples > 0) out_.spread = execute::makespan_distribution(h.after, options_.samples, options_.seed);

@@ -313,6 +313,10 @@ bool has_step(const std::vector<Act>& acts, const procedure::Procedure& p, StepK
         const auto agent = a.agent && !a.actions.contains(StepKind::reassign) ? cell.find_agent(*a.agent) : std::nullopt;
         return agent && cell.agent(*agent).kind == model::AgentKind::human;
       });
+    case StepKind::retreat:  // going to the home position takes the arm away too
+      return std::ranges::any_of(acts, [](const Act& a) {
+        return a.actions.contains(StepKind::retreat) || a.actions.contains(StepKind::home);
+      });
     default: return std::ranges::any_of(acts, [&](const Act& a) { return a.actions.contains(kind); });
   }
 }

@@ -29,7 +29,7 @@ std::expected<JudgedCase, model::Error> judge_in_situ(const model::JudgeCase& c,
   if (!out.inapplicable.empty()) return out;
   if (result->handled.empty())
     out.findings.push_back(result->stopped.empty() ? "the contingency was not handled" : "the run: " + result->stopped);
-  else
+  else if (result->complete)
     for (auto& f : judge_recovery(result->handled.front(), result->makespan)) out.findings.push_back(std::move(f));
   return out;
 }

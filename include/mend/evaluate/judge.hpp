@@ -34,7 +34,7 @@ namespace mend::evaluate {
                                                        const procedure::ValidateOptions& validate = {});
 
 // The recovery's findings: the recovered line cannot end sooner than the plan in force before the
-// contingency (`makespan` is when the run's last task ended).
+// contingency (`makespan` is when the last task of a complete run ended).
 [[nodiscard]] std::vector<std::string> judge_recovery(const execute::HandledContingency& handled, double makespan);
 
 }  // namespace mend::evaluate
