@@ -294,7 +294,7 @@ std::vector<Act> acts_of(const procedure::Procedure& p, const Reader& reader) {
 std::string seconds(double s) { return model::format_number(s, s < 10 ? 1 : 0) + " s"; }
 
 std::string range_text(const model::SecondsRange& r) {
-  return model::format_number(r.lo, 1) + " to " + model::format_number(r.hi, 1) + " s";
+  return model::format_number(r.lo) + " to " + model::format_number(r.hi) + " s";
 }
 
 std::string agents_text(const std::vector<std::string>& agents) {
@@ -335,9 +335,9 @@ void check_required(const model::RequiredAction& r, const std::vector<Act>& acts
     if (r.no_return && (*it)->until)
       findings.push_back("it has " + r.object + " back at " + seconds(*(*it)->until) + ", but no return is expected");
     if (r.until && !(*it)->until)
-      findings.push_back("it gives " + r.object + " no return time; expected between " + range_text(*r.until));
+      findings.push_back("it gives " + r.object + " no return time; expected " + range_text(*r.until));
     else if (r.until && !r.until->contains(*(*it)->until))
-      findings.push_back("it has " + r.object + " back at " + seconds(*(*it)->until) + "; expected between " +
+      findings.push_back("it has " + r.object + " back at " + seconds(*(*it)->until) + "; expected " +
                          range_text(*r.until));
     return;
   }

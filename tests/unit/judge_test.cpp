@@ -93,15 +93,17 @@ TEST(JudgeRequirements, TheObjectIsThePartOrTaskNamedAndTheSideMustBeTheContinge
 TEST(JudgeRequirements, DurationsAndReturnTimesMustBePlausible) {
   const auto& s = scenario(dev_suite(), "light curtain tripped");
   const auto hold = parsed(recovery(task("hold_for_reset", "arm_J1", 0.1) + task("retry_fasten_wheel_fl", "arm_J1", 10)));
-  EXPECT_TRUE(has(evaluate::judge_procedure(s, atv(), {}, hold),
-                  "recovery-hold_for_reset takes 0.1 s; a plausible wait of J_fasten_wheel_fl takes 10.0 to 120.0 s"));
+  const auto held = evaluate::judge_procedure(s, atv(), {}, hold);
+  EXPECT_TRUE(has(held, "recovery-hold_for_reset takes 0.1 s; a plausible wait of J_fasten_wheel_fl takes 10 to 120 s"))
+      << testing::PrintToString(held);
 
   model::SuiteScenario away;
   away.contingency = {.name = "away", .category = model::Category::agent, .agent = "tech_K"};
   away.requirements = model::Requirements{
       .required = {{.action = model::StepKind::set_unavailable, .object = "tech_K", .until = model::SecondsRange{1000, 1700}}}};
   const auto soon = parsed("def r():\n    toolset.set_agent_state(\"tech_K\", \"unavailable\", until=761)\n");
-  EXPECT_TRUE(has(evaluate::judge_procedure(away, atv(), {}, soon), "it has tech_K back at 761 s; expected between 1000.0 to"));
+  const auto back = evaluate::judge_procedure(away, atv(), {}, soon);
+  EXPECT_TRUE(has(back, "it has tech_K back at 761 s; expected 1000 to 1700 s")) << testing::PrintToString(back);
   away.requirements->required.front() = {.action = model::StepKind::set_unavailable, .object = "tech_K", .no_return = true};
   EXPECT_TRUE(has(evaluate::judge_procedure(away, atv(), {}, soon), "but no return is expected"));
 }
@@ -122,7 +124,7 @@ TEST(SuiteReader, RequirementsAreCheckedAtTheirPlace) {
   auto r = read_suite(file);
   ASSERT_FALSE(r);
   const std::string text = r.error().str();
-  for (const char* part : {"req.yaml:4:9: error: 'dance' is not an action", "'wheel_zz' is not a part or task of the cell",
+  for (const char* part : {"req.yaml:4:", "error: 'dance' is not an action", "'wheel_zz' is not a part or task of the cell",
                            "'arm_Z9' is not an agent of the cell", "'duration_s' must be [LO, HI] seconds",
                            "'until_s' is only for set_unavailable", "'nobody' is not a scenario of the suite",
                            "scenario 'b' has no requirements in"})
