@@ -106,7 +106,7 @@ class Reader {
 
   model::Expectation expectation(const Value& v, const model::Cell& cell) {
     model::Expectation e;
-    if (!is_map(v, "'expect'", "write expect: {steps: [reattempt], redo: true}")) return e;
+    if (!is_map(v, "'expect'", "write expect: {steps: [reattempt], agents: [tech_C]}")) return e;
     known(v, expect_keys, "'expect'");
     if (const Value* steps = v.find("steps")) {
       if (!steps->is_sequence())
