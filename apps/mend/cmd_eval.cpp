@@ -9,6 +9,7 @@
 #include "seconds_option.hpp"
 
 #include <mend/evaluate/evaluation.hpp>
+#include <mend/evaluate/judge_check.hpp>
 #include <mend/evaluate/summary.hpp>
 #include <mend/usecase/cell_input.hpp>
 #include <mend/usecase/eval_report.hpp>
@@ -233,6 +234,43 @@ void print_text(const EvalArgs& a, const std::vector<evaluate::SplitEvaluation>&
   if (!a.report.empty()) std::cout << "\nreport: " << a.report << "\n";
 }
 
+// The judge's own check (docs/eval.md): run when the suite names a negative set.
+std::expected<std::optional<evaluate::JudgeCheck>, model::Error> judge_check(const model::Suite& suite,
+                                                                             const model::Cell& cell,
+                                                                             const evaluate::EvalOptions& options) {
+  if (std::ranges::none_of(suite.judge_cases, [](const model::JudgeCase& c) { return !c.correct; }))
+    return std::nullopt;
+  auto cases = suite.judge_cases;
+  for (auto& c : evaluate::seed_cases(suite)) cases.push_back(std::move(c));
+  return evaluate::check_judge(suite, cell, cases, options);
+}
+
+report::Json judge_check_json(const evaluate::JudgeCheck& j) {
+  report::Json cases = report::Json::array();
+  for (const auto& c : j.cases)
+    cases.push_back({{"file", c.judge_case.file.filename().string()}, {"scenario", c.judge_case.scenario},
+                     {"correct", c.judge_case.correct}, {"rejected", c.rejected()}, {"findings", c.findings},
+                     {"inapplicable", c.inapplicable}});
+  return {{"negatives", j.negatives}, {"negatives_rejected", j.negatives_rejected}, {"positives", j.positives},
+          {"positives_accepted", j.positives_accepted}, {"inapplicable", j.inapplicable},
+          {"precision", j.precision()}, {"recall", j.recall()},
+          {"cases", cases}};
+}
+
+void print_judge_check(std::ostream& out, const std::string& suite, const evaluate::JudgeCheck& j) {
+  out << "\nThe judge on known procedures of " << suite << ": " << j.negatives_rejected << " of " << j.negatives
+      << " wrong ones rejected (recall " << format_number(j.recall(), 2) << "), " << j.positives_accepted << " of "
+      << j.positives << " correct ones accepted (precision " << format_number(j.precision(), 2) << ")\n";
+  for (const auto& c : j.cases)
+    if (!c.inapplicable.empty())
+      out << "  not counted, it does not apply at " << format_number(c.judge_case.at) << " s: "
+          << c.judge_case.file.filename().string() << " ('" << c.judge_case.scenario << "'): " << c.inapplicable << "\n";
+    else if (!c.right())
+      out << "  " << (c.judge_case.correct ? "correct but rejected: " : "wrong but accepted: ")
+          << c.judge_case.file.filename().string() << " ('" << c.judge_case.scenario << "')"
+          << (c.findings.empty() ? std::string() : ": " + c.findings.front()) << "\n";
+}
+
 // A suite with its cell, keeping only the categories --only names.
 struct LoadedSuite {
   std::string file;
@@ -255,10 +293,14 @@ std::expected<LoadedSuite, model::Error> load_suite(const std::string& file, con
   });
   if (!suite) return std::unexpected(suite.error());
   out.suite = std::move(*suite);
-  if (!a.only.empty())
+  if (!a.only.empty()) {
     std::erase_if(out.suite.scenarios, [&](const model::SuiteScenario& s) {
       return std::ranges::find(a.only, std::string(model::to_string(*s.contingency.category))) == a.only.end();
     });
+    std::erase_if(out.suite.judge_cases, [&](const model::JudgeCase& c) {
+      return std::ranges::find(out.suite.scenarios, c.scenario, &model::SuiteScenario::name) == out.suite.scenarios.end();
+    });
+  }
   return out;
 }
 
@@ -339,10 +381,24 @@ int run(const EvalArgs& a, const GlobalOptions& global) {
                                          {a.suites.front(), suites.front().suite.cell});
         !written)
       return report_error(a.report, written.error(), a.json);
+  // The judge's own check, for each suite that names a negative set.
+  std::vector<std::optional<evaluate::JudgeCheck>> judged;
+  for (const auto& loaded : suites) {
+    auto checked = judge_check(loaded.suite, loaded.cell->cell, options);
+    if (!checked) return report_error(loaded.file, checked.error(), a.json);
+    judged.push_back(std::move(*checked));
+  }
   const bool interrupted = std::ranges::any_of(splits, &evaluate::SplitEvaluation::interrupted);
   const int code = interrupted ? Exit::problems : Exit::ok;
-  if (a.json) return print_json(evaluation_json(splits, summary, options), code);
+  if (a.json) {
+    report::Json json = evaluation_json(splits, summary, options);
+    for (std::size_t i = 0; i < json["splits"].size() && i < judged.size(); ++i)
+      if (judged[i]) json["splits"][i]["judge"] = judge_check_json(*judged[i]);
+    return print_json(json, code);
+  }
   print_text(a, splits, summary);
+  for (std::size_t i = 0; i < judged.size(); ++i)
+    if (judged[i]) print_judge_check(std::cout, suites[i].file, *judged[i]);
   return code;
 }
 

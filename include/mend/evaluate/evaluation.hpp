@@ -116,6 +116,10 @@ struct Evaluation {
   bool interrupted = false;
 };
 
+// How `mend eval` runs a scenario: the options of each of its runs, and its one event.
+[[nodiscard]] execute::RunOptions run_options(const EvalOptions& options);
+[[nodiscard]] model::Scenario scenario_of(const model::SuiteScenario& scenario);
+
 // The suite's seed procedures, read once: the shared `seeds:` and each scenario's own, by file.
 struct SeedSet {
   std::vector<std::pair<std::filesystem::path, std::vector<repository::FileProcedure>>> files;
