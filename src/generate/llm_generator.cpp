@@ -115,8 +115,10 @@ std::expected<Proposal, model::Error> LlmGenerator::generate(const Request& requ
                     .grammar = prompt.grammar,
                     .json_schema = prompt.json_schema,
                     .schema_name = "procedure"};
-  // Held to the ops schema, the model can only write ops JSON, so the prompt asks for that instead of code.
-  const bool ops_answer = llm::effective_constraint(chat, client_.config()) == llm::Constraint::json_schema;
+  // Held to the ops schema, the model can only write ops JSON, so the prompt asks for that instead of code. The
+  // tree's schema is the tree's own: its prompt stays as it is.
+  const bool ops_answer = format_ != LlmFormat::tree &&
+                          llm::effective_constraint(chat, client_.config()) == llm::Constraint::json_schema;
   if (ops_answer) {
     prompt = build_prompt(request, format_, {.ops_answer = true, .max_htn_lines = options_.max_htn_lines});
     chat.messages = prompt.messages;
@@ -160,6 +162,7 @@ std::expected<Proposal, model::Error> LlmGenerator::generate(const Request& requ
       problems = reading.problems;
       for (const auto& n : reading.notes) add_detail(a, n);
       if (!reading.valid.empty()) {
+        out.valid_at_round = round;
         for (auto& c : reading.valid) {
           c.attempt = out.attempts.size();
           found.push_back(std::move(c));

@@ -345,69 +345,79 @@ std::string gbnf_grammar(const Vocabulary& v) {
   return g;
 }
 
+namespace {
+
+using nlohmann::ordered_json;
+
+// The pieces the ops and tree schemas share, closed to one vocabulary.
+struct SchemaParts {
+  explicit SchemaParts(const Vocabulary& v) : v(v) {
+    parents = v.parents;
+    parents.insert(parents.end(), v.composite_ids.begin(), v.composite_ids.end());
+    for (const auto& [task, agent] : v.agent_models) {
+      if (std::ranges::find(model_tasks, task) == model_tasks.end()) model_tasks.push_back(task);
+      if (std::ranges::find(model_agents, agent) == model_agents.end()) model_agents.push_back(agent);
+    }
+    state_agents = v.may_become_unavailable;
+    for (const auto& agent : v.may_become_available)
+      if (std::ranges::find(state_agents, agent) == state_agents.end()) state_agents.push_back(agent);
+  }
+  static ordered_json one_of(const std::vector<std::string>& ids) { return {{"enum", ids}}; }
+  static ordered_json seconds() { return {{"type", "number"}, {"exclusiveMinimum", 0}, {"maximum", 9999}}; }
+  [[nodiscard]] ordered_json task_id(const std::vector<std::string>& verbs) const {
+    return {{"type", "string"},
+            {"pattern", "^" + v.task_prefix + "(" + join(verbs, "|") + ")(_[a-z0-9]{1,12}){0,3}_[0-9]{1,12}$"}};
+  }
+  // The properties of an agent model and of an agent state, `extra` first (the ops syntax's "op").
+  [[nodiscard]] ordered_json agent_model(ordered_json extra) const {
+    extra["task"] = one_of(model_tasks);
+    extra["agent"] = one_of(model_agents);
+    extra["duration"] = seconds();
+    return extra;
+  }
+  [[nodiscard]] ordered_json agent_state(ordered_json extra) const {
+    extra["agent"] = one_of(state_agents);
+    extra["state"] = {{"enum", {"available", "unavailable"}}};
+    return extra;
+  }
+  static ordered_json object(ordered_json properties, ordered_json required) {
+    return {{"type", "object"}, {"properties", std::move(properties)}, {"required", std::move(required)},
+            {"additionalProperties", false}};
+  }
+
+  const Vocabulary& v;
+  std::vector<std::string> parents, model_tasks, model_agents, state_agents;
+};
+
+}  // namespace
+
 std::string ops_json_schema(const Vocabulary& v) {
-  using nlohmann::ordered_json;
-  const auto one_of_ids = [](const std::vector<std::string>& ids) { return ordered_json{{"enum", ids}}; };
-  std::vector<std::string> parents = v.parents;
-  parents.insert(parents.end(), v.composite_ids.begin(), v.composite_ids.end());
-  const ordered_json seconds = {{"type", "number"}, {"exclusiveMinimum", 0}, {"maximum", 9999}};
-  const auto verbs_pattern = [&](const std::vector<std::string>& verbs) {
-    return "^" + v.task_prefix + "(" + join(verbs, "|") + ")(_[a-z0-9]{1,12}){0,3}_[0-9]{1,12}$";
-  };
+  const SchemaParts parts(v);
+  const ordered_json add_node = {{"op", {{"const", "add_node"}}}, {"parent", SchemaParts::one_of(parts.parents)}};
   ordered_json items = ordered_json::array();
   const auto atomic = [&](const std::vector<std::string>& verbs, const std::vector<std::string>& agents) {
-    const std::string pattern = verbs_pattern(verbs);
-    return ordered_json{
-        {"type", "object"},
-        {"properties",
-         {{"op", {{"const", "add_node"}}},
-          {"parent", one_of_ids(parents)},
-          {"id", {{"type", "string"}, {"pattern", pattern}}},
-          {"type", {{"const", "atomic"}}},
-          {"agent", one_of_ids(agents)},
-          {"duration", seconds}}},
-        {"required", v.planning_node ? ordered_json{"op", "id", "type", "agent", "duration"}
-                                     : ordered_json{"op", "parent", "id", "type", "agent", "duration"}},
-        {"additionalProperties", false}};
+    ordered_json properties = add_node;
+    properties["id"] = parts.task_id(verbs);
+    properties["type"] = {{"const", "atomic"}};
+    properties["agent"] = SchemaParts::one_of(agents);
+    properties["duration"] = SchemaParts::seconds();
+    return SchemaParts::object(properties, v.planning_node ? ordered_json{"op", "id", "type", "agent", "duration"}
+                                                           : ordered_json{"op", "parent", "id", "type", "agent", "duration"});
   };
   if (!v.agents.empty()) {
     items.push_back(atomic(v.verbs, v.agents));
     if (!v.movers.empty()) items.push_back(atomic(v.transport_verbs, v.movers));
-    items.push_back({{"type", "object"},
-                     {"properties",
-                      {{"op", {{"const", "add_node"}}},
-                       {"parent", one_of_ids(parents)},
-                       {"id", one_of_ids(v.composite_ids)},
-                       {"type", {{"enum", {"sequential", "parallel", "independent"}}}}}},
-                     {"required", {"op", "id", "type"}},
-                     {"additionalProperties", false}});
+    ordered_json properties = add_node;
+    properties["id"] = SchemaParts::one_of(v.composite_ids);
+    properties["type"] = {{"enum", {"sequential", "parallel", "independent"}}};
+    items.push_back(SchemaParts::object(properties, {"op", "id", "type"}));
   }
-  if (!v.agent_models.empty()) {
-    std::vector<std::string> tasks, agents;
-    for (const auto& [task, agent] : v.agent_models) {
-      if (std::ranges::find(tasks, task) == tasks.end()) tasks.push_back(task);
-      if (std::ranges::find(agents, agent) == agents.end()) agents.push_back(agent);
-    }
-    items.push_back({{"type", "object"},
-                     {"properties",
-                      {{"op", {{"const", "add_agent_model"}}},
-                       {"task", one_of_ids(tasks)},
-                       {"agent", one_of_ids(agents)},
-                       {"duration", seconds}}},
-                     {"required", {"op", "task", "agent", "duration"}},
-                     {"additionalProperties", false}});
-  }
-  std::vector<std::string> state_agents = v.may_become_unavailable;
-  for (const auto& agent : v.may_become_available)
-    if (std::ranges::find(state_agents, agent) == state_agents.end()) state_agents.push_back(agent);
-  if (!state_agents.empty())
-    items.push_back({{"type", "object"},
-                     {"properties",
-                      {{"op", {{"const", "set_agent_state"}}},
-                       {"agent", one_of_ids(state_agents)},
-                       {"state", {{"enum", {"available", "unavailable"}}}}}},
-                     {"required", {"op", "agent", "state"}},
-                     {"additionalProperties", false}});
+  if (!v.agent_models.empty())
+    items.push_back(SchemaParts::object(parts.agent_model({{"op", {{"const", "add_agent_model"}}}}),
+                                        {"op", "task", "agent", "duration"}));
+  if (!parts.state_agents.empty())
+    items.push_back(
+        SchemaParts::object(parts.agent_state({{"op", {{"const", "set_agent_state"}}}}), {"op", "agent", "state"}));
   ordered_json schema = {
       {"$schema", "https://json-schema.org/draft/2020-12/schema"},
       {"title", "mend contingency handling procedure for one cell and contingency (ops syntax)"},
@@ -417,6 +427,57 @@ std::string ops_json_schema(const Vocabulary& v) {
         {"operations", {{"type", "array"}, {"minItems", 1}, {"maxItems", 64}, {"items", {{"oneOf", items}}}}}}},
       {"required", {"name", "operations"}},
       {"additionalProperties", false}};
+  return schema.dump(2) + "\n";
+}
+
+std::string tree_json_schema(const Vocabulary& v) {
+  const SchemaParts parts(v);
+  // A node of the policy: an atomic task, or a composite node with the vocabulary's ids and children of either
+  // kind. A top node may name its parent; a nested one is under the node it is written in.
+  const auto nodes = [&](bool top) {
+    ordered_json kinds = ordered_json::array();
+    const auto with_parent = [&](ordered_json properties) {
+      if (top) properties["parent"] = SchemaParts::one_of(parts.parents);
+      return properties;
+    };
+    const auto atomic = [&](const std::vector<std::string>& verbs, const std::vector<std::string>& agents) {
+      return SchemaParts::object(with_parent({{"id", parts.task_id(verbs)},
+                                              {"type", {{"const", "atomic"}}},
+                                              {"agent", SchemaParts::one_of(agents)},
+                                              {"duration", SchemaParts::seconds()}}),
+                                 {"id", "type", "agent", "duration"});
+    };
+    kinds.push_back(atomic(v.verbs, v.agents));
+    if (!v.movers.empty()) kinds.push_back(atomic(v.transport_verbs, v.movers));
+    kinds.push_back(SchemaParts::object(
+        with_parent({{"id", SchemaParts::one_of(v.composite_ids)},
+                     {"type", {{"enum", {"sequential", "parallel", "independent"}}}},
+                     {"children",
+                      {{"type", "array"}, {"minItems", 1}, {"maxItems", v.max_node_lines}, {"items", {{"$ref", "#/$defs/node"}}}}}}),
+        {"id", "type", "children"}));
+    return ordered_json{{"anyOf", kinds}};
+  };
+  ordered_json entry = {{"policy", v.agents.empty() ? ordered_json{{"type", "array"}, {"maxItems", 0}}
+                                                    : ordered_json{{"$ref", "#/$defs/top"}}}};
+  if (!v.agent_models.empty())
+    entry["agent_models"] = {{"type", "array"},
+                             {"maxItems", v.agent_models.size()},
+                             {"items", SchemaParts::object(parts.agent_model({}), {"task", "agent", "duration"})}};
+  if (!parts.state_agents.empty()) {
+    ordered_json state = parts.agent_state({});
+    state["until"] = SchemaParts::seconds();
+    entry["agent_states"] = {{"type", "array"},
+                             {"maxItems", parts.state_agents.size()},
+                             {"items", SchemaParts::object(state, {"agent", "state"})}};
+  }
+  ordered_json schema = {
+      {"$schema", "https://json-schema.org/draft/2020-12/schema"},
+      {"title", "mend contingency handling procedure for one cell and contingency (tree syntax)"},
+      {"type", "object"},
+      {"properties", {{v.function_name, SchemaParts::object(entry, {"policy"})}}},
+      {"required", {v.function_name}},
+      {"additionalProperties", false}};
+  if (!v.agents.empty()) schema["$defs"] = {{"top", nodes(true)}, {"node", nodes(false)}};
   return schema.dump(2) + "\n";
 }
 

@@ -5,6 +5,7 @@
 #include "cli_support.hpp"
 
 #include <chrono>
+#include <fstream>
 #include <functional>
 #include <iostream>
 
@@ -123,6 +124,43 @@ TEST(ProposeLlm, ShowPromptPrintsThePromptAndItsSizeWithoutARequest) {
   EXPECT_TRUE(contains(r.out, "[user]\n## Primitives")) << r.out.substr(0, 400);
   EXPECT_TRUE(contains(r.out, "characters in 2 messages")) << r.out.substr(r.out.size() - 300);
   EXPECT_TRUE(c.server.requests().empty());
+}
+
+// The engine leak of the ATV suite (examples/suites/atv.yaml: found at 880 s while the upper cover is screwed
+// on), with the seed repository's examples: the prompt stays within 6 000 characters in both formats, names the
+// failed node's ancestors and the planning node, and says what each agent does by the verbs of its tasks (not
+// by the station letter its task ids start with).
+TEST(ProposeLlm, TheAtvEngineLeakPromptFitsIn6000CharactersWithAncestorsAndVerbs) {
+  Cli c;
+  const auto contingency = c.dir.path / "engine_leak.yaml";
+  std::ofstream(contingency) << "name: engine leak\ncategory: part\nfailed: L_screw_upper_cover\nagent: tech_L\n"
+                                "part: engine\ndescription: oil drips from the engine crankcase gasket onto the skid plate\n";
+  for (const char* format : {"code", "tree"}) {
+    SCOPED_TRACE(format);
+    auto r = run_mend({"propose", example("atv.yaml"), "--at", "880", "--contingency", contingency.string(), "--repo",
+                       c.repo.string(), "--format", format, "--show-prompt", "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    MEND_ASSERT_JSON(j, parse_json(r));
+    const std::size_t characters = j.at("characters");
+    std::cout << "[prompt] atv engine leak at 880 s, " << format << ": " << characters << " characters\n";
+    EXPECT_LE(characters, 6000u);
+    const std::string prompt = j.at("prompt");
+    for (const char* part : {"\natv_line (sequential, 12 children, 94 tasks", "\n  station_L (sequential, 4 children",
+                             "\n    L_upper_cover (sequential)   <- planning_node\n",
+                             "\n      L_place_upper_cover (atomic: tech_L 14 s) [done]\n",
+                             "L_screw_upper_cover (atomic: tech_L 18 s) [failed]   <- the contingency was detected here",
+                             "- tech_X: human at station X (contingency cell): no task in the plan\n"})
+      EXPECT_TRUE(contains(prompt, part)) << part << "\n" << prompt;
+    const auto line_of = [&](const std::string& agent) {
+      const auto at = prompt.find("\n- " + agent + ": ");
+      return at == std::string::npos ? std::string() : prompt.substr(at + 1, prompt.find('\n', at + 1) - at - 1);
+    };
+    EXPECT_EQ(line_of("arm_A1"), "- arm_A1: robot at station A: clamp, mark, pick, place") << "verbs, not station letters";
+    EXPECT_EQ(line_of("tech_L"), "- tech_L: human at station L: fill, inspect, label, place, screw, test");
+    EXPECT_EQ(line_of("agv"), "- agv: mobile: exit, transfer") << "past the station letter and the agent's own name";
+    EXPECT_FALSE(contains(prompt, "station_A (")) << "stations the procedure does not touch are only counted";
+    EXPECT_FALSE(j.at("json_schema").get<std::string>().empty()) << "each format has its constraint";
+  }
 }
 
 TEST(ProposeLlm, InstructAsksForLanguageToCode) {

@@ -105,6 +105,8 @@ TEST(LlmGenerator, CleanCodeIsOneValidAttemptSentWithTheCellGrammar) {
   EXPECT_NE(grammar.find("recovery_screw_not_found"), std::string::npos) << "the grammar is the cell's own";
   EXPECT_NE(grammar.find("r2"), std::string::npos) << grammar.substr(0, 2000);
   EXPECT_EQ(a.prompt.find("[system]"), 0u);
+  EXPECT_TRUE(p.first_answer_valid());
+  EXPECT_EQ(p.valid_at_round, 0);
   expect_no_key(p);
 }
 
@@ -157,6 +159,8 @@ TEST(LlmGenerator, ARepairRoundSendsTheProblemsAndTheLastAnswerBack) {
   EXPECT_EQ(p.attempts[1].repair_round, 1);
   EXPECT_EQ(p.candidates[0].attempt, 1u);
   EXPECT_LT(p.candidates[0].score, 0.9) << "a repaired answer is trusted a little less";
+  EXPECT_FALSE(p.first_answer_valid()) << "valid only after a repair round";
+  EXPECT_EQ(p.valid_at_round, 1);
   const json second = s.request_body(1);
   ASSERT_EQ(second["messages"].size(), 4u);
   EXPECT_EQ(second["messages"][2]["role"], "assistant");
@@ -198,6 +202,7 @@ TEST(LlmGenerator, AnswersThatNeverValidateFallBackToTheCaseBasedGenerator) {
   EXPECT_NE(test::notes_of(p).find("llm-code gave no procedure (no valid procedure after 3 request(s)"),
             std::string::npos)
       << test::notes_of(p);
+  EXPECT_FALSE(p.valid_at_round.has_value()) << "the fallback's candidates are no valid answer of the model";
 }
 
 TEST(LlmGenerator, WithoutAFallbackNoValidAnswerIsNoConfidentProcedure) {
@@ -304,10 +309,39 @@ TEST(LlmGenerator, TheTreeBaselineReadsJsonAndPythonDictionaries) {
     EXPECT_EQ(p.attempts[0].generator, "llm-tree");
     EXPECT_EQ(test::atomic_tasks(p.candidates[0].procedure).size(), 2u);
     const json body = s.request_body(0);
-    EXPECT_FALSE(body.contains("grammar")) << "the baseline is unconstrained";
+    EXPECT_FALSE(body.contains("grammar")) << "the code grammar is not the tree's";
     const std::string user = body["messages"][1]["content"];
     EXPECT_NE(user.find("\"policy\""), std::string::npos) << "examples are shown as trees";
     EXPECT_EQ(user.find("def recovery_"), std::string::npos) << "and not as code";
+  }
+}
+
+// The tree is held to a constraint of its own, as the code is to its grammar: the cell-specific tree schema,
+// sent as response_format (the loopback server is no OpenAI and the tree has no GBNF, so auto picks the schema),
+// and the prompt still asks for a tree, not for ops JSON.
+TEST(LlmGenerator, TheTreeIsSentWithItsOwnCellSpecificSchema) {
+  for (auto constraint : {llm::Constraint::automatic, llm::Constraint::json_schema}) {
+    Loopback s(constraint);
+    s.server.answer(recorded("tree.md"));
+    const auto p = s.run(LlmFormat::tree);
+    ASSERT_TRUE(p.confident()) << test::notes_of(p);
+    const json body = s.request_body(0);
+    ASSERT_TRUE(body.contains("response_format")) << body.dump().substr(0, 400);
+    EXPECT_EQ(body["response_format"]["type"], "json_schema");
+    const json& schema = body["response_format"]["json_schema"]["schema"];
+    EXPECT_NE(schema.value("title", "").find("tree syntax"), std::string::npos) << schema.dump().substr(0, 300);
+    EXPECT_EQ(schema["required"], json::array({"recovery_screw_not_found"}));
+    const json& entry = schema["properties"]["recovery_screw_not_found"];
+    EXPECT_EQ(entry["properties"]["policy"]["$ref"], "#/$defs/top");
+    // Agents and composite ids are the cell's and the contingency's own.
+    const std::string nodes = schema["$defs"]["node"].dump();
+    EXPECT_NE(nodes.find("\"r2\""), std::string::npos) << nodes.substr(0, 600);
+    EXPECT_NE(nodes.find("recovery-screw_not_found"), std::string::npos) << nodes.substr(0, 600);
+    EXPECT_NE(nodes.find("#/$defs/node"), std::string::npos) << "composite nodes nest";
+    const std::string user = body["messages"][1]["content"];
+    EXPECT_NE(user.find("one JSON dictionary"), std::string::npos);
+    EXPECT_EQ(user.find("\"op\": \"add_node\""), std::string::npos) << "no ops examples for the tree";
+    EXPECT_EQ(p.valid_at_round, 0);
   }
 }
 

@@ -65,7 +65,11 @@ struct Proposal {
   // Every try the generator made (LLM requests and repair rounds), in order, for the repository to keep.
   // Offline generators leave it empty: their candidates are their attempts.
   std::vector<model::Attempt> attempts;
+  // When a model was asked: the request whose answer first held a valid procedure, 0 for the first answer, n for
+  // the n-th repair round. Empty when no answer did (a fallback's candidates do not count) or no model was asked.
+  std::optional<int> valid_at_round;
   [[nodiscard]] bool confident() const { return !candidates.empty(); }
+  [[nodiscard]] bool first_answer_valid() const { return valid_at_round == 0; }
 };
 
 class Generator {

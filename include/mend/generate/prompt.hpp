@@ -1,10 +1,12 @@
 #pragma once
 // The prompts of the LLM generators (docs/generation.md, "LLM generators"), our own text built from a request:
-// the three primitives and what they do, the cell's agents with what each can do and the cell's rules (who may
-// move parts), the part of the HTN that matters (the path to the failed node, its parent's subtree in full, the
-// rest folded), the contingency, the k retrieved examples, and last what to answer: an empty function named
-// after the contingency (code), the same after the expert's instruction (language), or a dictionary of nodes
-// (tree, the paper's baseline). The cell-specific grammar and schema for the answer come with it.
+// the three primitives and what they do, the cell's agents with the verbs of the tasks each can do and the cell's
+// rules (who may move parts), the part of the HTN the procedure concerns (the failed node's ancestors, one line
+// each; the planning node's subtree with the failed node's in full and its siblings folded; the contingency
+// agent's other pending tasks), the contingency, the k retrieved examples, and last what to answer: an empty
+// function named after the contingency (code), the same after the expert's instruction (language), or a
+// dictionary of nodes (tree, the paper's baseline). The cell-specific constraint for the answer comes with it:
+// GBNF and ops JSON Schema for code and language, the tree JSON Schema for the tree.
 #include <mend/generate/generator.hpp>
 #include <mend/llm/chat.hpp>
 
@@ -29,7 +31,8 @@ struct Prompt {
   std::vector<llm::Message> messages;  // system, then user
   std::string function_name;           // the function (or the dictionary's procedure) the answer must hold
   std::string grammar;                 // cell-specific GBNF of the answer (code and language), else empty
-  std::string json_schema;             // cell-specific ops JSON Schema (code and language), else empty
+  // Cell-specific JSON Schema of the answer: of the ops syntax (code and language), of the tree (tree).
+  std::string json_schema;
   // Characters of every message's content: what is compared with the authors' ~30 000-character prompt.
   [[nodiscard]] std::size_t characters() const;
   // Every message under a "[role]" line: the text an attempt stores as its prompt.
@@ -40,7 +43,7 @@ struct PromptOptions {
   // The server is held to the ops JSON schema (the constraint sent is json-schema), so the answer is asked
   // for as an ops JSON object instead of code.
   bool ops_answer = false;
-  std::size_t max_htn_lines = 80;  // the HTN excerpt is cut (and says so) past this many lines
+  std::size_t max_htn_lines = 80;  // the task network is cut (and says so) past this many node lines
 };
 
 // The prompt for a request (check_request must have passed). Examples that do not parse are left out, and

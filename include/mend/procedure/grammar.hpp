@@ -60,4 +60,9 @@ struct Vocabulary {
 // order "added earlier" is left to validation, which JSON Schema cannot express).
 [[nodiscard]] std::string ops_json_schema(const Vocabulary&);
 
+// The JSON Schema of the tree procedures (the paper's dictionary baseline) the vocabulary allows: one object
+// with the single key function_name, its policy a node whose ids, verbs and agents are those of the ops
+// schema (composite nodes nest through $defs), and the agent models and agent states the vocabulary allows.
+[[nodiscard]] std::string tree_json_schema(const Vocabulary&);
+
 }  // namespace mend::procedure
