@@ -76,7 +76,11 @@ report::Json table_json(const Table& t) {
 
 report::Json scenario_json(const evaluate::ScenarioOutcome& o) {
   report::Json scored = report::Json::object();
-  for (const auto& [label, a] : o.scored) scored[label] = {{"success", a.success}, {"why", a.why}};
+  for (const auto& [label, a] : o.scored) {
+    scored[label] = {{"success", a.success}, {"why", a.why}};
+    if (a.first_answer_valid) scored[label]["first_answer_valid"] = *a.first_answer_valid;
+    if (a.valid_after_repair) scored[label]["valid_after_repair"] = *a.valid_after_repair;
+  }
   return {{"name", o.name}, {"category", model::to_string(o.category)}, {"seeded", o.seeded},
           {"success", o.success()}, {"route", evaluate::route_name(o)}, {"origin", o.origin},
           {"findings", o.findings}, {"scored", scored}, {"t_gen", o.t_gen}, {"t_gen_human", o.t_gen_human},
@@ -104,6 +108,7 @@ report::Json evaluation_json(const evaluate::Evaluation& e, const evaluate::Summ
           {"human_model", s.human_model},
           {"categories", categories},
           {"case_study", table_json(s.case_table)},
+          {"llm_answers", table_json(s.llm_answers)},
           {"scenarios", scenarios},
           {"diagnostics", report::Json::array()}};
 }
@@ -111,6 +116,7 @@ report::Json evaluation_json(const evaluate::Evaluation& e, const evaluate::Summ
 void print_text(const EvalArgs& a, const evaluate::Evaluation& e, const evaluate::Summary& s) {
   std::cout << "mend eval " << a.suite << ": " << s.notes.front() << "\n";
   print_table(std::cout, "Success per category (paper Fig. 9):", s.success);
+  if (!s.llm_answers.empty()) print_table(std::cout, "The models' answers, valid before and after repair rounds:", s.llm_answers);
   print_table(std::cout, "t_gen, until an accepted procedure exists, as a share of t (paper Table I):", s.t_gen);
   std::cout << "  " << s.human_model << "\n";
   print_table(std::cout, "t', the new makespan (paper Fig. 10):", s.makespan);

@@ -31,6 +31,11 @@ FirstAttempt score(const generate::Generator& generator, const generate::Request
                    const model::SuiteScenario& scenario) {
   auto proposal = generator.generate(request);
   if (!proposal) return {false, proposal.error().message};
+  FirstAttempt out;
+  if (!proposal->attempts.empty()) {
+    out.first_answer_valid = proposal->first_answer_valid();
+    out.valid_after_repair = proposal->valid_at_round.has_value();
+  }
   std::string why = proposal->candidates.empty() ? proposal->no_confident_reason : std::string();
   for (const auto& c : proposal->candidates) {
     if (!c.valid()) {
@@ -38,10 +43,14 @@ FirstAttempt score(const generate::Generator& generator, const generate::Request
       continue;
     }
     auto findings = judge_procedure(scenario, *request.cell, *request.state, c.procedure, request.validate);
-    if (findings.empty()) return {true, {}};
+    if (findings.empty()) {
+      out.success = true;
+      return out;
+    }
     if (why.empty()) why = findings.front();
   }
-  return {false, why.empty() ? "no candidate" : why};
+  out.why = why.empty() ? "no candidate" : why;
+  return out;
 }
 
 class ScenarioRun {

@@ -85,6 +85,25 @@ Table case_table(const Evaluation& e) {
   return t;
 }
 
+Table llm_answers_table(const Evaluation& e) {
+  Table t{{"generator", "scenarios asked", "first answer valid", "valid after repair rounds"}};
+  for (const auto& label : e.scored) {
+    std::size_t asked = 0, first = 0, repaired = 0;
+    for (const auto& o : e.outcomes) {
+      const auto a = o.scored.find(label);
+      if (a == o.scored.end() || !a->second.first_answer_valid) continue;
+      ++asked;
+      first += *a->second.first_answer_valid ? 1 : 0;
+      repaired += a->second.valid_after_repair.value_or(false) ? 1 : 0;
+    }
+    if (asked == 0) continue;
+    t.push_back({label, std::to_string(asked), std::to_string(first) + " (" + percent(first, asked) + ")",
+                 std::to_string(repaired) + " (" + percent(repaired, asked) + ")"});
+  }
+  if (t.size() == 1) t.clear();
+  return t;
+}
+
 std::vector<std::string> notes_of(const Evaluation& e, const SummaryContext& context) {
   const EvalOptions& options = *context.options;
   std::vector<std::string> notes{
@@ -170,6 +189,7 @@ Summary summarise(const Evaluation& e, const SummaryContext& context) {
   s.t_gen = t_gen_table(s.figures, context.options->human);
   s.makespan = makespan_table(e, s.figures);
   s.case_table = case_table(e);
+  s.llm_answers = llm_answers_table(e);
   s.human_model = human_model_text(context.options->human);
   return s;
 }

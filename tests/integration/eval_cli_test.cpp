@@ -82,3 +82,34 @@ TEST(EvalCli, AConfiguredLlmIsScoredInBothFormats) {
   EXPECT_LT(scored.at("llm-code").get<int>(), 10) << "one answer for every contingency fits few of them";
   EXPECT_GT(server.requests().size(), 10u);
 }
+
+// Validity on the model's first answer is reported apart from validity after the repair rounds: every first
+// answer names an agent the cell does not have, every repaired one is valid (the server answers in turn).
+TEST(EvalCli, TheModelsFirstAnswersAreCountedApartFromTheRepairedOnes) {
+  ChatServer server;
+  const std::string valid = "def recovery_x():\n"
+                            "    toolset.add_node(planning_node, \"recovery-move_away_arm\", \"atomic\", agent=\"tech_X\", "
+                            "duration=5)\n";
+  const std::string invalid = "def recovery_x():\n"
+                              "    toolset.add_node(planning_node, \"recovery-move_away_arm\", \"atomic\", "
+                              "agent=\"nobody\", duration=5)\n";
+  for (int i = 0; i < 100; ++i) {
+    server.answer(invalid);
+    server.answer(valid);
+  }
+  auto r = run_mend({"eval", suite(), "--only", "motion", "--samples", "0", "--json", "--repair-rounds", "1"}, {},
+                    {.environment = {{"OPENAI_BASE_URL", server.base_url()}, {"MEND_LLM_MODEL", "loopback"}}});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  MEND_ASSERT_JSON(j, parse_json(r));
+  const auto& rows = j.at("llm_answers");
+  ASSERT_EQ(rows.size(), 2u) << rows.dump(2);
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.at("scenarios asked"), "10") << row.dump();
+    EXPECT_EQ(row.at("first answer valid"), "0 (0 %)") << row.dump();
+    EXPECT_EQ(row.at("valid after repair rounds"), "10 (100 %)") << row.dump();
+  }
+  for (const auto& s : j["scenarios"]) {
+    EXPECT_FALSE(s["scored"]["llm-code"].at("first_answer_valid").get<bool>()) << s.dump(2);
+    EXPECT_TRUE(s["scored"]["llm-code"].at("valid_after_repair").get<bool>()) << s.dump(2);
+  }
+}

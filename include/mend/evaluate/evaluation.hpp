@@ -64,6 +64,9 @@ struct Generators {
 struct FirstAttempt {
   bool success = false;
   std::string why;  // the finding, or what the generator said, when not a success
+  // For a generator that asked a model (it made attempts): whether its first answer held a valid procedure,
+  // and whether any answer did once the repair rounds were used. Empty for offline generators.
+  std::optional<bool> first_answer_valid, valid_after_repair;
 };
 
 struct ScenarioOutcome {

@@ -63,6 +63,9 @@ struct Summary {
   Table t_gen;       // paper Table I
   Table makespan;    // paper Fig. 10
   Table case_table;  // paper Section VII-E
+  // Per scored generator that asked a model: how often its first answer held a valid procedure, and how often
+  // one did after the repair rounds. Empty when no scored generator asked a model.
+  Table llm_answers;
   std::string human_model;
 };
 
