@@ -35,8 +35,10 @@ AnswerCheck check_answers(std::string_view text, const std::string& file, const 
   for (const Procedure& p : out.extraction.procedures) {
     model::Diagnostics found = validate(p, cell, nullptr, options);
     std::map<std::string, std::size_t> codes;
-    for (const auto& d : found.items)
+    for (const auto& d : found.items) {
       if (d.severity == model::Severity::error) codes[d.code] += d.count;
+      else out.warnings[d.code] += d.count;
+    }
     for (const auto& [code, n] : codes) {
       out.errors[code] += n;
       ++out.procedures_with[code];

@@ -20,6 +20,7 @@ struct AnswerCheck {
   std::size_t valid = 0;                  // procedures without an error
   // Error findings by diagnostic code, each finding counted, and the procedures with at least one of that code.
   std::map<std::string, std::size_t> errors, procedures_with;
+  std::map<std::string, std::size_t> warnings;  // warning findings by code, each counted
   // The extractor's repairs and skipped pieces by kind: the note or reason with its line numbers, names and
   // other figures left out ("a second procedure named `_` (lines N-N) was renamed `_`").
   std::map<std::string, std::size_t> repairs, skipped;
