@@ -148,7 +148,11 @@ report::Json table_json(const Table& t) {
 
 report::Json scenario_json(const evaluate::ScenarioOutcome& o, std::uint64_t seed) {
   report::Json scored = report::Json::object();
-  for (const auto& [label, a] : o.scored) scored[label] = {{"success", a.success}, {"why", a.why}};
+  for (const auto& [label, a] : o.scored) {
+    scored[label] = {{"success", a.success}, {"why", a.why}};
+    if (a.first_answer_valid) scored[label]["first_answer_valid"] = *a.first_answer_valid;
+    if (a.valid_after_repair) scored[label]["valid_after_repair"] = *a.valid_after_repair;
+  }
   return {{"name", o.name}, {"seed", seed}, {"category", model::to_string(o.category)}, {"seeded", o.seeded},
           {"success", o.success()}, {"route", evaluate::route_name(o)}, {"origin", o.origin},
           {"findings", o.findings}, {"scored", scored}, {"t_gen", o.t_gen},
@@ -179,6 +183,7 @@ report::Json split_json(const evaluate::SplitEvaluation& split, const evaluate::
           {"without_seed", group_json(s.figures.unseeded)},
           {"seeded", group_json(s.figures.seeded)},
           {"case_study", table_json(s.case_table)},
+          {"llm_answers", table_json(s.llm_answers)},
           {"scenarios", scenarios}};
 }
 
@@ -202,6 +207,7 @@ void print_split(const evaluate::SplitEvaluation& split, const evaluate::SplitSu
   std::cout << "\n== " << s.notes.front() << "\n";
   for (std::size_t i = 1; i < s.notes.size(); ++i) std::cout << "  " << s.notes[i] << "\n";
   print_table(std::cout, "Success per category (paper Fig. 9):", s.success);
+  if (!s.llm_answers.empty()) print_table(std::cout, "The models' answers, valid before and after repair rounds:", s.llm_answers);
   print_table(std::cout, "t_gen, until an accepted procedure exists (paper Table I):", s.t_gen);
   print_table(std::cout, "t', the new makespan (paper Fig. 10):", s.makespan);
   if (samples > 0 && !split.runs.empty()) {

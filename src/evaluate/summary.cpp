@@ -202,6 +202,25 @@ Table case_table(const Evaluation& e) {
   return t;
 }
 
+Table llm_answers_table(const Evaluation& e) {
+  Table t{{"generator", "scenarios asked", "first answer valid", "valid after repair rounds"}};
+  for (const auto& label : e.scored) {
+    std::size_t asked = 0, first = 0, repaired = 0;
+    for (const auto& o : e.outcomes) {
+      const auto a = o.scored.find(label);
+      if (a == o.scored.end() || !a->second.first_answer_valid) continue;
+      ++asked;
+      first += *a->second.first_answer_valid ? 1 : 0;
+      repaired += a->second.valid_after_repair.value_or(false) ? 1 : 0;
+    }
+    if (asked == 0) continue;
+    t.push_back({label, std::to_string(asked), std::to_string(first) + " (" + percent(first, asked) + ")",
+                 std::to_string(repaired) + " (" + percent(repaired, asked) + ")"});
+  }
+  if (t.size() == 1) t.clear();
+  return t;
+}
+
 // The splits side by side: one row per headline figure, one column per split.
 Table splits_table(const std::vector<SplitEvaluation>& splits, const std::vector<SplitSummary>& summaries) {
   Table t{{"figure"}};
@@ -354,6 +373,7 @@ Summary summarise(const std::vector<SplitEvaluation>& splits, const EvalOptions&
     x.t_gen = t_gen_table(x.figures, options.human);
     x.makespan = makespan_table(split, x.figures);
     if (!split.runs.empty()) x.case_table = case_table(split.runs.front());
+    if (!split.runs.empty()) x.llm_answers = llm_answers_table(split.runs.front());
     s.per_split.push_back(std::move(x));
   }
   s.splits = splits_table(splits, s.per_split);

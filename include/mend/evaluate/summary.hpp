@@ -81,6 +81,9 @@ struct SplitSummary {
   Table t_gen;       // paper Table I
   Table makespan;    // paper Fig. 10
   Table case_table;  // paper Section VII-E
+  // Per scored generator that asked a model: how often its first answer held a valid procedure, and how often
+  // one did after the repair rounds (the first seed's run). Empty when no scored generator asked a model.
+  Table llm_answers;
 };
 
 struct Summary {
