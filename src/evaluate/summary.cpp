@@ -214,8 +214,8 @@ Table llm_answers_table(const Evaluation& e) {
       repaired += a->second.valid_after_repair.value_or(false) ? 1 : 0;
     }
     if (asked == 0) continue;
-    t.push_back({label, std::to_string(asked), std::to_string(first) + " (" + percent(first, asked) + ")",
-                 std::to_string(repaired) + " (" + percent(repaired, asked) + ")"});
+    t.push_back({label, std::to_string(asked), share({static_cast<double>(first) / asked, 0, 1}, asked),
+                 share({static_cast<double>(repaired) / asked, 0, 1}, asked)});
   }
   if (t.size() == 1) t.clear();
   return t;

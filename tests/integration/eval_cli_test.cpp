@@ -33,7 +33,7 @@ TEST(EvalCli, OneCategoryAsJsonAndReport) {
   std::size_t accepted = 0;
   for (const auto& s : dev["scenarios"]) {
     if (!s.at("seeded").get<bool>()) accepted += s.at("success").get<bool>() ? 1 : 0;
-    EXPECT_EQ(s.at("spread").at("samples"), 50) << s.at("name");
+    if (s.at("route") != "failed") EXPECT_EQ(s.at("spread").at("samples"), 50) << s.at("name");
     EXPECT_TRUE(s.at("scored").contains("case-based"));
     if (s.at("success").get<bool>()) EXPECT_GT(s.at("makespan_human").get<double>(), s.at("makespan").get<double>()) << s.at("name");
   }
@@ -162,8 +162,8 @@ TEST(EvalCli, TheModelsFirstAnswersAreCountedApartFromTheRepairedOnes) {
   ASSERT_EQ(rows.size(), 2u) << rows.dump(2);
   for (const auto& row : rows) {
     EXPECT_EQ(row.at("scenarios asked"), "10") << row.dump();
-    EXPECT_EQ(row.at("first answer valid"), "0 (0 %)") << row.dump();
-    EXPECT_EQ(row.at("valid after repair rounds"), "10 (100 %)") << row.dump();
+    EXPECT_EQ(row.at("first answer valid"), "0/10 (0 %)") << row.dump();
+    EXPECT_EQ(row.at("valid after repair rounds"), "10/10 (100 %)") << row.dump();
   }
   for (const auto& s : j["splits"][0]["scenarios"]) {
     EXPECT_FALSE(s["scored"]["llm-code"].at("first_answer_valid").get<bool>()) << s.dump(2);

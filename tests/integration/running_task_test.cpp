@@ -119,7 +119,7 @@ TEST(ProposeRunningTask, EveryCaseBasedCandidateIsValidInsideTheFailedTaskInEver
     offered += j["candidates"].empty() ? 0 : 1;
     for (const auto& candidate : j["candidates"]) {
       EXPECT_EQ(candidate.at("valid"), true) << candidate.dump(2);
-      EXPECT_TRUE(candidate.at("makespan").is_number()) << candidate.dump(2);
+      EXPECT_TRUE(candidate.at("recovery").at("makespan").is_number()) << candidate.dump(2);
     }
   }
   EXPECT_GE(offered, 3) << "categories with a candidate";

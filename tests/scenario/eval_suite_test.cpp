@@ -57,7 +57,9 @@ TEST(EvalSuite, OneScenarioPerCategoryIsAcceptedAtItsGoldenMakespan) {
       {"arm_J2 gripper fault", execute::ApprovalRoute::generated, 1053.0, 0, 1},
       {"rear axle bolt loose", execute::ApprovalRoute::generated, 1054.9, 0, 1},
       {"shock collision", execute::ApprovalRoute::generated, 1016.8, 0, 1},
-      {"transmission leak", execute::ApprovalRoute::generated, 1079.6, 0, 1},
+      // The judge rejects the case-based candidates (they give work to tech_C, which the scenario does not
+      // allow); the expert is called.
+      {"transmission leak", execute::ApprovalRoute::instruction, 1427.8, 0, 1},
       // The expert waits for availability (lognormal, median 120 s), then writes the instruction.
       {"light curtain tripped", execute::ApprovalRoute::instruction, 1096.0, 0, 1},
   };
@@ -87,7 +89,10 @@ TEST(EvalSuite, OneScenarioPerCategoryIsAcceptedAtItsGoldenMakespan) {
     EXPECT_NEAR(o.makespan, g.makespan, 1.0) << o.name;
     EXPECT_EQ(o.undo, g.undo) << o.name;
     EXPECT_EQ(o.redo, g.redo) << o.name;
-    EXPECT_GT(o.makespan_human, o.makespan) << o.name << ": the human's delay is longer";
+    // With a generated procedure the human programmer's delay is the longer; when the expert is called in
+    // after three reviews, it need not be.
+    if (g.route == execute::ApprovalRoute::generated)
+      EXPECT_GT(o.makespan_human, o.makespan) << o.name << ": the human's delay is longer";
     EXPECT_EQ(o.spread.samples, 50u);
     EXPECT_LE(o.spread.min, o.spread.p90);
   }
