@@ -3,6 +3,7 @@
 // procedure comes from `mend instruct`, `mend propose` or a file given to `mend recover` (docs/contingency.md,
 // "The state at detection").
 #include "cli_support.hpp"
+#include "run_support.hpp"
 
 using namespace mend::test;
 
@@ -82,13 +83,10 @@ TEST(ProposeRunningTask, AnInstructionHandingOverTheRunningFailedTaskIsValidInEv
 TEST(ProposeRunningTask, TheCaseBasedAdaptationOfAnAgentFaultIsValidInsideTheFailedTask) {
   TempDir dir;
   const auto repo = dir.path / "mend.db";
-  auto r = run_mend({"repo", "import", (source_dir() / "examples/repository").string(), "--cell", example("atv.yaml"),
-                     "--cell", (source_dir() / "examples/procedures/screw_cell.yaml").string(), "--approve",
-                     "--reviewer", "lead", "--repo", repo.string()});
-  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  seed_repository(repo);
   const auto contingency = dir.file("c.yaml", "name: arm_C1 stops\ncategory: agent\nfailed: C_insert_transmission\n"
                                               "agent: arm_C1\ndescription: the arm stops with a joint error\n");
-  r = run_mend({"propose", example("atv.yaml"), "--at", "175", "--contingency", contingency.string(), "--repo",
+  auto r = run_mend({"propose", example("atv.yaml"), "--at", "175", "--contingency", contingency.string(), "--repo",
                 repo.string(), "--offline", "--time-limit", "1", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   MEND_ASSERT_JSON(j, parse_json(r));
@@ -104,14 +102,11 @@ TEST(ProposeRunningTask, TheCaseBasedAdaptationOfAnAgentFaultIsValidInsideTheFai
 TEST(ProposeRunningTask, EveryCaseBasedCandidateIsValidInsideTheFailedTaskInEveryCategory) {
   TempDir dir;
   const auto repo = dir.path / "mend.db";
-  auto r = run_mend({"repo", "import", (source_dir() / "examples/repository").string(), "--cell", example("atv.yaml"),
-                     "--cell", (source_dir() / "examples/procedures/screw_cell.yaml").string(), "--approve",
-                     "--reviewer", "lead", "--repo", repo.string()});
-  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  seed_repository(repo);
   int offered = 0;
   for (const auto& c : running_cases()) {
     SCOPED_TRACE(c.category);
-    r = run_mend({"propose", example("atv.yaml"), "--at", c.at, "--contingency", contingency_file(dir, c).string(), "--repo",
+    auto r = run_mend({"propose", example("atv.yaml"), "--at", c.at, "--contingency", contingency_file(dir, c).string(), "--repo",
                   repo.string(), "--offline", "--time-limit", "1", "--json"});
     MEND_ASSERT_JSON(j, parse_json(r));
     // These contingencies carry no description or part: declining (exit 1, no candidate) is an answer too.

@@ -1,5 +1,5 @@
 // The evaluation's judge (properties checked by code) and the suite file's reader (located errors).
-#include "test_support.hpp"
+#include "evaluate_fixtures.hpp"
 
 #include <mend/evaluate/judge.hpp>
 #include <mend/io/cell_io.hpp>
@@ -12,16 +12,8 @@ using namespace mend;
 
 namespace {
 
-const model::Cell& atv() {
-  static const auto loaded = io::load_cell(test::source_dir() / "examples/cells/atv.yaml");
-  return loaded->cell;
-}
-
-procedure::Procedure parsed(const std::string& code) {
-  auto p = procedure::parse_code(code);
-  EXPECT_TRUE(p) << p.error().str();
-  return p->front();
-}
+using test::atv;
+using test::parsed;
 
 model::SuiteScenario agent_fault() {
   model::SuiteScenario s;

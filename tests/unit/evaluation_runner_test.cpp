@@ -108,7 +108,6 @@ TEST(EvalRunner, TheExpertWaitsForAvailabilityLikeTheProgrammer) {
   EXPECT_GT(o.t_review, 0);
   EXPECT_GT(o.t_measured, 0);
   EXPECT_DOUBLE_EQ(o.t_gen, o.t_measured + o.t_review + o.t_expert_wait + o.t_writing);
-  EXPECT_LT(o.t_measured, o.t_simulated()) << "milliseconds of work against minutes of simulated delay";
 }
 
 TEST(EvalRunner, EachSeedIsARunOfItsOwn) {

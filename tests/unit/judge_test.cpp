@@ -1,6 +1,6 @@
 // The judge against what a scenario requires (verb + object, agents, durations, return times, sides), the
 // requirements file's reader, and the judge's own check on the project's negative and positive procedures.
-#include "test_support.hpp"
+#include "evaluate_fixtures.hpp"
 
 #include <mend/evaluate/judge.hpp>
 #include <mend/evaluate/judge_check.hpp>
@@ -14,16 +14,8 @@ using namespace mend;
 
 namespace {
 
-const model::Cell& atv() {
-  static const auto loaded = io::load_cell(test::source_dir() / "examples/cells/atv.yaml");
-  return loaded->cell;
-}
-
-procedure::Procedure parsed(const std::string& code) {
-  auto p = procedure::parse_code(code);
-  EXPECT_TRUE(p) << p.error().str();
-  return p->front();
-}
+using test::atv;
+using test::parsed;
 
 bool has(const std::vector<std::string>& findings, const std::string& text) {
   return std::ranges::any_of(findings, [&](const std::string& f) { return f.find(text) != std::string::npos; });
